@@ -1,0 +1,20 @@
+//! Gliding Motion Designer's solver: variational subdivision for curves on surfaces (Alg. 1),
+//! rigid-body motions (Alg. 2) and gliding motions of one surface on another (Alg. 3), after
+//! Hofer, Pottmann & Ravani, "Geometric design of motions constrained by a contacting surface
+//! pair". Plain Rust; the wasm and command-line crates are thin adapters over [`solve`].
+
+pub mod curve;
+pub mod error;
+pub mod glide;
+pub mod kinematics;
+pub mod linalg;
+pub mod motion;
+pub mod projection;
+pub mod scene;
+pub mod surface;
+pub mod variational;
+
+mod solve;
+
+pub use error::{InputError, NumericError, SolveError};
+pub use solve::{solve, solve_json, solve_with_clock, Budget, Clock};

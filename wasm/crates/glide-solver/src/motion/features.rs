@@ -1,0 +1,109 @@
+//! Feature points of a moving body, with masses, and their replacement by six inertia points
+//! of equal mass, barycentre and central inertia (paper Sect. 4.4, eq. 34 as corrected in the
+//! errata, Prop. 8).
+
+use nalgebra::{Matrix3, Point3, SymmetricEigen, Vector3};
+
+/// Weighted feature points in the body's own frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FeatureSet {
+    pub points: Vec<Point3<f64>>,
+    pub weights: Vec<f64>,
+}
+
+/// Relative size below which the second principal moment counts as zero (collinear points).
+const COLLINEAR: f64 = 1e-10;
+
+impl FeatureSet {
+    /// Unit masses at `points`.
+    pub fn uniform(points: &[Point3<f64>]) -> Self {
+        FeatureSet { points: points.to_vec(), weights: vec![1.0; points.len()] }
+    }
+
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+
+    pub fn mass(&self) -> f64 {
+        self.weights.iter().sum()
+    }
+
+    pub fn barycentre(&self) -> Point3<f64> {
+        let s: Vector3<f64> = self.points.iter().zip(&self.weights).map(|(p, w)| p.coords * *w).sum();
+        Point3::from(s / self.mass())
+    }
+
+    /// `sum_k w_k (x_k - s)(x_k - s)^T`.
+    pub fn central_moment(&self) -> Matrix3<f64> {
+        let s = self.barycentre();
+        self.points
+            .iter()
+            .zip(&self.weights)
+            .map(|(p, w)| {
+                let d = p - s;
+                *w * d * d.transpose()
+            })
+            .sum()
+    }
+
+    /// Whether the points fix a rigid motion: they do not all lie on one line.
+    pub fn determines_rotation(&self) -> bool {
+        if self.points.len() < 3 {
+            return false;
+        }
+        let mut ev: Vec<f64> = SymmetricEigen::new(self.central_moment()).eigenvalues.iter().copied().collect();
+        ev.sort_by(|a, b| b.total_cmp(a));
+        ev[0] > 0.0 && ev[1] > COLLINEAR * ev[0]
+    }
+
+    /// Six points `s ± sqrt(3 mu_i / m) e_i`, each of mass `m / 6`: the same mass, barycentre
+    /// and central inertia as `self`, hence the same motion (Prop. 8).
+    pub fn inertia_points(&self) -> FeatureSet {
+        let m = self.mass();
+        let s = self.barycentre();
+        let eig = SymmetricEigen::new(self.central_moment());
+        let mut points = Vec::with_capacity(6);
+        for i in 0..3 {
+            let a = (3.0 * eig.eigenvalues[i].max(0.0) / m).sqrt();
+            let e: Vector3<f64> = eig.eigenvectors.column(i).into();
+            points.push(s + a * e);
+            points.push(s - a * e);
+        }
+        FeatureSet { points, weights: vec![m / 6.0; 6] }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cloud() -> FeatureSet {
+        let pts: Vec<_> = (0..24)
+            .map(|i| {
+                let t = i as f64;
+                Point3::new((0.7 * t).sin() * 2.0, (1.3 * t).cos(), 0.1 * t - 0.5)
+            })
+            .collect();
+        FeatureSet::uniform(&pts)
+    }
+
+    #[test]
+    fn inertia_points_keep_mass_barycentre_and_moment() {
+        let f = cloud();
+        let six = f.inertia_points();
+        assert!((six.mass() - f.mass()).abs() < 1e-12);
+        assert!((six.barycentre() - f.barycentre()).norm() < 1e-12);
+        assert!((six.central_moment() - f.central_moment()).norm() < 1e-10);
+    }
+
+    #[test]
+    fn collinear_points_do_not_determine_a_rotation() {
+        let line: Vec<_> = (0..5).map(|i| Point3::new(i as f64, 2.0 * i as f64, 0.0)).collect();
+        assert!(!FeatureSet::uniform(&line).determines_rotation());
+        assert!(cloud().determines_rotation());
+    }
+}

@@ -1,0 +1,15 @@
+//! Limits that keep a hostile scene from exhausting memory or time; past them a scene is
+//! refused with a clear error, and the time budget cuts a solve short with a note.
+
+/// Most subdivision steps a scene may ask for.
+pub const MAX_STEPS: usize = 12;
+/// Most input entries (points, poses or contacts).
+pub const MAX_INPUT_ENTRIES: usize = 100_000;
+/// Most entries of the final level.
+pub const MAX_OUTPUT_ENTRIES: usize = 1 << 20;
+/// Most optimisation steps per subdivision step.
+pub const MAX_ITERATIONS: usize = 10_000;
+/// Most feature points.
+pub const MAX_FEATURES: usize = 10_000;
+/// Default wall-clock budget of one solve, in milliseconds.
+pub const DEFAULT_TIME_BUDGET_MS: f64 = 10_000.0;

@@ -1,0 +1,146 @@
+//! The scene (input) and result (output) of the solver: scene format `glide-scene/1` and
+//! `glide-result/1`, validated with a field path for every refusal.
+
+mod limits;
+mod parse;
+mod result;
+
+pub use limits::*;
+pub use parse::{parse_scene, scene_from_value, surface_from_json, UNIT_QUATERNION_TOLERANCE};
+pub use result::{ContactParams, Level, SolveResult, Stats};
+
+use crate::kinematics::Pose;
+use crate::surface::Preset;
+use nalgebra::{Point3, Vector2};
+use std::collections::BTreeMap;
+
+/// The design problem a scene poses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    /// A fair curve on a surface through given points (Alg. 1).
+    Curve,
+    /// A fair rigid-body motion through given poses (Alg. 2).
+    Motion,
+    /// A fair gliding motion of one surface on another through given contact poses (Alg. 3).
+    Glide,
+}
+
+impl Mode {
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Curve => "curve",
+            Mode::Motion => "motion",
+            Mode::Glide => "glide",
+        }
+    }
+}
+
+/// How Alg. 1 computes its points (extension field `method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum CurveMethod {
+    /// Optimise in the tangent planes and project back (the paper's method, the default).
+    #[default]
+    Tangential,
+    /// Subdivide the parameters and map them (the paper's Remark 1, for comparison).
+    ParameterDomain,
+}
+
+/// Which feature points the motion algorithms measure fairness on (extension `feature_points`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum FeatureChoice {
+    /// The scene's `features` as given (motion), or the inertia points of Phi (glide default).
+    #[default]
+    Given,
+    /// The six weighted inertia points of the features (eq. 34 corrected, Prop. 8).
+    Inertia,
+}
+
+/// A surface named in a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SurfaceSpec {
+    pub preset: String,
+    pub params: BTreeMap<String, f64>,
+    pub surface: Preset,
+}
+
+/// A key pose of the gliding motion given by its contact (scene format "Contact poses").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactPose {
+    pub fixed_uv: Vector2<f64>,
+    pub moving_uv: Vector2<f64>,
+    pub angle: f64,
+}
+
+/// Solver options beyond the core scene fields (all optional in the JSON).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    pub curve_method: CurveMethod,
+    pub feature_points: FeatureChoice,
+    /// Glide: the first subdivision step (1-based) that runs the constrained optimisation;
+    /// earlier steps run only the rotation optimisation (the paper's remark under Table 2).
+    pub constrained_from_step: usize,
+    /// Wall-clock budget of one solve; past it the best result so far is returned.
+    pub time_budget_ms: f64,
+}
+
+/// Default of [`Options::constrained_from_step`]: the paper's schedule for far-apart poses.
+pub const DEFAULT_CONSTRAINED_FROM_STEP: usize = 3;
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            curve_method: CurveMethod::Tangential,
+            feature_points: FeatureChoice::Given,
+            constrained_from_step: DEFAULT_CONSTRAINED_FROM_STEP,
+            time_budget_ms: DEFAULT_TIME_BUDGET_MS,
+        }
+    }
+}
+
+/// A validated scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub mode: Mode,
+    pub closed: bool,
+    pub steps: usize,
+    pub max_iterations: usize,
+    pub tolerance: f64,
+    pub fixed: SurfaceSpec,
+    pub moving: Option<SurfaceSpec>,
+    /// Curve: input parameters, canonicalised.
+    pub points: Vec<Vector2<f64>>,
+    /// Motion: input poses.
+    pub poses: Vec<Pose>,
+    pub features: Option<Vec<Point3<f64>>>,
+    /// Glide: key contact poses.
+    pub contacts: Vec<ContactPose>,
+    pub options: Options,
+    /// Things accepted but worth telling (unknown fields ignored).
+    pub warnings: Vec<String>,
+}
+
+/// Scene format defaults.
+pub const DEFAULT_STEPS: usize = 4;
+pub const DEFAULT_MAX_ITERATIONS: usize = 50;
+pub const DEFAULT_TOLERANCE: f64 = 1e-14;
+
+impl Scene {
+    /// Number of input entries (points, poses or contacts).
+    pub fn input_len(&self) -> usize {
+        match self.mode {
+            Mode::Curve => self.points.len(),
+            Mode::Motion => self.poses.len(),
+            Mode::Glide => self.contacts.len(),
+        }
+    }
+}
+
+/// Entries at subdivision level `level` for `n0` inputs (scene format "Result").
+pub fn level_len(n0: usize, level: usize, closed: bool) -> usize {
+    if closed {
+        n0 << level
+    } else {
+        ((n0 - 1) << level) + 1
+    }
+}

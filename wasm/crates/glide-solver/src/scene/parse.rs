@@ -1,0 +1,344 @@
+//! Validation of a `glide-scene/1` document: every refusal names the field and the reason.
+
+use super::*;
+use crate::error::InputError;
+use crate::surface::Surface;
+use nalgebra::{Quaternion, Translation3, UnitQuaternion};
+use serde_json::{Map, Value};
+
+type R<T> = Result<T, InputError>;
+
+const TOP_FIELDS: [&str; 17] = [
+    "format", "mode", "closed", "steps", "max_iterations", "tolerance", "fixed", "moving",
+    "points", "poses", "features", "contacts", "method", "feature_points",
+    "constrained_from_step", "time_budget_ms", "name",
+];
+
+/// Tolerance on `|q| = 1` for input quaternions (they are normalised after the check).
+pub const UNIT_QUATERNION_TOLERANCE: f64 = 1e-6;
+
+/// Parses and validates a scene from JSON text.
+pub fn parse_scene(text: &str) -> R<Scene> {
+    let value: Value = serde_json::from_str(text)
+        .map_err(|e| InputError::new("(document)", format!("malformed JSON: {e}")))?;
+    scene_from_value(&value)
+}
+
+fn describe(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+fn number(v: &Value, path: &str) -> R<f64> {
+    match v.as_f64() {
+        Some(x) if x.is_finite() => Ok(x),
+        Some(_) => Err(InputError::new(path, "must be a finite number")),
+        None => Err(InputError::new(path, format!("must be a number, got {}", describe(v)))),
+    }
+}
+
+fn array<'a>(v: &'a Value, path: &str) -> R<&'a Vec<Value>> {
+    v.as_array()
+        .ok_or_else(|| InputError::new(path, format!("must be an array, got {}", describe(v))))
+}
+
+fn object<'a>(v: &'a Value, path: &str) -> R<&'a Map<String, Value>> {
+    v.as_object()
+        .ok_or_else(|| InputError::new(path, format!("must be an object, got {}", describe(v))))
+}
+
+fn vector<const N: usize>(v: &Value, path: &str) -> R<[f64; N]> {
+    let a = array(v, path)?;
+    if a.len() != N {
+        return Err(InputError::new(path, format!("must have {N} numbers, got {}", a.len())));
+    }
+    let mut out = [0.0; N];
+    for (i, x) in a.iter().enumerate() {
+        out[i] = number(x, &format!("{path}[{i}]"))?;
+    }
+    Ok(out)
+}
+
+fn integer(v: &Value, path: &str, max: usize) -> R<usize> {
+    let x = number(v, path)?;
+    if x < 0.0 || x.fract() != 0.0 {
+        return Err(InputError::new(path, format!("must be a non-negative integer, got {x}")));
+    }
+    if x > max as f64 {
+        return Err(InputError::new(path, format!("must be at most {max}, got {x}")));
+    }
+    Ok(x as usize)
+}
+
+fn required<'a>(m: &'a Map<String, Value>, key: &str, why: &str) -> R<&'a Value> {
+    m.get(key).ok_or_else(|| InputError::new(key, format!("missing field ({why})")))
+}
+
+/// Parses and validates one surface (`{"preset": ..., "params": {...}}`) given alone; errors
+/// name the field below `surface`.
+pub fn surface_from_json(text: &str) -> R<SurfaceSpec> {
+    let value: Value = serde_json::from_str(text)
+        .map_err(|e| InputError::new("surface", format!("malformed JSON: {e}")))?;
+    surface(&value, "surface")
+}
+
+fn surface(v: &Value, path: &str) -> R<SurfaceSpec> {
+    let m = object(v, path)?;
+    for k in m.keys() {
+        if k != "preset" && k != "params" {
+            return Err(InputError::new(format!("{path}.{k}"), "unknown field (expected `preset` and `params`)"));
+        }
+    }
+    let name = m
+        .get("preset")
+        .ok_or_else(|| InputError::new(format!("{path}.preset"), "missing field"))?;
+    let name = name.as_str().ok_or_else(|| {
+        InputError::new(format!("{path}.preset"), format!("must be a string, got {}", describe(name)))
+    })?;
+    let mut params = BTreeMap::new();
+    if let Some(p) = m.get("params") {
+        for (k, x) in object(p, &format!("{path}.params"))? {
+            params.insert(k.clone(), number(x, &format!("{path}.params.{k}"))?);
+        }
+    }
+    let surface = Preset::new(name, &params).map_err(|e| {
+        use crate::surface::PresetError::*;
+        let at = match &e {
+            UnknownPreset(_) => format!("{path}.preset"),
+            UnknownParam { name, .. } => format!("{path}.params.{name}"),
+            Degenerate { param, .. } => format!("{path}.params.{param}"),
+        };
+        InputError::new(at, e.to_string())
+    })?;
+    Ok(SurfaceSpec { preset: name.to_string(), params, surface })
+}
+
+/// A parameter pair on `s`, checked against its domain and canonicalised.
+fn surface_uv(v: &Value, path: &str, s: &SurfaceSpec) -> R<Vector2<f64>> {
+    let [u, w] = vector::<2>(v, path)?;
+    let uv = Vector2::new(u, w);
+    let d = s.surface.domain();
+    if !d.contains(uv) {
+        return Err(InputError::new(
+            path,
+            format!(
+                "({u}, {w}) is outside the domain of `{}` (u {}, v {})",
+                s.preset,
+                d.u.describe(),
+                d.v.describe()
+            ),
+        ));
+    }
+    Ok(d.canonicalize(uv))
+}
+
+fn pose(v: &Value, path: &str) -> R<Pose> {
+    let m = object(v, path)?;
+    let q = m.get("q").ok_or_else(|| InputError::new(format!("{path}.q"), "missing field"))?;
+    let t = m.get("t").ok_or_else(|| InputError::new(format!("{path}.t"), "missing field"))?;
+    let [w, x, y, z] = vector::<4>(q, &format!("{path}.q"))?;
+    let [tx, ty, tz] = vector::<3>(t, &format!("{path}.t"))?;
+    let q = Quaternion::new(w, x, y, z);
+    let norm = q.norm();
+    if norm == 0.0 {
+        return Err(InputError::new(format!("{path}.q"), "is the zero quaternion (a rotation needs a unit quaternion)"));
+    }
+    if (norm - 1.0).abs() > UNIT_QUATERNION_TOLERANCE {
+        return Err(InputError::new(
+            format!("{path}.q"),
+            format!("must be a unit quaternion, its norm is {norm}"),
+        ));
+    }
+    Ok(Pose::from_parts(Translation3::new(tx, ty, tz), UnitQuaternion::from_quaternion(q)))
+}
+
+fn count_check(n: usize, closed: bool, path: &str, what: &str) -> R<()> {
+    let min = if closed { 3 } else { 2 };
+    if n < min {
+        let kind = if closed { "a closed" } else { "an open" };
+        return Err(InputError::new(path, format!("{kind} {what} needs at least {min} entries, got {n}")));
+    }
+    if n > MAX_INPUT_ENTRIES {
+        return Err(InputError::new(path, format!("at most {MAX_INPUT_ENTRIES} entries are accepted, got {n}")));
+    }
+    Ok(())
+}
+
+fn features(v: &Value) -> R<Vec<Point3<f64>>> {
+    let a = array(v, "features")?;
+    if a.is_empty() {
+        return Err(InputError::new("features", "needs at least 3 feature points, got 0"));
+    }
+    if a.len() > MAX_FEATURES {
+        return Err(InputError::new("features", format!("at most {MAX_FEATURES} feature points are accepted, got {}", a.len())));
+    }
+    let pts = a
+        .iter()
+        .enumerate()
+        .map(|(i, p)| vector::<3>(p, &format!("features[{i}]")).map(|[x, y, z]| Point3::new(x, y, z)))
+        .collect::<R<Vec<_>>>()?;
+    if !crate::motion::FeatureSet::uniform(&pts).determines_rotation() {
+        return Err(InputError::new(
+            "features",
+            "the feature points lie on one line (or coincide), so they do not determine the body's rotation",
+        ));
+    }
+    Ok(pts)
+}
+
+fn contact(v: &Value, path: &str, fixed: &SurfaceSpec, moving: &SurfaceSpec) -> R<ContactPose> {
+    let m = object(v, path)?;
+    for k in m.keys() {
+        if !["fixed_uv", "moving_uv", "angle"].contains(&k.as_str()) {
+            return Err(InputError::new(format!("{path}.{k}"), "unknown field (expected `fixed_uv`, `moving_uv`, `angle`)"));
+        }
+    }
+    let get = |k: &str| m.get(k).ok_or_else(|| InputError::new(format!("{path}.{k}"), "missing field"));
+    let fixed_uv = surface_uv(get("fixed_uv")?, &format!("{path}.fixed_uv"), fixed)?;
+    let moving_uv = surface_uv(get("moving_uv")?, &format!("{path}.moving_uv"), moving)?;
+    let angle = number(get("angle")?, &format!("{path}.angle"))?;
+    for (uv, s, k) in [(fixed_uv, fixed, "fixed_uv"), (moving_uv, moving, "moving_uv")] {
+        if s.surface.jet(uv).frame().is_none() {
+            return Err(InputError::new(
+                format!("{path}.{k}"),
+                format!("`{}` has no normal at ({}, {}): the parametrisation is singular there", s.preset, uv.x, uv.y),
+            ));
+        }
+    }
+    Ok(ContactPose { fixed_uv, moving_uv, angle })
+}
+
+fn options(m: &Map<String, Value>) -> R<Options> {
+    let mut o = Options::default();
+    if let Some(v) = m.get("method") {
+        o.curve_method = match v.as_str() {
+            Some("tangential") => CurveMethod::Tangential,
+            Some("parameter_domain") => CurveMethod::ParameterDomain,
+            _ => return Err(InputError::new("method", "must be \"tangential\" or \"parameter_domain\"")),
+        };
+    }
+    if let Some(v) = m.get("feature_points") {
+        o.feature_points = match v.as_str() {
+            Some("given") => FeatureChoice::Given,
+            Some("inertia") => FeatureChoice::Inertia,
+            _ => return Err(InputError::new("feature_points", "must be \"given\" or \"inertia\"")),
+        };
+    }
+    if let Some(v) = m.get("constrained_from_step") {
+        o.constrained_from_step = integer(v, "constrained_from_step", MAX_STEPS + 1)?;
+    }
+    if let Some(v) = m.get("time_budget_ms") {
+        let t = number(v, "time_budget_ms")?;
+        if t <= 0.0 {
+            return Err(InputError::new("time_budget_ms", format!("must be > 0, got {t}")));
+        }
+        o.time_budget_ms = t;
+    }
+    Ok(o)
+}
+
+/// Validates an already parsed JSON value as a scene.
+pub fn scene_from_value(v: &Value) -> R<Scene> {
+    let m = object(v, "(document)")?;
+    let mut warnings = Vec::new();
+    for k in m.keys() {
+        if !TOP_FIELDS.contains(&k.as_str()) {
+            warnings.push(format!("unknown field `{k}` ignored"));
+        }
+    }
+    if let Some(f) = m.get("format") {
+        if f.as_str() != Some("glide-scene/1") {
+            return Err(InputError::new("format", format!("must be \"glide-scene/1\", got {f}")));
+        }
+    }
+    let mode_v = required(m, "mode", "one of \"curve\", \"motion\", \"glide\"")?;
+    let mode = match mode_v.as_str() {
+        Some("curve") => Mode::Curve,
+        Some("motion") => Mode::Motion,
+        Some("glide") => Mode::Glide,
+        _ => return Err(InputError::new("mode", format!("must be \"curve\", \"motion\" or \"glide\", got {mode_v}"))),
+    };
+    let closed = match m.get("closed") {
+        None => false,
+        Some(Value::Bool(b)) => *b,
+        Some(other) => return Err(InputError::new("closed", format!("must be true or false, got {}", describe(other)))),
+    };
+    let steps = m.get("steps").map(|s| integer(s, "steps", MAX_STEPS)).transpose()?.unwrap_or(DEFAULT_STEPS);
+    let max_iterations = m
+        .get("max_iterations")
+        .map(|s| integer(s, "max_iterations", MAX_ITERATIONS))
+        .transpose()?
+        .unwrap_or(DEFAULT_MAX_ITERATIONS);
+    let tolerance = match m.get("tolerance") {
+        None => DEFAULT_TOLERANCE,
+        Some(t) => {
+            let t = number(t, "tolerance")?;
+            if t < 0.0 {
+                return Err(InputError::new("tolerance", format!("must be >= 0, got {t}")));
+            }
+            t
+        }
+    };
+    let fixed = surface(required(m, "fixed", "the fixed surface")?, "fixed")?;
+    let options = options(m)?;
+    let mut scene = Scene {
+        mode,
+        closed,
+        steps,
+        max_iterations,
+        tolerance,
+        fixed,
+        moving: None,
+        points: Vec::new(),
+        poses: Vec::new(),
+        features: None,
+        contacts: Vec::new(),
+        options,
+        warnings,
+    };
+    match mode {
+        Mode::Curve => {
+            let a = array(required(m, "points", "curve mode needs its input points")?, "points")?;
+            count_check(a.len(), closed, "points", "curve")?;
+            scene.points = a
+                .iter()
+                .enumerate()
+                .map(|(i, p)| surface_uv(p, &format!("points[{i}]"), &scene.fixed))
+                .collect::<R<_>>()?;
+        }
+        Mode::Motion => {
+            let a = array(required(m, "poses", "motion mode needs its input poses")?, "poses")?;
+            count_check(a.len(), closed, "poses", "motion")?;
+            scene.poses = a.iter().enumerate().map(|(i, p)| pose(p, &format!("poses[{i}]"))).collect::<R<_>>()?;
+            scene.features = Some(features(required(m, "features", "motion mode needs the body's feature points")?)?);
+        }
+        Mode::Glide => {
+            let moving = surface(required(m, "moving", "glide mode needs the moving surface")?, "moving")?;
+            let a = array(required(m, "contacts", "glide mode needs its key contact poses")?, "contacts")?;
+            count_check(a.len(), closed, "contacts", "gliding motion")?;
+            scene.contacts = a
+                .iter()
+                .enumerate()
+                .map(|(i, c)| contact(c, &format!("contacts[{i}]"), &scene.fixed, &moving))
+                .collect::<R<_>>()?;
+            scene.moving = Some(moving);
+            if let Some(f) = m.get("features") {
+                scene.features = Some(features(f)?);
+            }
+        }
+    }
+    let out = level_len(scene.input_len(), steps, closed);
+    if out > MAX_OUTPUT_ENTRIES {
+        return Err(InputError::new(
+            "steps",
+            format!("{steps} steps would give {out} entries at the final level, more than the limit of {MAX_OUTPUT_ENTRIES}"),
+        ));
+    }
+    Ok(scene)
+}

@@ -1,0 +1,67 @@
+//! The solver's entry point: a validated scene in, a result (every level) out.
+
+use crate::error::SolveError;
+use crate::scene::{parse_scene, Mode, Scene, SolveResult};
+
+/// Milliseconds since an arbitrary origin; the solver measures its time and budget with it.
+pub trait Clock {
+    fn now_ms(&self) -> f64;
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+struct SystemClock(std::time::Instant);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Clock for SystemClock {
+    fn now_ms(&self) -> f64 {
+        self.0.elapsed().as_secs_f64() * 1e3
+    }
+}
+
+/// The time budget of one solve: algorithms check it between optimisation steps and, once it
+/// is spent, stop refining and return the levels finished so far.
+pub struct Budget<'a> {
+    clock: &'a dyn Clock,
+    start: f64,
+    limit_ms: f64,
+}
+
+impl<'a> Budget<'a> {
+    pub fn new(clock: &'a dyn Clock, limit_ms: f64) -> Self {
+        Budget { clock, start: clock.now_ms(), limit_ms }
+    }
+
+    pub fn elapsed_ms(&self) -> f64 {
+        self.clock.now_ms() - self.start
+    }
+
+    pub fn exceeded(&self) -> bool {
+        self.elapsed_ms() > self.limit_ms
+    }
+}
+
+/// Solves `scene`, timing it with the system clock.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn solve(scene: &Scene) -> Result<SolveResult, SolveError> {
+    solve_with_clock(scene, &SystemClock(std::time::Instant::now()))
+}
+
+/// Parses, validates and solves a scene given as JSON text; returns the result as JSON text.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn solve_json(text: &str) -> Result<String, SolveError> {
+    let scene = parse_scene(text)?;
+    Ok(solve(&scene)?.to_json())
+}
+
+/// Solves `scene`, timing it (and enforcing its time budget) with `clock`.
+pub fn solve_with_clock(scene: &Scene, clock: &dyn Clock) -> Result<SolveResult, SolveError> {
+    let budget = Budget::new(clock, scene.options.time_budget_ms);
+    let mut result = match scene.mode {
+        Mode::Curve => crate::curve::solve(scene, &budget)?,
+        Mode::Motion => crate::motion::solve(scene, &budget)?,
+        Mode::Glide => crate::glide::solve(scene, &budget)?,
+    };
+    result.stats.time_ms = budget.elapsed_ms();
+    result.stats.notes.splice(0..0, scene.warnings.iter().cloned());
+    Ok(result)
+}

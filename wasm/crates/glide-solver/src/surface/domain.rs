@@ -1,0 +1,213 @@
+//! Parameter domains of the preset surfaces: bounded and periodic ranges, and the seams
+//! (periodic wrap, the Moebius flip, the ellipsoid's poles) that identify parameter pairs.
+
+use nalgebra::Vector2;
+use std::f64::consts::{PI, TAU};
+
+/// One parameter's range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamRange {
+    /// `[min, max]`, or `(min, max)` when `open` (the endpoints are singular, e.g. poles).
+    Bounded { min: f64, max: f64, open: bool },
+    /// Any real value, identified modulo `period`.
+    Periodic { period: f64 },
+}
+
+/// How parameter pairs outside the canonical range are identified with pairs inside it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Seam {
+    /// Each parameter on its own (plain wrap of periodic ones).
+    None,
+    /// Moebius strip: `(u + 2 pi, v) ~ (u, -v)`.
+    MoebiusFlip,
+    /// Ellipsoid-like: `(u, v) ~ (u + pi, pi - v)`, so `v` past a pole comes back on the far side.
+    PoleReflection,
+}
+
+/// The parameter domain of a surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Domain {
+    pub u: ParamRange,
+    pub v: ParamRange,
+    pub seam: Seam,
+}
+
+/// How far outside a closed bounded range a parameter may lie and still count as inside
+/// (rounding of values computed on the boundary).
+pub const DOMAIN_SLACK: f64 = 1e-9;
+
+impl ParamRange {
+    fn contains(&self, x: f64) -> bool {
+        match *self {
+            ParamRange::Bounded { min, max, open: false } => {
+                x >= min - DOMAIN_SLACK && x <= max + DOMAIN_SLACK
+            }
+            ParamRange::Bounded { min, max, open: true } => x > min && x < max,
+            ParamRange::Periodic { .. } => x.is_finite(),
+        }
+    }
+
+    /// A human-readable description of the range for error messages.
+    pub fn describe(&self) -> String {
+        match *self {
+            ParamRange::Bounded { min, max, open: false } => format!("[{min}, {max}]"),
+            ParamRange::Bounded { min, max, open: true } => format!("({min}, {max})"),
+            ParamRange::Periodic { period } => format!("periodic with period {period}"),
+        }
+    }
+}
+
+fn wrap(x: f64, period: f64) -> (f64, i64) {
+    let k = (x / period).floor();
+    let mut y = x - k * period;
+    let mut k = k as i64;
+    if y >= period {
+        y -= period;
+        k += 1;
+    }
+    (y, k)
+}
+
+impl Domain {
+    /// A rectangle `[min, max]^2`, no identifications.
+    pub const fn square(half: f64) -> Domain {
+        let r = ParamRange::Bounded { min: -half, max: half, open: false };
+        Domain { u: r, v: r, seam: Seam::None }
+    }
+
+    /// Maps `uv` to its canonical representative: periodic parameters into `[0, period)`,
+    /// the Moebius seam and the ellipsoid poles resolved. Bounded parameters are left as they
+    /// are (use [`Domain::contains`] to check them).
+    pub fn canonicalize(&self, uv: Vector2<f64>) -> Vector2<f64> {
+        let (mut u, mut v) = (uv.x, uv.y);
+        if self.seam == Seam::PoleReflection {
+            // Bring v into (-pi, pi], then reflect the far half over the poles.
+            let (w, _) = wrap(v + PI, TAU);
+            v = w - PI;
+            if v > PI / 2.0 {
+                v = PI - v;
+                u += PI;
+            } else if v < -PI / 2.0 {
+                v = -PI - v;
+                u += PI;
+            }
+        }
+        if let ParamRange::Periodic { period } = self.u {
+            let (w, k) = wrap(u, period);
+            u = w;
+            if self.seam == Seam::MoebiusFlip && k.rem_euclid(2) == 1 {
+                v = -v;
+            }
+        }
+        if let ParamRange::Periodic { period } = self.v {
+            v = wrap(v, period).0;
+        }
+        Vector2::new(u, v)
+    }
+
+    /// Whether `uv` lies in the domain (after canonicalisation for periodic parameters).
+    pub fn contains(&self, uv: Vector2<f64>) -> bool {
+        self.u.contains(uv.x) && self.v.contains(uv.y)
+    }
+
+    /// The representative of `uv` closest to `reference` in the parameter plane: the lift
+    /// that makes a polygon through neighbouring points continuous across periodic seams.
+    pub fn unwrap_near(&self, reference: Vector2<f64>, uv: Vector2<f64>) -> Vector2<f64> {
+        let mut best = uv;
+        let mut best_d = f64::INFINITY;
+        for cand in self.representatives(uv, reference) {
+            let d = (cand - reference).norm_squared();
+            if d < best_d {
+                best_d = d;
+                best = cand;
+            }
+        }
+        best
+    }
+
+    /// Candidate representatives of `uv` near `reference`.
+    fn representatives(&self, uv: Vector2<f64>, reference: Vector2<f64>) -> Vec<Vector2<f64>> {
+        let mut out = Vec::with_capacity(9);
+        let uv = self.canonicalize(uv);
+        let shifts = |range: ParamRange, x: f64, r: f64| -> Vec<(f64, i64)> {
+            match range {
+                ParamRange::Periodic { period } => {
+                    let k0 = ((r - x) / period).round() as i64;
+                    (k0 - 1..=k0 + 1).map(|k| (x + k as f64 * period, k)).collect()
+                }
+                ParamRange::Bounded { .. } => vec![(x, 0)],
+            }
+        };
+        match self.seam {
+            Seam::MoebiusFlip => {
+                if let ParamRange::Periodic { period } = self.u {
+                    let k0 = ((reference.x - uv.x) / period).round() as i64;
+                    for k in k0 - 1..=k0 + 1 {
+                        let v = if k.rem_euclid(2) == 1 { -uv.y } else { uv.y };
+                        out.push(Vector2::new(uv.x + k as f64 * period, v));
+                    }
+                }
+            }
+            Seam::PoleReflection | Seam::None => {
+                for (u, _) in shifts(self.u, uv.x, reference.x) {
+                    for (v, _) in shifts(self.v, uv.y, reference.y) {
+                        out.push(Vector2::new(u, v));
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn moebius() -> Domain {
+        Domain {
+            u: ParamRange::Periodic { period: TAU },
+            v: ParamRange::Bounded { min: -1.0, max: 1.0, open: false },
+            seam: Seam::MoebiusFlip,
+        }
+    }
+
+    #[test]
+    fn moebius_seam_flips_v_once_per_turn() {
+        let d = moebius();
+        let c = d.canonicalize(Vector2::new(TAU + 0.5, 0.3));
+        assert!((c - Vector2::new(0.5, -0.3)).norm() < 1e-12);
+        let c = d.canonicalize(Vector2::new(2.0 * TAU + 0.5, 0.3));
+        assert!((c - Vector2::new(0.5, 0.3)).norm() < 1e-12);
+        let c = d.canonicalize(Vector2::new(-0.5, 0.3));
+        assert!((c - Vector2::new(TAU - 0.5, -0.3)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn unwrap_near_crosses_the_moebius_seam() {
+        let d = moebius();
+        let lifted = d.unwrap_near(Vector2::new(TAU - 0.1, 0.2), Vector2::new(0.1, -0.2));
+        assert!((lifted - Vector2::new(TAU + 0.1, 0.2)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn pole_reflection_brings_v_back() {
+        let d = Domain {
+            u: ParamRange::Periodic { period: TAU },
+            v: ParamRange::Bounded { min: -PI / 2.0, max: PI / 2.0, open: true },
+            seam: Seam::PoleReflection,
+        };
+        let c = d.canonicalize(Vector2::new(0.2, PI / 2.0 + 0.1));
+        assert!((c - Vector2::new(0.2 + PI, PI / 2.0 - 0.1)).norm() < 1e-12);
+        assert!(d.contains(c));
+        assert!(!d.contains(Vector2::new(0.0, PI / 2.0)));
+    }
+
+    #[test]
+    fn bounded_ranges_are_not_wrapped() {
+        let d = Domain::square(2.0);
+        assert_eq!(d.canonicalize(Vector2::new(3.0, -5.0)), Vector2::new(3.0, -5.0));
+        assert!(!d.contains(Vector2::new(3.0, 0.0)));
+        assert!(d.contains(Vector2::new(2.0, -2.0)));
+    }
+}

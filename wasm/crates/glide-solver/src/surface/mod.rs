@@ -1,0 +1,155 @@
+//! Parametric surfaces: local evaluation (point and derivatives up to second order) per
+//! surface, and everything derived from it (normals, tangent frames) written once.
+//! Paper Sect. 2.1 (surfaces Phi(u, v)) and the scene format's preset table.
+
+mod cylinder;
+mod domain;
+mod ellipsoid;
+mod hypar;
+mod moebius;
+mod plane;
+mod preset;
+mod tessellation;
+mod torus;
+mod wave;
+
+pub use cylinder::Cylinder;
+pub use domain::{Domain, ParamRange, Seam, DOMAIN_SLACK};
+pub use ellipsoid::Ellipsoid;
+pub use hypar::Hypar;
+pub use moebius::Moebius;
+pub use plane::Plane;
+pub use preset::{Preset, PresetError};
+pub use tessellation::{tessellate, Mesh};
+pub use torus::Torus;
+pub use wave::Wave;
+
+use nalgebra::{Matrix3, Vector2, Vector3};
+
+/// Point and partial derivatives of a surface at one parameter pair.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jet {
+    pub p: Vector3<f64>,
+    pub su: Vector3<f64>,
+    pub sv: Vector3<f64>,
+    pub suu: Vector3<f64>,
+    pub suv: Vector3<f64>,
+    pub svv: Vector3<f64>,
+}
+
+/// Below this `|S_u x S_v|` the parametrisation is treated as singular (no normal).
+pub const SINGULAR_AREA: f64 = 1e-12;
+
+/// An orthonormal frame at a surface point: `e1 = S_u/|S_u|`, `e2 = n x e1`, `n`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    pub e1: Vector3<f64>,
+    pub e2: Vector3<f64>,
+    pub n: Vector3<f64>,
+}
+
+impl Frame {
+    /// The rotation whose columns are `e1, e2, n`.
+    pub fn matrix(&self) -> Matrix3<f64> {
+        Matrix3::from_columns(&[self.e1, self.e2, self.n])
+    }
+}
+
+impl Jet {
+    /// `S_u x S_v`, the unnormalised normal.
+    pub fn normal_raw(&self) -> Vector3<f64> {
+        self.su.cross(&self.sv)
+    }
+
+    /// The unit normal `S_u x S_v / |S_u x S_v|`, or `None` where the parametrisation is singular.
+    pub fn normal(&self) -> Option<Vector3<f64>> {
+        let n = self.normal_raw();
+        let len = n.norm();
+        (len > SINGULAR_AREA && self.su.norm() > SINGULAR_AREA.sqrt()).then(|| n / len)
+    }
+
+    /// The scene format's frame `e1 = S_u/|S_u|`, `e2 = n x e1`, `n`.
+    pub fn frame(&self) -> Option<Frame> {
+        let n = self.normal()?;
+        let e1 = self.su.normalize();
+        Some(Frame { e1, e2: n.cross(&e1), n })
+    }
+
+    /// Derivatives of `S_u x S_v` with respect to u and v.
+    pub fn normal_raw_derivatives(&self) -> (Vector3<f64>, Vector3<f64>) {
+        (
+            self.suu.cross(&self.sv) + self.su.cross(&self.suv),
+            self.suv.cross(&self.sv) + self.su.cross(&self.svv),
+        )
+    }
+}
+
+/// A parametric surface: each implementor provides its local evaluation and its domain;
+/// normals, frames, projection and contact poses are derived generically.
+pub trait Surface {
+    /// Point and first and second partial derivatives at `uv` (any real `uv`; the formula is
+    /// evaluated as written, also outside the canonical domain).
+    fn jet(&self, uv: Vector2<f64>) -> Jet;
+
+    /// The parameter domain and its identifications.
+    fn domain(&self) -> Domain;
+
+    /// The point `S(u, v)`.
+    fn point(&self, uv: Vector2<f64>) -> Vector3<f64> {
+        self.jet(uv).p
+    }
+
+    /// A parameter pair on the surface to start a search from, given a point in space
+    /// (used to seed projections when no better guess is known).
+    fn seed(&self, x: &Vector3<f64>) -> Vector2<f64>;
+
+    /// The largest principal curvature magnitude the surface can have (an upper bound), used to
+    /// size Newton steps and tessellations.
+    fn curvature_bound(&self) -> f64;
+}
+
+#[cfg(test)]
+pub(crate) mod testing {
+    //! Checks shared by the preset tests: derivatives against central finite differences.
+    use super::*;
+
+    pub fn check_derivatives<S: Surface>(s: &S, samples: &[Vector2<f64>]) {
+        let h = 1e-5;
+        for &uv in samples {
+            let j = s.jet(uv);
+            let du = Vector2::new(h, 0.0);
+            let dv = Vector2::new(0.0, h);
+            let (pu, mu) = (s.jet(uv + du), s.jet(uv - du));
+            let (pv, mv) = (s.jet(uv + dv), s.jet(uv - dv));
+            let tol = 1e-7 * (1.0 + j.p.norm());
+            let close = |a: Vector3<f64>, b: Vector3<f64>, what: &str| {
+                assert!((a - b).norm() < tol, "{what} at {uv:?}: analytic {a:?} vs numeric {b:?}");
+            };
+            close(j.su, (pu.p - mu.p) / (2.0 * h), "S_u");
+            close(j.sv, (pv.p - mv.p) / (2.0 * h), "S_v");
+            close(j.suu, (pu.su - mu.su) / (2.0 * h), "S_uu");
+            close(j.suv, (pv.su - mv.su) / (2.0 * h), "S_uv");
+            close(j.suv, (pu.sv - mu.sv) / (2.0 * h), "S_vu");
+            close(j.svv, (pv.sv - mv.sv) / (2.0 * h), "S_vv");
+        }
+    }
+
+    /// A grid of samples strictly inside the canonical domain.
+    pub fn samples(d: &Domain) -> Vec<Vector2<f64>> {
+        let range = |r: ParamRange| match r {
+            ParamRange::Bounded { min, max, .. } => (min, max),
+            ParamRange::Periodic { period } => (0.0, period),
+        };
+        let (u0, u1) = range(d.u);
+        let (v0, v1) = range(d.v);
+        let mut out = Vec::new();
+        for i in 0..7 {
+            for j in 0..7 {
+                let a = (i as f64 + 0.5) / 7.0;
+                let b = (j as f64 + 0.5) / 7.0;
+                out.push(Vector2::new(u0 + a * (u1 - u0), v0 + b * (v1 - v0)));
+            }
+        }
+        out
+    }
+}

@@ -1,0 +1,158 @@
+//! The scene format's preset surfaces by name, with their parameters validated.
+
+use super::{Cylinder, Domain, Ellipsoid, Hypar, Jet, Moebius, Plane, Surface, Torus, Wave};
+use nalgebra::{Vector2, Vector3};
+use std::collections::BTreeMap;
+
+/// Names of the presets, in the order the scene format lists them.
+pub const PRESET_NAMES: [&str; 9] =
+    ["plane", "wave", "hypar", "ellipsoid", "sphere", "cylinder", "torus", "cutter", "moebius"];
+
+/// A preset surface with its parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Preset {
+    Plane(Plane),
+    Wave(Wave),
+    Hypar(Hypar),
+    Ellipsoid(Ellipsoid),
+    Cylinder(Cylinder),
+    Torus(Torus),
+    Moebius(Moebius),
+}
+
+/// Why a preset could not be built; the caller adds the field path.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PresetError {
+    #[error("unknown preset `{0}` (expected one of: {list})", list = PRESET_NAMES.join(", "))]
+    UnknownPreset(String),
+    #[error("unknown parameter `{name}` for preset `{preset}` (expected: {expected})")]
+    UnknownParam { preset: String, name: String, expected: String },
+    #[error("{reason}")]
+    Degenerate { param: String, reason: String },
+}
+
+impl Preset {
+    /// Builds preset `name` with `params` overriding its defaults.
+    pub fn new(name: &str, params: &BTreeMap<String, f64>) -> Result<Preset, PresetError> {
+        let allowed: &[&str] = match name {
+            "plane" | "moebius" => &[],
+            "wave" => &["a", "k"],
+            "hypar" => &["c"],
+            "ellipsoid" => &["a", "b", "c"],
+            "sphere" | "cylinder" => &["r"],
+            "torus" | "cutter" => &["R", "r"],
+            _ => return Err(PresetError::UnknownPreset(name.to_string())),
+        };
+        if let Some(bad) = params.keys().find(|k| !allowed.contains(&k.as_str())) {
+            return Err(PresetError::UnknownParam {
+                preset: name.to_string(),
+                name: bad.clone(),
+                expected: if allowed.is_empty() { "none".into() } else { allowed.join(", ") },
+            });
+        }
+        let get = |k: &str, default: f64| params.get(k).copied().unwrap_or(default);
+        let positive = |k: &str, default: f64| {
+            let x = get(k, default);
+            if x > 0.0 {
+                Ok(x)
+            } else {
+                Err(PresetError::Degenerate {
+                    param: k.to_string(),
+                    reason: format!("must be > 0 (a radius or semi-axis), got {x}"),
+                })
+            }
+        };
+        Ok(match name {
+            "plane" => Preset::Plane(Plane),
+            "moebius" => Preset::Moebius(Moebius),
+            "wave" => Preset::Wave(Wave { a: get("a", 0.3), k: get("k", 1.2) }),
+            "hypar" => Preset::Hypar(Hypar { c: get("c", 0.25) }),
+            "ellipsoid" => Preset::Ellipsoid(Ellipsoid {
+                a: positive("a", 2.0)?,
+                b: positive("b", 1.5)?,
+                c: positive("c", 1.0)?,
+            }),
+            "sphere" => Preset::Ellipsoid(Ellipsoid::sphere(positive("r", 1.0)?)),
+            "cylinder" => Preset::Cylinder(Cylinder { r: positive("r", 1.0)? }),
+            _ => {
+                let d = if name == "torus" { Torus::preset_torus() } else { Torus::preset_cutter() };
+                let big_r = positive("R", d.big_r)?;
+                let r = positive("r", d.r)?;
+                if r >= big_r {
+                    return Err(PresetError::Degenerate {
+                        param: "r".into(),
+                        reason: format!("must be smaller than R (r = {r}, R = {big_r}): the torus would self-intersect"),
+                    });
+                }
+                Preset::Torus(Torus { big_r, r })
+            }
+        })
+    }
+
+    fn inner(&self) -> &dyn Surface {
+        match self {
+            Preset::Plane(s) => s,
+            Preset::Wave(s) => s,
+            Preset::Hypar(s) => s,
+            Preset::Ellipsoid(s) => s,
+            Preset::Cylinder(s) => s,
+            Preset::Torus(s) => s,
+            Preset::Moebius(s) => s,
+        }
+    }
+}
+
+impl Surface for Preset {
+    fn jet(&self, uv: Vector2<f64>) -> Jet {
+        self.inner().jet(uv)
+    }
+    fn domain(&self) -> Domain {
+        self.inner().domain()
+    }
+    fn seed(&self, x: &Vector3<f64>) -> Vector2<f64> {
+        self.inner().seed(x)
+    }
+    fn curvature_bound(&self) -> f64 {
+        self.inner().curvature_bound()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(p: &[(&str, f64)]) -> BTreeMap<String, f64> {
+        p.iter().map(|(k, v)| (k.to_string(), *v)).collect()
+    }
+
+    #[test]
+    fn defaults_match_the_scene_format() {
+        let none = BTreeMap::new();
+        assert_eq!(Preset::new("wave", &none).unwrap(), Preset::Wave(Wave { a: 0.3, k: 1.2 }));
+        assert_eq!(
+            Preset::new("cutter", &none).unwrap(),
+            Preset::Torus(Torus { big_r: 0.3, r: 0.1 })
+        );
+        assert_eq!(
+            Preset::new("sphere", &params(&[("r", 2.0)])).unwrap(),
+            Preset::Ellipsoid(Ellipsoid { a: 2.0, b: 2.0, c: 2.0 })
+        );
+    }
+
+    #[test]
+    fn degenerate_parameters_are_refused() {
+        assert!(matches!(
+            Preset::new("torus", &params(&[("r", 1.0)])),
+            Err(PresetError::Degenerate { param, .. }) if param == "r"
+        ));
+        assert!(matches!(
+            Preset::new("sphere", &params(&[("r", 0.0)])),
+            Err(PresetError::Degenerate { .. })
+        ));
+        assert!(matches!(Preset::new("klein", &BTreeMap::new()), Err(PresetError::UnknownPreset(_))));
+        assert!(matches!(
+            Preset::new("plane", &params(&[("a", 1.0)])),
+            Err(PresetError::UnknownParam { .. })
+        ));
+    }
+}

@@ -1,0 +1,181 @@
+//! The energy of simultaneous interpolatory variational subdivision: the sum of squared
+//! second differences of K refined sequences (old entries kept, one new entry between each
+//! neighbouring pair), and its least-squares system in the unknowns that displace the new
+//! entries. Paper eq. (2)-(6) for one surface curve, (18)-(24) for the K feature points of
+//! a moving body, (37)-(42) and (46)-(50) for the gliding variants: all are this system
+//! with a different Jacobian from unknowns to point displacements.
+
+use crate::linalg::{BlockTridiagonal, NotPositiveDefinite};
+use nalgebra::{SMatrix, SVector, Vector3};
+
+/// The K homologous sequences of one subdivision step.
+///
+/// `old[i * k + j]` is feature `j` in old entry `i` (N entries), `new[i * k + j]` the same in
+/// inserted entry `i` (N - 1 of them when open, N when closed; entry `i` sits between old `i`
+/// and old `i + 1`).
+pub struct Sequences<'a> {
+    pub k: usize,
+    pub weights: &'a [f64],
+    pub old: &'a [Vector3<f64>],
+    pub new: &'a [Vector3<f64>],
+    pub closed: bool,
+}
+
+impl Sequences<'_> {
+    pub fn n_old(&self) -> usize {
+        self.old.len() / self.k
+    }
+
+    pub fn n_new(&self) -> usize {
+        self.new.len() / self.k
+    }
+
+    fn old_at(&self, i: usize, j: usize) -> &Vector3<f64> {
+        &self.old[(i % self.n_old()) * self.k + j]
+    }
+
+    fn new_at(&self, i: usize, j: usize) -> &Vector3<f64> {
+        &self.new[i * self.k + j]
+    }
+
+    /// `F_2`: the weighted sum of squared second differences of the refined sequences.
+    pub fn energy(&self) -> f64 {
+        let mut e = 0.0;
+        for_each_residual(self, |_, r0, w, _| e += w * r0.norm_squared());
+        e
+    }
+
+    /// The normal equations of `min F_2(x)` where inserted entry `i`, feature `j` moves by
+    /// `jac(i, j) x_i`, linearised at `x = 0`.
+    pub fn normal_equations<const D: usize>(
+        &self,
+        jac: impl Fn(usize, usize) -> SMatrix<f64, 3, D>,
+    ) -> BlockTridiagonal<D> {
+        let n = self.n_new();
+        let mut sys = BlockTridiagonal::<D>::zeros(n, self.closed);
+        for_each_residual(self, |stencil, r0, w, j| match stencil {
+            // r = f_i + f_{i+1} - 2 (q_i + J_i x_i)
+            Stencil::AtNew(i) => {
+                let ji = jac(i, j);
+                sys.diag[i] += (4.0 * w) * ji.transpose() * ji;
+                sys.rhs[i] += (2.0 * w) * ji.transpose() * r0;
+            }
+            // r = (q_a + J_a x_a) - 2 f + (q_b + J_b x_b)
+            Stencil::AtOld(a, b) => {
+                let (ja, jb) = (jac(a, j), jac(b, j));
+                sys.diag[a] += w * ja.transpose() * ja;
+                sys.diag[b] += w * jb.transpose() * jb;
+                sys.add_coupling(a, b, &(w * ja.transpose() * jb));
+                sys.rhs[a] -= w * ja.transpose() * r0;
+                sys.rhs[b] -= w * jb.transpose() * r0;
+            }
+        });
+        sys
+    }
+
+    /// Minimises `F_2` over displacements `jac(i, j) x_i`: the optimal `x_i` per inserted entry.
+    pub fn minimise<const D: usize>(
+        &self,
+        jac: impl Fn(usize, usize) -> SMatrix<f64, 3, D>,
+    ) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
+        self.normal_equations(jac).solve()
+    }
+}
+
+enum Stencil {
+    /// Centred at inserted entry `i`.
+    AtNew(usize),
+    /// Centred at an old entry, between inserted entries `a` and `b`.
+    AtOld(usize, usize),
+}
+
+/// Calls `f(stencil, residual, weight, feature)` for every second difference of the refined
+/// sequences, evaluated at the current positions.
+fn for_each_residual(s: &Sequences, mut f: impl FnMut(Stencil, Vector3<f64>, f64, usize)) {
+    let n_new = s.n_new();
+    let n_old = s.n_old();
+    for j in 0..s.k {
+        let w = s.weights[j];
+        for i in 0..n_new {
+            let r = s.old_at(i, j) + s.old_at(i + 1, j) - 2.0 * s.new_at(i, j);
+            f(Stencil::AtNew(i), r, w, j);
+        }
+        let (first, last) = if s.closed { (0, n_old) } else { (1, n_old - 1) };
+        for m in first..last {
+            let a = (m + n_new - 1) % n_new;
+            let b = m % n_new;
+            let r = s.new_at(a, j) - 2.0 * s.old_at(m, j) + s.new_at(b, j);
+            f(Stencil::AtOld(a, b), r, w, j);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix3;
+
+    fn polygon(n: usize, closed: bool) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
+        let old: Vec<_> = (0..n)
+            .map(|i| {
+                let t = i as f64;
+                Vector3::new(t.cos() * 2.0, (1.3 * t).sin(), 0.2 * t * t)
+            })
+            .collect();
+        let m = if closed { n } else { n - 1 };
+        let new = (0..m).map(|i| (old[i] + old[(i + 1) % n]) / 2.0 + Vector3::new(0.1, -0.2, 0.05)).collect();
+        (old, new)
+    }
+
+    /// One full step of the minimisation gives the minimiser: the gradient vanishes there.
+    #[test]
+    fn minimiser_is_stationary() {
+        for closed in [false, true] {
+            let (old, mut new) = polygon(6, closed);
+            let w = [1.0];
+            let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed };
+            let x = s.minimise::<3>(|_, _| Matrix3::identity()).unwrap();
+            for (q, d) in new.iter_mut().zip(&x) {
+                *q += d;
+            }
+            let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed };
+            let e0 = s.energy();
+            let g = s.normal_equations::<3>(|_, _| Matrix3::identity());
+            assert!(g.rhs.iter().all(|r| r.norm() < 1e-12), "closed = {closed}");
+            // Perturbing any new point raises the energy.
+            for i in 0..new.len() {
+                let mut p = new.clone();
+                p[i].x += 1e-3;
+                let s = Sequences { k: 1, weights: &w, old: &old, new: &p, closed };
+                assert!(s.energy() > e0);
+            }
+        }
+    }
+
+    /// The matrix is the paper's eq. (6) pattern: 5 at the ends, 6 inside, 1 off-diagonal.
+    #[test]
+    fn stencil_weights_match_the_paper() {
+        let (old, new) = polygon(5, false);
+        let w = [1.0];
+        let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed: false };
+        let sys = s.normal_equations::<3>(|_, _| Matrix3::identity());
+        assert_eq!(sys.diag[0], Matrix3::identity() * 5.0);
+        assert_eq!(sys.diag[1], Matrix3::identity() * 6.0);
+        assert_eq!(sys.diag[3], Matrix3::identity() * 5.0);
+        assert_eq!(sys.upper[1], Matrix3::identity());
+        // eq. (4): B_1 = -q_2 + 4 f_2 - 5 q_1 + 2 f_1 (1-based)
+        let b1 = -new[1] + 4.0 * old[1] - 5.0 * new[0] + 2.0 * old[0];
+        assert!((sys.rhs[0] - b1).norm() < 1e-12);
+    }
+
+    #[test]
+    fn linear_sequences_have_zero_energy_and_stay_put() {
+        let old: Vec<_> = (0..5).map(|i| Vector3::new(i as f64, 2.0 * i as f64, 1.0)).collect();
+        let new: Vec<_> = (0..4).map(|i| (old[i] + old[i + 1]) / 2.0).collect();
+        let w = [1.0];
+        let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed: false };
+        assert!(s.energy() < 1e-24);
+        let x = s.minimise::<3>(|_, _| Matrix3::identity()).unwrap();
+        assert!(x.iter().all(|d| d.norm() < 1e-12));
+    }
+}
