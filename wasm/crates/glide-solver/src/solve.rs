@@ -1,7 +1,7 @@
 //! The solver's entry point: a validated scene in, a result (every level) out.
 
 use crate::error::SolveError;
-use crate::scene::{parse_scene, Mode, Scene, SolveResult};
+use crate::scene::{Mode, Scene, SolveResult};
 
 /// Milliseconds since an arbitrary origin; the solver measures its time and budget with it.
 pub trait Clock {
@@ -49,7 +49,7 @@ pub fn solve(scene: &Scene) -> Result<SolveResult, SolveError> {
 /// Parses, validates and solves a scene given as JSON text; returns the result as JSON text.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn solve_json(text: &str) -> Result<String, SolveError> {
-    let scene = parse_scene(text)?;
+    let scene = crate::scene::parse_scene(text)?;
     Ok(solve(&scene)?.to_json())
 }
 
