@@ -1,9 +1,12 @@
 //! WebAssembly bindings of the glide solver, called from the app's module Web Worker.
-//! Thin adapter: JSON scenes in, JSON results out; meshes as typed arrays.
+//! Thin adapter: JSON scenes in, JSON results out; meshes and poses as typed arrays.
+//! No geometry is computed here: every function forwards to `glide_solver`.
 
+use glide_solver::glide::contact_pose as solver_contact_pose;
 use glide_solver::scene::{parse_scene, surface_from_json};
-use glide_solver::surface::{tessellate as tessellate_surface, Mesh as SolverMesh};
+use glide_solver::surface::{tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface};
 use glide_solver::{solve_with_clock, Clock};
+use nalgebra::Vector2;
 use wasm_bindgen::prelude::*;
 
 struct DateClock;
@@ -62,4 +65,66 @@ impl Mesh {
 pub fn tessellate(surface_json: &str, nu: usize, nv: usize) -> Result<Mesh, JsError> {
     let spec = surface_from_json(surface_json).map_err(to_js)?;
     Ok(Mesh(tessellate_surface(&spec.surface, nu.min(512), nv.min(512))))
+}
+
+/// The contact pose (scene format "Contact poses") of the moving surface touching the fixed
+/// surface at `(fu, fv)` with its point `(mu, mv)`, turned by `angle` about the common normal.
+/// Returns `[w, x, y, z, tx, ty, tz]`: the unit quaternion and the translation.
+#[wasm_bindgen]
+pub fn contact_pose(
+    fixed_json: &str,
+    moving_json: &str,
+    fu: f64,
+    fv: f64,
+    mu: f64,
+    mv: f64,
+    angle: f64,
+) -> Result<Vec<f64>, JsError> {
+    let fixed = surface_from_json(fixed_json).map_err(to_js)?;
+    let moving = surface_from_json(moving_json).map_err(to_js)?;
+    let pose = solver_contact_pose(
+        &fixed.surface,
+        &moving.surface,
+        Vector2::new(fu, fv),
+        Vector2::new(mu, mv),
+        angle,
+    )
+    .map_err(to_js)?;
+    let q = pose.rotation.quaternion();
+    let t = pose.translation.vector;
+    Ok(vec![q.w, q.i, q.j, q.k, t.x, t.y, t.z])
+}
+
+/// The point and unit normal of a surface at `(u, v)`: `[x, y, z, nx, ny, nz]`; the normal is
+/// `[0, 0, 0]` where the parametrisation is singular.
+#[wasm_bindgen]
+pub fn surface_point(surface_json: &str, u: f64, v: f64) -> Result<Vec<f64>, JsError> {
+    let spec = surface_from_json(surface_json).map_err(to_js)?;
+    let jet = spec.surface.jet(Vector2::new(u, v));
+    let n = jet.normal().unwrap_or_default();
+    Ok(vec![jet.p.x, jet.p.y, jet.p.z, n.x, n.y, n.z])
+}
+
+fn range_json(r: ParamRange) -> serde_json::Value {
+    match r {
+        ParamRange::Bounded { min, max, open } => {
+            serde_json::json!({ "kind": "bounded", "min": min, "max": max, "open": open })
+        }
+        ParamRange::Periodic { period } => serde_json::json!({ "kind": "periodic", "period": period }),
+    }
+}
+
+/// The parameter domain of a surface as JSON:
+/// `{"u": RANGE, "v": RANGE, "seam": "none" | "moebius_flip" | "pole_reflection"}` with
+/// `RANGE` = `{"kind": "bounded", "min", "max", "open"}` or `{"kind": "periodic", "period"}`.
+#[wasm_bindgen]
+pub fn surface_domain(surface_json: &str) -> Result<String, JsError> {
+    let spec = surface_from_json(surface_json).map_err(to_js)?;
+    let d = spec.surface.domain();
+    let seam = match d.seam {
+        Seam::None => "none",
+        Seam::MoebiusFlip => "moebius_flip",
+        Seam::PoleReflection => "pole_reflection",
+    };
+    Ok(serde_json::json!({ "u": range_json(d.u), "v": range_json(d.v), "seam": seam }).to_string())
 }
