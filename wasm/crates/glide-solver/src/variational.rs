@@ -82,6 +82,31 @@ impl Sequences<'_> {
     }
 }
 
+/// The refined sequence: old entries at even places, inserted ones between them.
+pub fn interleave<T: Clone>(old: &[T], new: &[T]) -> Vec<T> {
+    debug_assert!(new.len() == old.len() || new.len() + 1 == old.len());
+    let mut out = Vec::with_capacity(old.len() + new.len());
+    for (i, o) in old.iter().enumerate() {
+        out.push(o.clone());
+        if let Some(n) = new.get(i) {
+            out.push(n.clone());
+        }
+    }
+    out
+}
+
+/// Sum of squared second differences of a polygon (wrapping around when closed).
+pub fn polygon_energy(points: &[Vector3<f64>], closed: bool) -> f64 {
+    let n = points.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let range = if closed { 0..n } else { 1..n - 1 };
+    range
+        .map(|i| (points[(i + n - 1) % n] - 2.0 * points[i] + points[(i + 1) % n]).norm_squared())
+        .sum()
+}
+
 enum Stencil {
     /// Centred at inserted entry `i`.
     AtNew(usize),
@@ -166,6 +191,20 @@ mod tests {
         // eq. (4): B_1 = -q_2 + 4 f_2 - 5 q_1 + 2 f_1 (1-based)
         let b1 = -new[1] + 4.0 * old[1] - 5.0 * new[0] + 2.0 * old[0];
         assert!((sys.rhs[0] - b1).norm() < 1e-12);
+    }
+
+    #[test]
+    fn interleave_alternates_and_energy_matches_the_refined_polygon() {
+        for closed in [false, true] {
+            let (old, new) = polygon(5, closed);
+            let all = interleave(&old, &new);
+            assert_eq!(all.len(), if closed { 10 } else { 9 });
+            assert_eq!(all[2], old[1]);
+            assert_eq!(all[3], new[1]);
+            let w = [1.0];
+            let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed };
+            assert!((s.energy() - polygon_energy(&all, closed)).abs() < 1e-12);
+        }
     }
 
     #[test]

@@ -12,9 +12,6 @@ pub struct Twist {
     pub cbar: Vector3<f64>,
 }
 
-/// Below this `|c|` a twist is treated as a pure translation.
-const PURE_TRANSLATION: f64 = 1e-15;
-
 impl Twist {
     /// The velocity of point `x`.
     pub fn velocity(&self, x: &Vector3<f64>) -> Vector3<f64> {
@@ -22,22 +19,25 @@ impl Twist {
     }
 }
 
-/// The helical displacement of eqs. (25)-(27): rotation through `arctan |c|` about the axis
-/// of `(c, cbar)` (eq. 10), with translation `alpha p` along it. It agrees with the velocity
+/// The helical displacement of eqs. (25)-(27): rotation through `alpha = arctan |c|` about the
+/// axis of `(c, cbar)` (eq. 10), with translation `alpha p` along it. It agrees with the velocity
 /// field to first order, so it retracts the affine update `x + v(x)` onto a rigid motion.
+///
+/// Written without the axis point `c x cbar / |c|^2`, which is huge for small `|c|`: with
+/// `h = sqrt(1 + |c|^2)` the translation is
+/// `cbar_perp / h + (c x cbar) / (h (h + 1)) + (alpha / |c|) cbar_par`, stable down to `c = 0`.
 pub fn helical_displacement(tw: &Twist) -> Isometry3<f64> {
     let w = tw.c.norm();
-    if w < PURE_TRANSLATION {
+    if w == 0.0 {
         return Isometry3::from_parts(Translation3::from(tw.cbar), UnitQuaternion::identity());
     }
     let axis = tw.c / w;
-    let pitch = tw.c.dot(&tw.cbar) / (w * w);
-    let moment = (tw.cbar - pitch * tw.c) / w;
-    let on_axis = axis.cross(&moment);
+    let h = (1.0 + w * w).sqrt();
     let alpha = w.atan();
+    let par = axis.dot(&tw.cbar) * axis;
+    let perp = tw.cbar - par;
+    let t = perp / h + tw.c.cross(&tw.cbar) / (h * (h + 1.0)) + (alpha / w) * par;
     let rot = UnitQuaternion::from_axis_angle(&Unit::new_unchecked(axis), alpha);
-    // x -> rot (x - a) + a + alpha p axis
-    let t = on_axis - rot * on_axis + alpha * pitch * axis;
     Isometry3::from_parts(Translation3::from(t), rot)
 }
 
@@ -68,6 +68,32 @@ mod tests {
         let on_axis = Point3::from(p + 3.0 * n);
         assert!((m * on_axis - on_axis).norm() < 1e-14);
         assert!((m.rotation.angle() - 0.4f64.atan()).abs() < 1e-14);
+    }
+
+    /// The axis-point form, exact for moderate twists, agrees with the stable form.
+    #[test]
+    fn agrees_with_the_axis_point_form() {
+        let tw = Twist { c: Vector3::new(0.3, -0.2, 0.5), cbar: Vector3::new(1.0, 0.4, -0.7) };
+        let w = tw.c.norm();
+        let axis = tw.c / w;
+        let pitch = tw.c.dot(&tw.cbar) / (w * w);
+        let on_axis = tw.c.cross(&tw.cbar) / (w * w);
+        let alpha = w.atan();
+        let rot = UnitQuaternion::from_axis_angle(&Unit::new_unchecked(axis), alpha);
+        let x = Vector3::new(0.7, -1.2, 2.0);
+        let expected = rot * (x - on_axis) + on_axis + alpha * pitch * axis;
+        let got = (helical_displacement(&tw) * Point3::from(x)).coords;
+        assert!((got - expected).norm() < 1e-14);
+    }
+
+    /// Regression: the axis-point form lost 1e-3 at |c| = 1e-13; the stable form does not.
+    #[test]
+    fn tiny_rotations_are_accurate() {
+        let tw = Twist { c: Vector3::new(1e-13, -2e-13, 0.5e-13), cbar: Vector3::new(0.3, 0.1, -0.2) };
+        let m = helical_displacement(&tw);
+        let x = Vector3::new(5.0, -3.0, 1.0);
+        let moved = (m * Point3::from(x)).coords;
+        assert!((moved - x - tw.velocity(&x)).norm() < 1e-14);
     }
 
     #[test]

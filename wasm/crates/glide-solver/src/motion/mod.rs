@@ -1,14 +1,119 @@
-//! Unconstrained rigid-body motion design by variational subdivision (paper Sect. 4, Alg. 2).
+//! Unconstrained rigid-body motion design by variational subdivision (paper Sect. 4, Alg. 2):
+//! each step inserts a pose between neighbours (Sect. 4.2) and optimises all inserted poses
+//! at once on the feature points' trajectories (Sect. 4.3) until eq. (28) falls below T.
 
 mod features;
+mod homologous;
+mod insertion;
+mod optimization;
 
 pub use features::FeatureSet;
+pub use homologous::Homologous;
+pub use insertion::{half_rotation, insert_poses, subdivide_points};
+pub use optimization::optimisation_step;
 
-use crate::error::SolveError;
-use crate::scene::{Scene, SolveResult};
+use crate::error::{NumericError, SolveError};
+use crate::kinematics::Pose;
+use crate::scene::{FeatureChoice, Level, Scene, SolveResult, Stats};
+use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
+use nalgebra::SMatrix;
 
-/// Mode `motion`. INTERIM.
-pub fn solve(_scene: &Scene, _budget: &Budget) -> Result<SolveResult, SolveError> {
-    Err(crate::InputError::new("mode", "mode `motion` has no solver yet").into())
+/// Outcome of one subdivision step of a motion.
+pub struct MotionStep {
+    /// The refined poses (old and inserted, interleaved).
+    pub poses: Vec<Pose>,
+    pub iterations: usize,
+    pub converged: bool,
+}
+
+/// Fairness energy of a motion: the weighted sum over feature points of the squared second
+/// differences of their trajectories.
+pub fn motion_energy(features: &FeatureSet, poses: &[Pose], closed: bool) -> f64 {
+    features
+        .points
+        .iter()
+        .zip(&features.weights)
+        .map(|(x, w)| {
+            let traj: Vec<_> = poses.iter().map(|p| (p * x).coords).collect();
+            w * polygon_energy(&traj, closed)
+        })
+        .sum()
+}
+
+/// The feature points a scene's motion is measured on.
+pub fn scene_features(given: &FeatureSet, choice: FeatureChoice) -> FeatureSet {
+    match choice {
+        FeatureChoice::Given => given.clone(),
+        FeatureChoice::Inertia => given.inertia_points(),
+    }
+}
+
+/// One step of Alg. 2.
+pub fn subdivide_motion(
+    poses: &[Pose],
+    features: &FeatureSet,
+    closed: bool,
+    max_iterations: usize,
+    tolerance: f64,
+    step: usize,
+) -> Result<MotionStep, NumericError> {
+    let singular = |what: &str| NumericError::NotPositiveDefinite { step, what: what.to_string() };
+    let mut new = insert_poses(poses, features, closed).map_err(|_| singular("barycentre subdivision"))?;
+    let body = Homologous::centred(features, poses);
+    let mut iterations = 0;
+    let mut converged = false;
+    while iterations < max_iterations {
+        let before = new.clone();
+        optimisation_step::<6>(&body, poses, &mut new, closed, |_| SMatrix::<f64, 6, 6>::identity())
+            .map_err(|_| singular("velocity fields of the inserted poses"))?;
+        iterations += 1;
+        let val = body.squared_moves(&before, &new);
+        if !val.is_finite() {
+            return Err(NumericError::Pose { step, index: 0, reason: "the optimisation produced non-finite poses".into() });
+        }
+        if val < tolerance {
+            converged = true;
+            break;
+        }
+    }
+    if max_iterations == 0 {
+        converged = true;
+    }
+    Ok(MotionStep { poses: interleave(poses, &new), iterations, converged })
+}
+
+/// Mode `motion`.
+pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
+    let given = FeatureSet::uniform(scene.features.as_deref().unwrap_or_default());
+    let features = scene_features(&given, scene.options.feature_points);
+    let closed = scene.closed;
+    let level = |poses: Vec<Pose>, iterations: Vec<usize>, converged: bool| Level {
+        energy: motion_energy(&features, &poses, closed),
+        poses,
+        iterations,
+        converged,
+        ..Level::default()
+    };
+    let mut levels = vec![level(scene.poses.clone(), Vec::new(), true)];
+    let mut stats = Stats { converged: true, ..Stats::default() };
+    for step in 1..=scene.steps {
+        if budget.exceeded() {
+            stats.budget_exceeded = true;
+            stats.notes.push(format!("time budget spent: stopped before subdivision step {step}"));
+            break;
+        }
+        let prev = &levels.last().expect("level 0 exists").poses;
+        let out = subdivide_motion(prev, &features, closed, scene.max_iterations, scene.tolerance, step)?;
+        if !out.converged {
+            stats.converged = false;
+            stats.notes.push(format!(
+                "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
+                scene.max_iterations
+            ));
+        }
+        levels.push(level(out.poses, vec![out.iterations], out.converged));
+    }
+    stats.energy = levels.last().map_or(0.0, |l| l.energy);
+    Ok(SolveResult { mode: scene.mode, closed, levels, stats })
 }

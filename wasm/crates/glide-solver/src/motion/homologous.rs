@@ -1,0 +1,54 @@
+//! Homologous points: the feature points of a moving body in each pose of a sequence, in a
+//! working frame centred on the poses (paper Sect. 4.3), and the squared feature-point
+//! moves of eq. (28).
+
+use super::FeatureSet;
+use crate::kinematics::Pose;
+use nalgebra::{Point3, Vector3};
+
+/// Feature points in world coordinates relative to `origin` (centring the working frame keeps
+/// the velocity-field systems well conditioned far from the world origin; the results do not
+/// depend on it).
+#[derive(Clone, Copy)]
+pub struct Homologous<'a> {
+    pub features: &'a FeatureSet,
+    pub origin: Vector3<f64>,
+}
+
+impl<'a> Homologous<'a> {
+    /// Centres the working frame at the mean position of the body's barycentre over `poses`.
+    pub fn centred(features: &'a FeatureSet, poses: &[Pose]) -> Self {
+        let s = features.barycentre();
+        let origin = poses.iter().map(|p| (p * s).coords).sum::<Vector3<f64>>() / poses.len().max(1) as f64;
+        Homologous { features, origin }
+    }
+
+    pub fn k(&self) -> usize {
+        self.features.len()
+    }
+
+    /// `out[i * K + k]` = feature `k` in pose `i`, relative to the origin.
+    pub fn points(&self, poses: &[Pose]) -> Vec<Vector3<f64>> {
+        let mut out = Vec::with_capacity(poses.len() * self.k());
+        for p in poses {
+            out.extend(self.features.points.iter().map(|x| (p * x).coords - self.origin));
+        }
+        out
+    }
+
+    /// `sum_{i,k} w_k |P'_i x_k - P_i x_k|^2` (eq. 28 with feature masses).
+    pub fn squared_moves(&self, before: &[Pose], after: &[Pose]) -> f64 {
+        let f = self.features;
+        before
+            .iter()
+            .zip(after)
+            .map(|(a, b)| {
+                f.points
+                    .iter()
+                    .zip(&f.weights)
+                    .map(|(x, w): (&Point3<f64>, &f64)| w * (b * x - a * x).norm_squared())
+                    .sum::<f64>()
+            })
+            .sum()
+    }
+}

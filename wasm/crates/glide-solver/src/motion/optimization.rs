@@ -1,0 +1,87 @@
+//! Position optimisation (paper Sect. 4.3): velocity fields `(c_i, cbar_i)` of the inserted
+//! poses minimise F_2 of eq. (18) over all feature points at once (a block-banded solve,
+//! eqs. 19-24), then each pose moves by the helical motion of its field (eqs. 10, 25-27).
+//! The twists may be restricted to a subspace per pose (`basis`): the whole space for
+//! Alg. 2, rotations about the contact normal (eq. 36) or the gliding constraint (eq. 44)
+//! for Alg. 3.
+
+use super::Homologous;
+use crate::kinematics::{helical_displacement, Pose, Twist};
+use crate::linalg::NotPositiveDefinite;
+use crate::variational::Sequences;
+use nalgebra::{Matrix3, SMatrix, Translation3, Vector3, Vector6};
+
+/// `(c, cbar)` stacked as a 6-vector.
+pub type TwistVector = Vector6<f64>;
+
+/// The 3 x 6 Jacobian of `v(q) = cbar + c x q` with respect to `(c, cbar)`.
+fn velocity_jacobian(q: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
+    let mut j = SMatrix::<f64, 3, 6>::zeros();
+    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-q.cross_matrix()));
+    j.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
+    j
+}
+
+/// One optimisation step: minimises F_2 over twists `basis(i) x_i` of the inserted poses
+/// `new` (between the fixed `old` poses) and moves them by the helical motions.
+pub fn optimisation_step<const D: usize>(
+    body: &Homologous,
+    old: &[Pose],
+    new: &mut [Pose],
+    closed: bool,
+    basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
+) -> Result<(), NotPositiveDefinite> {
+    let k = body.k();
+    let old_pts = body.points(old);
+    let new_pts = body.points(new);
+    let bases: Vec<_> = (0..new.len()).map(|i| basis(i)).collect();
+    let seq = Sequences { k, weights: &body.features.weights, old: &old_pts, new: &new_pts, closed };
+    let x = seq.minimise::<D>(|i, j| velocity_jacobian(&new_pts[i * k + j]) * bases[i])?;
+    let to_world = Translation3::from(body.origin);
+    for (pose, (b, x)) in new.iter_mut().zip(bases.iter().zip(&x)) {
+        let t: TwistVector = b * x;
+        let local = Twist { c: t.fixed_rows::<3>(0).into(), cbar: t.fixed_rows::<3>(3).into() };
+        *pose = to_world * helical_displacement(&local) * to_world.inverse() * *pose;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::motion::FeatureSet;
+    use nalgebra::{Isometry3, Point3, UnitQuaternion};
+
+    /// The Jacobian reproduces the velocity field.
+    #[test]
+    fn jacobian_is_the_velocity_field() {
+        let q = Vector3::new(0.3, -1.0, 2.0);
+        let t = TwistVector::new(0.1, 0.2, -0.3, 1.0, 0.5, -0.2);
+        let tw = Twist { c: t.fixed_rows::<3>(0).into(), cbar: t.fixed_rows::<3>(3).into() };
+        assert!((velocity_jacobian(&q) * t - tw.velocity(&q)).norm() < 1e-15);
+    }
+
+    /// For pure translations the optimum is reached in one step: the inserted barycentres are
+    /// the subdivided ones and no rotation appears.
+    #[test]
+    fn translations_are_optimal_after_one_step() {
+        let f = FeatureSet::uniform(&[
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(0.0, 1.0, 0.0),
+            Point3::new(0.0, 0.0, 1.0),
+            Point3::new(0.5, 0.5, 0.5),
+        ]);
+        let at = |t: f64| Isometry3::from_parts(Translation3::new(t, t * t, (2.0 * t).sin()), UnitQuaternion::identity());
+        let old: Vec<_> = (0..5).map(|i| at(i as f64)).collect();
+        let mut new: Vec<_> = (0..4).map(|i| at(i as f64 + 0.3)).collect();
+        let body = Homologous::centred(&f, &old);
+        optimisation_step::<6>(&body, &old, &mut new, false, |_| SMatrix::<f64, 6, 6>::identity()).unwrap();
+        let s = f.barycentre();
+        let centres: Vec<_> = old.iter().map(|p| (p * s).coords).collect();
+        let expected = crate::motion::subdivide_points(&centres, false).unwrap();
+        for (p, e) in new.iter().zip(&expected) {
+            assert!(p.rotation.angle() < 1e-12);
+            assert!(((p * s).coords - e).norm() < 1e-12, "{} vs {}", (p * s).coords, e);
+        }
+    }
+}
