@@ -86,14 +86,32 @@ mod tests {
         assert!((got - expected).norm() < 1e-14);
     }
 
-    /// Regression: the axis-point form lost 1e-3 at |c| = 1e-13; the stable form does not.
+    /// Integrates the screw flow `x' = (alpha / |c|) v(x)` over unit time with RK4.
+    fn flow(tw: &Twist, x: Vector3<f64>) -> Vector3<f64> {
+        let w = tw.c.norm();
+        let s = w.atan() / w;
+        let f = |y: Vector3<f64>| s * tw.velocity(&y);
+        let n = 200;
+        let h = 1.0 / n as f64;
+        (0..n).fold(x, |y, _| {
+            let k1 = f(y);
+            let k2 = f(y + h / 2.0 * k1);
+            let k3 = f(y + h / 2.0 * k2);
+            let k4 = f(y + h * k3);
+            y + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+        })
+    }
+
+    /// Regression: the axis-point form lost 1e-3 at |c| = 1e-13 (its axis point is 1e12 away);
+    /// the stable form matches the screw flow at every scale.
     #[test]
-    fn tiny_rotations_are_accurate() {
-        let tw = Twist { c: Vector3::new(1e-13, -2e-13, 0.5e-13), cbar: Vector3::new(0.3, 0.1, -0.2) };
-        let m = helical_displacement(&tw);
-        let x = Vector3::new(5.0, -3.0, 1.0);
-        let moved = (m * Point3::from(x)).coords;
-        assert!((moved - x - tw.velocity(&x)).norm() < 1e-14);
+    fn matches_the_screw_flow_down_to_tiny_rotations() {
+        for scale in [1.0, 1e-4, 1e-9, 1e-13] {
+            let tw = Twist { c: Vector3::new(0.1, -0.2, 0.05) * scale, cbar: Vector3::new(0.3, 0.1, -0.2) };
+            let x = Vector3::new(5.0, -3.0, 1.0);
+            let moved = (helical_displacement(&tw) * Point3::from(x)).coords;
+            assert!((moved - flow(&tw, x)).norm() < 1e-13, "scale {scale}");
+        }
     }
 
     #[test]
