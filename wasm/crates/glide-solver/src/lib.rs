@@ -5,6 +5,7 @@
 
 pub mod curve;
 pub mod error;
+pub mod examples;
 pub mod glide;
 pub mod kinematics;
 pub mod linalg;

@@ -46,19 +46,35 @@ impl Sequences<'_> {
     }
 
     /// The normal equations of `min F_2(x)` where inserted entry `i`, feature `j` moves by
-    /// `jac(i, j) x_i`, linearised at `x = 0`.
+    /// `jac(i, j) x_i`, linearised at `x = 0` (Gauss-Newton).
     pub fn normal_equations<const D: usize>(
         &self,
         jac: impl Fn(usize, usize) -> SMatrix<f64, 3, D>,
     ) -> BlockTridiagonal<D> {
+        self.newton_equations(jac, |_, _, _| None)
+    }
+
+    /// As [`Sequences::normal_equations`], plus a curvature term for displacements that are
+    /// nonlinear in `x`: `curvature(i, j, g)` returns the Hessian of `g . d_ij(x)` at `x = 0`,
+    /// where `d_ij` is the displacement of inserted entry `i`, feature `j`, and `g` the weighted
+    /// sum of the residuals it appears in (with their stencil coefficients). It only touches the
+    /// diagonal blocks, so the system stays block-tridiagonal.
+    pub fn newton_equations<const D: usize>(
+        &self,
+        jac: impl Fn(usize, usize) -> SMatrix<f64, 3, D>,
+        curvature: impl Fn(usize, usize, &Vector3<f64>) -> Option<SMatrix<f64, D, D>>,
+    ) -> BlockTridiagonal<D> {
         let n = self.n_new();
         let mut sys = BlockTridiagonal::<D>::zeros(n, self.closed);
+        // Per inserted entry and feature: sum of w * coefficient * residual.
+        let mut pull = vec![Vector3::zeros(); self.new.len()];
         for_each_residual(self, |stencil, r0, w, j| match stencil {
             // r = f_i + f_{i+1} - 2 (q_i + J_i x_i)
             Stencil::AtNew(i) => {
                 let ji = jac(i, j);
                 sys.diag[i] += (4.0 * w) * ji.transpose() * ji;
                 sys.rhs[i] += (2.0 * w) * ji.transpose() * r0;
+                pull[i * self.k + j] -= 2.0 * w * r0;
             }
             // r = (q_a + J_a x_a) - 2 f + (q_b + J_b x_b)
             Stencil::AtOld(a, b) => {
@@ -68,8 +84,17 @@ impl Sequences<'_> {
                 sys.add_coupling(a, b, &(w * ja.transpose() * jb));
                 sys.rhs[a] -= w * ja.transpose() * r0;
                 sys.rhs[b] -= w * jb.transpose() * r0;
+                pull[a * self.k + j] += w * r0;
+                pull[b * self.k + j] += w * r0;
             }
         });
+        for i in 0..n {
+            for j in 0..self.k {
+                if let Some(h) = curvature(i, j, &pull[i * self.k + j]) {
+                    sys.diag[i] += h;
+                }
+            }
+        }
         sys
     }
 

@@ -10,7 +10,7 @@ mod optimization;
 pub use features::FeatureSet;
 pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses, subdivide_points};
-pub use optimization::optimisation_step;
+pub use optimization::{optimisation_step, Step};
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
@@ -65,7 +65,7 @@ pub fn subdivide_motion(
     let mut converged = false;
     while iterations < max_iterations {
         let before = new.clone();
-        optimisation_step::<6>(&body, poses, &mut new, closed, |_| SMatrix::<f64, 6, 6>::identity())
+        optimisation_step::<6>(&body, poses, &mut new, closed, Step::Newton, |_| SMatrix::<f64, 6, 6>::identity())
             .map_err(|_| singular("velocity fields of the inserted poses"))?;
         iterations += 1;
         let val = body.squared_moves(&before, &new);

@@ -22,6 +22,33 @@ fn velocity_jacobian(q: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
     j
 }
 
+/// How each optimisation step computes its twists.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Step {
+    /// The paper's step: minimise the linearised F_2 of eq. (18) (Gauss-Newton). Converges
+    /// linearly, slowly when the poses are far apart.
+    GaussNewton,
+    /// The same system plus the curvature of the helical motions (second-order terms, block
+    /// diagonal): Newton's method on the same F_2, converging quadratically to the same
+    /// stationary point. Falls back to the Gauss-Newton step where that system is not positive
+    /// definite.
+    #[default]
+    Newton,
+}
+
+/// The Hessian in `xi = (c, cbar)` of `g . exp(xi) q` at `xi = 0`, i.e. of `g . (xi^2 q) / 2`
+/// with `xi^2 q = c x (c x q) + c x cbar` (the helical displacement agrees with `exp` to
+/// second order).
+fn curvature(q: &Vector3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
+    let mut h = SMatrix::<f64, 6, 6>::zeros();
+    let cc = g * q.transpose() + q * g.transpose() - 2.0 * g.dot(q) * Matrix3::identity();
+    let gx = g.cross_matrix();
+    h.fixed_view_mut::<3, 3>(0, 0).copy_from(&(0.5 * cc));
+    h.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-0.5 * gx));
+    h.fixed_view_mut::<3, 3>(3, 0).copy_from(&(0.5 * gx));
+    h
+}
+
 /// One optimisation step: minimises F_2 over twists `basis(i) x_i` of the inserted poses
 /// `new` (between the fixed `old` poses) and moves them by the helical motions.
 pub fn optimisation_step<const D: usize>(
@@ -29,6 +56,7 @@ pub fn optimisation_step<const D: usize>(
     old: &[Pose],
     new: &mut [Pose],
     closed: bool,
+    step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
 ) -> Result<(), NotPositiveDefinite> {
     let k = body.k();
@@ -36,7 +64,20 @@ pub fn optimisation_step<const D: usize>(
     let new_pts = body.points(new);
     let bases: Vec<_> = (0..new.len()).map(|i| basis(i)).collect();
     let seq = Sequences { k, weights: &body.features.weights, old: &old_pts, new: &new_pts, closed };
-    let x = seq.minimise::<D>(|i, j| velocity_jacobian(&new_pts[i * k + j]) * bases[i])?;
+    let jac = |i: usize, j: usize| velocity_jacobian(&new_pts[i * k + j]) * bases[i];
+    let newton = match step {
+        Step::Newton => seq
+            .newton_equations::<D>(jac, |i, j, g| {
+                Some(bases[i].transpose() * curvature(&new_pts[i * k + j], g) * bases[i])
+            })
+            .solve()
+            .ok(),
+        Step::GaussNewton => None,
+    };
+    let x = match newton {
+        Some(x) => x,
+        None => seq.minimise::<D>(jac)?,
+    };
     let to_world = Translation3::from(body.origin);
     for (pose, (b, x)) in new.iter_mut().zip(bases.iter().zip(&x)) {
         let t: TwistVector = b * x;
@@ -53,6 +94,32 @@ mod tests {
     use nalgebra::{Isometry3, Point3, UnitQuaternion};
 
     /// The Jacobian reproduces the velocity field.
+    /// The curvature term is the second derivative of the helical displacement.
+    #[test]
+    fn curvature_matches_finite_differences_of_the_displacement() {
+        let q = Vector3::new(0.4, -0.8, 1.3);
+        let g = Vector3::new(0.7, 0.2, -0.5);
+        let phi = |x: &TwistVector| {
+            let tw = Twist { c: x.fixed_rows::<3>(0).into(), cbar: x.fixed_rows::<3>(3).into() };
+            // exp(xi) q through the screw flow: alpha = |c| (not arctan), so scale the twist.
+            let w = tw.c.norm();
+            let s = if w > 0.0 { w / w.atan() } else { 1.0 };
+            let scaled = Twist { c: tw.c * s, cbar: tw.cbar * s };
+            g.dot(&(helical_displacement(&scaled) * nalgebra::Point3::from(q)).coords)
+        };
+        let h = 1e-4;
+        let hess = curvature(&q, &g);
+        for a in 0..6 {
+            for b in 0..6 {
+                let e = |i: usize, s: f64| TwistVector::from_fn(|r, _| if r == i { s } else { 0.0 });
+                let x = e(a, h) + e(b, h);
+                let y = e(a, h) - e(b, h);
+                let fd = (phi(&x) - phi(&y) - phi(&(-y)) + phi(&(-x))) / (4.0 * h * h);
+                assert!((fd - hess[(a, b)]).abs() < 1e-5, "({a}, {b}): {fd} vs {}", hess[(a, b)]);
+            }
+        }
+    }
+
     #[test]
     fn jacobian_is_the_velocity_field() {
         let q = Vector3::new(0.3, -1.0, 2.0);
@@ -75,7 +142,7 @@ mod tests {
         let old: Vec<_> = (0..5).map(|i| at(i as f64)).collect();
         let mut new: Vec<_> = (0..4).map(|i| at(i as f64 + 0.3)).collect();
         let body = Homologous::centred(&f, &old);
-        optimisation_step::<6>(&body, &old, &mut new, false, |_| SMatrix::<f64, 6, 6>::identity()).unwrap();
+        optimisation_step::<6>(&body, &old, &mut new, false, Step::GaussNewton, |_| SMatrix::<f64, 6, 6>::identity()).unwrap();
         let s = f.barycentre();
         let centres: Vec<_> = old.iter().map(|p| (p * s).coords).collect();
         let expected = crate::motion::subdivide_points(&centres, false).unwrap();

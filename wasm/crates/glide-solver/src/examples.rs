@@ -1,0 +1,159 @@
+//! Example scenes after the paper's figures, used by the tests, the benchmarks, the command
+//! line (`glide example NAME`) and the app: the gripper of Fig. 7 and the gliding cutter of
+//! Figs. 10-13 (Table 2).
+
+use serde_json::{json, Value};
+
+/// Names of the example scenes.
+pub const EXAMPLE_NAMES: [&str; 6] =
+    ["gripper-open", "gripper-closed", "cutter-wave", "cutter-hypar", "cutter-ellipsoid", "cutter-torus-closed"];
+
+/// The 24 vertices of a simplified robot gripper (Fig. 3): a palm and two fingers, 8 each.
+pub fn gripper_vertices() -> Vec<[f64; 3]> {
+    let boxes = [
+        ([-0.5, -0.3, 0.0], [0.5, 0.3, 0.4]),
+        ([-0.5, -0.12, 0.4], [-0.32, 0.12, 1.1]),
+        ([0.32, -0.12, 0.4], [0.5, 0.12, 1.1]),
+    ];
+    let mut v = Vec::with_capacity(24);
+    for (lo, hi) in boxes {
+        for i in 0..8 {
+            v.push([
+                if i & 1 == 0 { lo[0] } else { hi[0] },
+                if i & 2 == 0 { lo[1] } else { hi[1] },
+                if i & 4 == 0 { lo[2] } else { hi[2] },
+            ]);
+        }
+    }
+    v
+}
+
+fn quat_from_axis_angle(axis: [f64; 3], angle: f64) -> [f64; 4] {
+    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+    let (s, c) = (angle / 2.0).sin_cos();
+    [c, s * axis[0] / n, s * axis[1] / n, s * axis[2] / n]
+}
+
+/// Five key poses of the gripper, as in Fig. 7.
+pub fn gripper_poses() -> Vec<Value> {
+    let keys = [
+        ([0.0, 0.0, 0.0], [0.0, 0.0, 1.0], 0.0),
+        ([2.5, 1.5, 0.8], [1.0, 0.3, 0.2], 0.9),
+        ([5.0, 0.5, 1.6], [0.2, 1.0, 0.5], 1.7),
+        ([4.5, -2.5, 0.9], [-0.4, 0.3, 1.0], 2.6),
+        ([1.5, -3.0, 0.2], [0.6, -0.8, 0.3], 1.2),
+    ];
+    keys.iter().map(|(t, axis, angle)| json!({ "q": quat_from_axis_angle(*axis, *angle), "t": t })).collect()
+}
+
+fn gripper(closed: bool) -> Value {
+    json!({
+        "format": "glide-scene/1",
+        "mode": "motion",
+        "closed": closed,
+        "steps": 3,
+        "max_iterations": 50,
+        "tolerance": 1e-14,
+        "fixed": { "preset": "plane" },
+        "poses": gripper_poses(),
+        "features": gripper_vertices(),
+    })
+}
+
+fn contact(fu: f64, fv: f64, mu: f64, mv: f64, angle: f64) -> Value {
+    json!({ "fixed_uv": [fu, fv], "moving_uv": [mu, mv], "angle": angle })
+}
+
+/// The cutter's contact latitude used by the examples: below the tube's equator, on the
+/// outer rim (`v' = -pi/3`), where a toroidal cutter touches a surface from above.
+const RIM: f64 = -std::f64::consts::FRAC_PI_3;
+
+fn glide(fixed: Value, closed: bool, contacts: Vec<Value>) -> Value {
+    json!({
+        "format": "glide-scene/1",
+        "mode": "glide",
+        "closed": closed,
+        "steps": 4,
+        "max_iterations": 50,
+        "tolerance": 1e-14,
+        "fixed": fixed,
+        "moving": { "preset": "cutter" },
+        "contacts": contacts,
+    })
+}
+
+/// An example scene by name.
+pub fn example(name: &str) -> Option<Value> {
+    Some(match name {
+        "gripper-open" => gripper(false),
+        "gripper-closed" => gripper(true),
+        "cutter-wave" => glide(
+            json!({ "preset": "wave" }),
+            false,
+            vec![
+                contact(-2.2, -1.6, 0.0, RIM, 0.0),
+                contact(-0.8, 0.9, 1.2, RIM, 0.6),
+                contact(0.9, -0.7, 2.6, RIM, 1.1),
+                contact(2.2, 1.3, 3.4, RIM, 1.8),
+            ],
+        ),
+        "cutter-hypar" => glide(
+            json!({ "preset": "hypar" }),
+            false,
+            vec![
+                contact(-1.6, -1.2, 0.0, RIM, 0.0),
+                contact(-0.8, 0.6, 0.5, RIM, 0.3),
+                contact(0.0, -0.4, 1.0, RIM, 0.5),
+                contact(0.8, 0.7, 1.5, RIM, 0.9),
+                contact(1.6, -0.9, 2.0, RIM, 1.2),
+            ],
+        ),
+        "cutter-ellipsoid" => glide(
+            json!({ "preset": "ellipsoid" }),
+            false,
+            vec![
+                contact(0.0, 0.9, 0.0, RIM, 0.0),
+                contact(0.9, 0.3, 1.0, RIM, 0.8),
+                contact(1.9, 0.8, 2.2, RIM, 1.5),
+                contact(2.8, 0.2, 3.1, RIM, 2.3),
+            ],
+        ),
+        "cutter-torus-closed" => glide(
+            json!({ "preset": "torus" }),
+            true,
+            vec![
+                contact(0.0, 0.9, 0.0, RIM, 0.0),
+                contact(1.6, 1.2, 1.5, RIM, 0.5),
+                contact(3.1, 0.8, 3.0, RIM, 1.0),
+                contact(4.7, 1.1, 4.5, RIM, 1.5),
+            ],
+        ),
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::scene_from_value;
+
+    #[test]
+    fn every_example_is_a_valid_scene() {
+        for name in EXAMPLE_NAMES {
+            let scene = example(name).unwrap();
+            scene_from_value(&scene).unwrap_or_else(|e| panic!("{name}: {e}"));
+        }
+        assert!(example("nope").is_none());
+    }
+
+    #[test]
+    fn gripper_has_24_distinct_vertices() {
+        let v = gripper_vertices();
+        assert_eq!(v.len(), 24);
+        for i in 0..24 {
+            for j in 0..i {
+                assert_ne!(v[i], v[j]);
+            }
+        }
+    }
+}

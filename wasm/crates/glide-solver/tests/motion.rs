@@ -1,0 +1,170 @@
+//! Integration tests of unconstrained motion design (Alg. 2) on the gripper of Fig. 7.
+
+use glide_solver::examples::{example, gripper_vertices};
+use glide_solver::kinematics::Pose;
+use glide_solver::motion::{subdivide_motion, FeatureSet, Homologous};
+use glide_solver::scene::{level_len, scene_from_value, Scene, SolveResult};
+use glide_solver::solve;
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use serde_json::Value;
+
+fn scene(name: &str) -> Scene {
+    scene_from_value(&example(name).unwrap()).unwrap()
+}
+
+fn solved(s: &Scene) -> SolveResult {
+    solve(s).unwrap()
+}
+
+fn same_pose(a: &Pose, b: &Pose) -> f64 {
+    // Distance measured on the gripper's vertices: independent of the quaternion's sign.
+    gripper_vertices()
+        .iter()
+        .map(|v| {
+            let p = Point3::new(v[0], v[1], v[2]);
+            (a * p - b * p).norm()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn counts_interpolation_and_unit_quaternions_at_every_level() {
+    for name in ["gripper-open", "gripper-closed"] {
+        let s = scene(name);
+        let r = solved(&s);
+        assert_eq!(r.levels.len(), s.steps + 1);
+        for (l, level) in r.levels.iter().enumerate() {
+            assert_eq!(level.poses.len(), level_len(5, l, s.closed), "{name} level {l}");
+            for (i, key) in s.poses.iter().enumerate() {
+                assert!(same_pose(&level.poses[i << l], key) < 1e-12, "{name}: key pose {i} moved at level {l}");
+            }
+            for p in &level.poses {
+                assert!((p.rotation.quaternion().norm() - 1.0).abs() < 1e-12);
+            }
+        }
+        assert!(r.stats.converged, "{name}: {:?}", r.stats.notes);
+    }
+}
+
+#[test]
+fn each_level_reaches_a_stationary_point() {
+    for name in ["gripper-open", "gripper-closed"] {
+        let s = scene(name);
+        let features = FeatureSet::uniform(s.features.as_deref().unwrap());
+        let mut poses = s.poses.clone();
+        for step in 1..=s.steps {
+            let out = subdivide_motion(&poses, &features, s.closed, s.max_iterations, s.tolerance, step).unwrap();
+            assert!(out.converged && out.iterations < s.max_iterations);
+            // One more optimisation step from the result moves the feature points by less than T.
+            let old: Vec<_> = out.poses.iter().step_by(2).cloned().collect();
+            let mut new: Vec<_> = out.poses.iter().skip(1).step_by(2).cloned().collect();
+            let before = new.clone();
+            let body = Homologous::centred(&features, &old);
+            glide_solver::motion::optimisation_step::<6>(&body, &old, &mut new, s.closed, glide_solver::motion::Step::Newton, |_| {
+                nalgebra::SMatrix::<f64, 6, 6>::identity()
+            })
+            .unwrap();
+            let moved = body.squared_moves(&before, &new);
+            assert!(moved < s.tolerance, "{name} step {step}: a further step moved {moved}");
+            poses = out.poses;
+        }
+    }
+}
+
+fn displaced(s: &Scene, d: &Isometry3<f64>) -> Scene {
+    let mut t = s.clone();
+    t.poses = s.poses.iter().map(|p| d * p).collect();
+    t
+}
+
+#[test]
+fn moving_the_key_poses_rigidly_moves_the_motion_alike() {
+    let d = Isometry3::from_parts(Translation3::new(10.0, -7.0, 3.0), UnitQuaternion::from_euler_angles(0.4, -1.1, 2.0));
+    for name in ["gripper-open", "gripper-closed"] {
+        let s = scene(name);
+        let a = solved(&s);
+        let b = solved(&displaced(&s, &d));
+        for (la, lb) in a.levels.iter().zip(&b.levels) {
+            for (pa, pb) in la.poses.iter().zip(&lb.poses) {
+                assert!(same_pose(&(d * pa), pb) < 1e-9, "{name}");
+            }
+        }
+    }
+}
+
+/// Prop. 8: the motion depends only on the mass, barycentre and inertia of the features.
+#[test]
+fn feature_sets_with_equal_inertia_give_the_same_motion() {
+    for name in ["gripper-open", "gripper-closed"] {
+        let s = scene(name);
+        let a = solved(&s);
+        let mut six = example(name).unwrap();
+        six["feature_points"] = Value::from("inertia");
+        let b = solved(&scene_from_value(&six).unwrap());
+        let la = a.levels.last().unwrap();
+        let lb = b.levels.last().unwrap();
+        for (pa, pb) in la.poses.iter().zip(&lb.poses) {
+            assert!(same_pose(pa, pb) < 1e-9, "{name}: {}", same_pose(pa, pb));
+        }
+        // Equal energies too (the six points carry the total mass).
+        assert!((a.stats.energy - b.stats.energy).abs() < 1e-9 * a.stats.energy.max(1.0));
+        // A different but inertia-equivalent set: the 24 points mirrored through the barycentre
+        // along a principal axis is not generally equivalent, but the inertia points of the
+        // inertia points are.
+        let f = FeatureSet::uniform(s.features.as_deref().unwrap());
+        let twice = f.inertia_points().inertia_points();
+        assert!((twice.central_moment() - f.central_moment()).norm() < 1e-10);
+    }
+}
+
+/// The largest third difference of the feature trajectories at level S, times 8, over the
+/// largest at level S - 1: about 1.4 for a C2 result, 2 for a curvature jump, 4 for a kink.
+fn smoothness_ratio(r: &SolveResult, closed: bool) -> f64 {
+    let third = |poses: &[Pose]| {
+        let n = poses.len();
+        let mut worst: f64 = 0.0;
+        for v in gripper_vertices() {
+            let x = Point3::new(v[0], v[1], v[2]);
+            let t: Vec<Vector3<f64>> = poses.iter().map(|p| (p * x).coords).collect();
+            let idx: Vec<usize> = if closed { (0..n).collect() } else { (0..n - 3).collect() };
+            for i in idx {
+                let g = |k: usize| t[(i + k) % n];
+                worst = worst.max((g(3) - 3.0 * g(2) + 3.0 * g(1) - g(0)).norm());
+            }
+        }
+        worst
+    };
+    let s = r.levels.len() - 1;
+    8.0 * third(&r.levels[s].poses) / third(&r.levels[s - 1].poses)
+}
+
+#[test]
+fn the_motion_is_smooth() {
+    for name in ["gripper-open", "gripper-closed"] {
+        let mut v = example(name).unwrap();
+        v["steps"] = Value::from(5);
+        let s = scene_from_value(&v).unwrap();
+        let ratio = smoothness_ratio(&solved(&s), s.closed);
+        println!("{name}: third-difference ratio {ratio:.3}");
+        assert!(ratio < 1.75, "{name}: ratio {ratio}");
+    }
+}
+
+#[test]
+fn bad_motion_input_names_the_field() {
+    let cases: [(&str, Box<dyn Fn(&mut Value)>); 6] = [
+        ("poses[1].q", Box::new(|v| v["poses"][1]["q"] = serde_json::json!([0.0, 0.0, 0.0, 0.0]))),
+        ("poses[2].q", Box::new(|v| v["poses"][2]["q"] = serde_json::json!([1.0, 1.0, 0.0, 0.0]))),
+        ("poses[0].t[1]", Box::new(|v| v["poses"][0]["t"][1] = Value::from("x"))),
+        ("features", Box::new(|v| v["features"] = serde_json::json!([[0, 0, 0], [1, 1, 1], [2, 2, 2]]))),
+        ("features", Box::new(|v| { v.as_object_mut().unwrap().remove("features"); })),
+        ("poses", Box::new(|v| v["poses"] = serde_json::json!([v["poses"][0].clone()]))),
+    ];
+    for (path, edit) in cases {
+        let mut v = example("gripper-open").unwrap();
+        edit(&mut v);
+        let e = scene_from_value(&v).unwrap_err();
+        assert_eq!(e.path, path, "{e}");
+    }
+}
+
