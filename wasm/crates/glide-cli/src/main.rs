@@ -4,6 +4,7 @@
 //! 1 an I/O error.
 
 use clap::{Parser, Subcommand};
+use glide_solver::examples::{example, EXAMPLE_NAMES};
 use glide_solver::scene::parse_scene;
 use glide_solver::{solve, SolveError};
 use std::io::Read;
@@ -30,6 +31,8 @@ enum Command {
     },
     /// Validate SCENE without solving it; print `ok` or the error.
     Validate { scene: String },
+    /// Print the example scene NAME (after the paper's figures); without NAME, list them.
+    Example { name: Option<String> },
 }
 
 fn read_input(path: &str) -> Result<String, String> {
@@ -83,6 +86,17 @@ fn run_solve(path: &str, pretty: bool, output: Option<&str>) -> ExitCode {
 fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Solve { scene, pretty, output } => run_solve(&scene, pretty, output.as_deref()),
+        Command::Example { name: None } => {
+            println!("{}", EXAMPLE_NAMES.join("\n"));
+            ExitCode::SUCCESS
+        }
+        Command::Example { name: Some(name) } => match example(&name) {
+            Some(scene) => {
+                println!("{}", serde_json::to_string_pretty(&scene).expect("examples are plain JSON"));
+                ExitCode::SUCCESS
+            }
+            None => fail(2, &format!("no example named `{name}` (try: {})", EXAMPLE_NAMES.join(", "))),
+        },
         Command::Validate { scene } => match read_input(&scene).map(|t| parse_scene(&t)) {
             Err(e) => fail(1, &e),
             Ok(Err(e)) => fail(2, &format!("invalid scene: {e}")),

@@ -1,15 +1,221 @@
-//! Gliding motion design (paper Sect. 5, Alg. 3).
-//! INTERIM: interface only.
+//! Gliding motion design (paper Sect. 5, Alg. 3): a fair motion of a moving surface Phi in
+//! point contact with a fixed surface Psi through key contact poses. Each subdivision step
+//! inserts contact poses (Sect. 5.2), optimises their rotations about the common normals
+//! (eqs. 36-42), then optimises them under the gliding constraint (eqs. 44-50) and restores
+//! contact along the common normal (eq. 51).
 
+mod common_normal;
+mod constraint;
 mod contact;
+mod features;
+mod insertion;
 
+pub use common_normal::{restore_contact, Contact, ContactLost, COMMON_NORMAL_TOLERANCE, MAX_COMMON_NORMAL_ITERATIONS};
+pub use constraint::{gliding_basis, rotation_basis};
 pub use contact::{contact_error, contact_pose, ContactError};
+pub use features::{surface_features, SURFACE_SAMPLES};
+pub use insertion::{insert_contact_poses, Inserted};
 
-use crate::error::SolveError;
-use crate::scene::{Scene, SolveResult};
+use crate::curve::CurveOptions;
+use crate::error::{NumericError, SolveError};
+use crate::kinematics::{Line, Pose};
+use crate::motion::{motion_energy, optimisation_step, scene_features, FeatureSet, Homologous, Step};
+use crate::scene::{ContactParams, CurveMethod, Level, Scene, SolveResult, Stats};
+use crate::surface::{Preset, Surface};
+use crate::variational::interleave;
 use crate::Budget;
 
+/// A gliding motion: poses and their contact parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gliding {
+    pub poses: Vec<Pose>,
+    pub contacts: Vec<ContactParams>,
+}
+
+/// What one subdivision step of Alg. 3 did.
+pub struct GlideStep {
+    pub motion: Gliding,
+    /// Optimisation steps of the rotation phase (37) and the constrained phase (46).
+    pub iterations: [usize; 2],
+    pub converged: bool,
+    /// Poses where contact could not be restored, with the reason.
+    pub failures: Vec<String>,
+}
+
+/// Settings of one subdivision step.
+#[derive(Clone, Copy, Debug)]
+pub struct GlideOptions {
+    pub closed: bool,
+    pub max_iterations: usize,
+    pub tolerance: f64,
+    /// Whether this step runs the constrained optimisation after the rotation phase.
+    pub constrained: bool,
+}
+
+/// The common normal line at a contact, in the working frame of `body`.
+fn normal_line<F: Surface + ?Sized>(fixed: &F, body: &Homologous, c: &ContactParams) -> Option<Line> {
+    let jet = fixed.jet(c.fixed_uv);
+    jet.normal().map(|n| Line::through(&(jet.p - body.origin), &n))
+}
+
+/// One step of Alg. 3.
+pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    motion: &Gliding,
+    features: &FeatureSet,
+    opts: &GlideOptions,
+    step: usize,
+) -> Result<GlideStep, NumericError> {
+    let curve = CurveOptions { max_iterations: opts.max_iterations, tolerance: opts.tolerance, method: CurveMethod::Tangential };
+    let Inserted { poses: mut new, contacts: mut new_contacts } =
+        insert_contact_poses(fixed, moving, &motion.poses, &motion.contacts, opts.closed, &curve, step)?;
+    let body = Homologous::centred(features, &motion.poses);
+    let old = &motion.poses;
+    let singular = |what: &str| NumericError::NotPositiveDefinite { step, what: what.to_string() };
+    let lines = |contacts: &[ContactParams]| -> Result<Vec<Line>, NumericError> {
+        contacts
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                normal_line(fixed, &body, c).ok_or(NumericError::Pose {
+                    step,
+                    index: i,
+                    reason: "the fixed surface has no normal at the contact point".into(),
+                })
+            })
+            .collect()
+    };
+
+    // Phase 1: rotations about the common normals; contact stays exact.
+    let axes = lines(&new_contacts)?;
+    let mut j1 = 0;
+    let mut converged1 = opts.max_iterations == 0;
+    while j1 < opts.max_iterations {
+        let before = new.clone();
+        optimisation_step::<1>(&body, old, &mut new, opts.closed, Step::Newton, |i| rotation_basis(&axes[i]))
+            .map_err(|_| singular("rotations about the common normals"))?;
+        j1 += 1;
+        if body.squared_moves(&before, &new) < opts.tolerance {
+            converged1 = true;
+            break;
+        }
+    }
+
+    // Phase 2: the gliding constraint, then contact restored along the common normals.
+    let mut j2 = 0;
+    let mut converged2 = true;
+    let mut failures = Vec::new();
+    if opts.constrained {
+        converged2 = opts.max_iterations == 0;
+        while j2 < opts.max_iterations && failures.is_empty() {
+            let axes = lines(&new_contacts)?;
+            let before = new.clone();
+            optimisation_step::<5>(&body, old, &mut new, opts.closed, Step::Newton, |i| gliding_basis(&axes[i]))
+                .map_err(|_| singular("twists under the gliding constraint"))?;
+            for i in 0..new.len() {
+                let c = new_contacts[i];
+                match restore_contact(fixed, moving, &new[i], c.fixed_uv, c.moving_uv) {
+                    Ok(r) => {
+                        new[i] = r.pose;
+                        new_contacts[i] = ContactParams { fixed_uv: r.fixed_uv, moving_uv: r.moving_uv };
+                    }
+                    Err(e) => {
+                        // Keep this pose where it was (in contact) and stop the phase.
+                        new[i] = before[i];
+                        failures.push(format!("subdivision step {step}, inserted pose {i}: contact not restored: {e}"));
+                    }
+                }
+            }
+            j2 += 1;
+            if body.squared_moves(&before, &new) < opts.tolerance {
+                converged2 = true;
+                break;
+            }
+        }
+    }
+    Ok(GlideStep {
+        motion: Gliding { poses: interleave(&motion.poses, &new), contacts: interleave(&motion.contacts, &new_contacts) },
+        iterations: [j1, j2],
+        converged: converged1 && converged2 && failures.is_empty(),
+        failures,
+    })
+}
+
+/// Largest contact gap and normal angle over a motion.
+pub fn contact_quality<F: Surface + ?Sized, M: Surface + ?Sized>(fixed: &F, moving: &M, m: &Gliding) -> (f64, f64) {
+    m.poses.iter().zip(&m.contacts).fold((0.0, 0.0), |(g, a), (p, c)| {
+        let (gap, angle) = contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv);
+        (f64::max(g, gap), f64::max(a, angle))
+    })
+}
+
+/// The key poses of a scene.
+pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError> {
+    let mut m = Gliding { poses: Vec::new(), contacts: Vec::new() };
+    for (i, c) in scene.contacts.iter().enumerate() {
+        let pose = contact_pose(&scene.fixed.surface, moving, c.fixed_uv, c.moving_uv, c.angle)
+            .map_err(|e| crate::InputError::new(format!("contacts[{i}]"), e.to_string()))?;
+        m.poses.push(pose);
+        m.contacts.push(ContactParams { fixed_uv: c.fixed_uv, moving_uv: c.moving_uv });
+    }
+    Ok(m)
+}
+
+/// The feature points a gliding scene measures fairness on.
+pub fn glide_features(scene: &Scene, moving: &Preset) -> FeatureSet {
+    match &scene.features {
+        Some(f) => scene_features(&FeatureSet::uniform(f), scene.options.feature_points),
+        None => surface_features(moving),
+    }
+}
+
 /// Mode `glide`.
-pub fn solve(_scene: &Scene, _budget: &Budget) -> Result<SolveResult, SolveError> {
-    Err(crate::InputError::new("mode", "mode `glide` has no solver yet").into())
+pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
+    let fixed = &scene.fixed.surface;
+    let moving = &scene.moving.as_ref().expect("validated glide scenes have a moving surface").surface;
+    let features = glide_features(scene, moving);
+    let closed = scene.closed;
+    let level = |m: Gliding, iterations: Vec<usize>, converged: bool| Level {
+        energy: motion_energy(&features, &m.poses, closed),
+        poses: m.poses,
+        contacts: m.contacts,
+        iterations,
+        converged,
+        ..Level::default()
+    };
+    let mut current = key_motion(scene, moving)?;
+    let mut levels = vec![level(current.clone(), Vec::new(), true)];
+    let mut stats = Stats { converged: true, ..Stats::default() };
+    for step in 1..=scene.steps {
+        if budget.exceeded() {
+            stats.budget_exceeded = true;
+            stats.notes.push(format!("time budget spent: stopped before subdivision step {step}"));
+            break;
+        }
+        let opts = GlideOptions {
+            closed,
+            max_iterations: scene.max_iterations,
+            tolerance: scene.tolerance,
+            constrained: step >= scene.options.constrained_from_step,
+        };
+        let out = subdivide_glide(fixed, moving, &current, &features, &opts, step)?;
+        if !out.converged {
+            stats.converged = false;
+            if out.failures.is_empty() {
+                stats.notes.push(format!(
+                    "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
+                    scene.max_iterations
+                ));
+            }
+        }
+        stats.notes.extend(out.failures);
+        current = out.motion;
+        levels.push(level(current.clone(), out.iterations.to_vec(), out.converged));
+    }
+    let (gap, angle) = contact_quality(fixed, moving, &current);
+    stats.max_contact_gap = Some(gap);
+    stats.max_normal_angle = Some(angle);
+    stats.energy = levels.last().map_or(0.0, |l| l.energy);
+    Ok(SolveResult { mode: scene.mode, closed, levels, stats })
 }

@@ -1,0 +1,149 @@
+//! Restoring contact after a free step (paper Sect. 5.3, eq. 51): the common normal of the
+//! fixed surface Psi and the moved surface Phi by Newton's method on both surfaces'
+//! parameters, then the translation that closes the gap along it.
+
+use crate::kinematics::Pose;
+use crate::surface::Surface;
+use nalgebra::{Matrix4, Point3, Translation3, Vector2, Vector4};
+
+/// Newton iterations allowed for the common normal.
+pub const MAX_COMMON_NORMAL_ITERATIONS: usize = 40;
+/// Parameter step below which the common-normal Newton iteration has converged.
+pub const COMMON_NORMAL_TOLERANCE: f64 = 1e-15;
+/// Largest parameter step per Newton iteration (keeps it in the basin of the seed).
+const MAX_STEP: f64 = 0.25;
+
+/// Why contact could not be restored at a pose.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum ContactLost {
+    #[error("the common normal would leave the fixed surface's domain")]
+    LeftFixedDomain,
+    #[error("the common normal would leave the moving surface's domain")]
+    LeftMovingDomain,
+    #[error("the common normal is not unique there (the contact system is singular)")]
+    Singular,
+    #[error("the Newton method for the common normal did not converge")]
+    NotConverged,
+    #[error("the surfaces' normals point the same way (the moving surface would be inside)")]
+    WrongSide,
+}
+
+/// A restored contact: the translated pose and the contact parameters on both surfaces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contact {
+    pub pose: Pose,
+    pub fixed_uv: Vector2<f64>,
+    pub moving_uv: Vector2<f64>,
+}
+
+/// Finds parameters `a` on Psi and `b` on Phi where the normals are parallel and the
+/// connecting segment lies along them, starting from `(a, b)`, then translates `pose` so that
+/// `Phi(b)` lands on `Psi(a)`.
+pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    pose: &Pose,
+    a: Vector2<f64>,
+    b: Vector2<f64>,
+) -> Result<Contact, ContactLost> {
+    let rot = pose.rotation;
+    let (fd, md) = (fixed.domain(), moving.domain());
+    let (mut a, mut b) = (a, b);
+    let mut converged = false;
+    for _ in 0..MAX_COMMON_NORMAL_ITERATIONS {
+        let p = fixed.jet(a);
+        let q = moving.jet(b);
+        let x = (pose * Point3::from(q.p)).coords;
+        let (xu, xv) = (rot * q.su, rot * q.sv);
+        let (xuu, xuv, xvv) = (rot * q.suu, rot * q.suv, rot * q.svv);
+        let nw = rot * q.normal_raw();
+        let (nu, nv) = q.normal_raw_derivatives();
+        let (nu, nv) = (rot * nu, rot * nv);
+        let d = p.p - x;
+        let e = Vector4::new(nw.dot(&p.su), nw.dot(&p.sv), d.dot(&xu), d.dot(&xv));
+        #[rustfmt::skip]
+        let j = Matrix4::new(
+            nw.dot(&p.suu), nw.dot(&p.suv), nu.dot(&p.su), nv.dot(&p.su),
+            nw.dot(&p.suv), nw.dot(&p.svv), nu.dot(&p.sv), nv.dot(&p.sv),
+            p.su.dot(&xu), p.sv.dot(&xu), -xu.dot(&xu) + d.dot(&xuu), -xv.dot(&xu) + d.dot(&xuv),
+            p.su.dot(&xv), p.sv.dot(&xv), -xu.dot(&xv) + d.dot(&xuv), -xv.dot(&xv) + d.dot(&xvv),
+        );
+        let step = j.lu().solve(&(-e)).ok_or(ContactLost::Singular)?;
+        if !step.iter().all(|s| s.is_finite()) {
+            return Err(ContactLost::Singular);
+        }
+        let len = step.norm();
+        let step = if len > MAX_STEP { step * (MAX_STEP / len) } else { step };
+        a = fd.canonicalize(a + Vector2::new(step[0], step[1]));
+        b = md.canonicalize(b + Vector2::new(step[2], step[3]));
+        if !fd.contains(a) {
+            return Err(ContactLost::LeftFixedDomain);
+        }
+        if !md.contains(b) {
+            return Err(ContactLost::LeftMovingDomain);
+        }
+        if len < COMMON_NORMAL_TOLERANCE * (1.0 + a.norm() + b.norm()) {
+            converged = true;
+            break;
+        }
+    }
+    if !converged {
+        return Err(ContactLost::NotConverged);
+    }
+    let p = fixed.jet(a);
+    let q = moving.jet(b);
+    let (n, m) = match (p.normal(), q.normal()) {
+        (Some(n), Some(m)) => (n, m),
+        _ => return Err(ContactLost::Singular),
+    };
+    if n.dot(&(rot * m)) >= 0.0 {
+        return Err(ContactLost::WrongSide);
+    }
+    let gap = p.p - (pose * Point3::from(q.p)).coords;
+    Ok(Contact { pose: Translation3::from(gap) * pose, fixed_uv: a, moving_uv: b })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::glide::{contact_error, contact_pose};
+    use crate::surface::{Ellipsoid, Torus, Wave};
+    use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+
+    #[test]
+    fn recovers_contact_after_a_small_rigid_perturbation() {
+        let (w, c) = (Wave::default(), Torus::preset_cutter());
+        let (a, b) = (Vector2::new(0.3, -0.8), Vector2::new(0.5, -1.0));
+        let pose = contact_pose(&w, &c, a, b, 0.4).unwrap();
+        let kick = Isometry3::from_parts(
+            Translation3::new(0.01, -0.02, 0.015),
+            UnitQuaternion::from_euler_angles(0.03, -0.02, 0.05),
+        );
+        let moved = kick * pose;
+        let r = restore_contact(&w, &c, &moved, a, b).unwrap();
+        let (gap, angle) = contact_error(&w, &c, &r.pose, r.fixed_uv, r.moving_uv);
+        assert!(gap < 1e-13 && angle < 1e-12, "gap {gap}, angle {angle}");
+        // Only a translation was applied to restore it.
+        assert!(r.pose.rotation.angle_to(&moved.rotation) < 1e-15);
+    }
+
+    #[test]
+    fn contact_already_exact_stays_put() {
+        let (e, c) = (Ellipsoid::default(), Torus::preset_cutter());
+        let (a, b) = (Vector2::new(1.0, 0.5), Vector2::new(2.0, -1.2));
+        let pose = contact_pose(&e, &c, a, b, 1.0).unwrap();
+        let r = restore_contact(&e, &c, &pose, a, b).unwrap();
+        assert!((r.pose.translation.vector - pose.translation.vector).norm() < 1e-14);
+        assert!((r.fixed_uv - a).norm() < 1e-12);
+        assert!((r.moving_uv - c.domain().canonicalize(b)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn leaving_the_fixed_domain_is_reported() {
+        let (w, c) = (Wave::default(), Torus::preset_cutter());
+        let (a, b) = (Vector2::new(2.95, 0.0), Vector2::new(0.0, -1.0));
+        let pose = contact_pose(&w, &c, a, b, 0.0).unwrap();
+        let moved = Translation3::from(Vector3::new(0.4, 0.0, 0.0)) * pose;
+        assert_eq!(restore_contact(&w, &c, &moved, a, b), Err(ContactLost::LeftFixedDomain));
+    }
+}

@@ -1,0 +1,53 @@
+//! The default feature points of a moving surface: the six inertia points of an area-weighted
+//! sampling of the surface (paper Sect. 4.4), so fairness is measured on the whole surface.
+
+use crate::motion::FeatureSet;
+use crate::surface::{ParamRange, Surface};
+use nalgebra::{Point3, Vector2};
+
+/// Samples per parameter direction of the area-weighted sampling.
+pub const SURFACE_SAMPLES: usize = 64;
+
+/// Six weighted points with the mass, barycentre and central inertia of the surface area.
+pub fn surface_features<S: Surface + ?Sized>(surface: &S) -> FeatureSet {
+    let d = surface.domain();
+    let span = |r: ParamRange| match r {
+        ParamRange::Bounded { min, max, .. } => (min, max),
+        ParamRange::Periodic { period } => (0.0, period),
+    };
+    let (u0, u1) = span(d.u);
+    let (v0, v1) = span(d.v);
+    let n = SURFACE_SAMPLES;
+    let (du, dv) = ((u1 - u0) / n as f64, (v1 - v0) / n as f64);
+    let mut points = Vec::with_capacity(n * n);
+    let mut weights = Vec::with_capacity(n * n);
+    for i in 0..n {
+        for j in 0..n {
+            // Midpoint rule: never evaluates a pole.
+            let uv = Vector2::new(u0 + (i as f64 + 0.5) * du, v0 + (j as f64 + 0.5) * dv);
+            let jet = surface.jet(uv);
+            points.push(Point3::from(jet.p));
+            weights.push(jet.normal_raw().norm() * du * dv);
+        }
+    }
+    FeatureSet { points, weights }.inertia_points()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::Torus;
+
+    #[test]
+    fn torus_features_have_its_area_and_symmetry() {
+        let t = Torus::preset_cutter();
+        let f = surface_features(&t);
+        let area = 4.0 * std::f64::consts::PI.powi(2) * t.big_r * t.r;
+        assert!((f.mass() - area).abs() < 1e-9 * area);
+        assert!(f.barycentre().coords.norm() < 1e-12);
+        // Axially symmetric: the two in-plane principal moments agree.
+        let m = f.central_moment();
+        assert!((m[(0, 0)] - m[(1, 1)]).abs() < 1e-9 && m[(2, 2)] < m[(0, 0)]);
+        assert_eq!(f.len(), 6);
+    }
+}
