@@ -1,0 +1,64 @@
+import { defineConfig, devices } from '@playwright/test';
+
+// End-to-end tests in headless Chromium (Debian's package: Playwright's own browser download
+// does not work here). Two projects run every spec: one against the Vite dev server, one
+// against the production build served from a sub-path (the way a course page would host it).
+const DEV_PORT = Number(process.env.GLIDE_E2E_DEV_PORT ?? 5174);
+const PREVIEW_PORT = Number(process.env.GLIDE_E2E_PREVIEW_PORT ?? 4174);
+const PREVIEW_BASE = '/gliding/demo/';
+
+const chromiumArgs = [
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--disable-quic',
+  // WebGL2 through SwiftShader (software), explicitly.
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--ignore-gpu-blocklist',
+];
+
+export default defineConfig({
+  testDir: 'tests/e2e',
+  // Software rendering shares two cores with the worker and the servers.
+  workers: process.env.CI ? 1 : 2,
+  fullyParallel: true,
+  timeout: 60_000,
+  expect: { timeout: 20_000 },
+  retries: 0,
+  forbidOnly: !!process.env.CI,
+  reporter: [['list']],
+  outputDir: 'test-results',
+  use: {
+    ...devices['Desktop Chrome'],
+    viewport: { width: 960, height: 600 },
+    deviceScaleFactor: 1,
+    launchOptions: { executablePath: '/usr/bin/chromium', args: chromiumArgs },
+    trace: 'retain-on-failure',
+    screenshot: 'only-on-failure',
+  },
+  projects: [
+    { name: 'dev', use: { baseURL: `http://127.0.0.1:${DEV_PORT}/` } },
+    { name: 'build', use: { baseURL: `http://127.0.0.1:${PREVIEW_PORT}${PREVIEW_BASE}` } },
+  ],
+  webServer: [
+    {
+      command: `npx vite --port ${DEV_PORT} --strictPort`,
+      url: `http://127.0.0.1:${DEV_PORT}/`,
+      reuseExistingServer: false,
+      timeout: 120_000,
+      stdout: 'ignore',
+      stderr: 'pipe',
+    },
+    {
+      // The built site uses relative URLs (base './'); preview mounts it under a sub-path.
+      command: `npx vite build --logLevel warn && npx vite preview --port ${PREVIEW_PORT} --strictPort --base ${PREVIEW_BASE}`,
+      url: `http://127.0.0.1:${PREVIEW_PORT}${PREVIEW_BASE}`,
+      reuseExistingServer: false,
+      timeout: 180_000,
+      stdout: 'ignore',
+      stderr: 'pipe',
+    },
+  ],
+});

@@ -1,0 +1,205 @@
+// Scene state in the scene format's own JSON (`glide-scene/1`), and the edits the panel makes
+// to it. Pure functions: no solver math here (poses, points on surfaces and validation come
+// from the worker); only the bookkeeping of which inputs a mode uses and where they go when
+// a surface's parameter domain changes.
+import { PRESETS } from './presets';
+import type {
+  ContactPoseJson,
+  DomainJson,
+  Mode,
+  ParamRangeJson,
+  PoseJson,
+  PresetName,
+  SceneJson,
+  SurfaceJson,
+  Vec2,
+  Vec3,
+} from './types';
+
+/**
+ * The app's state is a scene document that may also carry the inputs of the modes it is not
+ * in (so switching modes and back keeps them); {@link toScene} gives the document proper.
+ */
+export type SceneState = SceneJson;
+
+export const SCENE_FORMAT = 'glide-scene/1' as const;
+
+/** Scene format defaults. */
+export const DEFAULT_STEPS = 4;
+export const DEFAULT_MAX_ITERATIONS = 50;
+export const DEFAULT_TOLERANCE = 1e-14;
+
+/** The default key poses' contact points on the fixed surface, as fractions of its domain. */
+export const DEFAULT_KEY_POSITIONS: Vec2[] = [
+  [1 / 6, 0.25], // wave (-2, -1.5)
+  [2.3 / 6, 3.8 / 6], // wave (-0.7, 0.8)
+  [3.8 / 6, 2.4 / 6], // wave (0.8, -0.6)
+  [5.1 / 6, 4.2 / 6], // wave (2.1, 1.2)
+];
+export const DEFAULT_KEY_ANGLES = [0, 1 / 3, 2 / 3, 1];
+
+/** Motion mode's default: a small body's feature points, in its own frame. */
+export const DEFAULT_FEATURES: Vec3[] = [
+  [0, 0, 0],
+  [0.35, 0, 0],
+  [0, 0.25, 0],
+  [0, 0, 0.3],
+];
+
+/** Motion mode's default poses: turning about z while travelling over the fixed surface. */
+export const DEFAULT_POSES: PoseJson[] = [
+  { q: [1, 0, 0, 0], t: [-2, -1.5, 0.9] },
+  { q: [0.9659258262890683, 0, 0, 0.25881904510252074], t: [-0.7, 0.8, 1.1] },
+  { q: [0.8660254037844387, 0, 0, 0.5], t: [0.8, -0.6, 0.9] },
+  { q: [0.7071067811865476, 0, 0, 0.7071067811865476], t: [2.1, 1.2, 1.2] },
+];
+
+function rangeBounds(r: ParamRangeJson): [number, number] {
+  return r.kind === 'periodic' ? [0, r.period] : [r.min, r.max];
+}
+
+/** A parameter as a fraction of its range (periodic: of one period, not wrapped). */
+export function toFraction(x: number, r: ParamRangeJson): number {
+  const [a, b] = rangeBounds(r);
+  return (x - a) / (b - a);
+}
+
+/** Inset of a fraction from an open range's singular ends (the ellipsoid's poles). */
+export const OPEN_INSET = 0.02;
+
+/** The parameter at fraction `f` of a range: bounded ranges clamp (open ones stay inside). */
+export function fromFraction(f: number, r: ParamRangeJson): number {
+  const [a, b] = rangeBounds(r);
+  if (r.kind === 'bounded') {
+    const lo = r.open ? OPEN_INSET : 0;
+    return a + (b - a) * Math.min(1 - lo, Math.max(lo, f));
+  }
+  return a + (b - a) * f;
+}
+
+function wrapFraction(f: number, from: ParamRangeJson, to: ParamRangeJson): number {
+  // A periodic parameter's fraction may lie outside [0, 1); a bounded target needs it inside.
+  return from.kind === 'periodic' && to.kind === 'bounded' ? f - Math.floor(f) : f;
+}
+
+/** Moves a parameter pair to the same relative place in another domain. */
+export function remapUv(uv: Vec2, from: DomainJson, to: DomainJson): Vec2 {
+  const fu = wrapFraction(toFraction(uv[0], from.u), from.u, to.u);
+  const fv = wrapFraction(toFraction(uv[1], from.v), from.v, to.v);
+  return [fromFraction(fu, to.u), fromFraction(fv, to.v)];
+}
+
+/** The parameter pair at fractions `f` of a domain. */
+export function atFractions(f: Vec2, d: DomainJson): Vec2 {
+  return [fromFraction(f[0], d.u), fromFraction(f[1], d.v)];
+}
+
+/** Default key contact poses on a fixed surface with domain `fixed`. */
+export function defaultContacts(fixed: DomainJson, moving: PresetName): ContactPoseJson[] {
+  return DEFAULT_KEY_POSITIONS.map((f, i) => ({
+    fixed_uv: atFractions(f, fixed),
+    moving_uv: [...PRESETS[moving].movingContact] as Vec2,
+    angle: DEFAULT_KEY_ANGLES[i],
+  }));
+}
+
+/** The default scene: a toroidal cutter gliding over the wave through four key poses. */
+export function defaultScene(): SceneState {
+  return {
+    format: SCENE_FORMAT,
+    mode: 'glide',
+    closed: false,
+    steps: DEFAULT_STEPS,
+    max_iterations: DEFAULT_MAX_ITERATIONS,
+    tolerance: DEFAULT_TOLERANCE,
+    fixed: { preset: 'wave' },
+    moving: { preset: 'cutter' },
+    contacts: [
+      { fixed_uv: [-2, -1.5], moving_uv: [0, -1.1], angle: 0 },
+      { fixed_uv: [-0.7, 0.8], moving_uv: [0, -1.1], angle: 1 / 3 },
+      { fixed_uv: [0.8, -0.6], moving_uv: [0, -1.1], angle: 2 / 3 },
+      { fixed_uv: [2.1, 1.2], moving_uv: [0, -1.1], angle: 1 },
+    ],
+  };
+}
+
+const MODE_FIELDS: Record<Mode, (keyof SceneJson)[]> = {
+  glide: ['moving', 'contacts', 'features'],
+  motion: ['poses', 'features'],
+  curve: ['points'],
+};
+
+/** The scene document of a state: only the fields its mode uses. */
+export function toScene(s: SceneState): SceneJson {
+  const out: SceneJson = {
+    format: SCENE_FORMAT,
+    mode: s.mode,
+    closed: s.closed,
+    steps: s.steps,
+    max_iterations: s.max_iterations,
+    tolerance: s.tolerance,
+    fixed: structuredClone(s.fixed),
+  };
+  if (s.name !== undefined) out.name = s.name;
+  for (const k of MODE_FIELDS[s.mode]) {
+    if (s[k] !== undefined) (out as unknown as Record<string, unknown>)[k] = structuredClone(s[k]);
+  }
+  return out;
+}
+
+/** A scene document with the format's defaults filled in (the solver checks everything else). */
+export function withDefaults(scene: Partial<SceneJson> & Pick<SceneJson, 'mode' | 'fixed'>): SceneState {
+  return {
+    ...structuredClone(scene),
+    format: SCENE_FORMAT,
+    closed: scene.closed ?? false,
+    steps: scene.steps ?? DEFAULT_STEPS,
+    max_iterations: scene.max_iterations ?? DEFAULT_MAX_ITERATIONS,
+    tolerance: scene.tolerance ?? DEFAULT_TOLERANCE,
+  };
+}
+
+/** Another fixed surface: key contact points and curve points keep their relative place. */
+export function withFixed(s: SceneState, fixed: SurfaceJson, from: DomainJson, to: DomainJson): SceneState {
+  const next: SceneState = { ...s, fixed: structuredClone(fixed) };
+  if (s.contacts) next.contacts = s.contacts.map((c) => ({ ...c, fixed_uv: remapUv(c.fixed_uv, from, to) }));
+  if (s.points) next.points = s.points.map((p) => remapUv(p, from, to));
+  return next;
+}
+
+/** Another moving surface: every key pose touches with that surface's default contact point. */
+export function withMoving(s: SceneState, moving: SurfaceJson): SceneState {
+  const uv = PRESETS[moving.preset].movingContact;
+  return {
+    ...s,
+    moving: structuredClone(moving),
+    contacts: s.contacts?.map((c) => ({ ...c, moving_uv: [uv[0], uv[1]] as Vec2 })),
+  };
+}
+
+/** Switches mode; the mode's inputs are kept from before or made up on the fixed surface. */
+export function withMode(s: SceneState, mode: Mode, fixed: DomainJson): SceneState {
+  const next: SceneState = { ...s, mode };
+  if (mode === 'glide') {
+    next.moving ??= { preset: 'cutter' };
+    next.contacts ??= defaultContacts(fixed, next.moving.preset);
+  } else if (mode === 'curve') {
+    next.points ??= DEFAULT_KEY_POSITIONS.map((f) => atFractions(f, fixed));
+  } else {
+    next.poses ??= structuredClone(DEFAULT_POSES);
+    next.features ??= structuredClone(DEFAULT_FEATURES);
+  }
+  return next;
+}
+
+/** Number of key entries (contact poses, poses or points) of the state's mode. */
+export function keyCount(s: SceneState): number {
+  return (s.mode === 'glide' ? s.contacts : s.mode === 'curve' ? s.points : s.poses)?.length ?? 0;
+}
+
+/** Whether two states differ in what is drawn from tessellations (mode or surfaces). */
+export function surfacesDiffer(a: SceneState, b: SceneState): boolean {
+  const key = (s: SceneState) =>
+    JSON.stringify([s.mode, s.fixed, s.mode === 'glide' ? (s.moving ?? null) : null]);
+  return key(a) !== key(b);
+}
