@@ -1,0 +1,126 @@
+// The scene logic against the real solver (the wasm package loaded in Node): every scene the
+// panel can produce is one the solver accepts, and the worker's handlers answer correctly.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadWasm } from '../testing/load-wasm';
+import { makeHandlers } from '../worker/handlers';
+import { defaultScene, toScene, withFixed, withMode, withMoving } from './state';
+import { PRESETS } from './presets';
+import { PRESET_NAMES, type DomainJson, type PresetName, type Quat, type ResultJson, type Vec3 } from './types';
+
+let wasm: ReturnType<typeof loadWasm>;
+let handlers: ReturnType<typeof makeHandlers>;
+beforeAll(() => {
+  wasm = loadWasm();
+  handlers = makeHandlers(wasm);
+});
+
+const domain = (p: PresetName): DomainJson => JSON.parse(wasm.surface_domain(JSON.stringify({ preset: p })));
+
+function rotate(q: Quat, v: Vec3): Vec3 {
+  const [w, x, y, z] = q;
+  const [a, b, c] = v;
+  // v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
+  const t = [2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)];
+  return [
+    a + w * t[0] + (y * t[2] - z * t[1]),
+    b + w * t[1] + (z * t[0] - x * t[2]),
+    c + w * t[2] + (x * t[1] - y * t[0]),
+  ];
+}
+
+describe('presets', () => {
+  it('the app offers exactly the presets the solver knows', () => {
+    for (const p of PRESET_NAMES) expect(() => wasm.surface_domain(JSON.stringify({ preset: p }))).not.toThrow();
+    let message = '';
+    try {
+      wasm.surface_domain(JSON.stringify({ preset: 'klein-bottle' }));
+    } catch (e) {
+      message = (e as Error).message;
+    }
+    const listed = /expected one of: (.*)\)/.exec(message)?.[1].split(', ');
+    expect(listed).toEqual([...PRESET_NAMES]);
+  });
+});
+
+describe('scenes the panel makes are valid', () => {
+  it('the default scene validates', () => {
+    expect(wasm.validate(JSON.stringify(toScene(defaultScene())))).toBeUndefined();
+  });
+
+  it.each(PRESET_NAMES)('every moving surface on fixed surface %s', (fixed) => {
+    const base = withFixed(defaultScene(), { preset: fixed }, domain('wave'), domain(fixed));
+    for (const moving of PRESET_NAMES) {
+      const s = withMoving(base, { preset: moving });
+      expect(wasm.validate(JSON.stringify(toScene(s))), `${moving} on ${fixed}`).toBeUndefined();
+    }
+    for (const mode of ['curve', 'motion'] as const) {
+      const s = withMode(base, mode, domain(fixed));
+      expect(wasm.validate(JSON.stringify(toScene(s))), `${mode} on ${fixed}`).toBeUndefined();
+    }
+  });
+});
+
+describe('worker handlers', () => {
+  it('key poses put the moving contact point on the fixed contact point with opposite normals', () => {
+    const scene = toScene(defaultScene());
+    const { entries } = handlers.keys({ scene });
+    expect(entries).toHaveLength(4);
+    const moving = JSON.stringify(scene.moving);
+    entries.forEach((e, i) => {
+      if (!e.ok) throw new Error(e.error);
+      const c = scene.contacts![i];
+      const s = wasm.surface_point(moving, ...c.moving_uv);
+      const q = rotate(e.pose!.q, [s[0], s[1], s[2]]);
+      const image = q.map((x, k) => x + e.pose!.t[k]);
+      image.forEach((x, k) => expect(x).toBeCloseTo(e.point![k], 10));
+      const m = rotate(e.pose!.q, [s[3], s[4], s[5]]);
+      m.forEach((x, k) => expect(x).toBeCloseTo(-e.normal![k], 10));
+      expect(Math.hypot(...e.pose!.q)).toBeCloseTo(1, 12);
+    });
+    // Distinct key poses are drawn at distinct places.
+    const ts = entries.map((e) => (e.ok ? e.pose!.t.join() : ''));
+    expect(new Set(ts).size).toBe(4);
+  });
+
+  it('a key pose that cannot be built is reported, the others still are', () => {
+    const scene = toScene(withMoving(defaultScene(), { preset: 'sphere' }));
+    scene.contacts![1].moving_uv = [0, -Math.PI / 2]; // the pole: no normal
+    const { entries } = handlers.keys({ scene });
+    expect(entries.map((e) => e.ok)).toEqual([true, false, true, true]);
+    expect((entries[1] as { error: string }).error).toMatch(/normal/);
+  });
+
+  it('tessellation comes with the domain and the grid size', () => {
+    const [nu, nv] = PRESETS.moebius.grid;
+    const info = handlers.surface({ surface: { preset: 'moebius' }, nu, nv });
+    expect(info.mesh.positions.length).toBe((nu + 1) * (nv + 1) * 3);
+    expect(info.mesh.indices.length).toBe(nu * nv * 6);
+    expect(info.domain.seam).toBe('moebius_flip');
+    expect(info.domain.v).toEqual({ kind: 'bounded', min: -1, max: 1, open: false });
+  });
+
+  it('validate passes the solver’s message naming the field', () => {
+    const scene = toScene(defaultScene());
+    scene.contacts![2].fixed_uv = [7, 0];
+    expect(handlers.validate({ scene }).error).toMatch(/contacts\[2\]\.fixed_uv/);
+  });
+
+  it('solve returns the result document or throws the solver’s message', () => {
+    const scene = toScene(defaultScene());
+    let outcome: unknown;
+    try {
+      outcome = handlers.solve({ scene }).result;
+    } catch (e) {
+      outcome = (e as Error).message;
+    }
+    if (typeof outcome === 'string') {
+      // Until the glide solver lands, the one acceptable refusal is saying so.
+      expect(outcome).toMatch(/mode `glide` has no solver yet/);
+    } else {
+      const r = outcome as ResultJson;
+      expect(r).toMatchObject({ format: 'glide-result/1', mode: 'glide', closed: false });
+      expect(r.levels).toHaveLength(scene.steps + 1);
+      expect(r.levels[scene.steps].poses).toHaveLength(3 * 2 ** scene.steps + 1);
+    }
+  });
+});
