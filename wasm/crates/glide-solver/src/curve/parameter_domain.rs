@@ -1,0 +1,153 @@
+//! The parameter domain method (paper Remark 1): one step of polygon subdivision on the lifted
+//! `(u, v)` polygon, whose points are then mapped to the surface. Also Alg. 1's initial insertion.
+
+use super::lift::{self, Deck};
+use super::polygon;
+use crate::linalg::NotPositiveDefinite;
+use crate::surface::Domain;
+use nalgebra::{Vector2, Vector3};
+
+/// Canonical parameters of the points one step inserts between neighbouring `uv` (entry `i`
+/// between `uv[i]` and `uv[i + 1]`, cyclically when `closed`).
+///
+/// A closed polygon that winds around the surface does not close up when lifted: its lift ends
+/// at a deck transformation of its start. For a translation (periodic wrap) the lift minus the
+/// linear winding is a closed polygon; the scheme reproduces linear sequences, so subdividing
+/// that and adding the winding back is exact. A glide reflection (an odd turn around the Moebius
+/// strip, a pole crossing) squares to a translation: the doubled loop closes by it, and by
+/// symmetry its first half is the answer.
+pub fn insert(
+    domain: &Domain,
+    uv: &[Vector2<f64>],
+    closed: bool,
+) -> Result<Vec<Vector2<f64>>, NotPositiveDefinite> {
+    let lifted = lift::lift(domain, uv);
+    let inserted = if closed && !lifted.is_empty() {
+        let last = lifted[lifted.len() - 1];
+        let deck = Deck::between(domain, lifted[0], lift::near(domain, last, uv[0]));
+        let mut cycle = lifted.clone();
+        if deck.flip {
+            cycle.extend(lifted.iter().map(|&p| deck.apply(p)));
+        }
+        let mut new = insert_winding(&cycle, deck.winding())?;
+        new.truncate(lifted.len());
+        new
+    } else {
+        let new = polygon::insert(&embed(&lifted), false)?;
+        new.iter().map(|q| q.xy()).collect()
+    };
+    Ok(inserted
+        .into_iter()
+        .map(|p| domain.canonicalize(p))
+        .collect())
+}
+
+/// Inserted points of the closed polygon `cycle` whose continuation is `cycle[i] + winding`.
+fn insert_winding(
+    cycle: &[Vector2<f64>],
+    winding: Vector2<f64>,
+) -> Result<Vec<Vector2<f64>>, NotPositiveDefinite> {
+    let n = cycle.len() as f64;
+    let periodic: Vec<_> = cycle
+        .iter()
+        .enumerate()
+        .map(|(i, p)| p - winding * (i as f64 / n))
+        .collect();
+    let new = polygon::insert(&embed(&periodic), true)?;
+    Ok(new
+        .iter()
+        .enumerate()
+        .map(|(i, q)| q.xy() + winding * ((i as f64 + 0.5) / n))
+        .collect())
+}
+
+/// `(u, v)` as `(u, v, 0)`: the polygon scheme acts on each coordinate alike.
+fn embed(uv: &[Vector2<f64>]) -> Vec<Vector3<f64>> {
+    uv.iter().map(|p| Vector3::new(p.x, p.y, 0.0)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::{Moebius, Surface, Torus, Wave};
+    use std::f64::consts::TAU;
+
+    /// The open scheme on the lifted polygon, for comparison with the closed variants.
+    fn open_insert(lifted: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
+        polygon::insert(&embed(lifted), false)
+            .unwrap()
+            .iter()
+            .map(|q| q.xy())
+            .collect()
+    }
+
+    /// A closed torus curve winding once around each circle: the result is the one of the
+    /// infinite periodic-plus-winding sequence, so the same as subdividing a long open stretch of it
+    /// in its middle (far from the ends, whose influence decays geometrically).
+    #[test]
+    fn a_winding_torus_loop_subdivides_like_its_infinite_unrolling() {
+        let d = Torus::preset_torus().domain();
+        let n = 8;
+        let lifted: Vec<_> = (0..n)
+            .map(|i| {
+                let t = TAU * i as f64 / n as f64;
+                Vector2::new(t + 0.2 * (2.0 * t).sin(), t + 0.3 * t.cos())
+            })
+            .collect();
+        let canonical: Vec<_> = lifted.iter().map(|&p| d.canonicalize(p)).collect();
+        let got = insert(&d, &canonical, true).unwrap();
+        let unrolled: Vec<_> = (0..5 * n)
+            .map(|i| lifted[i % n] + Vector2::new(TAU, TAU) * (i / n) as f64)
+            .collect();
+        let reference = open_insert(&unrolled);
+        for i in 0..n {
+            let want = d.canonicalize(reference[2 * n + i]);
+            assert!(
+                (d.unwrap_near(want, got[i]) - want).norm() < 1e-9,
+                "{i}: {:?} vs {want:?}",
+                got[i]
+            );
+        }
+    }
+
+    /// Once around the Moebius strip closes by the glide reflection; its unrolling continues
+    /// with `(u + 2 pi, -v)`.
+    #[test]
+    fn a_moebius_loop_subdivides_like_its_infinite_unrolling() {
+        let d = Moebius.domain();
+        let n = 6;
+        let lifted: Vec<_> = (0..n)
+            .map(|i| {
+                let u = TAU * (i as f64 + 0.1) / n as f64;
+                Vector2::new(u, 0.5 * (u / 2.0).cos() + 0.2 * (1.5 * u).sin())
+            })
+            .collect();
+        let glide = |p: Vector2<f64>, k: usize| {
+            let v = if k % 2 == 1 { -p.y } else { p.y };
+            Vector2::new(p.x + TAU * k as f64, v)
+        };
+        let got = insert(&d, &lifted, true).unwrap();
+        let unrolled: Vec<_> = (0..7 * n).map(|i| glide(lifted[i % n], i / n)).collect();
+        let reference = open_insert(&unrolled);
+        for i in 0..n {
+            let want = d.canonicalize(reference[3 * n + i]);
+            assert!(
+                (got[i] - want).norm() < 1e-9,
+                "{i}: {:?} vs {want:?}",
+                got[i]
+            );
+        }
+    }
+
+    #[test]
+    fn open_curves_subdivide_their_parameters_directly() {
+        let d = Wave::default().domain();
+        let uv = [
+            Vector2::new(-2.0, 0.0),
+            Vector2::new(0.0, 1.0),
+            Vector2::new(1.0, -1.0),
+            Vector2::new(2.5, 0.5),
+        ];
+        assert_eq!(insert(&d, &uv, false).unwrap(), open_insert(&uv));
+    }
+}

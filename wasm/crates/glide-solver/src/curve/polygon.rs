@@ -1,0 +1,165 @@
+//! Interpolatory variational subdivision of polygons in R^3 (Kobbelt 1996; paper Sect. 2): one
+//! step keeps the old points and inserts one point between each neighbouring pair, the inserted
+//! points minimising the sum of squared second differences of the refined polygon.
+
+use crate::linalg::NotPositiveDefinite;
+use crate::variational::Sequences;
+use nalgebra::{Matrix3, Vector3};
+
+/// The points one step inserts into `old`: entry `i` lies between `old[i]` and `old[i + 1]`
+/// (N - 1 of them for an open polygon, N for a closed one, the last between `old[N - 1]` and
+/// `old[0]`).
+pub fn insert(
+    old: &[Vector3<f64>],
+    closed: bool,
+) -> Result<Vec<Vector3<f64>>, NotPositiveDefinite> {
+    let n = old.len();
+    let m = if closed { n } else { n.saturating_sub(1) };
+    if m == 0 {
+        return Ok(Vec::new());
+    }
+    // F_2 is quadratic in the inserted points, so one solve from any start is exact; starting
+    // at the midpoints keeps the correction small.
+    let mut new: Vec<_> = (0..m).map(|i| (old[i] + old[(i + 1) % n]) / 2.0).collect();
+    let seq = Sequences {
+        k: 1,
+        weights: &[1.0],
+        old,
+        new: &new,
+        closed,
+    };
+    let moves = seq.minimise::<3>(|_, _| Matrix3::identity())?;
+    for (q, d) in new.iter_mut().zip(moves) {
+        *q += d;
+    }
+    Ok(new)
+}
+
+/// The refined sequence: old and inserted entries alternating, starting with `old[0]`
+/// (`new` holds N - 1 entries for an open sequence, N for a closed one).
+pub fn interleave<T: Copy>(old: &[T], new: &[T]) -> Vec<T> {
+    let mut out = Vec::with_capacity(old.len() + new.len());
+    for (i, &o) in old.iter().enumerate() {
+        out.push(o);
+        if let Some(&q) = new.get(i) {
+            out.push(q);
+        }
+    }
+    out
+}
+
+/// `F_2` of a polygon: the sum of squared second differences, cyclic when `closed`.
+pub fn energy(points: &[Vector3<f64>], closed: bool) -> f64 {
+    let n = points.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let second = |i: usize| points[(i + n - 1) % n] - 2.0 * points[i] + points[(i + 1) % n];
+    let range = if closed { 0..n } else { 1..n - 1 };
+    range.map(|i| second(i).norm_squared()).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    fn wiggly(n: usize) -> Vec<Vector3<f64>> {
+        (0..n)
+            .map(|i| {
+                let t = i as f64;
+                Vector3::new(t.cos() * 2.0, (1.3 * t).sin(), 0.2 * t * t)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn points_on_a_line_stay_on_it_at_the_midpoints() {
+        let old: Vec<_> = (0..6)
+            .map(|i| Vector3::new(1.0, 2.0, -1.0) * i as f64)
+            .collect();
+        let new = insert(&old, false).unwrap();
+        for (i, q) in new.iter().enumerate() {
+            assert!((q - (old[i] + old[i + 1]) / 2.0).norm() < 1e-12);
+        }
+    }
+
+    /// By symmetry the refinement of a regular polygon is a regular polygon with its inserted
+    /// vertices on the bisecting rays, at the radius rho minimising the two second differences
+    /// (c - rho)^2 + (rho c - 1)^2 (per unit radius, c = cos(pi / n)): rho = 2c / (1 + c^2).
+    #[test]
+    fn a_regular_closed_polygon_refines_to_a_regular_one() {
+        let n = 7;
+        let old: Vec<_> = (0..n)
+            .map(|i| {
+                let a = TAU * i as f64 / n as f64;
+                Vector3::new(a.cos(), a.sin(), 0.5)
+            })
+            .collect();
+        let new = insert(&old, true).unwrap();
+        assert_eq!(new.len(), n);
+        let c = (TAU / 2.0 / n as f64).cos();
+        let radius = 2.0 * c / (1.0 + c * c);
+        for (i, q) in new.iter().enumerate() {
+            let a = TAU * (i as f64 + 0.5) / n as f64;
+            assert!(
+                (q - Vector3::new(a.cos() * radius, a.sin() * radius, 0.5)).norm() < 1e-12,
+                "{i}"
+            );
+        }
+    }
+
+    /// The inserted points are the minimiser: any perturbation raises F_2 of the refined polygon.
+    #[test]
+    fn inserted_points_minimise_the_energy_of_the_refined_polygon() {
+        for closed in [false, true] {
+            let old = wiggly(6);
+            let new = insert(&old, closed).unwrap();
+            let e0 = energy(&interleave(&old, &new), closed);
+            for i in 0..new.len() {
+                for axis in 0..3 {
+                    let mut p = new.clone();
+                    p[i][axis] += 1e-4;
+                    assert!(
+                        energy(&interleave(&old, &p), closed) > e0,
+                        "closed = {closed}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn energy_is_the_sequences_f2() {
+        for closed in [false, true] {
+            let old = wiggly(5);
+            let new: Vec<_> = insert(&old, closed)
+                .unwrap()
+                .iter()
+                .map(|q| q * 1.1)
+                .collect();
+            let seq = Sequences {
+                k: 1,
+                weights: &[1.0],
+                old: &old,
+                new: &new,
+                closed,
+            };
+            let e = energy(&interleave(&old, &new), closed);
+            assert!((e - seq.energy()).abs() < 1e-12 * e, "closed = {closed}");
+        }
+    }
+
+    #[test]
+    fn interleave_alternates_and_closes_without_repeating() {
+        assert_eq!(interleave(&[0, 2, 4], &[1, 3]), vec![0, 1, 2, 3, 4]);
+        assert_eq!(interleave(&[0, 2, 4], &[1, 3, 5]), vec![0, 1, 2, 3, 4, 5]);
+    }
+
+    #[test]
+    fn degenerate_inputs_insert_nothing() {
+        assert!(insert(&[], false).unwrap().is_empty());
+        assert!(insert(&[Vector3::x()], false).unwrap().is_empty());
+        assert_eq!(energy(&[Vector3::x(), Vector3::y()], true), 0.0);
+    }
+}

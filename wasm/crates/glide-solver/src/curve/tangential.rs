@@ -1,0 +1,180 @@
+//! Alg. 1, the tangential method (paper Sect. 2.1, eqs. 1-7): minimise F_2 over displacements
+//! of the inserted points in their tangent planes, project the displaced points back onto the
+//! surface, and repeat until F_2 stops changing.
+
+use super::{parameter_domain, StepOutcome};
+use crate::error::NumericError;
+use crate::projection::{project, DEFAULT_PROJECTION_TOLERANCE};
+use crate::surface::{Jet, Surface};
+use crate::variational::Sequences;
+use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
+
+/// One subdivision step of Alg. 1 on the surface points with canonical parameters `uv`.
+///
+/// At most `max_iterations` minimisations of F_2 (each counted, as in the paper's Table 1); it
+/// stops, converged, at the first whose decrease of F_2 is at most `tolerance` (Alg. 1's `val`),
+/// keeping the points it started from.
+pub fn subdivide<S: Surface + ?Sized>(
+    surface: &S,
+    uv: &[Vector2<f64>],
+    closed: bool,
+    max_iterations: usize,
+    tolerance: f64,
+    step: usize,
+) -> Result<StepOutcome, NumericError> {
+    let old: Vec<Vector3<f64>> = uv.iter().map(|&p| surface.point(p)).collect();
+    // Initial points q_i: the parameter domain method's, a good guess wherever the
+    // parametrisation is not too distorted (the optimisation corrects the rest).
+    let mut q_uv = parameter_domain::insert(&surface.domain(), uv, closed)
+        .map_err(|_| not_positive_definite(step, "initial insertion in the parameter domain"))?;
+    let mut jets: Vec<Jet> = q_uv.iter().map(|&p| surface.jet(p)).collect();
+    let mut q: Vec<Vector3<f64>> = jets.iter().map(|j| j.p).collect();
+    let mut basis = Vec::with_capacity(q.len());
+    let mut iterations = 0;
+    while iterations < max_iterations {
+        basis.clear();
+        for (i, (jet, p)) in jets.iter().zip(&q_uv).enumerate() {
+            let frame = jet.frame().ok_or_else(|| NumericError::Projection {
+                step,
+                index: i,
+                reason: format!(
+                    "the parametrisation is singular at ({}, {}): no tangent plane there",
+                    p.x, p.y
+                ),
+            })?;
+            basis.push(Matrix3x2::from_columns(&[frame.e1, frame.e2]));
+        }
+        let seq = Sequences {
+            k: 1,
+            weights: &[1.0],
+            old: &old,
+            new: &q,
+            closed,
+        };
+        let system = seq.normal_equations::<2>(|i, _| basis[i]);
+        let x = system
+            .solve()
+            .map_err(|_| not_positive_definite(step, "tangent-plane minimisation of F_2"))?;
+        iterations += 1;
+        // F_2 is exactly quadratic in x, minimised where H x = b, so F_2(q) - F_2(q*) = b . x:
+        // no cancellation between two nearly equal sums.
+        let decrease: f64 = system.rhs.iter().zip(&x).map(|(b, x)| b.dot(x)).sum();
+        if decrease.abs() <= tolerance {
+            return Ok(StepOutcome {
+                inserted: q_uv,
+                iterations,
+                converged: true,
+            });
+        }
+        for i in 0..q.len() {
+            let d = basis[i] * x[i];
+            let seed = q_uv[i] + parameter_step(&jets[i], &d);
+            let foot =
+                project(surface, &(q[i] + d), seed, DEFAULT_PROJECTION_TOLERANCE).map_err(|e| {
+                    NumericError::Projection {
+                        step,
+                        index: i,
+                        reason: e.to_string(),
+                    }
+                })?;
+            q_uv[i] = foot.uv;
+            q[i] = foot.point;
+            jets[i] = surface.jet(foot.uv);
+        }
+    }
+    Ok(StepOutcome {
+        inserted: q_uv,
+        iterations,
+        converged: false,
+    })
+}
+
+/// The parameter change that moves the point by the tangent vector `d` to first order; it seeds
+/// the projection of the displaced point, which then needs one or two Newton steps.
+fn parameter_step(jet: &Jet, d: &Vector3<f64>) -> Vector2<f64> {
+    let first_form = Matrix2::new(
+        jet.su.dot(&jet.su),
+        jet.su.dot(&jet.sv),
+        jet.su.dot(&jet.sv),
+        jet.sv.dot(&jet.sv),
+    );
+    first_form.cholesky().map_or_else(Vector2::zeros, |c| {
+        c.solve(&Vector2::new(jet.su.dot(d), jet.sv.dot(d)))
+    })
+}
+
+fn not_positive_definite(step: usize, what: &str) -> NumericError {
+    NumericError::NotPositiveDefinite {
+        step,
+        what: what.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curve::polygon;
+    use crate::surface::{Ellipsoid, Plane};
+
+    /// On a plane the tangent plane is the surface: the initial (parameter domain) points are
+    /// already the minimiser, so the first minimisation moves nothing and the step converges.
+    #[test]
+    fn on_a_plane_it_is_polygon_subdivision() {
+        let uv = [
+            Vector2::new(-1.5, 0.0),
+            Vector2::new(-0.5, 1.0),
+            Vector2::new(0.3, -0.2),
+            Vector2::new(1.5, 0.9),
+        ];
+        let out = subdivide(&Plane, &uv, false, 50, 1e-14, 1).unwrap();
+        assert_eq!((out.iterations, out.converged), (1, true));
+        let old: Vec<_> = uv.iter().map(|&p| Plane.point(p)).collect();
+        let want = polygon::insert(&old, false).unwrap();
+        for (got, want) in out.inserted.iter().zip(&want) {
+            assert!((Plane.point(*got) - want).norm() < 1e-12);
+        }
+    }
+
+    /// Points on a great circle of a sphere: by the mirror symmetry the fair curve stays on it.
+    #[test]
+    fn a_great_circle_stays_a_great_circle() {
+        let s = Ellipsoid::sphere(1.0);
+        let uv: Vec<_> = [0.0, 0.5, 1.6, 2.2, 3.9, 5.0]
+            .iter()
+            .map(|&u| Vector2::new(u, 0.0))
+            .collect();
+        let out = subdivide(&s, &uv, true, 50, 1e-14, 1).unwrap();
+        assert!(out.converged && out.iterations > 1, "{out:?}");
+        for (i, p) in out.inserted.iter().enumerate() {
+            assert!(p.y.abs() < 1e-12, "{p:?}");
+            let (a, b) = (
+                uv[i].x,
+                if i + 1 < uv.len() {
+                    uv[i + 1].x
+                } else {
+                    std::f64::consts::TAU
+                },
+            );
+            assert!(
+                p.x > a && p.x < b,
+                "inserted {i} at u = {} is not between {a} and {b}",
+                p.x
+            );
+        }
+    }
+
+    #[test]
+    fn no_iterations_allowed_means_not_converged() {
+        let s = Ellipsoid::default();
+        let uv = [
+            Vector2::new(0.0, 0.0),
+            Vector2::new(1.0, 0.5),
+            Vector2::new(2.0, 0.0),
+        ];
+        let out = subdivide(&s, &uv, false, 0, 1e-14, 1).unwrap();
+        assert_eq!(
+            (out.iterations, out.converged, out.inserted.len()),
+            (0, false, 2)
+        );
+    }
+}
