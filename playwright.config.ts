@@ -6,6 +6,8 @@ import { defineConfig, devices } from '@playwright/test';
 const DEV_PORT = Number(process.env.GLIDE_E2E_DEV_PORT ?? 5174);
 const PREVIEW_PORT = Number(process.env.GLIDE_E2E_PREVIEW_PORT ?? 4174);
 const PREVIEW_BASE = '/gliding/demo/';
+// The tests' own production build, apart from the user's dist/ (and ignored by git).
+const E2E_DIST = '../node_modules/.cache/glide-e2e/dist';
 
 const chromiumArgs = [
   '--no-first-run',
@@ -44,7 +46,9 @@ export default defineConfig({
   ],
   webServer: [
     {
-      command: `npx vite --port ${DEV_PORT} --strictPort`,
+      // --bypass-lock: Vite refuses a second dev server for the project otherwise (say, while
+      // `npm start` runs).
+      command: `npx vite --port ${DEV_PORT} --strictPort --bypass-lock`,
       url: `http://127.0.0.1:${DEV_PORT}/`,
       reuseExistingServer: false,
       timeout: 120_000,
@@ -53,7 +57,9 @@ export default defineConfig({
     },
     {
       // The built site uses relative URLs (base './'); preview mounts it under a sub-path.
-      command: `npx vite build --logLevel warn && npx vite preview --port ${PREVIEW_PORT} --strictPort --base ${PREVIEW_BASE}`,
+      command:
+        `npx vite build --bypass-lock --logLevel warn --outDir ${E2E_DIST} && ` +
+        `npx vite preview --bypass-lock --outDir ${E2E_DIST} --port ${PREVIEW_PORT} --strictPort --base ${PREVIEW_BASE}`,
       url: `http://127.0.0.1:${PREVIEW_PORT}${PREVIEW_BASE}`,
       reuseExistingServer: false,
       timeout: 180_000,

@@ -1,0 +1,114 @@
+// Shared pieces of the end-to-end tests: opening the app, reading the canvas as pixels.
+import { expect, type Page, test as base } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+/** The view's clear colour (web/src/render/palette.ts). */
+export const BACKGROUND = { r: 0x14, g: 0x19, b: 0x22 };
+const BACKGROUND_CSS = '#141922';
+
+export interface Box {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
+
+/** A test whose page must not throw, log errors, or fail to load anything. */
+export const test = base.extend<{ problems: string[] }>({
+  problems: [
+    async ({ page }, use) => {
+    const problems: string[] = [];
+    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+    page.on('console', (m) => {
+      if (m.type() === 'error') problems.push(`console error: ${m.text()}`);
+    });
+    page.on('response', (r) => {
+      if (r.status() >= 400) problems.push(`HTTP ${r.status()} for ${r.url()}`);
+    });
+    page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} (${r.failure()?.errorText})`));
+    await use(problems);
+    expect(problems, 'the page reported problems').toEqual([]);
+    },
+    { auto: true },
+  ],
+});
+export { expect };
+
+/** Opens the app and waits for the worker's first answer and the first drawn frame. */
+export async function openApp(page: Page): Promise<void> {
+  await page.goto('./');
+  await page.waitForFunction(() => window.glide !== undefined);
+  await page.evaluate(() => window.glide.ready());
+  await page.evaluate(() => window.glide.idle());
+}
+
+/** The canvas as drawn: DOM overlays (title, panel, status) painted over in the background colour. */
+export async function capture(page: Page): Promise<PNG> {
+  const png = await page.locator('#view').screenshot({
+    mask: [page.locator('#hint'), page.locator('#panel'), page.locator('#status')],
+    maskColor: BACKGROUND_CSS,
+    animations: 'disabled',
+  });
+  return PNG.sync.read(png);
+}
+
+type Rgb = { r: number; g: number; b: number };
+
+function count(img: PNG, keep: (p: Rgb) => boolean, box?: Box): number {
+  const x0 = Math.max(0, Math.floor(box?.x0 ?? 0));
+  const y0 = Math.max(0, Math.floor(box?.y0 ?? 0));
+  const x1 = Math.min(img.width, Math.ceil(box?.x1 ?? img.width));
+  const y1 = Math.min(img.height, Math.ceil(box?.y1 ?? img.height));
+  let n = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * img.width + x) * 4;
+      if (keep({ r: img.data[i], g: img.data[i + 1], b: img.data[i + 2] })) n++;
+    }
+  }
+  return n;
+}
+
+/** Fraction of the canvas that is not the background colour. */
+export function drawnFraction(img: PNG): number {
+  const bg = BACKGROUND;
+  const off = (p: Rgb) => Math.max(Math.abs(p.r - bg.r), Math.abs(p.g - bg.g), Math.abs(p.b - bg.b)) > 12;
+  return count(img, off) / (img.width * img.height);
+}
+
+/** Pixels of the fixed surface's blue. */
+export function bluePixels(img: PNG, box?: Box): number {
+  return count(img, (p) => p.b > 70 && p.b > p.r + 35, box);
+}
+
+/** Pixels of the bodies' amber (the moving surface at the key poses). */
+export function amberPixels(img: PNG, box?: Box): number {
+  return count(img, (p) => p.r > 120 && p.r > p.b + 70 && p.g > p.b + 20, box);
+}
+
+/** Fraction of pixels that differ between two captures of the same size. */
+export function changedFraction(a: PNG, b: PNG): number {
+  expect([b.width, b.height]).toEqual([a.width, a.height]);
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(
+      Math.abs(a.data[i] - b.data[i]),
+      Math.abs(a.data[i + 1] - b.data[i + 1]),
+      Math.abs(a.data[i + 2] - b.data[i + 2]),
+    );
+    if (d > 24) n++;
+  }
+  return n / (a.width * a.height);
+}
+
+export async function keyBoxes(page: Page): Promise<Box[]> {
+  return page.evaluate(() => window.glide.debug.keyScreenBoxes());
+}
+
+/** Chooses an option of one of the panel's lil-gui selects by its label. */
+export async function choose(page: Page, testId: string, label: string): Promise<void> {
+  await page.locator(`[data-testid="${testId}"] select`).selectOption({ label });
+  // The change goes to the worker and back; wait until it is on screen.
+  await page.waitForFunction(() => window.glide !== undefined);
+  await page.evaluate(() => window.glide.idle());
+}
