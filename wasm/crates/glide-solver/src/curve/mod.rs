@@ -10,6 +10,7 @@ mod tangential;
 use crate::error::{NumericError, SolveError};
 use crate::scene::{CurveMethod, Level, Mode, Scene, SolveResult, Stats};
 use crate::surface::Surface;
+use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
 use nalgebra::Vector2;
 
@@ -101,7 +102,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     };
     let level = |uv: Vec<Vector2<f64>>, iterations: Vec<usize>, converged: bool| {
         let points: Vec<_> = uv.iter().map(|&p| surface.point(p)).collect();
-        let energy = polygon::energy(&points, closed);
+        let energy = polygon_energy(&points, closed);
         Level {
             points,
             uv,
@@ -130,7 +131,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
                 opts.tolerance, out.iterations
             ));
         }
-        let refined = polygon::interleave(uv, &out.inserted);
+        let refined = interleave(uv, &out.inserted);
         levels.push(level(refined, vec![out.iterations], out.converged));
     }
     stats.converged = levels.iter().all(|l| l.converged);

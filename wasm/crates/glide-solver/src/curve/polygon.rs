@@ -35,33 +35,10 @@ pub fn insert(
     Ok(new)
 }
 
-/// The refined sequence: old and inserted entries alternating, starting with `old[0]`
-/// (`new` holds N - 1 entries for an open sequence, N for a closed one).
-pub fn interleave<T: Copy>(old: &[T], new: &[T]) -> Vec<T> {
-    let mut out = Vec::with_capacity(old.len() + new.len());
-    for (i, &o) in old.iter().enumerate() {
-        out.push(o);
-        if let Some(&q) = new.get(i) {
-            out.push(q);
-        }
-    }
-    out
-}
-
-/// `F_2` of a polygon: the sum of squared second differences, cyclic when `closed`.
-pub fn energy(points: &[Vector3<f64>], closed: bool) -> f64 {
-    let n = points.len();
-    if n < 3 {
-        return 0.0;
-    }
-    let second = |i: usize| points[(i + n - 1) % n] - 2.0 * points[i] + points[(i + 1) % n];
-    let range = if closed { 0..n } else { 1..n - 1 };
-    range.map(|i| second(i).norm_squared()).sum()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::variational::{interleave, polygon_energy as energy};
     use std::f64::consts::TAU;
 
     fn wiggly(n: usize) -> Vec<Vector3<f64>> {
@@ -130,36 +107,8 @@ mod tests {
     }
 
     #[test]
-    fn energy_is_the_sequences_f2() {
-        for closed in [false, true] {
-            let old = wiggly(5);
-            let new: Vec<_> = insert(&old, closed)
-                .unwrap()
-                .iter()
-                .map(|q| q * 1.1)
-                .collect();
-            let seq = Sequences {
-                k: 1,
-                weights: &[1.0],
-                old: &old,
-                new: &new,
-                closed,
-            };
-            let e = energy(&interleave(&old, &new), closed);
-            assert!((e - seq.energy()).abs() < 1e-12 * e, "closed = {closed}");
-        }
-    }
-
-    #[test]
-    fn interleave_alternates_and_closes_without_repeating() {
-        assert_eq!(interleave(&[0, 2, 4], &[1, 3]), vec![0, 1, 2, 3, 4]);
-        assert_eq!(interleave(&[0, 2, 4], &[1, 3, 5]), vec![0, 1, 2, 3, 4, 5]);
-    }
-
-    #[test]
     fn degenerate_inputs_insert_nothing() {
         assert!(insert(&[], false).unwrap().is_empty());
         assert!(insert(&[Vector3::x()], false).unwrap().is_empty());
-        assert_eq!(energy(&[Vector3::x(), Vector3::y()], true), 0.0);
     }
 }
