@@ -102,11 +102,12 @@ export class App {
   }
 
   /** Tessellation and domain of a surface, from the worker, once per surface. */
-  surfaceInfo(s: SurfaceJson): Promise<SurfaceInfo> {
-    const key = surfaceKey(s);
+  surfaceInfo(s: SurfaceJson, detail: 'full' | 'coarse' = 'full'): Promise<SurfaceInfo> {
+    const key = `${surfaceKey(s)}|${detail}`;
     let p = this.surfaces.get(key);
     if (!p) {
-      const [nu, nv] = PRESETS[s.preset].grid;
+      const [gu, gv] = PRESETS[s.preset].grid;
+      const [nu, nv] = detail === 'full' ? [gu, gv] : [Math.max(8, gu >> 1), Math.max(4, gv >> 1)];
       p = this.client.request('surface', { surface: s, nu, nv });
       p.catch(() => this.surfaces.delete(key));
       this.surfaces.set(key, p);
@@ -116,15 +117,30 @@ export class App {
 
   // ---- edits (the panel and the automation interface call these) ----
 
-  async setMode(mode: Mode): Promise<void> {
-    const fixed = await this.surfaceInfo(this.state.fixed);
-    this.commit(withMode(this.state, mode, fixed.domain));
+  // Edits that wait for the worker are tracked from the start, so idle() waits for them too.
+
+  setMode(mode: Mode): Promise<void> {
+    return this.track(
+      (async () => {
+        const fixed = await this.surfaceInfo(this.state.fixed);
+        this.commit(withMode(this.state, mode, fixed.domain));
+      })(),
+    );
   }
 
-  async setFixedPreset(preset: PresetName): Promise<void> {
-    const before = this.state;
-    const [from, to] = await Promise.all([this.surfaceInfo(before.fixed), this.surfaceInfo({ preset })]);
-    this.commit(withFixed(this.state, { preset }, from.domain, to.domain));
+  setFixedPreset(preset: PresetName): Promise<void> {
+    return this.track(
+      (async () => {
+        for (;;) {
+          const current = this.state.fixed;
+          const [from, to] = await Promise.all([this.surfaceInfo(current), this.surfaceInfo({ preset })]);
+          // Another edit may have changed the fixed surface meanwhile: remap from that one.
+          if (surfaceKey(this.state.fixed) !== surfaceKey(current)) continue;
+          this.commit(withFixed(this.state, { preset }, from.domain, to.domain));
+          return;
+        }
+      })(),
+    );
   }
 
   setMovingPreset(preset: PresetName): void {
@@ -143,7 +159,7 @@ export class App {
   async setScene(scene: SceneJson): Promise<void> {
     if (typeof scene !== 'object' || scene === null) throw new Error('(document): must be an object');
     const next = withDefaults(scene);
-    const { error } = await this.client.request('validate', { scene: toScene(next) });
+    const { error } = await this.track(this.client.request('validate', { scene: toScene(next) }));
     if (error) throw new Error(error);
     this.commit(next);
     await this.idle();
@@ -181,16 +197,18 @@ export class App {
     try {
       const key = drawnKey(s);
       if (key !== this.drawn) {
-        const [fixed, moving] = await Promise.all([
+        const glide = s.mode === 'glide' && s.moving;
+        const [fixed, moving, coarse] = await Promise.all([
           this.surfaceInfo(s.fixed),
-          s.mode === 'glide' && s.moving ? this.surfaceInfo(s.moving) : Promise.resolve(null),
+          glide ? this.surfaceInfo(s.moving!) : Promise.resolve(null),
+          glide ? this.surfaceInfo(s.moving!, 'coarse') : Promise.resolve(null),
         ]);
         if (stale()) return;
         const fixedKey = surfaceKey(s.fixed);
         this.view.setFixed(fixed.mesh, PRESETS[s.fixed.preset].lines, fixedKey !== this.drawnFixed);
         this.view.setBody(
           moving
-            ? { kind: 'mesh', mesh: moving.mesh }
+            ? { kind: 'mesh', mesh: moving.mesh, coarse: coarse?.mesh }
             : s.mode === 'motion' && s.features
               ? { kind: 'features', points: s.features }
               : { kind: 'none' },

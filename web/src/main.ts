@@ -14,7 +14,9 @@ const status = new StatusLine(document.querySelector<HTMLElement>('#status')!);
 const client = new SolverClient(
   () => new Worker(new URL('./worker/solver.worker.ts', import.meta.url), { type: 'module', name: 'glide-solver' }),
 );
+performance.mark('glide:viewport-start');
 const view = new Viewport(canvas);
+performance.measure('glide:viewport', 'glide:viewport-start');
 const app = new App(client, view, status);
 const initial = defaultScene();
 app.panel = new Panel(

@@ -3,7 +3,7 @@ export const PALETTE = {
   background: 0x141922,
   fixed: 0x4675aa,
   fixedLines: 0xa9c8ea,
-  body: 0xeb9a30,
+  body: 0xf0a23c,
   bodyFaint: 0xf3b562,
   contact: 0xffffff,
   curve: 0x7fe0c0,

@@ -3,9 +3,9 @@
 // Renders on demand: nothing is drawn while nothing changes.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 import type { PoseJson, Vec3 } from '../scene/types';
 import type { MeshData } from '../worker/protocol';
+import { isSoftwareRenderer, rendererName } from './capabilities';
 import { gridLines, surfaceGeometry } from './geometry';
 import { PALETTE } from './palette';
 
@@ -17,7 +17,9 @@ export interface ScreenBox {
 }
 
 /** The body drawn at each pose: a surface mesh (glide) or a feature-point glyph (motion). */
-export type BodyShape = { kind: 'mesh'; mesh: MeshData } | { kind: 'features'; points: Vec3[] } | { kind: 'none' };
+export type BodyShape =
+  | { kind: 'mesh'; mesh: MeshData; /** a coarser tessellation for the faint copies */ coarse?: MeshData }
+  | { kind: 'features'; points: Vec3[] } | { kind: 'none' };
 
 const Z_UP = new THREE.Vector3(0, 0, 1);
 const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
@@ -42,6 +44,8 @@ export class Viewport {
   readonly scene = new THREE.Scene();
   /** Frames drawn so far. */
   frames = 0;
+  /** Whether WebGL runs in software (then without multisampling). */
+  readonly software: boolean;
 
   private readonly fixedGroup = new THREE.Group();
   private readonly keyGroup = new THREE.Group();
@@ -49,6 +53,7 @@ export class Viewport {
   private readonly resultGroup = new THREE.Group();
   private body: BodyShape = { kind: 'none' };
   private bodyGeometry: THREE.BufferGeometry | null = null;
+  private faintGeometry: THREE.BufferGeometry | null = null;
   private sceneRadius = 3;
   private frameWanted = false;
 
@@ -63,17 +68,16 @@ export class Viewport {
       polygonOffsetUnits: 1,
     }),
     fixedLines: new THREE.LineBasicMaterial({ color: PALETTE.fixedLines, transparent: true, opacity: 0.2 }),
+    // No environment map: prefiltering one (PMREM) takes seconds in software rendering.
     body: new THREE.MeshStandardMaterial({
       color: PALETTE.body,
-      roughness: 0.3,
-      metalness: 0.75,
-      envMapIntensity: 1.1,
+      roughness: 0.32,
+      metalness: 0.3,
       side: THREE.DoubleSide,
     }),
-    bodyFaint: new THREE.MeshStandardMaterial({
+    // Many faint copies overlap: a cheap material keeps software rendering usable.
+    bodyFaint: new THREE.MeshLambertMaterial({
       color: PALETTE.bodyFaint,
-      roughness: 0.5,
-      metalness: 0.2,
       transparent: true,
       opacity: 0.16,
       depthWrite: false,
@@ -88,19 +92,14 @@ export class Viewport {
   private readonly waiters: (() => void)[] = [];
 
   constructor(readonly canvas: HTMLCanvasElement) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' });
+    this.software = isSoftwareRenderer(rendererName());
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
     this.renderer.toneMappingExposure = 1.05;
     this.scene.background = new THREE.Color(PALETTE.background);
 
-    const pmrem = new THREE.PMREMGenerator(this.renderer);
-    // Reflections for the metal bodies only; the fixed surface is lit by the lights alone,
-    // which keeps its relief readable.
-    const env = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
-    this.materials.body.envMap = env;
-    this.materials.bodyFaint.envMap = env;
-    pmrem.dispose();
+
 
     this.scene.add(new THREE.HemisphereLight(PALETTE.hemisphereSky, PALETTE.hemisphereGround, 0.8));
     // A low key light brings out the relief of gentle surfaces such as the wave.
@@ -176,7 +175,9 @@ export class Viewport {
     disposeTree(this.keyGroup);
     this.keyGroup.clear();
     this.bodyGeometry?.dispose();
+    this.faintGeometry?.dispose();
     this.bodyGeometry = body.kind === 'mesh' ? surfaceGeometry(body.mesh) : null;
+    this.faintGeometry = body.kind === 'mesh' && body.coarse ? surfaceGeometry(body.coarse) : null;
     this.body = body;
   }
 
@@ -231,7 +232,8 @@ export class Viewport {
     this.resultGroup.clear();
     if (r?.poses && r.poses.length > 0) {
       if (this.body.kind === 'mesh' && this.bodyGeometry) {
-        const inst = new THREE.InstancedMesh(this.bodyGeometry.clone(), this.materials.bodyFaint, r.poses.length);
+        const g = (this.faintGeometry ?? this.bodyGeometry).clone();
+        const inst = new THREE.InstancedMesh(g, this.materials.bodyFaint, r.poses.length);
         const o = new THREE.Object3D();
         r.poses.forEach((p, i) => {
           applyPose(o, p);
