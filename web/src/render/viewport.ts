@@ -86,6 +86,7 @@ export class Viewport {
     contact: new THREE.MeshBasicMaterial({ color: PALETTE.contact }),
     curve: new THREE.LineBasicMaterial({ color: PALETTE.curve }),
     glyphLines: new THREE.LineBasicMaterial({ color: PALETTE.body }),
+    glyphLinesFaint: new THREE.LineBasicMaterial({ color: PALETTE.bodyFaint, transparent: true, opacity: 0.3 }),
   };
 
   private frameRequested = false;
@@ -196,7 +197,7 @@ export class Viewport {
         o.add(m);
       }
       const lines = pts.slice(1).flatMap((p) => [new THREE.Vector3(...pts[0]), new THREE.Vector3(...p)]);
-      o.add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(lines), faint ? this.materials.bodyFaint : this.materials.glyphLines));
+      o.add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(lines), faint ? this.materials.glyphLinesFaint : this.materials.glyphLines));
     }
     return o;
   }
