@@ -19,7 +19,10 @@ pub use insertion::{insert_contact_poses, Inserted};
 use crate::curve::CurveOptions;
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::{Line, Pose};
-use crate::motion::{motion_energy, optimisation_step, scene_features, FeatureSet, Homologous, Step};
+use crate::motion::{
+    apply_twists, backtrack, motion_energy, optimisation_step, refined_energy, scene_features, solve_twists, FeatureSet,
+    Homologous, Step,
+};
 use crate::scene::{ContactParams, CurveMethod, Level, Scene, SolveResult, Stats};
 use crate::surface::{Preset, Surface};
 use crate::variational::interleave;
@@ -110,27 +113,55 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         converged2 = opts.max_iterations == 0;
         while j2 < opts.max_iterations && failures.is_empty() {
             let axes = lines(&new_contacts)?;
-            let before = new.clone();
-            optimisation_step::<5>(&body, old, &mut new, opts.closed, Step::Newton, |i| gliding_basis(&axes[i]))
+            let twists = solve_twists::<5>(&body, old, &new, opts.closed, Step::Newton, |i| gliding_basis(&axes[i]))
                 .map_err(|_| singular("twists under the gliding constraint"))?;
-            for i in 0..new.len() {
-                let c = new_contacts[i];
-                match restore_contact(fixed, moving, &new[i], c.fixed_uv, c.moving_uv) {
-                    Ok(r) => {
-                        new[i] = r.pose;
-                        new_contacts[i] = ContactParams { fixed_uv: r.fixed_uv, moving_uv: r.moving_uv };
-                    }
-                    Err(e) => {
-                        // Keep this pose where it was (in contact) and stop the phase.
-                        new[i] = before[i];
-                        failures.push(format!("subdivision step {step}, inserted pose {i}: contact not restored: {e}"));
+            let (base, base_contacts) = (new.clone(), new_contacts.clone());
+            let e0 = refined_energy(&body, old, &base, opts.closed);
+            let mut lost = None;
+            // A trial: the scaled helical motions, then contact restored along the common normals.
+            let trial = |scale: f64, poses: &mut Vec<Pose>, contacts: &mut Vec<ContactParams>| {
+                poses.copy_from_slice(&base);
+                contacts.copy_from_slice(&base_contacts);
+                apply_twists(&body, poses, &twists, scale);
+                for i in 0..poses.len() {
+                    let c = contacts[i];
+                    match restore_contact(fixed, moving, &poses[i], c.fixed_uv, c.moving_uv) {
+                        Ok(r) => {
+                            poses[i] = r.pose;
+                            contacts[i] = ContactParams { fixed_uv: r.fixed_uv, moving_uv: r.moving_uv };
+                        }
+                        Err(e) => return Err((i, e)),
                     }
                 }
-            }
+                Ok(())
+            };
+            let accepted = backtrack(e0, |scale| match trial(scale, &mut new, &mut new_contacts) {
+                Ok(()) => Some(refined_energy(&body, old, &new, opts.closed)),
+                Err(e) => {
+                    lost = Some(e);
+                    None
+                }
+            });
             j2 += 1;
-            if body.squared_moves(&before, &new) < opts.tolerance {
-                converged2 = true;
-                break;
+            match accepted {
+                Some(scale) => {
+                    trial(scale, &mut new, &mut new_contacts).expect("the accepted step was taken before");
+                    if body.squared_moves(&base, &new) < opts.tolerance {
+                        converged2 = true;
+                        break;
+                    }
+                }
+                None => {
+                    new.copy_from_slice(&base);
+                    new_contacts.copy_from_slice(&base_contacts);
+                    match lost {
+                        // Every trial lost contact somewhere: say where, keep the poses in contact.
+                        Some((i, e)) => failures.push(format!("subdivision step {step}, inserted pose {i}: contact not restored: {e}")),
+                        // No shorter step lowers F_2: a minimum to working precision.
+                        None => converged2 = true,
+                    }
+                    break;
+                }
             }
         }
     }

@@ -11,6 +11,10 @@ use crate::linalg::NotPositiveDefinite;
 use crate::variational::Sequences;
 use nalgebra::{Matrix3, SMatrix, Translation3, Vector3, Vector6};
 
+/// Relative Levenberg-Marquardt damping of every step's system. It does not move the fixed
+/// point (the gradient vanishes there) and keeps flat directions from drifting.
+pub const DAMPING: f64 = 1e-12;
+
 /// `(c, cbar)` stacked as a 6-vector.
 pub type TwistVector = Vector6<f64>;
 
@@ -49,16 +53,16 @@ fn curvature(q: &Vector3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
     h
 }
 
-/// One optimisation step: minimises F_2 over twists `basis(i) x_i` of the inserted poses
-/// `new` (between the fixed `old` poses) and moves them by the helical motions.
-pub fn optimisation_step<const D: usize>(
+/// The twists `basis(i) x_i` of the inserted poses `new` (between the fixed `old` poses) that
+/// minimise F_2 to second order (`Step::Newton`) or its linearisation (`Step::GaussNewton`).
+pub fn solve_twists<const D: usize>(
     body: &Homologous,
     old: &[Pose],
-    new: &mut [Pose],
+    new: &[Pose],
     closed: bool,
     step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
-) -> Result<(), NotPositiveDefinite> {
+) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
     let k = body.k();
     let old_pts = body.points(old);
     let new_pts = body.points(new);
@@ -66,25 +70,91 @@ pub fn optimisation_step<const D: usize>(
     let seq = Sequences { k, weights: &body.features.weights, old: &old_pts, new: &new_pts, closed };
     let jac = |i: usize, j: usize| velocity_jacobian(&new_pts[i * k + j]) * bases[i];
     let newton = match step {
-        Step::Newton => seq
-            .newton_equations::<D>(jac, |i, j, g| {
+        Step::Newton => {
+            let mut sys = seq.newton_equations::<D>(jac, |i, j, g| {
                 Some(bases[i].transpose() * curvature(&new_pts[i * k + j], g) * bases[i])
-            })
-            .solve()
-            .ok(),
+            });
+            sys.damp(DAMPING);
+            sys.solve().ok()
+        }
         Step::GaussNewton => None,
     };
     let x = match newton {
         Some(x) => x,
-        None => seq.minimise::<D>(jac)?,
+        None => {
+            let mut sys = seq.normal_equations::<D>(jac);
+            sys.damp(DAMPING);
+            sys.solve()?
+        }
     };
+    Ok(bases.iter().zip(&x).map(|(b, x)| b * x).collect())
+}
+
+/// Moves each pose by the helical motion of `scale` times its twist (eqs. 25-27), the twists
+/// given in the working frame of `body`.
+pub fn apply_twists(body: &Homologous, poses: &mut [Pose], twists: &[TwistVector], scale: f64) {
     let to_world = Translation3::from(body.origin);
-    for (pose, (b, x)) in new.iter_mut().zip(bases.iter().zip(&x)) {
-        let t: TwistVector = b * x;
+    for (pose, t) in poses.iter_mut().zip(twists) {
+        let t = t * scale;
         let local = Twist { c: t.fixed_rows::<3>(0).into(), cbar: t.fixed_rows::<3>(3).into() };
         *pose = to_world * helical_displacement(&local) * to_world.inverse() * *pose;
     }
-    Ok(())
+}
+
+/// F_2 of the refined sequence (old poses and inserted ones) on the feature points.
+pub fn refined_energy(body: &Homologous, old: &[Pose], new: &[Pose], closed: bool) -> f64 {
+    let (o, n) = (body.points(old), body.points(new));
+    Sequences { k: body.k(), weights: &body.features.weights, old: &o, new: &n, closed }.energy()
+}
+
+/// Halvings of the step tried before giving up on decreasing F_2.
+pub const MAX_STEP_HALVINGS: usize = 12;
+
+/// Backtracking: the largest of `1, 1/2, 1/4, ...` at which `trial(scale)` (the energy after the
+/// scaled step, `None` if the step cannot be taken) does not exceed `e0`. `None` when no scale
+/// decreases the energy: the poses are at a minimum to working precision.
+pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f64> {
+    let allowed = e0 + 1e-13 * e0.abs();
+    let mut scale = 1.0;
+    for _ in 0..=MAX_STEP_HALVINGS {
+        if trial(scale).is_some_and(|e| e <= allowed) {
+            return Some(scale);
+        }
+        scale /= 2.0;
+    }
+    None
+}
+
+/// One optimisation step of Alg. 2: twists of the inserted poses `new` minimising F_2, taken
+/// in full where that lowers F_2 (always near the minimum), else shortened until it does.
+/// Returns whether a step was taken.
+pub fn optimisation_step<const D: usize>(
+    body: &Homologous,
+    old: &[Pose],
+    new: &mut [Pose],
+    closed: bool,
+    step: Step,
+    basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
+) -> Result<bool, NotPositiveDefinite> {
+    let twists = solve_twists(body, old, new, closed, step, basis)?;
+    let base = new.to_vec();
+    let e0 = refined_energy(body, old, &base, closed);
+    let accepted = backtrack(e0, |scale| {
+        new.copy_from_slice(&base);
+        apply_twists(body, new, &twists, scale);
+        Some(refined_energy(body, old, new, closed))
+    });
+    match accepted {
+        Some(scale) => {
+            new.copy_from_slice(&base);
+            apply_twists(body, new, &twists, scale);
+            Ok(true)
+        }
+        None => {
+            new.copy_from_slice(&base);
+            Ok(false)
+        }
+    }
 }
 
 #[cfg(test)]
@@ -128,8 +198,8 @@ mod tests {
         assert!((velocity_jacobian(&q) * t - tw.velocity(&q)).norm() < 1e-15);
     }
 
-    /// For pure translations the optimum is reached in one step: the inserted barycentres are
-    /// the subdivided ones and no rotation appears.
+    /// For pure translations the optimum is reached in one step (up to the damping): the
+    /// inserted barycentres are the subdivided ones and no rotation appears.
     #[test]
     fn translations_are_optimal_after_one_step() {
         let f = FeatureSet::uniform(&[
@@ -147,8 +217,8 @@ mod tests {
         let centres: Vec<_> = old.iter().map(|p| (p * s).coords).collect();
         let expected = crate::motion::subdivide_points(&centres, false).unwrap();
         for (p, e) in new.iter().zip(&expected) {
-            assert!(p.rotation.angle() < 1e-12);
-            assert!(((p * s).coords - e).norm() < 1e-12, "{} vs {}", (p * s).coords, e);
+            assert!(p.rotation.angle() < 1e-8, "angle {}", p.rotation.angle());
+            assert!(((p * s).coords - e).norm() < 1e-8, "{} vs {}", (p * s).coords, e);
         }
     }
 }
