@@ -381,16 +381,16 @@ mod tests {
     #[test]
     fn height_field_edges_inside_and_beyond() {
         let wave = preset("wave");
-        let corner = Vector2::new(2.999, -2.999);
-        let x = offset_along_normal(&wave, corner, 0.1);
-        let p = project(
-            &wave,
-            &x,
-            Vector2::new(2.5, -2.5),
-            DEFAULT_PROJECTION_TOLERANCE,
-        )
-        .unwrap();
-        assert!((p.uv - corner).norm() < 1e-10);
+        for (name, corner, seed) in [
+            ("wave", Vector2::new(2.999, -2.999), Vector2::new(2.5, -2.5)),
+            ("hypar", Vector2::new(-2.0, 2.0), Vector2::new(-1.7, 1.6)),
+            ("plane", Vector2::new(2.0, 1.0), Vector2::new(1.0, 0.0)),
+        ] {
+            let s = preset(name);
+            let x = offset_along_normal(&s, corner, 0.1);
+            let p = project(&s, &x, seed, DEFAULT_PROJECTION_TOLERANCE).unwrap();
+            assert!((p.uv - corner).norm() < 1e-10, "{name}: {:?}", p.uv);
+        }
         // The foot of a point beyond the edge lies outside the patch: reported, not returned.
         let beyond = offset_along_normal(&wave, Vector2::new(3.2, 0.5), 0.1);
         let e = project(

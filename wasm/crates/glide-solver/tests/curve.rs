@@ -466,6 +466,36 @@ fn two_points_on_every_preset() {
     }
 }
 
+/// A meridian over the ellipsoid's north pole: its lift continues v past pi/2 (rather than
+/// jumping by pi in u), and by the mirror symmetry y -> -y both methods keep it in the plane
+/// y = 0, crossing from x > 0 to x < 0 over the pole.
+#[test]
+fn a_meridian_over_the_ellipsoid_pole_stays_in_its_plane() {
+    let s = Preset::new("ellipsoid", &Default::default()).unwrap();
+    for method in [TANGENTIAL, PARAMETER_DOMAIN] {
+        let v = json!({
+            "mode": "curve", "fixed": { "preset": "ellipsoid" }, "method": method, "steps": 4,
+            "points": [[0.0, 0.9], [0.0, 1.45], [3.141592653589793, 1.35], [3.141592653589793, 0.8]],
+        });
+        let r = glide_solver::solve(&parse_scene(&v.to_string()).unwrap()).unwrap();
+        assert!(r.stats.converged, "{method}");
+        let last = &r.levels[4].points;
+        assert!(
+            last.iter().all(|p| p.y.abs() < 1e-9),
+            "{method}: left the plane y = 0"
+        );
+        assert!(
+            last.windows(2).all(|w| w[1].x < w[0].x),
+            "{method}: x must decrease along the curve"
+        );
+        let top = last.iter().map(|p| p.z).fold(f64::MIN, f64::max);
+        assert!(
+            top > 0.99 * s.point(Vector2::new(0.0, 1.5707)).z,
+            "{method}: top {top}"
+        );
+    }
+}
+
 /// A fair curve that bulges past the edge of the wave patch is refused, not clamped.
 #[test]
 fn a_curve_running_off_its_patch_is_a_numeric_error() {

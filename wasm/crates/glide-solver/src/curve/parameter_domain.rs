@@ -69,8 +69,8 @@ fn embed(uv: &[Vector2<f64>]) -> Vec<Vector3<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surface::{Moebius, Surface, Torus, Wave};
-    use std::f64::consts::TAU;
+    use crate::surface::{Ellipsoid, Moebius, Surface, Torus, Wave};
+    use std::f64::consts::{PI, TAU};
 
     /// The open scheme on the lifted polygon, for comparison with the closed variants.
     fn open_insert(lifted: &[Vector2<f64>]) -> Vec<Vector2<f64>> {
@@ -136,6 +136,35 @@ mod tests {
                 "{i}: {:?} vs {want:?}",
                 got[i]
             );
+        }
+    }
+
+    /// A loop over the ellipsoid's north pole and back round the side closes by the pole
+    /// reflection `(u, v) -> (u + pi, pi - v)`, a glide reflection like the Moebius seam's.
+    #[test]
+    fn a_loop_over_an_ellipsoid_pole_subdivides_like_its_infinite_unrolling() {
+        let e = Ellipsoid::default();
+        let d = e.domain();
+        let canonical = [
+            (0.0, 1.0),
+            (0.0, 1.4),
+            (PI, 1.3),
+            (PI, 0.9),
+            (PI + 1.0, 0.8),
+            (PI + 2.0, 0.8),
+            (TAU - 0.6, 0.9),
+        ]
+        .map(|(u, v)| Vector2::new(u, v));
+        let got = insert(&d, &canonical, true).unwrap();
+        let lifted = lift::lift(&d, &canonical);
+        let reflect =
+            |p: Vector2<f64>, k: usize| (0..k).fold(p, |p, _| Vector2::new(p.x + PI, PI - p.y));
+        let n = canonical.len();
+        let unrolled: Vec<_> = (0..7 * n).map(|i| reflect(lifted[i % n], i / n)).collect();
+        let reference = open_insert(&unrolled);
+        for i in 0..n {
+            let want = e.point(reference[3 * n + i]);
+            assert!((e.point(got[i]) - want).norm() < 1e-9, "{i}: {:?}", got[i]);
         }
     }
 
