@@ -92,28 +92,30 @@ fn moving_the_key_poses_rigidly_moves_the_motion_alike() {
     }
 }
 
-/// Prop. 8: the motion depends only on the mass, barycentre and inertia of the features.
+/// Prop. 8: the motion depends only on the mass, barycentre and inertia of the features: the
+/// 24 gripper vertices and their six inertia points give the same motion.
 #[test]
 fn feature_sets_with_equal_inertia_give_the_same_motion() {
     for name in ["gripper-open", "gripper-closed"] {
         let s = scene(name);
-        let a = solved(&s);
-        let mut six = example(name).unwrap();
-        six["feature_points"] = Value::from("inertia");
-        let b = solved(&scene_from_value(&six).unwrap());
-        let la = a.levels.last().unwrap();
-        let lb = b.levels.last().unwrap();
-        for (pa, pb) in la.poses.iter().zip(&lb.poses) {
+        let all = FeatureSet::uniform(s.features.as_deref().unwrap());
+        let six = all.inertia_points();
+        assert_eq!((all.len(), six.len()), (24, 6));
+        let (mut a, mut b) = (s.poses.clone(), s.poses.clone());
+        for step in 1..=s.steps {
+            a = subdivide_motion(&a, &all, s.closed, s.max_iterations, s.tolerance, step).unwrap().poses;
+            b = subdivide_motion(&b, &six, s.closed, s.max_iterations, s.tolerance, step).unwrap().poses;
+        }
+        for (pa, pb) in a.iter().zip(&b) {
             assert!(same_pose(pa, pb) < 1e-9, "{name}: {}", same_pose(pa, pb));
         }
-        // Equal energies too (the six points carry the total mass).
-        assert!((a.stats.energy - b.stats.energy).abs() < 1e-9 * a.stats.energy.max(1.0));
-        // A different but inertia-equivalent set: the 24 points mirrored through the barycentre
-        // along a principal axis is not generally equivalent, but the inertia points of the
-        // inertia points are.
-        let f = FeatureSet::uniform(s.features.as_deref().unwrap());
-        let twice = f.inertia_points().inertia_points();
-        assert!((twice.central_moment() - f.central_moment()).norm() < 1e-10);
+        let (ea, eb) = (glide_solver::motion::motion_energy(&all, &a, s.closed), glide_solver::motion::motion_energy(&six, &b, s.closed));
+        assert!((ea - eb).abs() < 1e-9 * ea, "{name}: energies {ea} vs {eb}");
+        // The solver's own choice (it reduces to inertia points) agrees as well.
+        let r = solved(&s);
+        for (pa, pr) in a.iter().zip(&r.levels.last().unwrap().poses) {
+            assert!(same_pose(pa, pr) < 1e-9);
+        }
     }
 }
 

@@ -41,11 +41,13 @@ pub fn motion_energy(features: &FeatureSet, poses: &[Pose], closed: bool) -> f64
         .sum()
 }
 
-/// The feature points a scene's motion is measured on.
+/// The feature points a scene's motion is computed with. The motion depends only on the
+/// features' mass, barycentre and inertia (Prop. 8), so more than six are replaced by their six
+/// inertia points: the same motion, at less cost per pose.
 pub fn scene_features(given: &FeatureSet, choice: FeatureChoice) -> FeatureSet {
     match choice {
-        FeatureChoice::Given => given.clone(),
-        FeatureChoice::Inertia => given.inertia_points(),
+        FeatureChoice::Given if given.len() <= 6 => given.clone(),
+        FeatureChoice::Given | FeatureChoice::Inertia => given.inertia_points(),
     }
 }
 
