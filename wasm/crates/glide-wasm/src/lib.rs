@@ -8,12 +8,34 @@ use glide_solver::surface::{tessellate as tessellate_surface, Mesh as SolverMesh
 use glide_solver::{solve_with_clock, Clock};
 use nalgebra::Vector2;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
-struct DateClock;
+/// `performance.now()` of the global scope (window or worker: sub-millisecond), else `Date.now()`.
+struct JsClock {
+    now: Option<(js_sys::Function, JsValue)>,
+}
 
-impl Clock for DateClock {
+impl JsClock {
+    fn new() -> Self {
+        let perf = js_sys::Reflect::get(&js_sys::global(), &JsValue::from_str("performance"))
+            .ok()
+            .filter(|p| p.is_object());
+        let now = perf.and_then(|p| {
+            js_sys::Reflect::get(&p, &JsValue::from_str("now"))
+                .ok()
+                .and_then(|f| f.dyn_into::<js_sys::Function>().ok())
+                .map(|f| (f, p))
+        });
+        JsClock { now }
+    }
+}
+
+impl Clock for JsClock {
     fn now_ms(&self) -> f64 {
-        js_sys::Date::now()
+        match &self.now {
+            Some((f, this)) => f.call0(this).ok().and_then(|v| v.as_f64()).unwrap_or_else(js_sys::Date::now),
+            None => js_sys::Date::now(),
+        }
     }
 }
 
@@ -26,7 +48,7 @@ fn to_js(e: impl std::fmt::Display) -> JsError {
 #[wasm_bindgen]
 pub fn solve(scene_json: &str) -> Result<String, JsError> {
     let scene = parse_scene(scene_json).map_err(to_js)?;
-    let result = solve_with_clock(&scene, &DateClock).map_err(to_js)?;
+    let result = solve_with_clock(&scene, &JsClock::new()).map_err(to_js)?;
     Ok(result.to_json())
 }
 
