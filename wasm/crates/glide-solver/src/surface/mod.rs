@@ -19,7 +19,7 @@ pub use ellipsoid::Ellipsoid;
 pub use hypar::Hypar;
 pub use moebius::Moebius;
 pub use plane::Plane;
-pub use preset::{Preset, PresetError};
+pub use preset::{Preset, PresetError, PRESET_NAMES};
 pub use tessellation::{tessellate, Mesh};
 pub use torus::Torus;
 pub use wave::Wave;
