@@ -241,7 +241,39 @@ fn fairness_against_the_parameter_domain_interpolation() {
         let e_spline = motion_energy(&features, &baseline, s.closed);
         println!("{name}: fairness energy glide {e_glide:.6e}, parameter-domain splines {e_spline:.6e}, ratio {:.3}", e_glide / e_spline);
         assert!((e_glide - r.stats.energy).abs() < 1e-12 * e_glide.max(1.0));
-        assert!(e_glide.is_finite() && e_spline.is_finite());
+        // Clearly fairer where the key poses are far apart; about equal on the mild ruled surface.
+        let bound = if name == "cutter-hypar" { 1.0 } else { 0.95 };
+        assert!(e_glide < bound * e_spline, "{name}: {e_glide} vs {e_spline}");
+    }
+}
+
+/// Regression: with the constrained optimisation from the first step, the wave example's first
+/// level fell into a 2-cycle (the Newton step lacked the curvature of the contact-restoring
+/// translation) and spent all 50 steps; now it converges in a few.
+#[test]
+fn constrained_phase_converges_from_the_first_step_on_far_apart_wave_poses() {
+    let (s, r) = solved("cutter-wave");
+    assert_eq!(s.options.constrained_from_step, 1);
+    for (l, level) in r.levels.iter().enumerate().skip(1) {
+        assert!(level.converged, "level {l}");
+        assert!(level.iterations[1] > 0 && level.iterations[1] <= 10, "level {l}: {:?}", level.iterations);
+    }
+    assert!(r.stats.notes.is_empty(), "{:?}", r.stats.notes);
+}
+
+/// The paper's schedule (rotation phase only in steps 1-2) stays available and exact.
+#[test]
+fn the_papers_schedule_converges_with_exact_contact() {
+    for name in EXAMPLES {
+        let mut v = example(name).unwrap();
+        v["constrained_from_step"] = Value::from(3);
+        let s = scene_from_value(&v).unwrap();
+        let r = solve(&s).unwrap();
+        assert!(r.stats.converged, "{name}");
+        assert_eq!(r.levels[1].iterations[1], 0);
+        assert_eq!(r.levels[2].iterations[1], 0);
+        assert!(r.levels[3].iterations[1] > 0);
+        assert!(r.stats.max_contact_gap.unwrap() < 1e-9 && r.stats.max_normal_angle.unwrap() < 1e-8);
     }
 }
 

@@ -9,12 +9,14 @@ mod constraint;
 mod contact;
 mod features;
 mod insertion;
+mod relative_curvature;
 
 pub use common_normal::{restore_contact, Contact, ContactLost, COMMON_NORMAL_TOLERANCE, MAX_COMMON_NORMAL_ITERATIONS};
 pub use constraint::{gliding_basis, rotation_basis};
 pub use contact::{contact_error, contact_pose, ContactError};
 pub use features::{surface_features, SURFACE_SAMPLES};
 pub use insertion::{insert_contact_poses, Inserted};
+pub use relative_curvature::gap_hessian;
 
 use crate::curve::CurveOptions;
 use crate::error::{NumericError, SolveError};
@@ -23,7 +25,7 @@ use crate::motion::{
     apply_twists, backtrack, motion_energy, optimisation_step, refined_energy, scene_features, solve_twists, FeatureSet,
     Homologous, Step,
 };
-use crate::scene::{ContactParams, CurveMethod, Level, Scene, SolveResult, Stats};
+use crate::scene::{ContactParams, CurveMethod, Level, Scene, SolveResult, Stats, PAPER_CONSTRAINED_FROM_STEP};
 use crate::surface::{Preset, Surface};
 use crate::variational::interleave;
 use crate::Budget;
@@ -113,8 +115,22 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         converged2 = opts.max_iterations == 0;
         while j2 < opts.max_iterations && failures.is_empty() {
             let axes = lines(&new_contacts)?;
-            let twists = solve_twists::<5>(&body, old, &new, opts.closed, Step::Newton, |i| gliding_basis(&axes[i]))
-                .map_err(|_| singular("twists under the gliding constraint"))?;
+            // The contact-restoring translation -gap n is of second order in the step: its
+            // curvature completes the Newton step (None where the contact is not isolated).
+            let gaps: Vec<_> = (0..new.len())
+                .map(|i| gap_hessian(fixed, moving, &new[i], &new_contacts[i], &body.origin).map(|h| (axes[i].dir, h)))
+                .collect();
+            let restore_term = |i: usize, g: &nalgebra::Vector3<f64>| gaps[i].map(|(n, h)| -g.dot(&n) * h);
+            let twists = solve_twists::<5>(
+                &body,
+                old,
+                &new,
+                opts.closed,
+                Step::Newton,
+                |i| gliding_basis(&axes[i]),
+                Some(&restore_term),
+            )
+            .map_err(|_| singular("twists under the gliding constraint"))?;
             let (base, base_contacts) = (new.clone(), new_contacts.clone());
             let e0 = refined_energy(&body, old, &base, opts.closed);
             let mut lost = None;
@@ -230,7 +246,13 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
             tolerance: scene.tolerance,
             constrained: step >= scene.options.constrained_from_step,
         };
-        let out = subdivide_glide(fixed, moving, &current, &features, &opts, step)?;
+        let mut out = subdivide_glide(fixed, moving, &current, &features, &opts, step)?;
+        if opts.constrained && !out.converged && step < PAPER_CONSTRAINED_FROM_STEP {
+            // Before the paper's schedule would constrain, fall back to its rotation phase alone.
+            let why = out.failures.first().cloned().unwrap_or_else(|| "it did not converge".into());
+            out = subdivide_glide(fixed, moving, &current, &features, &GlideOptions { constrained: false, ..opts }, step)?;
+            stats.notes.push(format!("subdivision step {step}: constrained optimisation dropped ({why}); rotation phase only"));
+        }
         if !out.converged {
             stats.converged = false;
             if out.failures.is_empty() {

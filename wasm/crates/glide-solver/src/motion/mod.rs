@@ -10,7 +10,7 @@ mod optimization;
 pub use features::FeatureSet;
 pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses, subdivide_points};
-pub use optimization::{apply_twists, backtrack, optimisation_step, refined_energy, solve_twists, Step, TwistVector};
+pub use optimization::{apply_twists, backtrack, optimisation_step, refined_energy, solve_twists, ExtraCurvature, Step, TwistVector};
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;

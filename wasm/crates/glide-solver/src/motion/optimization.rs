@@ -53,6 +53,12 @@ fn curvature(q: &Vector3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
     h
 }
 
+/// A further curvature term of a retraction: for inserted pose `i` and the pull `g` of a
+/// feature point (see `Sequences::newton_equations`), the Hessian in `(c, cbar)` of `g . d(xi)`
+/// for the part `d` of the displacement beyond the helical motion (glide: the translation that
+/// restores contact).
+pub type ExtraCurvature<'a> = &'a dyn Fn(usize, &Vector3<f64>) -> Option<SMatrix<f64, 6, 6>>;
+
 /// The twists `basis(i) x_i` of the inserted poses `new` (between the fixed `old` poses) that
 /// minimise F_2 to second order (`Step::Newton`) or its linearisation (`Step::GaussNewton`).
 pub fn solve_twists<const D: usize>(
@@ -62,6 +68,7 @@ pub fn solve_twists<const D: usize>(
     closed: bool,
     step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
+    extra: Option<ExtraCurvature>,
 ) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
     let k = body.k();
     let old_pts = body.points(old);
@@ -72,7 +79,11 @@ pub fn solve_twists<const D: usize>(
     let newton = match step {
         Step::Newton => {
             let mut sys = seq.newton_equations::<D>(jac, |i, j, g| {
-                Some(bases[i].transpose() * curvature(&new_pts[i * k + j], g) * bases[i])
+                let mut h = curvature(&new_pts[i * k + j], g);
+                if let Some(more) = extra.and_then(|e| e(i, g)) {
+                    h += more;
+                }
+                Some(bases[i].transpose() * h * bases[i])
             });
             sys.damp(DAMPING);
             sys.solve().ok()
@@ -136,7 +147,7 @@ pub fn optimisation_step<const D: usize>(
     step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
 ) -> Result<bool, NotPositiveDefinite> {
-    let twists = solve_twists(body, old, new, closed, step, basis)?;
+    let twists = solve_twists(body, old, new, closed, step, basis, None)?;
     let base = new.to_vec();
     let e0 = refined_energy(body, old, &base, closed);
     let accepted = backtrack(e0, |scale| {

@@ -78,14 +78,22 @@ pub struct Options {
     pub curve_method: CurveMethod,
     pub feature_points: FeatureChoice,
     /// Glide: the first subdivision step (1-based) that runs the constrained optimisation;
-    /// earlier steps run only the rotation optimisation (the paper's remark under Table 2).
+    /// earlier steps run only the rotation optimisation. The paper's schedule for key poses far
+    /// apart is 3 (its remark under Table 2).
     pub constrained_from_step: usize,
     /// Wall-clock budget of one solve; past it the best result so far is returned.
     pub time_budget_ms: f64,
 }
 
-/// Default of [`Options::constrained_from_step`]: the paper's schedule for far-apart poses.
-pub const DEFAULT_CONSTRAINED_FROM_STEP: usize = 3;
+/// Default of [`Options::constrained_from_step`]: the constrained optimisation at every step.
+/// With the exact Newton step (helical and contact-restoring curvature) it converges in a few
+/// steps even for far-apart key poses and gives fairer motions than the paper's schedule; where
+/// it fails before [`PAPER_CONSTRAINED_FROM_STEP`], that step falls back to the paper's
+/// (rotation phase only).
+pub const DEFAULT_CONSTRAINED_FROM_STEP: usize = 1;
+
+/// The paper's schedule: the constrained optimisation from the third step on.
+pub const PAPER_CONSTRAINED_FROM_STEP: usize = 3;
 
 impl Default for Options {
     fn default() -> Self {
