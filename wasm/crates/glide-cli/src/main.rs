@@ -7,7 +7,7 @@ use clap::{Parser, Subcommand};
 use glide_solver::examples::{example, EXAMPLE_NAMES};
 use glide_solver::scene::parse_scene;
 use glide_solver::{solve, SolveError};
-use std::io::Read;
+use std::io::{Read, Write};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -28,6 +28,11 @@ enum Command {
         /// Write the result to this file instead of standard output.
         #[arg(short, long)]
         output: Option<String>,
+        /// Wall-clock budget of the solve in milliseconds (overrides the scene's
+        /// `time_budget_ms`); past it the levels finished so far are returned, with
+        /// `stats.budget_exceeded` set and a note.
+        #[arg(long, value_name = "MS", value_parser = parse_budget)]
+        time_budget_ms: Option<f64>,
     },
     /// Validate SCENE without solving it; print `ok` or the error.
     Validate { scene: String },
@@ -45,27 +50,53 @@ fn read_input(path: &str) -> Result<String, String> {
     }
 }
 
+/// `--time-budget-ms`: a finite number of milliseconds > 0.
+fn parse_budget(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
+        _ => Err(format!("must be a finite number of milliseconds > 0, got `{s}`")),
+    }
+}
+
+/// A line on standard error; a closed standard error is ignored.
+fn note(msg: &str) {
+    let _ = writeln!(std::io::stderr(), "glide: {msg}");
+}
+
 fn fail(code: u8, msg: &str) -> ExitCode {
-    eprintln!("glide: {msg}");
+    note(msg);
     ExitCode::from(code)
 }
 
-fn run_solve(path: &str, pretty: bool, output: Option<&str>) -> ExitCode {
+/// Prints `text` and a newline on standard output: exit 0, or 1 if it cannot be written (a
+/// closed pipe, say, which is not worth a panic).
+fn print(text: &str) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|()| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => fail(1, &format!("cannot write standard output: {e}")),
+    }
+}
+
+fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Option<f64>) -> ExitCode {
     let text = match read_input(path) {
         Ok(t) => t,
         Err(e) => return fail(1, &e),
     };
-    let scene = match parse_scene(&text) {
+    let mut scene = match parse_scene(&text) {
         Ok(s) => s,
         Err(e) => return fail(2, &format!("invalid scene: {e}")),
     };
+    if let Some(t) = time_budget_ms {
+        scene.options.time_budget_ms = t;
+    }
     let result = match solve(&scene) {
         Ok(r) => r,
         Err(SolveError::Input(e)) => return fail(2, &format!("invalid scene: {e}")),
         Err(e @ SolveError::Numeric(_)) => return fail(3, &e.to_string()),
     };
-    for note in &result.stats.notes {
-        eprintln!("glide: note: {note}");
+    for n in &result.stats.notes {
+        note(&format!("note: {n}"));
     }
     let json = if pretty {
         serde_json::to_string_pretty(&result).expect("results hold only finite numbers")
@@ -78,23 +109,19 @@ fn run_solve(path: &str, pretty: bool, output: Option<&str>) -> ExitCode {
                 return fail(1, &format!("cannot write {file}: {e}"));
             }
         }
-        None => println!("{json}"),
+        None => return print(&json),
     }
     ExitCode::SUCCESS
 }
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Solve { scene, pretty, output } => run_solve(&scene, pretty, output.as_deref()),
-        Command::Example { name: None } => {
-            println!("{}", EXAMPLE_NAMES.join("\n"));
-            ExitCode::SUCCESS
+        Command::Solve { scene, pretty, output, time_budget_ms } => {
+            run_solve(&scene, pretty, output.as_deref(), time_budget_ms)
         }
+        Command::Example { name: None } => print(&EXAMPLE_NAMES.join("\n")),
         Command::Example { name: Some(name) } => match example(&name) {
-            Some(scene) => {
-                println!("{}", serde_json::to_string_pretty(&scene).expect("examples are plain JSON"));
-                ExitCode::SUCCESS
-            }
+            Some(scene) => print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON")),
             None => fail(2, &format!("no example named `{name}` (try: {})", EXAMPLE_NAMES.join(", "))),
         },
         Command::Validate { scene } => match read_input(&scene).map(|t| parse_scene(&t)) {
@@ -102,10 +129,9 @@ fn main() -> ExitCode {
             Ok(Err(e)) => fail(2, &format!("invalid scene: {e}")),
             Ok(Ok(s)) => {
                 for w in &s.warnings {
-                    eprintln!("glide: note: {w}");
+                    note(&format!("note: {w}"));
                 }
-                println!("ok");
-                ExitCode::SUCCESS
+                print("ok")
             }
         },
     }

@@ -38,6 +38,34 @@ impl<'a> Budget<'a> {
     pub fn exceeded(&self) -> bool {
         self.elapsed_ms() > self.limit_ms
     }
+
+    /// The budget in milliseconds.
+    pub fn limit_ms(&self) -> f64 {
+        self.limit_ms
+    }
+
+    /// The note of a solve whose budget ran out before subdivision step `step` of `steps`.
+    pub fn note_before(&self, step: usize, steps: usize) -> String {
+        format!(
+            "the time budget of {} ms ran out before level {step}: levels {step} to {steps} were not computed",
+            self.limit_ms
+        )
+    }
+
+    /// The note of a solve whose budget ran out during subdivision step `step` of `steps`,
+    /// after `iterations` optimisation steps there (that level is kept, not fully optimised).
+    pub fn note_during(&self, step: usize, steps: usize, iterations: usize) -> String {
+        let rest = if step < steps {
+            format!("; levels {} to {steps} were not computed", step + 1)
+        } else {
+            String::new()
+        };
+        format!(
+            "the time budget of {} ms ran out during level {step}, after {iterations} optimisation steps there: \
+             its entries are not fully optimised{rest}",
+            self.limit_ms
+        )
+    }
 }
 
 /// Solves `scene`, timing it with the system clock.

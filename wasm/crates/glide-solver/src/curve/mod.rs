@@ -7,6 +7,8 @@ mod parameter_domain;
 pub mod polygon;
 mod tangential;
 
+pub use parameter_domain::insert as parameter_domain_insert;
+
 use crate::error::{NumericError, SolveError};
 use crate::scene::{CurveMethod, Level, Mode, Scene, SolveResult, Stats};
 use crate::surface::Surface;
@@ -47,14 +49,28 @@ pub fn subdivide_step<S: Surface + ?Sized>(
     opts: &CurveOptions,
     step: usize,
 ) -> Result<StepOutcome, NumericError> {
+    subdivide_step_within(surface, uv, closed, opts, step, None)
+}
+
+/// [`subdivide_step`], whose optimisation also stops (not converged, with the points so far)
+/// once `budget` is spent.
+pub fn subdivide_step_within<S: Surface + ?Sized>(
+    surface: &S,
+    uv: &[Vector2<f64>],
+    closed: bool,
+    opts: &CurveOptions,
+    step: usize,
+    budget: Option<&Budget>,
+) -> Result<StepOutcome, NumericError> {
     let outcome = match opts.method {
-        CurveMethod::Tangential => tangential::subdivide(
+        CurveMethod::Tangential => tangential::subdivide_within(
             surface,
             uv,
             closed,
             opts.max_iterations,
             opts.tolerance,
             step,
+            budget,
         )?,
         CurveMethod::ParameterDomain => {
             let inserted =
@@ -117,15 +133,17 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     for step in 1..=scene.steps {
         if budget.exceeded() {
             stats.budget_exceeded = true;
-            stats.notes.push(format!(
-                "the time budget of {} ms ran out: levels {step} to {} were not computed",
-                scene.options.time_budget_ms, scene.steps
-            ));
+            stats.notes.push(budget.note_before(step, scene.steps));
             break;
         }
         let uv = &levels[step - 1].uv;
-        let out = subdivide_step(surface, uv, closed, &opts, step)?;
-        if !out.converged {
+        let out = subdivide_step_within(surface, uv, closed, &opts, step, Some(budget))?;
+        // The optimisation stops short of M unconverged only when the budget ran out.
+        let cut = !out.converged && out.iterations < opts.max_iterations;
+        if cut {
+            stats.budget_exceeded = true;
+            stats.notes.push(budget.note_during(step, scene.steps, out.iterations));
+        } else if !out.converged {
             stats.notes.push(format!(
                 "level {step}: F_2 still changed by more than the tolerance {} after {} optimisation steps",
                 opts.tolerance, out.iterations
@@ -133,6 +151,9 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         }
         let refined = interleave(uv, &out.inserted);
         levels.push(level(refined, vec![out.iterations], out.converged));
+        if cut {
+            break;
+        }
     }
     stats.converged = levels.iter().all(|l| l.converged);
     stats.energy = levels.last().map_or(0.0, |l| l.energy);

@@ -7,6 +7,7 @@ use crate::error::NumericError;
 use crate::projection::{project, DEFAULT_PROJECTION_TOLERANCE};
 use crate::surface::{Jet, Surface};
 use crate::variational::Sequences;
+use crate::Budget;
 use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
 
 /// One subdivision step of Alg. 1 on the surface points with canonical parameters `uv`.
@@ -14,6 +15,7 @@ use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
 /// At most `max_iterations` minimisations of F_2 (each counted, as in the paper's Table 1); it
 /// stops, converged, at the first whose decrease of F_2 is at most `tolerance` (Alg. 1's `val`),
 /// keeping the points it started from.
+#[cfg(test)]
 pub fn subdivide<S: Surface + ?Sized>(
     surface: &S,
     uv: &[Vector2<f64>],
@@ -21,6 +23,19 @@ pub fn subdivide<S: Surface + ?Sized>(
     max_iterations: usize,
     tolerance: f64,
     step: usize,
+) -> Result<StepOutcome, NumericError> {
+    subdivide_within(surface, uv, closed, max_iterations, tolerance, step, None)
+}
+
+/// [`subdivide`], also stopping (not converged, with the points so far) once `budget` is spent.
+pub fn subdivide_within<S: Surface + ?Sized>(
+    surface: &S,
+    uv: &[Vector2<f64>],
+    closed: bool,
+    max_iterations: usize,
+    tolerance: f64,
+    step: usize,
+    budget: Option<&Budget>,
 ) -> Result<StepOutcome, NumericError> {
     let old: Vec<Vector3<f64>> = uv.iter().map(|&p| surface.point(p)).collect();
     // Initial points q_i: the parameter domain method's, a good guess wherever the
@@ -31,7 +46,7 @@ pub fn subdivide<S: Surface + ?Sized>(
     let mut q: Vec<Vector3<f64>> = jets.iter().map(|j| j.p).collect();
     let mut basis = Vec::with_capacity(q.len());
     let mut iterations = 0;
-    while iterations < max_iterations {
+    while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
         basis.clear();
         for (i, (jet, p)) in jets.iter().zip(&q_uv).enumerate() {
             let frame = jet.frame().ok_or_else(|| NumericError::Projection {

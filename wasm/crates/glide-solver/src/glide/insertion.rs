@@ -3,17 +3,25 @@
 //! there with opposite normals, turned about the common normal like their neighbours.
 
 use super::contact_pose;
-use crate::curve::{subdivide_step, CurveOptions};
+use crate::curve::{parameter_domain_insert, subdivide_step_within, CurveOptions};
 use crate::error::NumericError;
 use crate::kinematics::Pose;
 use crate::motion::half_rotation;
 use crate::scene::ContactParams;
-use crate::surface::Surface;
+use crate::surface::{Domain, ParamRange, Surface};
+use crate::Budget;
+use nalgebra::Vector2;
+
+/// How far inside an open parameter range (the ellipsoid's poles) a clamped contact point is put.
+pub const OPEN_EDGE_MARGIN: f64 = 1e-6;
 
 /// The inserted poses and their contacts.
 pub struct Inserted {
     pub poses: Vec<Pose>,
     pub contacts: Vec<ContactParams>,
+    /// Inserted poses whose contact point the curve scheme would have put outside a surface's
+    /// domain (a bounded patch's edge), with what was done instead.
+    pub notes: Vec<String>,
 }
 
 /// Inserts a contact pose between each pair of neighbours.
@@ -26,12 +34,33 @@ pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
     opts: &CurveOptions,
     step: usize,
 ) -> Result<Inserted, NumericError> {
+    insert_contact_poses_within(fixed, moving, poses, contacts, closed, opts, step, None)
+}
+
+/// [`insert_contact_poses`], the curve optimisations also stopping once `budget` is spent.
+///
+/// The new contact points are only the starting guesses of the pose optimisation, so where the
+/// surface-curve scheme fails on a surface (typically: the fair curve through the contact
+/// points runs off a bounded patch) the parameter domain method's points are used instead, and
+/// those outside the domain are put on its edge; each such pose gets a note.
+#[allow(clippy::too_many_arguments)]
+pub fn insert_contact_poses_within<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    poses: &[Pose],
+    contacts: &[ContactParams],
+    closed: bool,
+    opts: &CurveOptions,
+    step: usize,
+    budget: Option<&Budget>,
+) -> Result<Inserted, NumericError> {
     let a: Vec<_> = contacts.iter().map(|c| c.fixed_uv).collect();
     let b: Vec<_> = contacts.iter().map(|c| c.moving_uv).collect();
-    let a_new = subdivide_step(fixed, &a, closed, opts, step)?.inserted;
-    let b_new = subdivide_step(moving, &b, closed, opts, step)?.inserted;
+    let mut notes = Vec::new();
+    let a_new = contact_points(fixed, &a, closed, opts, step, budget, "fixed", &mut notes)?;
+    let b_new = contact_points(moving, &b, closed, opts, step, budget, "moving", &mut notes)?;
     let n = poses.len();
-    let mut out = Inserted { poses: Vec::with_capacity(a_new.len()), contacts: Vec::with_capacity(a_new.len()) };
+    let mut out = Inserted { poses: Vec::with_capacity(a_new.len()), contacts: Vec::with_capacity(a_new.len()), notes };
     for (i, (fa, mb)) in a_new.iter().zip(&b_new).enumerate() {
         let fail = |reason: String| NumericError::Pose { step, index: i, reason };
         let frame = fixed.jet(*fa).frame().ok_or_else(|| fail("the fixed surface has no normal at the new contact point".into()))?;
@@ -45,4 +74,65 @@ pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
         out.contacts.push(ContactParams { fixed_uv: *fa, moving_uv: *mb });
     }
     Ok(out)
+}
+
+/// The inserted contact points on one surface: Alg. 1's, or where that fails the parameter
+/// domain method's, clamped into the domain (with a note per clamped point).
+#[allow(clippy::too_many_arguments)]
+fn contact_points<S: Surface + ?Sized>(
+    surface: &S,
+    uv: &[Vector2<f64>],
+    closed: bool,
+    opts: &CurveOptions,
+    step: usize,
+    budget: Option<&Budget>,
+    which: &str,
+    notes: &mut Vec<String>,
+) -> Result<Vec<Vector2<f64>>, NumericError> {
+    let why = match subdivide_step_within(surface, uv, closed, opts, step, budget) {
+        Ok(out) => return Ok(out.inserted),
+        Err(e @ NumericError::Projection { .. }) => e,
+        Err(e) => return Err(e),
+    };
+    let domain = surface.domain();
+    let guess = parameter_domain_insert(&domain, uv, closed).map_err(|_| NumericError::NotPositiveDefinite {
+        step,
+        what: format!("parameter domain insertion on the {which} surface"),
+    })?;
+    let mut clamped = 0;
+    let points = guess
+        .into_iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let q = clamp_into(&domain, p);
+            if q != p {
+                clamped += 1;
+                notes.push(format!(
+                    "subdivision step {step}, inserted pose {i}: its contact point on the {which} surface would lie \
+                     outside the domain, at ({}, {}); put on the domain's edge at ({}, {})",
+                    p.x, p.y, q.x, q.y
+                ));
+            }
+            q
+        })
+        .collect();
+    if clamped == 0 {
+        notes.push(format!(
+            "subdivision step {step}: the contact points on the {which} surface were inserted in its parameter \
+             domain ({why})"
+        ));
+    }
+    Ok(points)
+}
+
+/// `uv` (canonical) moved into `domain`: bounded parameters clamped to their range, open ends
+/// (poles) kept [`OPEN_EDGE_MARGIN`] inside.
+fn clamp_into(domain: &Domain, uv: Vector2<f64>) -> Vector2<f64> {
+    let clamp = |r: ParamRange, x: f64| match r {
+        ParamRange::Bounded { min, max, open: false } => x.clamp(min, max),
+        ParamRange::Bounded { min, max, open: true } => x.clamp(min + OPEN_EDGE_MARGIN, max - OPEN_EDGE_MARGIN),
+        ParamRange::Periodic { .. } => x,
+    };
+    let c = domain.canonicalize(uv);
+    Vector2::new(clamp(domain.u, c.x), clamp(domain.v, c.y))
 }

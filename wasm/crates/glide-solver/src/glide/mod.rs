@@ -15,7 +15,7 @@ pub use common_normal::{restore_contact, Contact, ContactLost, COMMON_NORMAL_TOL
 pub use constraint::{gliding_basis, rotation_basis};
 pub use contact::{contact_error, contact_pose, ContactError};
 pub use features::{surface_features, SURFACE_SAMPLES};
-pub use insertion::{insert_contact_poses, Inserted};
+pub use insertion::{insert_contact_poses, insert_contact_poses_within, Inserted, OPEN_EDGE_MARGIN};
 pub use relative_curvature::gap_hessian;
 
 use crate::curve::CurveOptions;
@@ -45,6 +45,10 @@ pub struct GlideStep {
     pub converged: bool,
     /// Poses where contact could not be restored, with the reason.
     pub failures: Vec<String>,
+    /// Inserted poses whose contact point had to be put on a surface's domain edge.
+    pub notes: Vec<String>,
+    /// Whether the time budget ran out during the step (its poses are then not fully optimised).
+    pub budget_exceeded: bool,
 }
 
 /// Settings of one subdivision step.
@@ -72,9 +76,25 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     opts: &GlideOptions,
     step: usize,
 ) -> Result<GlideStep, NumericError> {
+    subdivide_glide_within(fixed, moving, motion, features, opts, step, None)
+}
+
+/// [`subdivide_glide`], whose optimisations also stop once `budget` is spent: the poses so far
+/// (each in exact contact) are returned, not converged, with `budget_exceeded` set.
+pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    motion: &Gliding,
+    features: &FeatureSet,
+    opts: &GlideOptions,
+    step: usize,
+    budget: Option<&Budget>,
+) -> Result<GlideStep, NumericError> {
+    let spent = || budget.is_some_and(Budget::exceeded);
     let curve = CurveOptions { max_iterations: opts.max_iterations, tolerance: opts.tolerance, method: CurveMethod::Tangential };
-    let Inserted { poses: mut new, contacts: mut new_contacts } =
-        insert_contact_poses(fixed, moving, &motion.poses, &motion.contacts, opts.closed, &curve, step)?;
+    let Inserted { poses: mut new, contacts: mut new_contacts, notes } =
+        insert_contact_poses_within(fixed, moving, &motion.poses, &motion.contacts, opts.closed, &curve, step, budget)?;
+    let mut cut = false;
     let body = Homologous::centred(features, &motion.poses);
     let old = &motion.poses;
     let singular = |what: &str| NumericError::NotPositiveDefinite { step, what: what.to_string() };
@@ -97,6 +117,10 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     let mut j1 = 0;
     let mut converged1 = opts.max_iterations == 0;
     while j1 < opts.max_iterations {
+        if spent() {
+            cut = true;
+            break;
+        }
         let before = new.clone();
         optimisation_step::<1>(&body, old, &mut new, opts.closed, Step::Newton, |i| rotation_basis(&axes[i]))
             .map_err(|_| singular("rotations about the common normals"))?;
@@ -113,7 +137,11 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     let mut failures = Vec::new();
     if opts.constrained {
         converged2 = opts.max_iterations == 0;
-        while j2 < opts.max_iterations && failures.is_empty() {
+        while j2 < opts.max_iterations && failures.is_empty() && !cut {
+            if spent() {
+                cut = true;
+                break;
+            }
             let axes = lines(&new_contacts)?;
             // The contact-restoring translation -gap n is of second order in the step: its
             // curvature completes the Newton step (None where the contact is not isolated).
@@ -151,11 +179,19 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 }
                 Ok(())
             };
-            let accepted = backtrack(e0, |scale| match trial(scale, &mut new, &mut new_contacts) {
+            let mut out_of_time = false;
+            let accepted = backtrack(e0, |scale| {
+                // A trial restores contact at every pose: stop between trials once out of time.
+                if spent() {
+                    out_of_time = true;
+                    return None;
+                }
+                match trial(scale, &mut new, &mut new_contacts) {
                 Ok(()) => Some(refined_energy(&body, old, &new, opts.closed)),
                 Err(e) => {
                     lost = Some(e);
                     None
+                }
                 }
             });
             j2 += 1;
@@ -170,6 +206,10 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 None => {
                     new.copy_from_slice(&base);
                     new_contacts.copy_from_slice(&base_contacts);
+                    if out_of_time {
+                        cut = true;
+                        break;
+                    }
                     match lost {
                         // Every trial lost contact somewhere: say where, keep the poses in contact.
                         Some((i, e)) => failures.push(format!("subdivision step {step}, inserted pose {i}: contact not restored: {e}")),
@@ -184,8 +224,10 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     Ok(GlideStep {
         motion: Gliding { poses: interleave(&motion.poses, &new), contacts: interleave(&motion.contacts, &new_contacts) },
         iterations: [j1, j2],
-        converged: converged1 && converged2 && failures.is_empty(),
+        converged: converged1 && converged2 && failures.is_empty() && !cut,
         failures,
+        notes,
+        budget_exceeded: cut,
     })
 }
 
@@ -237,7 +279,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     for step in 1..=scene.steps {
         if budget.exceeded() {
             stats.budget_exceeded = true;
-            stats.notes.push(format!("time budget spent: stopped before subdivision step {step}"));
+            stats.notes.push(budget.note_before(step, scene.steps));
             break;
         }
         let opts = GlideOptions {
@@ -246,14 +288,20 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
             tolerance: scene.tolerance,
             constrained: step >= scene.options.constrained_from_step,
         };
-        let mut out = subdivide_glide(fixed, moving, &current, &features, &opts, step)?;
-        if opts.constrained && !out.converged && step < PAPER_CONSTRAINED_FROM_STEP {
+        let mut out = subdivide_glide_within(fixed, moving, &current, &features, &opts, step, Some(budget))?;
+        if opts.constrained && !out.converged && !out.budget_exceeded && step < PAPER_CONSTRAINED_FROM_STEP {
             // Before the paper's schedule would constrain, fall back to its rotation phase alone.
             let why = out.failures.first().cloned().unwrap_or_else(|| "it did not converge".into());
-            out = subdivide_glide(fixed, moving, &current, &features, &GlideOptions { constrained: false, ..opts }, step)?;
+            let rotation_only = GlideOptions { constrained: false, ..opts };
+            out = subdivide_glide_within(fixed, moving, &current, &features, &rotation_only, step, Some(budget))?;
             stats.notes.push(format!("subdivision step {step}: constrained optimisation dropped ({why}); rotation phase only"));
         }
-        if !out.converged {
+        stats.notes.extend(out.notes);
+        if out.budget_exceeded {
+            stats.converged = false;
+            stats.budget_exceeded = true;
+            stats.notes.push(budget.note_during(step, scene.steps, out.iterations[0] + out.iterations[1]));
+        } else if !out.converged {
             stats.converged = false;
             if out.failures.is_empty() {
                 stats.notes.push(format!(
@@ -265,6 +313,9 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         stats.notes.extend(out.failures);
         current = out.motion;
         levels.push(level(current.clone(), out.iterations.to_vec(), out.converged));
+        if out.budget_exceeded {
+            break;
+        }
     }
     let (gap, angle) = contact_quality(fixed, moving, &current);
     stats.max_contact_gap = Some(gap);

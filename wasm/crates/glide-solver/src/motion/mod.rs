@@ -60,12 +60,26 @@ pub fn subdivide_motion(
     tolerance: f64,
     step: usize,
 ) -> Result<MotionStep, NumericError> {
+    subdivide_motion_within(poses, features, closed, max_iterations, tolerance, step, None)
+}
+
+/// [`subdivide_motion`], whose optimisation also stops (not converged, with the poses so far)
+/// once `budget` is spent.
+pub fn subdivide_motion_within(
+    poses: &[Pose],
+    features: &FeatureSet,
+    closed: bool,
+    max_iterations: usize,
+    tolerance: f64,
+    step: usize,
+    budget: Option<&Budget>,
+) -> Result<MotionStep, NumericError> {
     let singular = |what: &str| NumericError::NotPositiveDefinite { step, what: what.to_string() };
     let mut new = insert_poses(poses, features, closed).map_err(|_| singular("barycentre subdivision"))?;
     let body = Homologous::centred(features, poses);
     let mut iterations = 0;
     let mut converged = false;
-    while iterations < max_iterations {
+    while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
         let before = new.clone();
         optimisation_step::<6>(&body, poses, &mut new, closed, Step::Newton, |_| SMatrix::<f64, 6, 6>::identity())
             .map_err(|_| singular("velocity fields of the inserted poses"))?;
@@ -102,12 +116,19 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     for step in 1..=scene.steps {
         if budget.exceeded() {
             stats.budget_exceeded = true;
-            stats.notes.push(format!("time budget spent: stopped before subdivision step {step}"));
+            stats.notes.push(budget.note_before(step, scene.steps));
             break;
         }
         let prev = &levels.last().expect("level 0 exists").poses;
-        let out = subdivide_motion(prev, &features, closed, scene.max_iterations, scene.tolerance, step)?;
-        if !out.converged {
+        let out =
+            subdivide_motion_within(prev, &features, closed, scene.max_iterations, scene.tolerance, step, Some(budget))?;
+        // The optimisation stops short of M unconverged only when the budget ran out.
+        let cut = !out.converged && out.iterations < scene.max_iterations;
+        if cut {
+            stats.converged = false;
+            stats.budget_exceeded = true;
+            stats.notes.push(budget.note_during(step, scene.steps, out.iterations));
+        } else if !out.converged {
             stats.converged = false;
             stats.notes.push(format!(
                 "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
@@ -115,6 +136,9 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
             ));
         }
         levels.push(level(out.poses, vec![out.iterations], out.converged));
+        if cut {
+            break;
+        }
     }
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
     Ok(SolveResult { mode: scene.mode, closed, levels, stats })
