@@ -423,9 +423,14 @@ fn a_spent_time_budget_stops_refinement_with_a_note() {
     v["time_budget_ms"] = json!(1500.0);
     let scene = parse_scene(&v.to_string()).unwrap();
     let r = solve_with_clock(&scene, &Ticking(Cell::new(0.0))).unwrap();
-    // Readings: the start (1 s), before step 1 (2 s: 1 s spent), before step 2 (3 s: 2 s spent).
+    // Readings: the start, before step 1 (1 s spent), before its first minimisation (2 s spent,
+    // over budget): level 1 keeps its initial points, unoptimised, and no later level is computed.
     assert_eq!(r.levels.len(), 2);
-    assert!(r.stats.budget_exceeded);
+    assert_eq!(
+        (r.levels[1].iterations.as_slice(), r.levels[1].converged),
+        (&[0][..], false)
+    );
+    assert!(r.stats.budget_exceeded && !r.stats.converged);
     assert!(
         r.stats.notes.iter().any(|n| n.contains("time budget")),
         "{:?}",

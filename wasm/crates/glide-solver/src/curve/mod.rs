@@ -63,7 +63,7 @@ pub fn subdivide_step_within<S: Surface + ?Sized>(
     budget: Option<&Budget>,
 ) -> Result<StepOutcome, NumericError> {
     let outcome = match opts.method {
-        CurveMethod::Tangential => tangential::subdivide_within(
+        CurveMethod::Tangential => tangential::subdivide(
             surface,
             uv,
             closed,
@@ -142,7 +142,9 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         let cut = !out.converged && out.iterations < opts.max_iterations;
         if cut {
             stats.budget_exceeded = true;
-            stats.notes.push(budget.note_during(step, scene.steps, out.iterations));
+            stats
+                .notes
+                .push(budget.note_during(step, scene.steps, out.iterations));
         } else if !out.converged {
             stats.notes.push(format!(
                 "level {step}: F_2 still changed by more than the tolerance {} after {} optimisation steps",

@@ -14,21 +14,9 @@ use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
 ///
 /// At most `max_iterations` minimisations of F_2 (each counted, as in the paper's Table 1); it
 /// stops, converged, at the first whose decrease of F_2 is at most `tolerance` (Alg. 1's `val`),
-/// keeping the points it started from.
-#[cfg(test)]
+/// keeping the points it started from. Once `budget` is spent it stops, not converged, with the
+/// points so far.
 pub fn subdivide<S: Surface + ?Sized>(
-    surface: &S,
-    uv: &[Vector2<f64>],
-    closed: bool,
-    max_iterations: usize,
-    tolerance: f64,
-    step: usize,
-) -> Result<StepOutcome, NumericError> {
-    subdivide_within(surface, uv, closed, max_iterations, tolerance, step, None)
-}
-
-/// [`subdivide`], also stopping (not converged, with the points so far) once `budget` is spent.
-pub fn subdivide_within<S: Surface + ?Sized>(
     surface: &S,
     uv: &[Vector2<f64>],
     closed: bool,
@@ -141,7 +129,7 @@ mod tests {
             Vector2::new(0.3, -0.2),
             Vector2::new(1.5, 0.9),
         ];
-        let out = subdivide(&Plane, &uv, false, 50, 1e-14, 1).unwrap();
+        let out = subdivide(&Plane, &uv, false, 50, 1e-14, 1, None).unwrap();
         assert_eq!((out.iterations, out.converged), (1, true));
         let old: Vec<_> = uv.iter().map(|&p| Plane.point(p)).collect();
         let want = polygon::insert(&old, false).unwrap();
@@ -158,7 +146,7 @@ mod tests {
             .iter()
             .map(|&u| Vector2::new(u, 0.0))
             .collect();
-        let out = subdivide(&s, &uv, true, 50, 1e-14, 1).unwrap();
+        let out = subdivide(&s, &uv, true, 50, 1e-14, 1, None).unwrap();
         assert!(out.converged && out.iterations > 1, "{out:?}");
         for (i, p) in out.inserted.iter().enumerate() {
             assert!(p.y.abs() < 1e-12, "{p:?}");
@@ -186,7 +174,7 @@ mod tests {
             Vector2::new(1.0, 0.5),
             Vector2::new(2.0, 0.0),
         ];
-        let out = subdivide(&s, &uv, false, 0, 1e-14, 1).unwrap();
+        let out = subdivide(&s, &uv, false, 0, 1e-14, 1, None).unwrap();
         assert_eq!(
             (out.iterations, out.converged, out.inserted.len()),
             (0, false, 2)
