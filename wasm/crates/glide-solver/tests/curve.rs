@@ -10,7 +10,7 @@ use glide_solver::{solve_json, solve_with_clock, Clock, SolveError};
 use nalgebra::{Matrix3x2, Vector2, Vector3};
 use serde_json::{json, Value};
 use std::cell::Cell;
-use std::f64::consts::TAU;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// One of the paper's Table 1 examples, with input points resembling its Fig. 2.
 struct Case {
@@ -254,10 +254,10 @@ fn closed_curves_wrap_without_repeating_their_first_point() {
                     "{} {method} {l}: closing {closing}",
                     case.name
                 );
-                for i in 0..n {
+                for (i, p) in a.iter().enumerate() {
                     let j = (i + n - (shift << l)) % n;
                     assert!(
-                        (a[i] - b[j]).norm() < tol,
+                        (p - b[j]).norm() < tol,
                         "{} {method} level {l} point {i}",
                         case.name
                     );
@@ -480,7 +480,7 @@ fn a_meridian_over_the_ellipsoid_pole_stays_in_its_plane() {
     for method in [TANGENTIAL, PARAMETER_DOMAIN] {
         let v = json!({
             "mode": "curve", "fixed": { "preset": "ellipsoid" }, "method": method, "steps": 4,
-            "points": [[0.0, 0.9], [0.0, 1.45], [3.141592653589793, 1.35], [3.141592653589793, 0.8]],
+            "points": [[0.0, 0.9], [0.0, 1.45], [PI, 1.35], [PI, 0.8]],
         });
         let r = glide_solver::solve(&parse_scene(&v.to_string()).unwrap()).unwrap();
         assert!(r.stats.converged, "{method}");
@@ -495,7 +495,7 @@ fn a_meridian_over_the_ellipsoid_pole_stays_in_its_plane() {
         );
         let top = last.iter().map(|p| p.z).fold(f64::MIN, f64::max);
         assert!(
-            top > 0.99 * s.point(Vector2::new(0.0, 1.5707)).z,
+            top > 0.99 * s.point(Vector2::new(0.0, FRAC_PI_2 - 1e-4)).z,
             "{method}: top {top}"
         );
     }
@@ -522,7 +522,8 @@ fn a_curve_running_off_its_patch_is_a_numeric_error() {
 fn bad_curve_scenes_name_the_field() {
     let base =
         || json!({ "mode": "curve", "fixed": { "preset": "wave" }, "points": [[0, 0], [1, 1]] });
-    let cases: Vec<(Box<dyn Fn(&mut Value)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut Value)>;
+    let cases: Vec<(Edit, &str)> = vec![
         (
             Box::new(|v| {
                 v.as_object_mut()
@@ -563,7 +564,7 @@ fn bad_curve_scenes_name_the_field() {
         (
             Box::new(|v| {
                 v["fixed"] = json!({ "preset": "ellipsoid" });
-                v["points"][1] = json!([0.0, 1.5707963267948966]);
+                v["points"][1] = json!([0.0, FRAC_PI_2]);
             }),
             "points[1]",
         ),
