@@ -8,6 +8,7 @@ mod common_normal;
 mod constraint;
 mod contact;
 mod features;
+mod gouging;
 mod insertion;
 mod relative_curvature;
 
@@ -15,6 +16,7 @@ pub use common_normal::{restore_contact, Contact, ContactLost, COMMON_NORMAL_TOL
 pub use constraint::{gliding_basis, rotation_basis};
 pub use contact::{contact_error, contact_pose, ContactError};
 pub use features::{surface_features, SURFACE_SAMPLES};
+pub use gouging::{gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES};
 pub use insertion::{insert_contact_poses, insert_contact_poses_within, Inserted, OPEN_EDGE_MARGIN};
 pub use relative_curvature::gap_hessian;
 
@@ -320,6 +322,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     let (gap, angle) = contact_quality(fixed, moving, &current);
     stats.max_contact_gap = Some(gap);
     stats.max_normal_angle = Some(angle);
+    stats.notes.extend(gouging_notes(fixed, moving, &current));
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
     Ok(SolveResult { mode: scene.mode, closed, levels, stats })
 }

@@ -11,5 +11,8 @@ pub const MAX_OUTPUT_ENTRIES: usize = 1 << 20;
 pub const MAX_ITERATIONS: usize = 10_000;
 /// Most feature points.
 pub const MAX_FEATURES: usize = 10_000;
+/// Largest magnitude of a coordinate, parameter, surface parameter or angle in a scene: keeps
+/// every derived quantity (energies over 2^20 entries, curvatures) far from overflow.
+pub const MAX_MAGNITUDE: f64 = 1e6;
 /// Default wall-clock budget of one solve, in milliseconds.
 pub const DEFAULT_TIME_BUDGET_MS: f64 = 10_000.0;

@@ -19,9 +19,82 @@ pub const UNIT_QUATERNION_TOLERANCE: f64 = 1e-6;
 
 /// Parses and validates a scene from JSON text.
 pub fn parse_scene(text: &str) -> R<Scene> {
-    let value: Value = serde_json::from_str(text)
-        .map_err(|e| InputError::new("(document)", format!("malformed JSON: {e}")))?;
+    let value: Value = serde_json::from_str(text).map_err(|e| json_error(text, "(document)", e))?;
     scene_from_value(&value)
+}
+
+/// A JSON syntax error; a number too large for a double (JSON has no NaN or infinity, so
+/// `1e999` is how a non-finite number arrives) is named by its field like any other.
+fn json_error(text: &str, root: &str, e: serde_json::Error) -> InputError {
+    if e.to_string().starts_with("number out of range") {
+        if let Some((path, literal)) = out_of_range_number(text) {
+            let path = if path.is_empty() { root.to_string() } else { path };
+            return InputError::new(path, format!("must be a finite number, got {literal} (beyond the range of a double)"));
+        }
+    }
+    InputError::new(root, format!("malformed JSON: {e}"))
+}
+
+/// The field path (as the validator writes it) and the literal of the first number in `text`
+/// that overflows a double. A scan of the text, which is valid JSON up to that number.
+fn out_of_range_number(text: &str) -> Option<(String, String)> {
+    enum Frame {
+        Object(Option<String>),
+        Array(usize),
+    }
+    let path = |stack: &[Frame]| {
+        let mut p = String::new();
+        for f in stack {
+            match f {
+                Frame::Object(Some(k)) if p.is_empty() => p.push_str(k),
+                Frame::Object(Some(k)) => p.push_str(&format!(".{k}")),
+                Frame::Object(None) => {}
+                Frame::Array(i) => p.push_str(&format!("[{i}]")),
+            }
+        }
+        p
+    };
+    let b = text.as_bytes();
+    let mut stack = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'{' => stack.push(Frame::Object(None)),
+            b'[' => stack.push(Frame::Array(0)),
+            b'}' | b']' => {
+                stack.pop();
+            }
+            b',' => match stack.last_mut() {
+                Some(Frame::Array(n)) => *n += 1,
+                Some(Frame::Object(k)) => *k = None,
+                None => {}
+            },
+            b'"' => {
+                let start = i;
+                i += 1;
+                while i < b.len() && b[i] != b'"' {
+                    i += if b[i] == b'\\' { 2 } else { 1 };
+                }
+                let literal = text.get(start..(i + 1).min(b.len()))?;
+                if let Some(Frame::Object(key @ None)) = stack.last_mut() {
+                    *key = Some(serde_json::from_str(literal).ok()?);
+                }
+            }
+            b'-' | b'0'..=b'9' => {
+                let start = i;
+                while i + 1 < b.len() && matches!(b[i + 1], b'0'..=b'9' | b'-' | b'+' | b'.' | b'e' | b'E') {
+                    i += 1;
+                }
+                let literal = text.get(start..i + 1)?;
+                if literal.parse::<f64>().is_ok_and(f64::is_infinite) {
+                    return Some((path(&stack), literal.to_string()));
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    None
 }
 
 fn describe(v: &Value) -> &'static str {
@@ -43,6 +116,15 @@ fn number(v: &Value, path: &str) -> R<f64> {
     }
 }
 
+/// A finite number at most [`MAX_MAGNITUDE`] in magnitude: a coordinate, parameter or angle.
+fn coordinate(v: &Value, path: &str) -> R<f64> {
+    let x = number(v, path)?;
+    if x.abs() > MAX_MAGNITUDE {
+        return Err(InputError::new(path, format!("must be at most {MAX_MAGNITUDE:e} in magnitude, got {x}")));
+    }
+    Ok(x)
+}
+
 fn array<'a>(v: &'a Value, path: &str) -> R<&'a Vec<Value>> {
     v.as_array()
         .ok_or_else(|| InputError::new(path, format!("must be an array, got {}", describe(v))))
@@ -60,7 +142,7 @@ fn vector<const N: usize>(v: &Value, path: &str) -> R<[f64; N]> {
     }
     let mut out = [0.0; N];
     for (i, x) in a.iter().enumerate() {
-        out[i] = number(x, &format!("{path}[{i}]"))?;
+        out[i] = coordinate(x, &format!("{path}[{i}]"))?;
     }
     Ok(out)
 }
@@ -83,8 +165,7 @@ fn required<'a>(m: &'a Map<String, Value>, key: &str, why: &str) -> R<&'a Value>
 /// Parses and validates one surface (`{"preset": ..., "params": {...}}`) given alone; errors
 /// name the field below `surface`.
 pub fn surface_from_json(text: &str) -> R<SurfaceSpec> {
-    let value: Value = serde_json::from_str(text)
-        .map_err(|e| InputError::new("surface", format!("malformed JSON: {e}")))?;
+    let value: Value = serde_json::from_str(text).map_err(|e| json_error(text, "surface", e))?;
     surface(&value, "surface")
 }
 
@@ -104,7 +185,7 @@ fn surface(v: &Value, path: &str) -> R<SurfaceSpec> {
     let mut params = BTreeMap::new();
     if let Some(p) = m.get("params") {
         for (k, x) in object(p, &format!("{path}.params"))? {
-            params.insert(k.clone(), number(x, &format!("{path}.params.{k}"))?);
+            params.insert(k.clone(), coordinate(x, &format!("{path}.params.{k}"))?);
         }
     }
     let surface = Preset::new(name, &params).map_err(|e| {
@@ -202,7 +283,7 @@ fn contact(v: &Value, path: &str, fixed: &SurfaceSpec, moving: &SurfaceSpec) -> 
     let get = |k: &str| m.get(k).ok_or_else(|| InputError::new(format!("{path}.{k}"), "missing field"));
     let fixed_uv = surface_uv(get("fixed_uv")?, &format!("{path}.fixed_uv"), fixed)?;
     let moving_uv = surface_uv(get("moving_uv")?, &format!("{path}.moving_uv"), moving)?;
-    let angle = number(get("angle")?, &format!("{path}.angle"))?;
+    let angle = coordinate(get("angle")?, &format!("{path}.angle"))?;
     for (uv, s, k) in [(fixed_uv, fixed, "fixed_uv"), (moving_uv, moving, "moving_uv")] {
         if s.surface.jet(uv).frame().is_none() {
             return Err(InputError::new(

@@ -1,0 +1,148 @@
+//! Local gouging: a moving surface that is less curved than the fixed one allows at a contact
+//! (a big cutter in a small concave region, a saddle of the cutter on a plane) touches it at
+//! the contact point but cuts into it right beside it. Contact and fairness are unaffected, so
+//! the motion is kept; each final pose where it happens is reported in the result's notes.
+//!
+//! Near the contact, in the fixed surface's tangent frame `(e1, e2)` with `n` towards the moving
+//! surface, the fixed surface is `z = x^T A x / 2` and the moving one `z = x^T C x / 2`, `A` and
+//! `C` their second fundamental forms with respect to `n`. The moving surface stays on its side
+//! to second order iff the relative curvature `C - A` is positive semidefinite.
+
+use super::Gliding;
+use crate::kinematics::Pose;
+use crate::scene::ContactParams;
+use crate::surface::{Jet, Surface};
+use nalgebra::{Matrix2, Matrix3x2, UnitQuaternion, Vector3};
+
+/// Relative tolerance of the gouging test: a negative relative curvature counts once it exceeds
+/// this times `1 + |A| + |C|` (osculating surfaces, e.g. a plane on a plane, do not gouge).
+pub const GOUGING_TOLERANCE: f64 = 1e-9;
+
+/// Most notes one solve gets about gouging; the rest are summed up in one more.
+pub const MAX_GOUGING_NOTES: usize = 16;
+
+/// The second fundamental form of `jet` (its derivatives turned by `rot`) with respect to `n`,
+/// in the orthonormal tangent frame `f`.
+fn second_form(jet: &Jet, rot: &UnitQuaternion<f64>, n: &Vector3<f64>, f: &Matrix3x2<f64>) -> Option<Matrix2<f64>> {
+    let t = Matrix3x2::from_columns(&[rot * jet.su, rot * jet.sv]);
+    let p = (t.transpose() * t).try_inverse()? * t.transpose() * f;
+    let (uu, uv, vv) = (n.dot(&(rot * jet.suu)), n.dot(&(rot * jet.suv)), n.dot(&(rot * jet.svv)));
+    Some(p.transpose() * Matrix2::new(uu, uv, uv, vv) * p)
+}
+
+/// The smallest eigenvalue of the relative curvature `C - A` at a contact, and the tolerance
+/// below which (below minus which) it means gouging; `None` where a surface has no normal.
+pub fn relative_curvature_min<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    pose: &Pose,
+    contact: &ContactParams,
+) -> Option<(f64, f64)> {
+    let pj = fixed.jet(contact.fixed_uv);
+    let frame = pj.frame()?;
+    moving.jet(contact.moving_uv).normal()?;
+    let f = Matrix3x2::from_columns(&[frame.e1, frame.e2]);
+    let a = second_form(&pj, &UnitQuaternion::identity(), &frame.n, &f)?;
+    let c = second_form(&moving.jet(contact.moving_uv), &pose.rotation, &frame.n, &f)?;
+    let m = c - a;
+    let (mean, half) = ((m[(0, 0)] + m[(1, 1)]) / 2.0, (m[(0, 0)] - m[(1, 1)]) / 2.0);
+    let off = (m[(0, 1)] + m[(1, 0)]) / 2.0;
+    let lowest = mean - half.hypot(off);
+    let tol = GOUGING_TOLERANCE * (1.0 + a.norm() + c.norm());
+    (lowest.is_finite() && tol.is_finite()).then_some((lowest, tol))
+}
+
+/// Whether the moving surface gouges the fixed one beside the contact of this pose.
+pub fn gouges<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    pose: &Pose,
+    contact: &ContactParams,
+) -> bool {
+    relative_curvature_min(fixed, moving, pose, contact).is_some_and(|(lowest, tol)| lowest < -tol)
+}
+
+/// Notes naming the final poses where the moving surface gouges the fixed one: one per run of
+/// consecutive poses, with the most negative relative normal curvature of the run.
+pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(fixed: &F, moving: &M, m: &Gliding) -> Vec<String> {
+    let n = m.poses.len();
+    let mut runs: Vec<(usize, usize, usize, f64)> = Vec::new();
+    for (i, (pose, c)) in m.poses.iter().zip(&m.contacts).enumerate() {
+        let Some((lowest, tol)) = relative_curvature_min(fixed, moving, pose, c) else { continue };
+        if lowest >= -tol {
+            continue;
+        }
+        match runs.last_mut() {
+            Some(run) if run.1 + 1 == i => {
+                run.1 = i;
+                if lowest < run.3 {
+                    (run.2, run.3) = (i, lowest);
+                }
+            }
+            _ => runs.push((i, i, i, lowest)),
+        }
+    }
+    let mut notes: Vec<String> = runs
+        .iter()
+        .take(MAX_GOUGING_NOTES)
+        .map(|&(first, last, worst, k)| {
+            let which = if first == last { format!("final pose {first}") } else { format!("final poses {first} to {last}") };
+            format!(
+                "{which} (of {n}): local gouging: the moving surface is less curved than the fixed surface allows \
+                 and cuts into it beside the contact point (relative normal curvature {k:.6} at pose {worst})"
+            )
+        })
+        .collect();
+    if runs.len() > MAX_GOUGING_NOTES {
+        let rest: usize = runs[MAX_GOUGING_NOTES..].iter().map(|r| r.1 - r.0 + 1).sum();
+        notes.push(format!("local gouging at {rest} more final poses in {} more runs", runs.len() - MAX_GOUGING_NOTES));
+    }
+    notes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::glide::contact_pose;
+    use crate::surface::{Ellipsoid, Plane, Torus};
+    use nalgebra::Vector2;
+    use std::f64::consts::{FRAC_PI_2, PI};
+
+    fn at<F: Surface, M: Surface>(fixed: &F, moving: &M, a: (f64, f64), b: (f64, f64)) -> (f64, f64, bool) {
+        let c = ContactParams { fixed_uv: Vector2::new(a.0, a.1), moving_uv: Vector2::new(b.0, b.1) };
+        let pose = contact_pose(fixed, moving, c.fixed_uv, c.moving_uv, 0.3).unwrap();
+        let (k, tol) = relative_curvature_min(fixed, moving, &pose, &c).unwrap();
+        (k, tol, gouges(fixed, moving, &pose, &c))
+    }
+
+    /// A sphere of radius r on a plane: relative curvature 1/r in every direction.
+    #[test]
+    fn a_sphere_on_a_plane_does_not_gouge() {
+        let (k, _, g) = at(&Plane, &Ellipsoid::sphere(0.5), (0.2, -0.1), (1.0, -0.3));
+        assert!((k - 2.0).abs() < 1e-12 && !g, "{k}");
+    }
+
+    /// A sphere of radius r on a sphere of radius R from outside: 1/r + 1/R; a plane on a plane
+    /// osculates (0) and does not count.
+    #[test]
+    fn osculating_and_convex_contacts_do_not_gouge() {
+        let (k, _, g) = at(&Ellipsoid::sphere(2.0), &Ellipsoid::sphere(0.5), (0.5, 0.2), (2.0, -0.4));
+        assert!((k - 2.5).abs() < 1e-12 && !g, "{k}");
+        let (k, _, g) = at(&Plane, &Plane, (0.5, 0.2), (-1.0, 0.4));
+        assert!(k.abs() < 1e-15 && !g, "{k}");
+    }
+
+    /// The cutter's flat bottom on the torus's concave inner equator: the hole's radius of
+    /// curvature (R - r = 0.6 across the axis) is fine, but along the equator the cutter's
+    /// bottom circle is flatter than the hole: gouging. Also its inner (saddle) side on a plane.
+    #[test]
+    fn a_cutter_in_a_concave_region_or_on_its_saddle_gouges() {
+        let (torus, cutter) = (Torus::preset_torus(), Torus::preset_cutter());
+        let (k, tol, g) = at(&torus, &cutter, (0.0, PI), (0.0, -FRAC_PI_2));
+        assert!(g && k < -tol, "{k}");
+        let (_, _, g) = at(&Plane, &cutter, (0.0, 0.0), (0.0, PI));
+        assert!(g, "the cutter's inner equator is a saddle");
+        let (_, _, g) = at(&Plane, &cutter, (0.0, 0.0), (0.0, -PI / 3.0));
+        assert!(!g, "its outer rim is convex");
+    }
+}
