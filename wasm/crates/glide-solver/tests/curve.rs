@@ -602,3 +602,30 @@ fn bad_curve_scenes_name_the_field() {
     let e = parse_scene("{\"mode\": \"curve\", ").unwrap_err();
     assert_eq!(e.path, "(document)");
 }
+
+/// Table 1's counts taken literally, with open polygons: 7 -> 97 on the Moebius strip and the
+/// ellipsoid, 20 -> 305 on the torus (4 steps), 12 -> 353 on the wave (5 steps).
+#[test]
+fn table1_counts_with_open_polygons() {
+    let cases: [(&str, usize, usize, usize); 4] =
+        [("moebius", 7, 4, 97), ("torus", 20, 4, 305), ("wave", 12, 5, 353), ("ellipsoid", 7, 4, 97)];
+    for (preset, n0, steps, expected) in cases {
+        let points: Vec<Value> = (0..n0)
+            .map(|i| {
+                let t = i as f64 / (n0 - 1) as f64;
+                match preset {
+                    "moebius" => serde_json::json!([0.2 + 5.8 * t, 0.5 * (3.0 * t).sin()]),
+                    "torus" => serde_json::json!([0.1 + 6.0 * t, 1.0 + 2.0 * (2.0 * t).sin()]),
+                    "wave" => serde_json::json!([-2.5 + 5.0 * t, 2.0 * (4.0 * t).sin()]),
+                    _ => serde_json::json!([0.3 + 4.0 * t, 0.8 * (5.0 * t).sin()]),
+                }
+            })
+            .collect();
+        let scene = serde_json::json!({
+            "mode": "curve", "steps": steps, "fixed": { "preset": preset }, "points": points,
+        });
+        let r = glide_solver::solve(&glide_solver::scene::scene_from_value(&scene).unwrap()).unwrap();
+        assert_eq!(r.levels[steps].points.len(), expected, "{preset}");
+        assert!(r.stats.converged, "{preset}: {:?}", r.stats.notes);
+    }
+}
