@@ -139,6 +139,47 @@ mod tests {
         );
     }
 
+    /// Every preset by name: analytic derivatives against finite differences, the normal's
+    /// orientation as the scene format states it, and periodicity of periodic parameters.
+    #[test]
+    fn every_preset_has_exact_derivatives_oriented_normals_and_periods() {
+        use crate::surface::testing::{check_derivatives, samples};
+        use crate::surface::ParamRange;
+        for name in PRESET_NAMES {
+            let s = Preset::new(name, &BTreeMap::new()).unwrap();
+            let d = s.domain();
+            let grid = samples(&d);
+            check_derivatives(&s, &grid);
+            for &uv in &grid {
+                let j = s.jet(uv);
+                let n = j.normal().unwrap_or_else(|| panic!("{name}: no normal at {uv:?}"));
+                let outward = match name {
+                    "plane" | "wave" | "hypar" => n.z > 0.0,
+                    "ellipsoid" | "sphere" => n.dot(&j.p) > 0.0,
+                    "cylinder" => n.dot(&Vector3::new(j.p.x, j.p.y, 0.0)) > 0.0,
+                    "torus" | "cutter" => {
+                        let Preset::Torus(t) = s else { unreachable!() };
+                        let core = Vector3::new(uv.x.cos(), uv.x.sin(), 0.0) * t.big_r;
+                        n.dot(&(j.p - core)) > 0.0
+                    }
+                    // Non-orientable: the normal flips across the seam (tested in moebius.rs).
+                    _ => true,
+                };
+                assert!(outward, "{name}: normal {n:?} at {uv:?} points the wrong way");
+                for (k, range) in [d.u, d.v].into_iter().enumerate() {
+                    if let ParamRange::Periodic { period } = range {
+                        let mut shifted = uv;
+                        shifted[k] += period;
+                        let q = s.point(shifted);
+                        // The Moebius strip closes up with the seam's flip of v.
+                        let expected = if name == "moebius" { s.point(Vector2::new(uv.x, -uv.y)) } else { j.p };
+                        assert!((q - expected).norm() < 1e-12, "{name}: not periodic in parameter {k}");
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn degenerate_parameters_are_refused() {
         assert!(matches!(
