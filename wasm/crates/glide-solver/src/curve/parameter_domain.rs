@@ -4,7 +4,7 @@
 use super::lift::{self, Deck};
 use super::polygon;
 use crate::linalg::NotPositiveDefinite;
-use crate::surface::Domain;
+use crate::surface::{Domain, POLE_MARGIN};
 use nalgebra::{Vector2, Vector3};
 
 /// Canonical parameters of the points one step inserts between neighbouring `uv` (entry `i`
@@ -36,9 +36,10 @@ pub fn insert(
         let new = polygon::insert(&embed(&lifted), false)?;
         new.iter().map(|q| q.xy()).collect()
     };
+    // Off the poles: a polygon over a pole can put a point on it, where there is no normal.
     Ok(inserted
         .into_iter()
-        .map(|p| domain.canonicalize(p))
+        .map(|p| domain.off_open_ends(domain.canonicalize(p), POLE_MARGIN))
         .collect())
 }
 

@@ -4,8 +4,8 @@
 
 use super::{parameter_domain, StepOutcome};
 use crate::error::NumericError;
-use crate::projection::{project, DEFAULT_PROJECTION_TOLERANCE};
-use crate::surface::{Jet, Surface};
+use crate::projection::{project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE};
+use crate::surface::{off_pole, Jet, Surface};
 use crate::variational::Sequences;
 use crate::Budget;
 use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
@@ -36,6 +36,14 @@ pub fn subdivide<S: Surface + ?Sized>(
     let mut iterations = 0;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
         basis.clear();
+        for i in 0..q_uv.len() {
+            if jets[i].frame().is_none() {
+                // A pole has no tangent plane in the parametrisation: step off it.
+                q_uv[i] = off_pole(surface, q_uv[i]);
+                jets[i] = surface.jet(q_uv[i]);
+                q[i] = jets[i].p;
+            }
+        }
         for (i, (jet, p)) in jets.iter().zip(&q_uv).enumerate() {
             let frame = jet.frame().ok_or_else(|| NumericError::Projection {
                 step,
@@ -72,17 +80,25 @@ pub fn subdivide<S: Surface + ?Sized>(
         for i in 0..q.len() {
             let d = basis[i] * x[i];
             let seed = q_uv[i] + parameter_step(&jets[i], &d);
-            let foot =
-                project(surface, &(q[i] + d), seed, DEFAULT_PROJECTION_TOLERANCE).map_err(|e| {
-                    NumericError::Projection {
+            let foot_uv = match project(surface, &(q[i] + d), seed, DEFAULT_PROJECTION_TOLERANCE) {
+                Ok(foot) => foot.uv,
+                // The foot is a pole (a fair curve through it): take the point next to it.
+                Err(ProjectionError::Singular { uv })
+                    if surface.jet(off_pole(surface, uv)).frame().is_some() =>
+                {
+                    off_pole(surface, uv)
+                }
+                Err(e) => {
+                    return Err(NumericError::Projection {
                         step,
                         index: i,
                         reason: e.to_string(),
-                    }
-                })?;
-            q_uv[i] = foot.uv;
-            q[i] = foot.point;
-            jets[i] = surface.jet(foot.uv);
+                    })
+                }
+            };
+            q_uv[i] = foot_uv;
+            jets[i] = surface.jet(foot_uv);
+            q[i] = jets[i].p;
         }
     }
     Ok(StepOutcome {

@@ -8,12 +8,9 @@ use crate::error::NumericError;
 use crate::kinematics::Pose;
 use crate::motion::half_rotation;
 use crate::scene::ContactParams;
-use crate::surface::{Domain, ParamRange, Surface};
+use crate::surface::{off_pole, Domain, ParamRange, Surface, POLE_MARGIN};
 use crate::Budget;
 use nalgebra::Vector2;
-
-/// How far inside an open parameter range (the ellipsoid's poles) a clamped contact point is put.
-pub const OPEN_EDGE_MARGIN: f64 = 1e-6;
 
 /// The inserted poses and their contacts.
 pub struct Inserted {
@@ -61,6 +58,9 @@ pub fn insert_contact_poses_within<F: Surface + ?Sized, M: Surface + ?Sized>(
     let b_new = contact_points(moving, &b, closed, opts, step, budget, "moving", &mut notes)?;
     let n = poses.len();
     let mut out = Inserted { poses: Vec::with_capacity(a_new.len()), contacts: Vec::with_capacity(a_new.len()), notes };
+    // A fair curve over a pole may put a contact point on it, where there is no normal.
+    let a_new: Vec<_> = a_new.into_iter().map(|p| off_pole(fixed, p)).collect();
+    let b_new: Vec<_> = b_new.into_iter().map(|p| off_pole(moving, p)).collect();
     for (i, (fa, mb)) in a_new.iter().zip(&b_new).enumerate() {
         let fail = |reason: String| NumericError::Pose { step, index: i, reason };
         let frame = fixed.jet(*fa).frame().ok_or_else(|| fail("the fixed surface has no normal at the new contact point".into()))?;
@@ -105,7 +105,7 @@ fn contact_points<S: Surface + ?Sized>(
         .enumerate()
         .map(|(i, p)| {
             let q = clamp_into(&domain, p);
-            if q != p {
+            if !domain.contains(p) {
                 clamped += 1;
                 notes.push(format!(
                     "subdivision step {step}, inserted pose {i}: its contact point on the {which} surface would lie \
@@ -125,14 +125,13 @@ fn contact_points<S: Surface + ?Sized>(
     Ok(points)
 }
 
-/// `uv` (canonical) moved into `domain`: bounded parameters clamped to their range, open ends
-/// (poles) kept [`OPEN_EDGE_MARGIN`] inside.
+/// `uv` moved into `domain`: bounded parameters clamped to their range, open ends (poles)
+/// kept [`POLE_MARGIN`] inside.
 fn clamp_into(domain: &Domain, uv: Vector2<f64>) -> Vector2<f64> {
     let clamp = |r: ParamRange, x: f64| match r {
         ParamRange::Bounded { min, max, open: false } => x.clamp(min, max),
-        ParamRange::Bounded { min, max, open: true } => x.clamp(min + OPEN_EDGE_MARGIN, max - OPEN_EDGE_MARGIN),
-        ParamRange::Periodic { .. } => x,
+        _ => x,
     };
-    let c = domain.canonicalize(uv);
+    let c = domain.off_open_ends(domain.canonicalize(uv), POLE_MARGIN);
     Vector2::new(clamp(domain.u, c.x), clamp(domain.v, c.y))
 }

@@ -17,7 +17,7 @@ pub use constraint::{gliding_basis, rotation_basis};
 pub use contact::{contact_error, contact_pose, ContactError};
 pub use features::{surface_features, SURFACE_SAMPLES};
 pub use gouging::{gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES};
-pub use insertion::{insert_contact_poses, insert_contact_poses_within, Inserted, OPEN_EDGE_MARGIN};
+pub use insertion::{insert_contact_poses, insert_contact_poses_within, Inserted};
 pub use relative_curvature::gap_hessian;
 
 use crate::curve::CurveOptions;

@@ -32,6 +32,10 @@ pub struct Domain {
     pub seam: Seam,
 }
 
+/// How far from an open end of a range (a pole) computed parameters are kept: the point moves
+/// by about this times the surface's size, and has a tangent plane there.
+pub const POLE_MARGIN: f64 = 1e-6;
+
 /// How far outside a closed bounded range a parameter may lie and still count as inside
 /// (rounding of values computed on the boundary).
 pub const DOMAIN_SLACK: f64 = 1e-9;
@@ -103,6 +107,18 @@ impl Domain {
             v = wrap(v, period).0;
         }
         Vector2::new(u, v)
+    }
+
+    /// `uv` kept at least `margin` inside the open ends of its ranges (the ellipsoid's poles,
+    /// where the parametrisation is singular); closed and periodic ranges are left alone.
+    pub fn off_open_ends(&self, uv: Vector2<f64>, margin: f64) -> Vector2<f64> {
+        let keep = |r: ParamRange, x: f64| match r {
+            ParamRange::Bounded { min, max, open: true } if max - min > 2.0 * margin => {
+                x.clamp(min + margin, max - margin)
+            }
+            _ => x,
+        };
+        Vector2::new(keep(self.u, uv.x), keep(self.v, uv.y))
     }
 
     /// Whether `uv` lies in the domain (after canonicalisation for periodic parameters).
@@ -201,6 +217,10 @@ mod tests {
         assert!((c - Vector2::new(0.2 + PI, PI / 2.0 - 0.1)).norm() < 1e-12);
         assert!(d.contains(c));
         assert!(!d.contains(Vector2::new(0.0, PI / 2.0)));
+        let off = d.off_open_ends(Vector2::new(0.3, PI / 2.0), POLE_MARGIN);
+        assert_eq!(off, Vector2::new(0.3, PI / 2.0 - POLE_MARGIN));
+        assert!(d.contains(off));
+        assert_eq!(d.off_open_ends(Vector2::new(0.3, 0.2), POLE_MARGIN), Vector2::new(0.3, 0.2));
     }
 
     #[test]

@@ -14,7 +14,7 @@ mod torus;
 mod wave;
 
 pub use cylinder::Cylinder;
-pub use domain::{Domain, ParamRange, Seam, DOMAIN_SLACK};
+pub use domain::{Domain, ParamRange, Seam, DOMAIN_SLACK, POLE_MARGIN};
 pub use ellipsoid::Ellipsoid;
 pub use hypar::Hypar;
 pub use moebius::Moebius;
@@ -106,6 +106,25 @@ pub trait Surface {
     /// The largest principal curvature magnitude the surface can have (an upper bound), used to
     /// size Newton steps and tessellations.
     fn curvature_bound(&self) -> f64;
+}
+
+/// `uv`, or where the surface has no tangent frame there (on or next to a pole, an open end of a
+/// parameter range) the nearest parameters with one, [`POLE_MARGIN`] (times 2, 4, ... up to
+/// about 0.016) off that end. Unchanged where no such parameters are near.
+pub fn off_pole<S: Surface + ?Sized>(surface: &S, uv: Vector2<f64>) -> Vector2<f64> {
+    if surface.jet(uv).frame().is_some() {
+        return uv;
+    }
+    let domain = surface.domain();
+    let mut margin = POLE_MARGIN;
+    for _ in 0..15 {
+        let p = domain.off_open_ends(uv, margin);
+        if surface.jet(p).frame().is_some() {
+            return p;
+        }
+        margin *= 2.0;
+    }
+    uv
 }
 
 #[cfg(test)]
