@@ -1,14 +1,28 @@
 #!/usr/bin/env bash
 # Runs every test: the Rust workspace, the TypeScript type check, the web unit tests and the
-# Playwright end-to-end tests (dev server and production build) in headless Chromium.
+# Playwright end-to-end tests (dev server and production build) in headless Chromium, then
+# prints one summary line with the counts of all suites.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
 step() { printf '\n\033[1m[test] %s\033[0m\n' "$*"; }
+run() { "$@" 2>&1 | tee -a "$log"; }
 step "cargo test (Rust workspace)"
-cargo test --manifest-path wasm/Cargo.toml --workspace --release
+run cargo test --manifest-path wasm/Cargo.toml --workspace --release
 step "TypeScript type check"
-npx tsc --noEmit
+run npx tsc --noEmit
 step "web unit tests (vitest)"
-npx vitest run
+run npx vitest run
 step "end-to-end tests (Playwright, headless Chromium)"
-npx playwright test
+run npx playwright test
+# Counts: cargo's "test result: ok. N passed; M failed", vitest's "Tests  N passed",
+# Playwright's "N passed (..)".
+plain=$(sed 's/\x1b\[[0-9;]*m//g' "$log")
+rust=$(grep -oE 'test result: [a-zA-Z]+\. [0-9]+ passed; [0-9]+ failed' <<<"$plain" \
+  | awk '{p += $4; f += $6} END {print p + 0, f + 0}')
+vitest=$(grep -E '^ +Tests +[0-9]+ passed' <<<"$plain" | grep -oE '[0-9]+ passed' | head -1 | cut -d' ' -f1)
+e2e=$(grep -E '^ +[0-9]+ passed \(' <<<"$plain" | tail -1 | grep -oE '[0-9]+' | head -1)
+read -r rust_passed rust_failed <<<"$rust"
+passed=$((rust_passed + ${vitest:-0} + ${e2e:-0}))
+printf '\nsummary: %d passed, %d failed\n' "$passed" "$rust_failed"
