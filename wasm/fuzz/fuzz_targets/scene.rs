@@ -1,0 +1,36 @@
+//! Any bytes as a scene: parsing and validation answer Ok or a clean error; a valid scene
+//! solves (with a short time budget) to Ok or a clean numeric error, within a time bound, and
+//! a result holds only finite numbers.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use serde_json::Value;
+use std::time::Instant;
+
+/// The budget each solve gets, and how far past it a solve may run (one optimisation step).
+const BUDGET_MS: f64 = 100.0;
+const BOUND_S: f64 = 5.0;
+
+fn finite(v: &Value) -> bool {
+    match v {
+        Value::Null => false,
+        Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
+        Value::Array(a) => a.iter().all(finite),
+        Value::Object(m) => m.values().all(finite),
+        _ => true,
+    }
+}
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(mut scene) = glide_solver::scene::parse_scene(text) else { return };
+    scene.options.time_budget_ms = scene.options.time_budget_ms.min(BUDGET_MS);
+    let start = Instant::now();
+    let result = glide_solver::solve(&scene);
+    let took = start.elapsed().as_secs_f64();
+    assert!(took < BOUND_S, "the solve took {took} s");
+    if let Ok(r) = result {
+        let doc: Value = serde_json::from_str(&r.to_json()).expect("the result is JSON");
+        assert!(finite(&doc), "a non-finite number in the result");
+    }
+});
