@@ -21,7 +21,7 @@ fn torus_loop(n: usize) -> Value {
     let contacts: Vec<Value> = (0..n)
         .map(|i| {
             let t = std::f64::consts::TAU * i as f64 / n as f64;
-            json!({ "fixed_uv": [t, 0.9 + 0.3 * (3.0 * t).sin()], "moving_uv": [t, -1.0472], "angle": 0.5 * (2.0 * t).sin() })
+            json!({ "fixed_uv": [t, 0.9 + 0.3 * (3.0 * t).sin()], "moving_uv": [t, -std::f64::consts::FRAC_PI_3], "angle": 0.5 * (2.0 * t).sin() })
         })
         .collect();
     let mut scene = example("cutter-torus-closed").unwrap();

@@ -15,6 +15,9 @@ use glide_solver::surface::Surface;
 use nalgebra::{Vector2, Vector3};
 use serde_json::{json, Value};
 
+/// An edit of a scene that makes it bad input.
+type Edit = Box<dyn Fn(&mut Value)>;
+
 const EXAMPLES: [&str; 4] = ["cutter-wave", "cutter-hypar", "cutter-ellipsoid", "cutter-torus-closed"];
 
 fn scene(name: &str) -> Scene {
@@ -279,7 +282,7 @@ fn the_papers_schedule_converges_with_exact_contact() {
 
 #[test]
 fn bad_glide_input_names_the_field() {
-    let cases: [(&str, Box<dyn Fn(&mut Value)>); 7] = [
+    let cases: [(&str, Edit); 7] = [
         ("contacts[1].fixed_uv", Box::new(|v| v["contacts"][1]["fixed_uv"] = json!([3.5, 0.0]))),
         ("contacts[0].angle", Box::new(|v| v["contacts"][0]["angle"] = json!("x"))),
         ("contacts[2].moving_uv[1]", Box::new(|v| v["contacts"][2]["moving_uv"] = json!([0.0, null]))),

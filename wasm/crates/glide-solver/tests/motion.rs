@@ -8,6 +8,9 @@ use glide_solver::solve;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde_json::Value;
 
+/// An edit of a scene that makes it bad input.
+type Edit = Box<dyn Fn(&mut Value)>;
+
 fn scene(name: &str) -> Scene {
     scene_from_value(&example(name).unwrap()).unwrap()
 }
@@ -154,7 +157,7 @@ fn the_motion_is_smooth() {
 
 #[test]
 fn bad_motion_input_names_the_field() {
-    let cases: [(&str, Box<dyn Fn(&mut Value)>); 6] = [
+    let cases: [(&str, Edit); 6] = [
         ("poses[1].q", Box::new(|v| v["poses"][1]["q"] = serde_json::json!([0.0, 0.0, 0.0, 0.0]))),
         ("poses[2].q", Box::new(|v| v["poses"][2]["q"] = serde_json::json!([1.0, 1.0, 0.0, 0.0]))),
         ("poses[0].t[1]", Box::new(|v| v["poses"][0]["t"][1] = Value::from("x"))),

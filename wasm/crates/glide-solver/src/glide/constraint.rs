@@ -26,10 +26,8 @@ pub fn gliding_basis(normal: &Line) -> SMatrix<f64, 6, 5> {
     w[k] += g[k].signum();
     let h = SMatrix::<f64, 6, 6>::identity() - (2.0 / w.norm_squared()) * w * w.transpose();
     let mut basis = SMatrix::<f64, 6, 5>::zeros();
-    let mut col = 0;
-    for c in (0..6).filter(|&c| c != k) {
+    for (col, c) in (0..6).filter(|&c| c != k).enumerate() {
         basis.set_column(col, &h.column(c));
-        col += 1;
     }
     basis
 }

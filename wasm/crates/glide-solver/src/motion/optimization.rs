@@ -73,7 +73,7 @@ pub fn solve_twists<const D: usize>(
     let k = body.k();
     let old_pts = body.points(old);
     let new_pts = body.points(new);
-    let bases: Vec<_> = (0..new.len()).map(|i| basis(i)).collect();
+    let bases: Vec<_> = (0..new.len()).map(basis).collect();
     let seq = Sequences { k, weights: &body.features.weights, old: &old_pts, new: &new_pts, closed };
     let jac = |i: usize, j: usize| velocity_jacobian(&new_pts[i * k + j]) * bases[i];
     let newton = match step {
