@@ -1,27 +1,61 @@
-// `window.glide`: the automation interface for course pages, headless scripts and the tests.
-import type { App, AppEvent } from './app';
+// `window.glide`: the automation interface for course pages, headless scripts and the tests
+// (documented in the README, "The automation interface").
+import type { App, AppEvent, Latency } from './app';
+import type { PointerInput } from './interact/pointer';
+import type { Timeline } from './panels/timeline';
 import type { ScreenBox } from './render/viewport';
+import { resultCsv } from './scene/export';
+import { shareLink } from './scene/share';
 import type { ResultJson, SceneJson } from './scene/types';
 
 export interface GlideApi {
+  /** The interface's version; additions keep it, changes of meaning raise it. */
+  readonly version: 1;
   /** Resolves once the solver worker has answered and the first scene is drawn. */
   ready(): Promise<void>;
   /** Resolves once every outstanding request is answered and its frame drawn. */
   idle(): Promise<void>;
-  /** The current scene, in the scene format. */
+  /** The current scene, in the scene format (`glide-scene/1`). */
   getScene(): SceneJson;
   /** Replaces the scene; rejects with the solver's validation message and keeps the current one. */
   setScene(scene: SceneJson): Promise<void>;
-  /** The result of the current scene; rejects with the solver's message. */
+  /** The result (`glide-result/1`) of the current scene; rejects with the solver's message. */
   solved(): Promise<ResultJson>;
-  /** Subscribes to `solved` (result), `solve-error` (message), `change` (scene), `drawn`. */
+  /**
+   * Subscribes to an event; returns the unsubscribe function. Events: `solved` (the result),
+   * `solve-error` (the message), `change` (the scene), `select` (the key index or null),
+   * `crash` ({message, restarts}), `recovered`, `drawn`, `level`, `edit-error` (the message).
+   */
   on(event: AppEvent, fn: (detail: unknown) => void): () => void;
+  /** Opens one of the solver's example scenes by name (see `examples()`). */
+  loadExample(name: string): Promise<void>;
+  examples(): Promise<string[]>;
+  /** Selects key entry `i` (0-based), or none. */
+  select(i: number | null): void;
+  selected(): number | null;
+  /** The gliding copy: play, pause, and put it at parameter s in [0, 1]. */
+  play(): void;
+  pause(): void;
+  seek(s: number): void;
+  /** The level whose computed poses are drawn faint (null: the final level). */
+  setLevel(level: number | null): void;
+  /** A link that reopens the current scene. */
+  link(): string;
+  /** The final poses as CSV (as the export button writes them). */
+  csv(): Promise<string>;
   /** Worker and solve state as the status line shows it. */
   status(): { worker: string; workerText: string; solve: string; solveText: string; initMs: number | null };
-  /** For tests and benchmarks. */
+  /** For tests and benchmarks; not a stable interface. */
   debug: {
     keyScreenBoxes(): ScreenBox[];
+    keyScreenPoints(): { x: number; y: number }[];
+    ringScreen(): { x: number; y: number; r: number } | null;
     frames(): number;
+    latencies(): Latency[];
+    dragging(): boolean;
+    /** Makes the solver's WebAssembly panic (the worker is then replaced). */
+    crashWorker(message?: string): void;
+    restarts(): number;
   };
 }
 
@@ -31,18 +65,35 @@ declare global {
   }
 }
 
-export function installApi(app: App): GlideApi {
+export function installApi(app: App, parts: { timeline: Timeline; pointer: PointerInput; base: string }): GlideApi {
   const api: GlideApi = {
+    version: 1,
     ready: () => app.ready(),
     idle: () => app.idle(),
     getScene: () => app.getScene(),
     setScene: (scene) => app.setScene(scene),
     solved: () => app.solved(),
     on: (event, fn) => app.on(event, fn),
-    status: () => ({ ...app.status.snapshot, initMs: app.client.initMs }),
+    loadExample: (name) => app.loadExample(name),
+    examples: () => app.exampleNames(),
+    select: (i) => app.select(i),
+    selected: () => app.selected,
+    play: () => parts.timeline.start(),
+    pause: () => parts.timeline.pause(),
+    seek: (s) => parts.timeline.seek(s),
+    setLevel: (l) => app.setViewLevel(l),
+    link: () => shareLink(parts.base, app.getScene()),
+    csv: async () => resultCsv(app.getScene(), await app.solved()),
+    status: () => ({ ...app.status.snapshot, initMs: app.service.initMs }),
     debug: {
       keyScreenBoxes: () => app.view.keyScreenBoxes(),
+      keyScreenPoints: () => app.view.keyScreenPoints(),
+      ringScreen: () => app.view.ringScreen(),
       frames: () => app.view.frames,
+      latencies: () => app.latencies.slice(),
+      dragging: () => parts.pointer.dragging,
+      crashWorker: (message) => app.crashWorker(message),
+      restarts: () => app.service.restarts,
     },
   };
   window.glide = api;

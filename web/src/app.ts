@@ -1,7 +1,20 @@
-// The app controller: owns the scene state, asks the worker for what to draw and for the
-// solve, and hands the answers to the view. Every change goes through `commit`.
-import type { Panel } from './panels/panel';
-import type { Viewport } from './render/viewport';
+// The app controller: owns the scene state and the selection, asks the worker for what to draw
+// and for the solve, and hands the answers to the view. Every change goes through `commit`;
+// the panels listen to the app's events. The worker is replaced when it crashes, and the
+// current scene solved again.
+import { samplePose } from './motion/poses';
+import type { Viewport, KeyView } from './render/viewport';
+import {
+  deleteKey as deleteKeyOf,
+  entryAfter,
+  insertKey,
+  insertionIndex,
+  keys as keysOf,
+  moveOnFixed,
+  setAngle,
+  setMovingUv,
+  setPose,
+} from './scene/edits';
 import { PRESETS, surfaceKey } from './scene/presets';
 import {
   type SceneState,
@@ -12,13 +25,37 @@ import {
   withMode,
   withMoving,
 } from './scene/state';
-import type { Mode, PresetName, ResultJson, SceneJson, SurfaceJson } from './scene/types';
+import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
-import { type SolverClient, Superseded } from './worker/client';
-import type { SurfaceInfo } from './worker/protocol';
+import { SolverError, Superseded } from './worker/client';
+import type { ContactCurves, SurfaceInfo } from './worker/protocol';
+import type { ServiceEvent, SolverService } from './worker/service';
 
-export type AppEvent = 'solved' | 'solve-error' | 'change' | 'drawn';
+export type AppEvent =
+  | 'solved'
+  | 'solve-error'
+  | 'change'
+  | 'drawn'
+  | 'select'
+  | 'level'
+  | 'crash'
+  | 'recovered'
+  | 'edit-error';
 type Listener = (detail: unknown) => void;
+
+/** Where a change came from: `drag` changes come many per second and end with `dragEnd`. */
+export interface CommitOptions {
+  /** The input event's time (performance.now() timebase) and frame, for the latency record. */
+  stamp?: { time: number; frame: number };
+  /** Leave the URL and local storage alone (e.g. re-solving after a restart). */
+  persist?: boolean;
+}
+
+/** One measured pointer-move-to-screen latency. */
+export interface Latency {
+  ms: number;
+  frames: number;
+}
 
 function drawnKey(s: SceneState): string {
   return JSON.stringify([s.mode, surfaceKey(s.fixed), s.mode === 'glide' && s.moving ? surfaceKey(s.moving) : null]);
@@ -28,45 +65,93 @@ function describeResult(r: ResultJson, ms: number): string {
   const parts = [`solved in ${(r.stats.time_ms ?? ms).toFixed(1)} ms`];
   if (r.stats.max_contact_gap !== undefined) parts.push(`max gap ${r.stats.max_contact_gap.toExponential(1)}`);
   if (r.stats.converged === false) parts.push('not converged');
+  if (r.stats.budget_exceeded) parts.push('time budget exceeded');
   return parts.join(' · ');
 }
 
+/** Presets that are closed surfaces: their faint copies need only their outer side drawn. */
+const CLOSED_PRESETS: ReadonlySet<PresetName> = new Set(['torus', 'cutter', 'sphere', 'ellipsoid']);
+
+const isFatal = (e: unknown) => e instanceof SolverError && e.fatal;
+
 export class App {
   state: SceneState = defaultScene();
-  panel: Panel | null = null;
+  /** The selected key entry, or null. */
+  selected: number | null = null;
+  /** The level whose computed poses are drawn faint; null follows the final level. */
+  viewLevel: number | null = null;
   lastResult: ResultJson | null = null;
+  lastCurves: ContactCurves | null = null;
+  /** The solver's time for the last result, and the worker round trip. */
+  lastTiming: { solverMs: number; roundTripMs: number } | null = null;
+  /** Pointer-move-to-screen latencies of drags (most recent last, at most 500). */
+  readonly latencies: Latency[] = [];
+  /** Persists the scene (URL, local storage); set by main. */
+  persist: (scene: SceneJson, final: boolean) => void = () => {};
+
   private readonly surfaces = new Map<string, Promise<SurfaceInfo>>();
   private readonly work = new Set<Promise<unknown>>();
   private readonly listeners = new Map<AppEvent, Set<Listener>>();
   private generation = 0;
   private drawn: string | null = null;
   private drawnFixed: string | null = null;
+  private drawnMode: Mode | null = null;
   private currentSolve: Promise<ResultJson> = Promise.reject(new Error('nothing solved yet'));
   private firstDraw: Promise<void> | null = null;
+  private markStarted!: () => void;
+  private readonly started = new Promise<void>((resolve) => (this.markStarted = resolve));
+  private recovery: Promise<void> | null = null;
+  private endRecovery: (() => void) | null = null;
+  private readonly crashes = new Map<string, number>();
+  private keyViews: KeyView[] = [];
 
   constructor(
-    readonly client: SolverClient,
+    readonly service: SolverService,
     readonly view: Viewport,
     readonly status: StatusLine,
   ) {
     this.currentSolve.catch(() => {});
-    client.onChange((c) => {
-      if (c.state === 'ready') status.setWorker('ready', `solver ready (WebAssembly in ${c.initMs?.toFixed(0)} ms)`);
-      else if (c.state === 'failed') status.setWorker('failed', c.failure ?? 'the solver failed');
-    });
+    service.onChange((e) => this.onService(e));
+  }
+
+  private onService(e: ServiceEvent): void {
+    this.status.setWorker(e.state, e.text);
+    if (e.crash !== undefined) {
+      if (!this.recovery) {
+        this.recovery = new Promise((resolve) => (this.endRecovery = resolve));
+        this.track(this.recovery);
+      }
+      this.emit('crash', { message: e.crash, restarts: e.restarts, giveUp: e.state === 'failed' });
+      if (e.state === 'failed') this.finishRecovery();
+    } else if (e.state === 'ready' && this.recovery) {
+      // A fresh worker: solve the current scene again, unless it is the one that crashed twice.
+      const key = JSON.stringify(toScene(this.state));
+      const poisoned = (this.crashes.get(key) ?? 0) >= 2;
+      if (!poisoned) void this.track(this.refresh(this.state));
+      this.finishRecovery();
+      this.emit('recovered', { poisoned });
+    }
+  }
+
+  private finishRecovery(): void {
+    this.endRecovery?.();
+    this.recovery = null;
+    this.endRecovery = null;
   }
 
   /** Draws the initial scene; resolves once it is on screen. */
   start(initial: SceneState = defaultScene()): Promise<void> {
     this.state = initial;
-    this.panel?.sync(initial);
+    this.emit('change', toScene(initial));
     this.firstDraw = this.track(this.refresh(initial)).then(() => this.view.rendered());
+    this.markStarted();
     return this.firstDraw;
   }
 
   /** Resolves once the worker has answered and the first scene is drawn. */
   async ready(): Promise<void> {
-    await this.client.ready;
+    await this.service.ready();
+    await this.started;
     await this.firstDraw;
   }
 
@@ -84,6 +169,11 @@ export class App {
         const r = await p;
         if (p === this.currentSolve) return r;
       } catch (e) {
+        if (isFatal(e) && (this.recovery || this.service.state === 'restarting')) {
+          // The worker crashed: wait for the new one to solve the scene again.
+          await (this.recovery ?? this.service.ready());
+          continue;
+        }
         // Overtaken by a newer scene: wait for that one instead.
         if (p === this.currentSolve) throw e;
       }
@@ -98,24 +188,71 @@ export class App {
   }
 
   private emit(event: AppEvent, detail: unknown): void {
-    for (const fn of this.listeners.get(event) ?? []) fn(detail);
+    for (const fn of this.listeners.get(event) ?? []) {
+      try {
+        fn(detail);
+      } catch (e) {
+        console.warn(`a '${event}' listener failed`, e);
+      }
+    }
   }
 
-  /** Tessellation and domain of a surface, from the worker, once per surface. */
-  surfaceInfo(s: SurfaceJson, detail: 'full' | 'coarse' = 'full'): Promise<SurfaceInfo> {
+  /**
+   * Quads along u and v for drawing a preset: `full` for the drawn surfaces (two thirds of the
+   * preset's grid in software rendering, which is vertex-bound), `coarse` (half) for ray casts,
+   * `faint` (a quarter) for the many faint copies of the moving body.
+   */
+  grid(preset: PresetName, detail: 'full' | 'coarse' | 'faint'): [number, number] {
+    const [gu, gv] = PRESETS[preset].grid;
+    const f = detail === 'full' ? (this.view.software ? 2 / 3 : 1) : detail === 'coarse' ? 1 / 2 : 1 / 4;
+    return [Math.max(8, Math.round(gu * f)), Math.max(4, Math.round(gv * f))];
+  }
+
+  /** Grid lines of the drawn surface: about as many lines as the preset asks for. */
+  gridLines(preset: PresetName): [number, number] {
+    const [gu, gv] = PRESETS[preset].grid;
+    const [lu, lv] = PRESETS[preset].lines;
+    const [nu, nv] = this.grid(preset, 'full');
+    return [Math.max(1, Math.round(nu / (gu / lu))), Math.max(1, Math.round(nv / (gv / lv)))];
+  }
+
+  /** Tessellation and domain of a surface, from the worker, once per surface and detail. */
+  surfaceInfo(s: SurfaceJson, detail: 'full' | 'coarse' | 'faint' = 'full'): Promise<SurfaceInfo> {
     const key = `${surfaceKey(s)}|${detail}`;
     let p = this.surfaces.get(key);
     if (!p) {
-      const [gu, gv] = PRESETS[s.preset].grid;
-      const [nu, nv] = detail === 'full' ? [gu, gv] : [Math.max(8, gu >> 1), Math.max(4, gv >> 1)];
-      p = this.client.request('surface', { surface: s, nu, nv });
+      const [nu, nv] = this.grid(s.preset, detail);
+      p = this.service.request('surface', { surface: s, nu, nv });
       p.catch(() => this.surfaces.delete(key));
       this.surfaces.set(key, p);
     }
     return p;
   }
 
-  // ---- edits (the panel and the automation interface call these) ----
+  // ---- selection and view ----
+
+  select(i: number | null): void {
+    const n = keysOf(this.state).length;
+    const next = i === null || n === 0 ? null : Math.max(0, Math.min(n - 1, i));
+    if (next === this.selected) return;
+    this.selected = next;
+    this.view.setSelected(next);
+    this.emit('select', next);
+  }
+
+  /** The level drawn faint (clamped to the result's levels). */
+  get shownLevel(): number {
+    const top = this.lastResult ? this.lastResult.levels.length - 1 : this.state.steps;
+    return Math.max(0, Math.min(top, this.viewLevel ?? top));
+  }
+
+  setViewLevel(level: number | null): void {
+    this.viewLevel = level === null || level >= this.state.steps ? null : Math.max(0, level);
+    this.drawLevel();
+    this.emit('level', this.shownLevel);
+  }
+
+  // ---- edits (the panels, the pointer and the automation interface call these) ----
 
   // Edits that wait for the worker are tracked from the start, so idle() waits for them too.
 
@@ -123,6 +260,7 @@ export class App {
     return this.track(
       (async () => {
         const fixed = await this.surfaceInfo(this.state.fixed);
+        this.select(null);
         this.commit(withMode(this.state, mode, fixed.domain));
       })(),
     );
@@ -152,28 +290,188 @@ export class App {
   }
 
   setClosed(closed: boolean): void {
+    if (closed && keysOf(this.state).length < 3) {
+      this.emit('edit-error', 'a closed motion needs at least 3 key poses: add one first');
+      this.emit('change', toScene(this.state));
+      return;
+    }
     this.commit({ ...this.state, closed });
+  }
+
+  setMaxIterations(m: number): void {
+    this.commit({ ...this.state, max_iterations: Math.max(0, Math.round(m)) });
+  }
+
+  setTolerance(t: number): void {
+    this.commit({ ...this.state, tolerance: t });
+  }
+
+  /** Glide or curve: key `i` to the fixed surface's parameters `uv`. */
+  moveKey(i: number, uv: Vec2, opts: CommitOptions = {}): void {
+    this.commit(moveOnFixed(this.state, i, uv), opts);
+  }
+
+  /**
+   * Glide or curve: key `i` to the fixed surface's point nearest to `point` (a ray's hit on
+   * the drawn mesh, whose parameters there are `seed`), found by projection in the worker.
+   * Latest wins: a newer drag position overtakes one still waiting.
+   */
+  dragKeyTo(i: number, point: Vec3, seed: Vec2, opts: CommitOptions = {}): Promise<void> {
+    const surface = this.state.fixed;
+    const p = this.service
+      .request('project', { surface, point, seed }, { channel: 'project' })
+      .then(({ uv }) => {
+        if (surfaceKey(this.state.fixed) !== surfaceKey(surface) || i >= keysOf(this.state).length) return;
+        this.moveKey(i, uv, { ...opts, persist: false });
+      })
+      .catch((e: unknown) => {
+        // Overtaken, or no foot point here (the key stays where it was).
+        if (!(e instanceof Superseded) && !isFatal(e)) this.emit('edit-error', e instanceof Error ? e.message : String(e));
+      });
+    return this.track(p);
+  }
+
+  /** The end of a drag: the scene goes to the URL and local storage. */
+  dragEnd(): void {
+    this.persist(toScene(this.state), true);
+  }
+
+  /** Glide: key `i` turned to `angle` (radians) about the common normal. */
+  turnKey(i: number, angle: number, opts: CommitOptions = {}): void {
+    this.commit(setAngle(this.state, i, angle), opts);
+  }
+
+  /** Glide: key `i` touching with the moving surface's point `uv`. */
+  setMovingContact(i: number, uv: Vec2, opts: CommitOptions = {}): void {
+    this.commit(setMovingUv(this.state, i, uv), opts);
+  }
+
+  /** Motion: key `i` to `pose`. */
+  setKeyPose(i: number, pose: PoseJson, opts: CommitOptions = {}): void {
+    this.commit(setPose(this.state, i, pose), opts);
+  }
+
+  /** A new key after key `i` (from the solved motion halfway to the next key); selects it. */
+  addKeyAfter(i: number | null = this.selected): Promise<void> {
+    return this.track(
+      (async () => {
+        const n = keysOf(this.state).length;
+        const at = i === null ? n - 1 : i;
+        const fixed = await this.surfaceInfo(this.state.fixed);
+        const entry = entryAfter(this.state, at, this.currentResultFits() ? this.lastResult : null, fixed.domain);
+        this.commit(insertKey(this.state, at + 1, entry));
+        this.select(at + 1);
+      })(),
+    );
+  }
+
+  /** Glide or curve: a new key where the pointer meets the fixed surface; selects it. */
+  addKeyAt(point: Vec3, seed: Vec2): Promise<void> {
+    return this.track(
+      (async () => {
+        const surface = this.state.fixed;
+        const { uv, point: foot } = await this.service.request('project', { surface, point, seed });
+        if (surfaceKey(this.state.fixed) !== surfaceKey(surface)) return;
+        const list = keysOf(this.state);
+        const result = this.currentResultFits() ? this.lastResult : null;
+        const final = result?.levels[result.levels.length - 1];
+        const along = this.state.mode === 'glide' ? (this.lastCurves?.fixed ?? []) : (final?.points ?? []);
+        const at = insertionIndex(result ? along : [], list.length, this.state.closed, foot);
+        let entry;
+        if (this.state.mode === 'glide') {
+          const near = this.state.contacts![Math.min(list.length - 1, Math.max(0, at - 1))];
+          const next = this.state.contacts![Math.min(list.length - 1, at)];
+          entry = { fixed_uv: uv, moving_uv: [...near.moving_uv] as Vec2, angle: (near.angle + next.angle) / 2 };
+        } else if (this.state.mode === 'curve') {
+          entry = uv;
+        } else {
+          return;
+        }
+        this.commit(insertKey(this.state, at, entry));
+        this.select(at);
+      })(),
+    );
+  }
+
+  /** Key `i` removed (refused below the format's minimum, with the reason as an edit error). */
+  deleteKey(i: number | null = this.selected): boolean {
+    if (i === null) return false;
+    try {
+      const next = deleteKeyOf(this.state, i);
+      const n = keysOf(next).length;
+      this.commit(next);
+      this.selected = null;
+      this.select(Math.min(i, n - 1));
+      return true;
+    } catch (e) {
+      this.emit('edit-error', e instanceof Error ? e.message : String(e));
+      return false;
+    }
+  }
+
+  /** Opens one of the solver's example scenes. */
+  async loadExample(name: string): Promise<void> {
+    const { scene } = await this.track(this.service.request('example', { name }));
+    if (!scene) throw new Error(`no example scene named ${JSON.stringify(name)}`);
+    await this.setScene(scene);
+  }
+
+  /** The solver's example scene names. */
+  async exampleNames(): Promise<string[]> {
+    return (await this.service.request('example', { name: null })).names;
   }
 
   /** Replaces the scene; rejects with the solver's validation message and keeps the current one. */
   async setScene(scene: SceneJson): Promise<void> {
-    if (typeof scene !== 'object' || scene === null) throw new Error('(document): must be an object');
-    const next = withDefaults(scene);
-    const { error } = await this.track(this.client.request('validate', { scene: toScene(next) }));
+    if (typeof scene !== 'object' || scene === null || Array.isArray(scene)) throw new Error('(document): must be a JSON object');
+    const { error } = await this.track(this.service.request('validateText', { text: JSON.stringify(scene) }));
     if (error) throw new Error(error);
+    const next = withDefaults(scene);
+    this.selected = null;
+    this.view.setSelected(null);
+    this.emit('select', null);
+    this.viewLevel = null;
     this.commit(next);
+    this.emit('level', this.shownLevel);
     await this.idle();
+  }
+
+  /** A scene document as text (an imported file, a pasted link): validated by the solver first. */
+  async importText(text: string): Promise<void> {
+    const { error } = await this.track(this.service.request('validateText', { text }));
+    if (error) throw new Error(error);
+    await this.setScene(JSON.parse(text) as SceneJson);
   }
 
   getScene(): SceneJson {
     return toScene(this.state);
   }
 
-  commit(next: SceneState): void {
+  /** Makes the solver's wasm panic with `message` (tests of the crash recovery). */
+  crashWorker(message = 'a test of the crash recovery'): void {
+    this.service.request('crash', { message }).catch(() => {});
+  }
+
+  commit(next: SceneState, opts: CommitOptions = {}): void {
     this.state = next;
-    this.panel?.sync(next);
-    this.emit('change', toScene(next));
-    void this.track(this.refresh(next));
+    const n = keysOf(next).length;
+    if (this.selected !== null && this.selected >= n) this.select(n > 0 ? n - 1 : null);
+    const scene = toScene(next);
+    this.emit('change', scene);
+    if (opts.persist !== false) this.persist(scene, false);
+    void this.track(this.refresh(next, opts));
+  }
+
+  /** The pose of the gliding copy at parameter s (for the timeline), or null. */
+  poseAt(s: number): PoseJson | null {
+    const last = this.lastResult?.levels[this.lastResult.levels.length - 1];
+    return last?.poses ? samplePose(last.poses, s, this.lastResult!.closed) : null;
+  }
+
+  private currentResultFits(): boolean {
+    const r = this.lastResult;
+    return r !== null && r.mode === this.state.mode && r.closed === this.state.closed && r.levels[0] !== undefined &&
+      ((this.state.mode === 'curve' ? r.levels[0].points?.length : r.levels[0].poses?.length) ?? -1) === keysOf(this.state).length;
   }
 
   private track<T>(p: Promise<T>): Promise<T> {
@@ -183,67 +481,97 @@ export class App {
     return p;
   }
 
+  private drawLevel(): void {
+    const r = this.lastResult;
+    const level = r?.levels[this.shownLevel];
+    this.view.setLevel(level ? (r!.mode === 'curve' ? { points: level.points } : { poses: level.poses }) : null);
+  }
+
+  private drawResult(): void {
+    const r = this.lastResult;
+    this.drawLevel();
+    const last = r?.levels[r.levels.length - 1];
+    this.view.setFinal(last ? { closed: r!.closed, poses: last.poses, points: last.points, curves: this.lastCurves } : null);
+  }
+
   /** Brings the view up to date with `s`: surfaces if they changed, key poses, then the solve. */
-  private async refresh(s: SceneState): Promise<void> {
+  private async refresh(s: SceneState, opts: CommitOptions = {}): Promise<void> {
     const gen = ++this.generation;
     const stale = () => gen !== this.generation;
     const scene = toScene(s);
+    const sceneKey = JSON.stringify(scene);
+    const sent = performance.now();
     // The solve is sent at once (latest wins in the worker); drawing does not wait for it.
-    const solve = this.client.request('solve', { scene }, { channel: 'solve' });
+    const solve = this.service.request('solve', { scene }, { channel: 'solve' });
     this.currentSolve = solve.then((r) => r.result);
     this.currentSolve.catch(() => {});
     this.status.setSolve('running', 'solving…');
-    const keys = this.client.request('keys', { scene }, { channel: 'keys' });
+    const keys = this.service.request('keys', { scene }, { channel: 'keys' });
     try {
       const key = drawnKey(s);
       if (key !== this.drawn) {
         const glide = s.mode === 'glide' && s.moving;
-        const [fixed, moving, coarse] = await Promise.all([
+        const [fixed, pick, moving, coarse] = await Promise.all([
           this.surfaceInfo(s.fixed),
+          this.surfaceInfo(s.fixed, 'coarse'),
           glide ? this.surfaceInfo(s.moving!) : Promise.resolve(null),
-          glide ? this.surfaceInfo(s.moving!, 'coarse') : Promise.resolve(null),
+          glide ? this.surfaceInfo(s.moving!, 'faint') : Promise.resolve(null),
         ]);
         if (stale()) return;
         const fixedKey = surfaceKey(s.fixed);
-        this.view.setFixed(fixed.mesh, PRESETS[s.fixed.preset].lines, fixedKey !== this.drawnFixed);
+        // A new fixed surface or another mode: the camera frames the scene anew.
+        const frame = fixedKey !== this.drawnFixed || this.drawnMode !== s.mode;
+        this.view.setFixed(fixed.mesh, this.gridLines(s.fixed.preset), frame, pick.mesh);
         this.view.setBody(
           moving
-            ? { kind: 'mesh', mesh: moving.mesh, coarse: coarse?.mesh }
+            ? { kind: 'mesh', mesh: moving.mesh, coarse: coarse?.mesh, closed: CLOSED_PRESETS.has(s.moving!.preset) }
             : s.mode === 'motion' && s.features
               ? { kind: 'features', points: s.features }
               : { kind: 'none' },
         );
-        this.view.setResult(null);
         this.lastResult = null;
+        this.lastCurves = null;
         this.drawn = key;
         this.drawnFixed = fixedKey;
+        this.drawnMode = s.mode;
       }
       const { entries } = await keys;
       if (stale()) return;
-      this.view.setKeys(
-        entries.flatMap((e) => (e.ok ? [e] : [])),
-        s.mode === 'curve' ? 'curve' : 'contact',
-      );
+      this.keyViews = entries.map((e) => (e.ok ? e : {}));
+      this.view.setKeys(this.keyViews, s.mode === 'curve' ? 'curve' : s.mode === 'motion' ? 'pose' : 'contact');
       const bad = entries.findIndex((e) => !e.ok);
       const keyError = bad >= 0 ? `key pose ${bad + 1}: ${(entries[bad] as { error: string }).error}` : null;
       this.emit('drawn', null);
       try {
-        const { result, ms } = await solve;
+        const { result, ms, curves } = await solve;
         if (stale()) return;
+        this.crashes.delete(sceneKey);
         this.lastResult = result;
-        const last = result.levels[result.levels.length - 1];
-        this.view.setResult(last ? { poses: last.poses, points: last.points } : null);
+        this.lastCurves = curves;
+        this.lastTiming = { solverMs: ms, roundTripMs: performance.now() - sent };
+        this.drawResult();
         this.status.setSolve(keyError ? 'error' : 'ok', keyError ?? describeResult(result, ms));
         this.emit('solved', result);
+        if (opts.stamp) {
+          const stamp = opts.stamp;
+          void this.view.rendered().then(() => {
+            this.latencies.push({ ms: performance.now() - stamp.time, frames: this.view.frames - stamp.frame });
+            if (this.latencies.length > 500) this.latencies.shift();
+          });
+        }
       } catch (e) {
         if (e instanceof Superseded || stale()) return;
-        // Bad input or a mode without a solver: say so, keep drawing the scene and the last motion.
+        if (isFatal(e)) {
+          this.crashes.set(sceneKey, (this.crashes.get(sceneKey) ?? 0) + 1);
+          return;
+        }
+        // Bad input: say so, keep drawing the scene and the last motion.
         const msg = e instanceof Error ? e.message : String(e);
         this.status.setSolve('error', keyError ?? msg);
         this.emit('solve-error', msg);
       }
     } catch (e) {
-      if (e instanceof Superseded || stale()) return;
+      if (e instanceof Superseded || stale() || isFatal(e)) return;
       this.status.setSolve('error', e instanceof Error ? e.message : String(e));
     } finally {
       solve.catch(() => {});

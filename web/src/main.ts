@@ -1,34 +1,275 @@
-// Entry point: wires the solver worker, the view, the panel and the status line together.
+// Entry point: wires the solver worker, the view, the pointer input, the panels, the timeline,
+// the scene's place in the URL and local storage, and `window.glide` together.
+// `?embed=1` shows the canvas and the timeline only (for course pages).
 import './style.css';
 import { installApi } from './api';
 import { App } from './app';
+import { PointerInput } from './interact/pointer';
+import { Diagnostics } from './panels/diagnostics';
+import { KeysPanel } from './panels/keys';
+import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
+import { SharePanel } from './panels/share';
+import { Timeline } from './panels/timeline';
+import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
-import { defaultScene } from './scene/state';
+import { type SceneState, defaultScene, withDefaults } from './scene/state';
+import { appBase, localStore, parseHash, sceneHash } from './scene/share';
+import type { SceneJson } from './scene/types';
 import { StatusLine } from './status';
-import { SolverClient } from './worker/client';
+import { SolverService } from './worker/service';
 
-const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
-const status = new StatusLine(document.querySelector<HTMLElement>('#status')!);
+const $ = <T extends HTMLElement>(sel: string) => document.querySelector<T>(sel)!;
 
-const client = new SolverClient(
+const embed = new URLSearchParams(location.search).get('embed') === '1';
+const framed = (() => {
+  try {
+    return window.self !== window.top;
+  } catch {
+    return true;
+  }
+})();
+document.body.classList.toggle('embed', embed);
+const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+
+const canvas = $<HTMLCanvasElement>('#view');
+const status = new StatusLine($('#status'));
+const notice = new Notice($('#notice'));
+const service = new SolverService(
   () => new Worker(new URL('./worker/solver.worker.ts', import.meta.url), { type: 'module', name: 'glide-solver' }),
 );
 performance.mark('glide:viewport-start');
-const view = new Viewport(canvas);
+const view = new Viewport(canvas, $('#labels'));
 performance.measure('glide:viewport', 'glide:viewport-start');
-const app = new App(client, view, status);
-const initial = defaultScene();
-app.panel = new Panel(
-  document.querySelector<HTMLElement>('#panel')!,
-  {
-    mode: (m) => void app.setMode(m),
-    fixed: (p) => void app.setFixedPreset(p),
-    moving: (p) => app.setMovingPreset(p),
-    steps: (s) => app.setSteps(s),
-    closed: (c) => app.setClosed(c),
-  },
-  initial,
-);
-installApi(app);
-void app.start(initial);
+document.body.classList.toggle('software', view.software);
+const app = new App(service, view, status);
+const base = appBase(location);
+const store = localStore();
+
+const title = $<HTMLAnchorElement>('#title');
+title.title = embed ? 'open this scene in the full app' : 'Gliding Motion Designer';
+if (!embed) title.removeAttribute('target');
+
+// ---- the scene in the URL (every change) and in local storage (the full app only) ----
+
+let writtenHash = location.hash;
+let persistTimer = 0;
+let pendingScene: SceneJson | null = null;
+
+function writeScene(scene: SceneJson): void {
+  const hash = sceneHash(scene);
+  if (hash !== location.hash) history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
+  writtenHash = hash;
+  if (!embed) store.save(JSON.stringify(scene));
+  title.href = `${base}${hash}`;
+}
+
+app.persist = (scene, final) => {
+  pendingScene = scene;
+  if (final) {
+    clearTimeout(persistTimer);
+    persistTimer = 0;
+    writeScene(scene);
+    return;
+  }
+  // Many changes a second during a drag: write at most every 300 ms.
+  if (!persistTimer) {
+    persistTimer = window.setTimeout(() => {
+      persistTimer = 0;
+      if (pendingScene) writeScene(pendingScene);
+    }, 300);
+  }
+};
+window.addEventListener('pagehide', () => {
+  if (persistTimer && pendingScene) writeScene(pendingScene);
+});
+
+
+async function validScene(text: string): Promise<{ scene?: SceneState; error?: string }> {
+  const { error } = await service.request('validateText', { text });
+  return error ? { error } : { scene: withDefaults(JSON.parse(text) as SceneJson) };
+}
+
+/** The scene a visit opens with: the link's, else the one saved in this browser, else the default. */
+async function initialScene(): Promise<{ scene: SceneState; write: boolean }> {
+  try {
+    await service.ready();
+  } catch {
+    return { scene: defaultScene(), write: false };
+  }
+  const req = parseHash(location.hash);
+  let problem: string | null = null;
+  if (req.kind === 'scene') {
+    const r = await validScene(req.text);
+    if (r.scene) return { scene: r.scene, write: false };
+    problem = r.error!;
+  } else if (req.kind === 'example') {
+    const { scene, names } = await service.request('example', { name: req.name });
+    if (scene) return { scene: withDefaults(scene), write: false };
+    problem = `there is no example scene "${req.name}" (examples: ${names.join(', ')})`;
+  } else if (req.kind === 'bad') {
+    problem = req.error;
+  }
+  let fallback: SceneState = defaultScene();
+  let from = 'the default scene';
+  const saved = embed ? null : store.load();
+  if (saved) {
+    const r = await validScene(saved).catch(() => ({ scene: undefined }));
+    if (r.scene) {
+      fallback = r.scene;
+      from = 'the scene saved in this browser';
+    }
+  }
+  if (problem) notice.show('warning', `The scene in the link could not be opened; showing ${from} instead.`, problem);
+  // A bad link stays in the address bar (to be fixed) until the first edit.
+  return { scene: fallback, write: problem === null };
+}
+
+// ---- panels (the full app) ----
+
+let diagnostics: Diagnostics | null = null;
+if (!embed) {
+  const panel = new Panel(
+    $('#panel'),
+    {
+      mode: (m) => void app.setMode(m),
+      fixed: (p) => void app.setFixedPreset(p),
+      moving: (p) => app.setMovingPreset(p),
+      steps: (s) => app.setSteps(s),
+      closed: (c) => app.setClosed(c),
+      maxIterations: (m) => app.setMaxIterations(m),
+      tolerance: (t) => app.setTolerance(t),
+      example: (name) => app.loadExample(name).catch((e: Error) => notice.show('error', 'The example did not open.', e.message)),
+    },
+    app.state,
+  );
+  app.on('change', () => panel.sync(app.state));
+  void service
+    .ready()
+    .then(() => app.exampleNames())
+    .then((names) => panel.setExamples(names))
+    .catch(() => {});
+  const narrow = window.innerWidth < 720;
+  new KeysPanel(panel.gui.addFolder('key poses'), app);
+  new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
+  diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
+  new SharePanel(panel.gui.addFolder('share & export').close(), app, base);
+  if (narrow) panel.gui.close();
+} else {
+  view.setOptions({ inset: false });
+}
+document.body.classList.toggle('inset-off', embed || window.innerWidth < 720);
+
+const timeline = new Timeline($('#timeline'), app, view);
+timeline.onChange((s) => diagnostics?.setPlayhead(s));
+const pointer = new PointerInput(app, view, $('#app'), embed || framed);
+
+// The inset's place on the canvas follows its frame in the page.
+const insetEl = $('#inset');
+function placeInset(): void {
+  const c = canvas.getBoundingClientRect();
+  const r = insetEl.getBoundingClientRect();
+  view.insetRect =
+    r.width > 0 && r.height > 0
+      ? { left: r.left - c.left, bottom: c.bottom - r.bottom, width: r.width, height: r.height }
+      : null;
+  view.requestRender();
+}
+new ResizeObserver(placeInset).observe(insetEl);
+window.addEventListener('resize', placeInset);
+const syncModeClass = () => {
+  for (const m of ['glide', 'motion', 'curve']) document.body.classList.toggle(`mode-${m}`, app.state.mode === m);
+  placeInset();
+};
+app.on('change', syncModeClass);
+
+// ---- what went wrong, said in words ----
+
+app.on('crash', (d) => {
+  const { message, giveUp } = d as { message: string; giveUp: boolean };
+  if (giveUp) {
+    notice.show(
+      'error',
+      'The solver crashed again and again, so it was stopped. Your scene is kept (in the link and in this browser).',
+      message,
+      { label: 'restart the solver', run: () => service.restart() },
+    );
+  } else {
+    notice.show('error', 'The solver crashed and was restarted; your scene is kept and is being solved again.', message);
+  }
+});
+app.on('recovered', (d) => {
+  if ((d as { poisoned: boolean }).poisoned) {
+    notice.show('warning', 'This scene crashed the solver twice, so it is not solved again until you change it.');
+  }
+});
+
+// ---- keyboard ----
+
+document.addEventListener('keydown', (e) => {
+  const t = e.target as HTMLElement | null;
+  if (t?.closest('input, textarea, select, [contenteditable="true"], .key-list')) return;
+  if (e.ctrlKey || e.metaKey) return;
+  const i = app.selected;
+  const contact = i === null ? undefined : app.state.contacts?.[i];
+  const turn = (d: number) => contact && app.turnKey(i!, contact.angle + d);
+  switch (e.key) {
+    case 'Delete':
+    case 'Backspace':
+      if (!app.deleteKey()) return;
+      break;
+    case 'Escape':
+      app.select(null);
+      break;
+    case '[':
+      turn(-Math.PI / 36);
+      break;
+    case ']':
+      turn(Math.PI / 36);
+      break;
+    case 'Insert':
+    case '+':
+    case 'n':
+      void app.addKeyAfter();
+      break;
+    case ' ':
+      if (t?.closest('button')) return;
+      timeline.toggle();
+      break;
+    case 't':
+      view.gizmo.setMode('translate');
+      break;
+    case 'r':
+      view.gizmo.setMode('rotate');
+      break;
+    case 'f':
+      view.frameAll();
+      break;
+    default:
+      return;
+  }
+  e.preventDefault();
+});
+
+// A link edited by hand (or history navigation) opens its scene; a bad one is refused.
+window.addEventListener('hashchange', () => {
+  if (location.hash === writtenHash) return;
+  const req = parseHash(location.hash);
+  writtenHash = location.hash;
+  const fail = (m: string) => notice.show('warning', 'The scene in the link could not be opened; the current scene is kept.', m);
+  if (req.kind === 'scene') app.importText(req.text).catch((e: Error) => fail(e.message));
+  else if (req.kind === 'example') app.loadExample(req.name).catch((e: Error) => fail(e.message));
+  else if (req.kind === 'bad') fail(req.error);
+});
+
+installApi(app, { timeline, pointer, base });
+
+void initialScene().then(async ({ scene, write }) => {
+  await app.start(scene);
+  if (write) writeScene(app.getScene());
+  else title.href = `${base}${location.hash}`;
+  syncModeClass();
+  if (!reducedMotion) timeline.start();
+});
+
+if (import.meta.env.DEV) Object.assign(window, { __glide: { app, view, timeline } });

@@ -1,10 +1,10 @@
 // The status line: the worker's state, and what the last solve said.
-import type { WorkerState } from './worker/client';
+import type { ServiceState } from './worker/service';
 
 export type SolveState = 'idle' | 'running' | 'ok' | 'error';
 
 export class StatusLine {
-  private worker: WorkerState = 'starting';
+  private worker: ServiceState = 'starting';
   private workerText = 'starting the solver…';
   private solve: SolveState = 'idle';
   private solveText = '';
@@ -13,7 +13,7 @@ export class StatusLine {
     this.render();
   }
 
-  setWorker(state: WorkerState, text: string): void {
+  setWorker(state: ServiceState, text: string): void {
     this.worker = state;
     this.workerText = text;
     this.render();

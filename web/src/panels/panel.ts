@@ -1,5 +1,7 @@
-// The control panel (lil-gui): mode, fixed and moving presets, subdivision settings.
-// It only reports what the user chose; the app decides what that does to the scene.
+// The control panel (lil-gui): the scene's mode, example scenes, the fixed and moving presets
+// and the subdivision settings (S, M, T, open/closed). The other folders (key poses, view,
+// diagnostics, sharing) are added by their own modules. It reports what the user chose; the
+// app decides what that does to the scene.
 import GUI, { type Controller } from 'lil-gui';
 import { PRESETS } from '../scene/presets';
 import type { SceneState } from '../scene/state';
@@ -11,54 +13,102 @@ export interface PanelHandlers {
   moving(preset: PresetName): void;
   steps(steps: number): void;
   closed(closed: boolean): void;
+  maxIterations(m: number): void;
+  tolerance(t: number): void;
+  example(name: string): void;
 }
 
-const MODE_LABELS: Record<Mode, string> = {
+export const MODE_LABELS: Record<Mode, string> = {
   glide: 'gliding motion',
   motion: 'rigid-body motion',
   curve: 'curve on surface',
 };
 
+const EXAMPLE_LABELS: Record<string, string> = {
+  'gripper-open': 'gripper, open motion (Fig. 7)',
+  'gripper-closed': 'gripper, closed motion (Fig. 7)',
+  'cutter-wave': 'cutter on the wave (Figs. 10–11)',
+  'cutter-hypar': 'cutter on a ruled surface (Fig. 13)',
+  'cutter-ellipsoid': 'cutter on an ellipsoid (Fig. 12)',
+  'cutter-torus-closed': 'cutter round a torus, closed',
+};
+
+const TOLERANCES = [1e-6, 1e-8, 1e-10, 1e-12, 1e-14];
+
 function options<T extends string>(names: readonly T[], label: (n: T) => string): Record<string, T> {
   return Object.fromEntries(names.map((n) => [label(n), n]));
 }
 
-function testId(c: Controller, id: string): Controller {
+export function testId(c: Controller, id: string): Controller {
   c.domElement.dataset.testid = id;
   return c;
 }
 
 export class Panel {
   readonly gui: GUI;
-  private readonly params: { mode: Mode; fixed: PresetName; moving: PresetName; steps: number; closed: boolean };
+  private readonly params: {
+    mode: Mode;
+    example: string;
+    fixed: PresetName;
+    moving: PresetName;
+    steps: number;
+    maxIterations: number;
+    tolerance: number;
+    closed: boolean;
+  };
   private readonly movingController: Controller;
+  private readonly exampleController: Controller;
 
   constructor(container: HTMLElement, handlers: PanelHandlers, initial: SceneState) {
-    this.gui = new GUI({ container, title: 'scene' });
+    this.gui = new GUI({ container, title: 'Gliding Motion Designer', width: 300 });
     this.gui.domElement.dataset.testid = 'panel';
     this.params = {
       mode: initial.mode,
+      example: '',
       fixed: initial.fixed.preset,
       moving: initial.moving?.preset ?? 'cutter',
       steps: initial.steps,
+      maxIterations: initial.max_iterations,
+      tolerance: initial.tolerance,
       closed: initial.closed,
     };
-    testId(this.gui.add(this.params, 'mode', options(MODES, (m) => MODE_LABELS[m])).name('mode'), 'mode')
-      .onChange((m: Mode) => handlers.mode(m));
+    const scene = this.gui.addFolder('scene');
+    testId(scene.add(this.params, 'mode', options(MODES, (m) => MODE_LABELS[m])).name('mode'), 'mode').onChange((m: Mode) =>
+      handlers.mode(m),
+    );
+    this.exampleController = testId(scene.add(this.params, 'example', { '(choose an example)': '' }).name('example'), 'example');
+    this.exampleController.onChange((name: string) => {
+      if (name) handlers.example(name);
+      this.params.example = '';
+      this.exampleController.updateDisplay();
+    });
     testId(
-      this.gui.add(this.params, 'fixed', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('fixed surface'),
+      scene.add(this.params, 'fixed', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('fixed surface'),
       'fixed-preset',
     ).onChange((p: PresetName) => handlers.fixed(p));
     this.movingController = testId(
-      this.gui.add(this.params, 'moving', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('moving surface'),
+      scene.add(this.params, 'moving', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('moving surface'),
       'moving-preset',
     ).onChange((p: PresetName) => handlers.moving(p));
-    const solver = this.gui.addFolder('subdivision');
-    testId(solver.add(this.params, 'steps', 0, 8, 1).name('steps S'), 'steps').onFinishChange((s: number) =>
-      handlers.steps(s),
+    const solver = scene.addFolder('subdivision');
+    testId(solver.add(this.params, 'steps', 0, 8, 1).name('steps S'), 'steps').onFinishChange((s: number) => handlers.steps(s));
+    testId(solver.add(this.params, 'maxIterations', 0, 200, 1).name('max. iterations M'), 'max-iterations').onFinishChange(
+      (m: number) => handlers.maxIterations(m),
     );
+    testId(
+      solver.add(this.params, 'tolerance', Object.fromEntries(TOLERANCES.map((t) => [t.toExponential(0), t]))).name('tolerance T'),
+      'tolerance',
+    ).onChange((t: number) => handlers.tolerance(t));
     testId(solver.add(this.params, 'closed').name('closed'), 'closed').onChange((c: boolean) => handlers.closed(c));
     this.sync(initial);
+  }
+
+  /** The solver's example scenes, for the example menu. */
+  setExamples(names: string[]): void {
+    this.exampleController.options({
+      '(choose an example)': '',
+      ...Object.fromEntries(names.map((n) => [EXAMPLE_LABELS[n] ?? n, n])),
+    });
   }
 
   /** Shows the state's values without reporting them as changes. */
@@ -67,6 +117,8 @@ export class Panel {
     this.params.fixed = s.fixed.preset;
     if (s.moving) this.params.moving = s.moving.preset;
     this.params.steps = s.steps;
+    this.params.maxIterations = s.max_iterations;
+    this.params.tolerance = s.tolerance;
     this.params.closed = s.closed;
     this.movingController.show(s.mode === 'glide');
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();

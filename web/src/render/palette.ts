@@ -5,8 +5,23 @@ export const PALETTE = {
   fixedLines: 0xa9c8ea,
   body: 0xf0a23c,
   bodyFaint: 0xf3b562,
+  /** The selected key pose. */
+  selected: 0xffd36e,
+  selectedEmissive: 0x5a3200,
   contact: 0xffffff,
+  /** The contact curve on the fixed and on the moving surface. */
+  contactCurve: 0xfff3dc,
   curve: 0x7fe0c0,
+  /** The copy gliding along the motion. */
+  glider: 0x9fe8ff,
+  gliderEmissive: 0x0b3946,
+  /** The tool centre's path (glide) and feature-point trajectories (motion). */
+  toolPath: 0xffc680,
+  trajectory: 0x86c5ff,
+  /** The turning ring of the selected key pose. */
+  ring: 0x8fd0ff,
+  ringHover: 0xffffff,
+  inset: 0x1b2230,
   hemisphereSky: 0xdde8ff,
   hemisphereGround: 0x2b2f38,
 } as const;

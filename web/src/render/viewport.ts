@@ -1,13 +1,25 @@
-// The three.js view: renderer, camera, lights, orbit controls, and what the scene shows (the
-// fixed surface, the moving body at each key pose, contact points, the solved motion).
-// Renders on demand: nothing is drawn while nothing changes.
+// The three.js view: renderer, camera, lights, orbit controls, and what the scene shows: the
+// fixed surface, the moving body at each key pose (solid; the selected one highlighted, with a
+// ring to turn it), the computed poses at a chosen level (faint), the contact curve, the tool
+// path or feature-point trajectories, a copy gliding along the motion, and the inset with the
+// contact curve on the moving surface. Renders on demand: nothing is drawn while nothing changes.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import type { PoseJson, Vec3 } from '../scene/types';
-import type { MeshData } from '../worker/protocol';
+import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import { Line2 } from 'three/addons/lines/Line2.js';
+import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+import { apply, samplePoint, samplePose } from '../motion/poses';
+import type { PoseJson, Vec2, Vec3 } from '../scene/types';
+import type { ContactCurves, MeshData } from '../worker/protocol';
+import { type BodyGeometries, type BodyShape, bodyGeometries, disposeBody } from './body';
 import { isSoftwareRenderer, rendererName } from './capabilities';
 import { gridLines, surfaceGeometry } from './geometry';
+import { Inset, type InsetRect } from './inset';
 import { PALETTE } from './palette';
+
+export type { BodyShape } from './body';
 
 export interface ScreenBox {
   x0: number;
@@ -16,46 +28,101 @@ export interface ScreenBox {
   y1: number;
 }
 
-/** The body drawn at each pose: a surface mesh (glide) or a feature-point glyph (motion). */
-export type BodyShape =
-  | { kind: 'mesh'; mesh: MeshData; /** a coarser tessellation for the faint copies */ coarse?: MeshData }
-  | { kind: 'features'; points: Vec3[] } | { kind: 'none' };
+/** What is drawn at one key entry. */
+export interface KeyView {
+  pose?: PoseJson;
+  /** The point on the fixed surface (contact point, curve point). */
+  point?: Vec3;
+  /** The fixed surface's normal there. */
+  normal?: Vec3;
+  /** Glide: the contact point on the moving surface, in its own frame. */
+  movingPoint?: Vec3;
+}
+
+/** The final level of a solved scene, as drawn. */
+export interface FinalView {
+  closed: boolean;
+  poses?: PoseJson[];
+  /** Curve mode: the curve's points. */
+  points?: Vec3[];
+  curves?: ContactCurves | null;
+}
+
+export interface ViewOptions {
+  /** The computed poses (or curve points) of the chosen level. */
+  faint: boolean;
+  /** The contact curve (glide) or the curve (curve mode). */
+  contactCurve: boolean;
+  /** Feature-point trajectories (motion) or the tool centre's path (glide). */
+  trajectories: boolean;
+  /** The inset with the contact curve on the moving surface (glide). */
+  inset: boolean;
+}
+
+export type KeyPart = 'ring' | 'body' | 'marker';
 
 const Z_UP = new THREE.Vector3(0, 0, 1);
 const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
+/** How close (CSS pixels) the pointer must be to a key's marker to pick it. */
+const PICK_PIXELS = 16;
 
 function applyPose(o: THREE.Object3D, p: PoseJson): void {
   o.quaternion.set(p.q[1], p.q[2], p.q[3], p.q[0]).normalize();
   o.position.set(p.t[0], p.t[1], p.t[2]);
 }
 
-/** Frees the GPU buffers of a tree's geometries, except those in `keep` (shared ones). */
-function disposeTree(o: THREE.Object3D, keep?: THREE.BufferGeometry | null): void {
+/** Frees the GPU buffers of a tree's geometries, except shared ones. */
+function disposeTree(o: THREE.Object3D, keep: Set<THREE.BufferGeometry | null>): void {
   o.traverse((c) => {
     const g = (c as THREE.Mesh).geometry as THREE.BufferGeometry | undefined;
-    if (g && g !== keep) g.dispose();
+    if (g && !keep.has(g)) g.dispose();
   });
+}
+
+function clear(group: THREE.Group, keep: Set<THREE.BufferGeometry | null>): void {
+  disposeTree(group, keep);
+  group.clear();
 }
 
 export class Viewport {
   readonly renderer: THREE.WebGLRenderer;
   readonly camera = new THREE.PerspectiveCamera(38, 1, 0.01, 500);
   readonly controls: OrbitControls;
+  readonly gizmo: TransformControls;
   readonly scene = new THREE.Scene();
+  readonly inset = new Inset();
   /** Frames drawn so far. */
   frames = 0;
   /** Whether WebGL runs in software (then without multisampling). */
   readonly software: boolean;
+  /** Where the inset is drawn (CSS pixels from the canvas' bottom left), or null for none. */
+  insetRect: InsetRect | null = null;
+  options: ViewOptions = { faint: true, contactCurve: true, trajectories: true, inset: true };
 
+  private readonly labels: CSS2DRenderer;
   private readonly fixedGroup = new THREE.Group();
   private readonly keyGroup = new THREE.Group();
   private readonly markerGroup = new THREE.Group();
-  private readonly resultGroup = new THREE.Group();
+  private readonly levelGroup = new THREE.Group();
+  private readonly finalGroup = new THREE.Group();
+  private readonly handleGroup = new THREE.Group();
+  private readonly glider = new THREE.Group();
+  private readonly gizmoProxy = new THREE.Object3D();
+  private pickMesh: THREE.Mesh | null = null;
   private body: BodyShape = { kind: 'none' };
-  private bodyGeometry: THREE.BufferGeometry | null = null;
-  private faintGeometry: THREE.BufferGeometry | null = null;
+  private geo: BodyGeometries = { solid: null, faint: null, edges: null, radius: 0, style: 'none' };
+  private shared = new Set<THREE.BufferGeometry | null>();
   private sceneRadius = 3;
   private frameWanted = false;
+  private keys: KeyView[] = [];
+  private keyMode: 'contact' | 'curve' | 'pose' = 'contact';
+  private selected: number | null = null;
+  private final: FinalView | null = null;
+  private playhead: number | null = null;
+  private ring: THREE.Mesh | null = null;
+  private ringHover = false;
+  private readonly raycaster = new THREE.Raycaster();
+  private readonly frameListeners = new Set<(frame: number, time: number) => void>();
 
   private readonly materials = {
     fixed: new THREE.MeshStandardMaterial({
@@ -69,10 +136,19 @@ export class Viewport {
     }),
     fixedLines: new THREE.LineBasicMaterial({ color: PALETTE.fixedLines, transparent: true, opacity: 0.2 }),
     // No environment map: prefiltering one (PMREM) takes seconds in software rendering.
-    body: new THREE.MeshStandardMaterial({
-      color: PALETTE.body,
-      roughness: 0.32,
-      metalness: 0.3,
+    body: new THREE.MeshStandardMaterial({ color: PALETTE.body, roughness: 0.32, metalness: 0.3, side: THREE.DoubleSide }),
+    selected: new THREE.MeshStandardMaterial({
+      color: PALETTE.selected,
+      emissive: PALETTE.selectedEmissive,
+      roughness: 0.3,
+      metalness: 0.25,
+      side: THREE.DoubleSide,
+    }),
+    glider: new THREE.MeshStandardMaterial({
+      color: PALETTE.glider,
+      emissive: PALETTE.gliderEmissive,
+      roughness: 0.25,
+      metalness: 0.35,
       side: THREE.DoubleSide,
     }),
     // Many faint copies overlap: a cheap material keeps software rendering usable.
@@ -84,23 +160,35 @@ export class Viewport {
       side: THREE.DoubleSide,
     }),
     contact: new THREE.MeshBasicMaterial({ color: PALETTE.contact }),
-    curve: new THREE.LineBasicMaterial({ color: PALETTE.curve }),
+    markerSelected: new THREE.MeshBasicMaterial({ color: PALETTE.selected }),
+    curvePoint: new THREE.MeshBasicMaterial({ color: PALETTE.curve }),
+    levelPoint: new THREE.MeshBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.7 }),
+    levelLine: new THREE.LineBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.45 }),
+    curve: new LineMaterial({ color: PALETTE.curve, linewidth: 3 }),
+    contactCurve: new LineMaterial({ color: PALETTE.contactCurve, linewidth: 2.5 }),
+    toolPath: new LineMaterial({ color: PALETTE.toolPath, linewidth: 1.5, dashed: true, dashSize: 0.06, gapSize: 0.05, transparent: true, opacity: 0.8 }),
+    trajectory: new THREE.LineBasicMaterial({ color: PALETTE.trajectory, transparent: true, opacity: 0.5 }),
+    edges: new THREE.LineBasicMaterial({ color: 0x3a2606 }),
     glyphLines: new THREE.LineBasicMaterial({ color: PALETTE.body }),
-    glyphLinesFaint: new THREE.LineBasicMaterial({ color: PALETTE.bodyFaint, transparent: true, opacity: 0.3 }),
+    ring: new THREE.MeshBasicMaterial({ color: PALETTE.ring, transparent: true, opacity: 0.75, depthTest: false }),
+    ringHover: new THREE.MeshBasicMaterial({ color: PALETTE.ringHover, transparent: true, opacity: 0.95, depthTest: false }),
   };
+  private readonly markerGeometry = new THREE.SphereGeometry(1, 20, 14);
 
   private frameRequested = false;
   private readonly waiters: (() => void)[] = [];
 
-  constructor(readonly canvas: HTMLCanvasElement) {
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    labelLayer: HTMLElement,
+  ) {
     this.software = isSoftwareRenderer(rendererName());
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
     this.renderer.toneMappingExposure = 1.05;
     this.scene.background = new THREE.Color(PALETTE.background);
-
-
+    this.labels = new CSS2DRenderer({ element: labelLayer });
 
     this.scene.add(new THREE.HemisphereLight(PALETTE.hemisphereSky, PALETTE.hemisphereGround, 0.8));
     // A low key light brings out the relief of gentle surfaces such as the wave.
@@ -112,7 +200,18 @@ export class Viewport {
     const fill = new THREE.DirectionalLight(0xdfe8ff, 0.7);
     fill.position.set(5, -7, 1.5);
     this.scene.add(key, rim, fill);
-    this.scene.add(this.fixedGroup, this.keyGroup, this.markerGroup, this.resultGroup);
+    this.glider.visible = false;
+    this.glider.name = 'glider';
+    this.scene.add(
+      this.fixedGroup,
+      this.levelGroup,
+      this.finalGroup,
+      this.keyGroup,
+      this.markerGroup,
+      this.glider,
+      this.handleGroup,
+      this.gizmoProxy,
+    );
 
     // The solver's z axis is up.
     this.camera.up.copy(Z_UP);
@@ -122,29 +221,50 @@ export class Viewport {
     this.controls.dampingFactor = 0.12;
     this.controls.addEventListener('change', () => this.requestRender());
 
+    // Motion mode: key poses are moved and turned with a gizmo; orbiting pauses while it drags.
+    this.gizmo = new TransformControls(this.camera, canvas);
+    this.gizmo.setSize(0.9);
+    this.gizmo.addEventListener('dragging-changed', (e) => {
+      this.controls.enabled = !(e as unknown as { value: boolean }).value;
+    });
+    this.gizmo.addEventListener('change', () => this.requestRender());
+    this.scene.add(this.gizmo.getHelper());
+    canvas.style.touchAction = ''; // TransformControls sets 'none'; the stylesheet decides
+
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement ?? canvas);
     this.resize();
   }
 
-  private resize(): void {
+  private get size(): { w: number; h: number } {
     const el = this.canvas.parentElement ?? this.canvas;
-    const w = Math.max(1, el.clientWidth);
-    const h = Math.max(1, el.clientHeight);
+    return { w: Math.max(1, el.clientWidth), h: Math.max(1, el.clientHeight) };
+  }
+
+  private resize(): void {
+    const { w, h } = this.size;
     this.renderer.setSize(w, h, false);
+    this.labels.setSize(w, h);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) m.resolution.set(w, h);
     this.requestRender();
   }
 
-  /** Draws the fixed surface; `frame` also points the camera at it. */
-  setFixed(mesh: MeshData, lines: [number, number], frame: boolean): void {
-    disposeTree(this.fixedGroup);
-    this.fixedGroup.clear();
+  // ---- the scene's content ----
+
+  /** Draws the fixed surface; `frame` also points the camera at it. `pick` is raycast for drags. */
+  setFixed(mesh: MeshData, lines: [number, number], frame: boolean, pick?: MeshData): void {
+    clear(this.fixedGroup, new Set());
     const g = surfaceGeometry(mesh);
     const surface = new THREE.Mesh(g, this.materials.fixed);
     surface.name = 'fixed';
     const grid = new THREE.LineSegments(gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines), this.materials.fixedLines);
     this.fixedGroup.add(surface, grid);
+    this.pickMesh = pick ? new THREE.Mesh(surfaceGeometry(pick), this.materials.fixed) : surface;
+    if (pick) {
+      this.pickMesh.visible = false;
+      this.fixedGroup.add(this.pickMesh);
+    }
     this.sceneRadius = g.boundingSphere!.radius;
     // Framed once the key poses are in place too (see setKeys).
     if (frame) this.frameWanted = true;
@@ -157,6 +277,7 @@ export class Viewport {
     const box = new THREE.Box3().setFromObject(this.fixedGroup).union(new THREE.Box3().setFromObject(this.keyGroup));
     if (!box.isEmpty()) this.frameSphere(box.getBoundingSphere(new THREE.Sphere()));
     this.frameWanted = false;
+    this.requestRender();
   }
 
   private frameSphere(s: THREE.Sphere): void {
@@ -173,111 +294,401 @@ export class Viewport {
 
   /** The body drawn at every pose (its own frame). */
   setBody(body: BodyShape): void {
-    disposeTree(this.keyGroup);
-    this.keyGroup.clear();
-    this.bodyGeometry?.dispose();
-    this.faintGeometry?.dispose();
-    this.bodyGeometry = body.kind === 'mesh' ? surfaceGeometry(body.mesh) : null;
-    this.faintGeometry = body.kind === 'mesh' && body.coarse ? surfaceGeometry(body.coarse) : null;
+    for (const g of [this.keyGroup, this.levelGroup, this.finalGroup]) clear(g, this.shared);
+    this.glider.clear();
+    disposeBody(this.geo);
     this.body = body;
+    this.geo = bodyGeometries(body);
+    // The faint copies of a closed body: one pass over the outer side (software rendering is
+    // vertex-bound, and a transparent double-sided mesh takes two passes).
+    const closed = body.kind === 'features' || (body.kind === 'mesh' && body.closed === true);
+    this.materials.bodyFaint.side = closed ? THREE.FrontSide : THREE.DoubleSide;
+    this.materials.bodyFaint.needsUpdate = true;
+    this.shared = new Set([this.geo.solid, this.geo.faint, this.geo.edges, this.markerGeometry]);
+    if (this.geo.solid) this.glider.add(this.makeBody(this.materials.glider));
+    this.inset.setSurface(body.kind === 'mesh' ? this.geo.solid : null);
+    this.final = null;
+    this.requestRender();
   }
 
-  private makeBody(faint: boolean): THREE.Object3D {
-    if (this.body.kind === 'mesh' && this.bodyGeometry) {
-      return new THREE.Mesh(this.bodyGeometry, faint ? this.materials.bodyFaint : this.materials.body);
-    }
+  private makeBody(material: THREE.Material): THREE.Object3D {
     const o = new THREE.Group();
-    if (this.body.kind === 'features') {
-      const r = 0.012 * this.sceneRadius;
-      const ball = new THREE.SphereGeometry(faint ? r * 0.6 : r, 16, 12);
-      const pts = this.body.points;
-      for (const p of pts) {
-        const m = new THREE.Mesh(ball, faint ? this.materials.bodyFaint : this.materials.body);
-        m.position.set(...p);
-        o.add(m);
-      }
-      const lines = pts.slice(1).flatMap((p) => [new THREE.Vector3(...pts[0]), new THREE.Vector3(...p)]);
-      o.add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(lines), faint ? this.materials.glyphLinesFaint : this.materials.glyphLines));
+    if (this.geo.solid) o.add(new THREE.Mesh(this.geo.solid, material));
+    if (this.geo.edges) {
+      // Boxes get dark edges; a star glyph of feature points is drawn in the body's colour.
+      const star = this.geo.style === 'balls';
+      o.add(new THREE.LineSegments(this.geo.edges, star ? this.materials.glyphLines : this.materials.edges));
     }
     return o;
   }
 
   /** Key entries: the body at each pose and a marker at each point on the fixed surface. */
-  setKeys(entries: { pose?: PoseJson; point?: Vec3 }[], markPoints: 'contact' | 'curve'): void {
-    for (const g of [this.keyGroup, this.markerGroup]) {
-      disposeTree(g, this.bodyGeometry);
-      g.clear();
-    }
-    const r = (markPoints === 'curve' ? 0.02 : 0.011) * this.sceneRadius;
-    const marker = new THREE.SphereGeometry(r, 20, 14);
+  setKeys(entries: KeyView[], mode: 'contact' | 'curve' | 'pose'): void {
+    this.keys = entries;
+    this.keyMode = mode;
+    for (const g of [this.keyGroup, this.markerGroup]) clear(g, this.shared);
     for (const [i, e] of entries.entries()) {
-      if (e.pose) {
-        const b = this.makeBody(false);
+      const selected = i === this.selected;
+      if (e.pose && this.geo.solid) {
+        const b = this.makeBody(selected ? this.materials.selected : this.materials.body);
         b.name = `key-${i}`;
+        b.userData.key = i;
         applyPose(b, e.pose);
         this.keyGroup.add(b);
       }
       if (e.point) {
-        const m = new THREE.Mesh(marker, markPoints === 'curve' ? this.materials.curve : this.materials.contact);
+        const m = new THREE.Mesh(
+          this.markerGeometry,
+          selected ? this.materials.markerSelected : mode === 'curve' ? this.materials.curvePoint : this.materials.contact,
+        );
+        m.scale.setScalar((mode === 'curve' ? 0.02 : 0.011) * this.sceneRadius * (selected ? 1.45 : 1));
         m.position.set(...e.point);
+        m.userData.key = i;
         this.markerGroup.add(m);
       }
+      const anchor = this.labelAnchor(e);
+      if (anchor) {
+        const el = document.createElement('div');
+        el.className = `key-label${selected ? ' selected' : ''}`;
+        el.textContent = String(i + 1);
+        const label = new CSS2DObject(el);
+        label.position.copy(anchor);
+        this.markerGroup.add(label);
+      }
     }
+    this.updateHandles();
+    this.updateInsetKeys();
     if (this.frameWanted) this.frameAll();
     this.requestRender();
   }
 
-  /** The solved motion (faint bodies at its poses) or curve (a polyline); null clears it. */
-  setResult(r: { poses?: PoseJson[]; points?: Vec3[] } | null): void {
-    disposeTree(this.resultGroup);
-    this.resultGroup.clear();
-    if (r?.poses && r.poses.length > 0) {
-      if (this.body.kind === 'mesh' && this.bodyGeometry) {
-        const g = (this.faintGeometry ?? this.bodyGeometry).clone();
-        const inst = new THREE.InstancedMesh(g, this.materials.bodyFaint, r.poses.length);
-        const o = new THREE.Object3D();
-        r.poses.forEach((p, i) => {
-          applyPose(o, p);
-          o.updateMatrix();
-          inst.setMatrixAt(i, o.matrix);
-        });
-        this.resultGroup.add(inst);
-      } else {
-        for (const p of r.poses) {
-          const b = this.makeBody(true);
-          applyPose(b, p);
-          this.resultGroup.add(b);
-        }
+  private labelAnchor(e: KeyView): THREE.Vector3 | null {
+    const lift = (this.geo.radius || 0.03 * this.sceneRadius) * 1.5;
+    if (e.point) {
+      const n = e.normal ? new THREE.Vector3(...e.normal) : Z_UP;
+      return new THREE.Vector3(...e.point).addScaledVector(n, e.pose ? lift * 1.6 : 0.06 * this.sceneRadius);
+    }
+    if (e.pose) return new THREE.Vector3(...e.pose.t).addScaledVector(Z_UP, lift);
+    return null;
+  }
+
+  /** Which key pose is selected (highlighted, with its ring or gizmo), or null. */
+  setSelected(i: number | null): void {
+    if (i === this.selected) return;
+    this.selected = i;
+    this.setKeys(this.keys, this.keyMode);
+  }
+
+  /** The computed entries of the chosen level: faint bodies at its poses, or the curve's polygon. */
+  setLevel(level: { poses?: PoseJson[]; points?: Vec3[] } | null): void {
+    clear(this.levelGroup, this.shared);
+    if (level?.poses && level.poses.length > 0 && this.geo.faint) {
+      const inst = new THREE.InstancedMesh(this.geo.faint, this.materials.bodyFaint, level.poses.length);
+      const o = new THREE.Object3D();
+      level.poses.forEach((p, i) => {
+        applyPose(o, p);
+        o.updateMatrix();
+        inst.setMatrixAt(i, o.matrix);
+      });
+      inst.computeBoundingSphere();
+      this.levelGroup.add(inst);
+    }
+    if (level?.points && level.points.length > 0) {
+      const pts = level.points.map((p) => new THREE.Vector3(...p));
+      this.levelGroup.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), this.materials.levelLine));
+      const r = 0.008 * this.sceneRadius;
+      for (const p of pts) {
+        const m = new THREE.Mesh(this.markerGeometry, this.materials.levelPoint);
+        m.scale.setScalar(r);
+        m.position.copy(p);
+        this.levelGroup.add(m);
       }
     }
-    if (r?.points && r.points.length > 1) {
-      const g = new THREE.BufferGeometry().setFromPoints(r.points.map((p) => new THREE.Vector3(...p)));
-      this.resultGroup.add(new THREE.Line(g, this.materials.curve));
+    this.levelGroup.visible = this.options.faint;
+    this.requestRender();
+  }
+
+  /** The final level: contact curve, tool path or trajectories, and the glider's path. */
+  setFinal(f: FinalView | null): void {
+    clear(this.finalGroup, this.shared);
+    this.final = f;
+    const fat = (pts: Vec3[], material: LineMaterial, closed: boolean, name: string) => {
+      if (pts.length < 2) return;
+      const flat = pts.flat();
+      if (closed) flat.push(...pts[0]);
+      const g = new LineGeometry();
+      g.setPositions(flat);
+      const line = new Line2(g, material);
+      line.computeLineDistances();
+      line.name = name;
+      this.finalGroup.add(line);
+    };
+    if (f?.curves) fat(f.curves.fixed, this.materials.contactCurve, f.closed, 'contact-curve');
+    if (f?.points) fat(f.points, this.materials.curve, f.closed, 'curve');
+    if (f?.poses && this.options.trajectories) {
+      if (f.curves) {
+        // Glide: the path of the tool's centre (the moving frame's origin).
+        fat(f.poses.map((p) => p.t), this.materials.toolPath, f.closed, 'tool-path');
+      } else if (this.body.kind === 'features') {
+        const seg: number[] = [];
+        const n = f.poses.length;
+        for (const x of this.body.points) {
+          const path = f.poses.map((p) => apply(p, x));
+          const end = f.closed ? n : n - 1;
+          for (let j = 0; j < end; j++) seg.push(...path[j], ...path[(j + 1) % n]);
+        }
+        const g = new THREE.BufferGeometry();
+        g.setAttribute('position', new THREE.Float32BufferAttribute(seg, 3));
+        const lines = new THREE.LineSegments(g, this.materials.trajectory);
+        lines.name = 'trajectories';
+        this.finalGroup.add(lines);
+      }
+    }
+    for (const c of this.finalGroup.children) {
+      if (c.name === 'contact-curve' || c.name === 'curve') c.visible = this.options.contactCurve;
+    }
+    this.updateInsetKeys();
+    this.updateGlider();
+    this.requestRender();
+  }
+
+  setOptions(o: Partial<ViewOptions>): void {
+    const before = this.options.trajectories;
+    this.options = { ...this.options, ...o };
+    this.levelGroup.visible = this.options.faint;
+    if (before !== this.options.trajectories) this.setFinal(this.final);
+    for (const c of this.finalGroup.children) {
+      if (c.name === 'contact-curve' || c.name === 'curve') c.visible = this.options.contactCurve;
     }
     this.requestRender();
+  }
+
+  /** The gliding copy at parameter `s` in [0, 1] of the motion; null hides it. */
+  setPlayhead(s: number | null): void {
+    this.playhead = s;
+    this.updateGlider();
+    this.requestRender();
+  }
+
+  private updateGlider(): void {
+    const f = this.final;
+    const s = this.playhead;
+    let shown = false;
+    if (f && s !== null) {
+      if (f.poses && f.poses.length > 0 && this.geo.solid) {
+        const p = samplePose(f.poses, s, f.closed)!;
+        applyPose(this.glider, p);
+        this.glider.scale.setScalar(1);
+        shown = true;
+      } else if (f.points && f.points.length > 0) {
+        const p = samplePoint(f.points, s, f.closed)!;
+        this.glider.position.set(...p);
+        this.glider.quaternion.identity();
+        if (this.glider.children.length === 0) {
+          const ball = new THREE.Mesh(this.markerGeometry, this.materials.glider);
+          this.glider.add(ball);
+        }
+        this.glider.scale.setScalar(0.03 * this.sceneRadius);
+        shown = true;
+      }
+    }
+    this.glider.visible = shown;
+    this.inset.setPlayhead(shown && f?.curves ? samplePoint(f.curves.moving, s!, f.closed) : null);
+  }
+
+  private updateInsetKeys(): void {
+    const moving = this.keys.flatMap((k) => (k.movingPoint ? [k.movingPoint] : []));
+    this.inset.setCurve(this.final?.curves?.moving ?? null, moving, this.selected, this.final?.closed ?? false);
+  }
+
+  /** The ring of the selected glide key pose (turn about the common normal), or the gizmo. */
+  private updateHandles(): void {
+    clear(this.handleGroup, this.shared);
+    this.ring = null;
+    const i = this.selected;
+    const k = i === null ? undefined : this.keys[i];
+    if (k?.pose && k.point && k.normal && this.keyMode === 'contact') {
+      const radius = Math.max(this.geo.radius * 1.35, 0.04 * this.sceneRadius);
+      const ring = new THREE.Mesh(new THREE.TorusGeometry(radius, radius * 0.045, 8, 72), this.ringHover ? this.materials.ringHover : this.materials.ring);
+      ring.position.set(...k.point);
+      ring.quaternion.setFromUnitVectors(Z_UP, new THREE.Vector3(...k.normal));
+      ring.renderOrder = 10;
+      ring.name = 'ring';
+      // A knob where the body's own x axis points (turns with the key pose).
+      const n = new THREE.Vector3(...k.normal);
+      const x = new THREE.Vector3(1, 0, 0).applyQuaternion(new THREE.Quaternion(k.pose.q[1], k.pose.q[2], k.pose.q[3], k.pose.q[0]));
+      x.addScaledVector(n, -x.dot(n));
+      if (x.lengthSq() > 1e-12) {
+        const knob = new THREE.Mesh(this.markerGeometry, ring.material);
+        knob.scale.setScalar(radius * 0.12);
+        knob.position.copy(x.normalize().multiplyScalar(radius)).applyQuaternion(ring.quaternion.clone().invert());
+        knob.renderOrder = 10;
+        ring.add(knob);
+      }
+      this.handleGroup.add(ring);
+      this.ring = ring;
+    }
+    const gizmoOn = this.keyMode === 'pose' && k?.pose !== undefined;
+    if (gizmoOn) {
+      if (!this.gizmo.dragging) applyPose(this.gizmoProxy, k!.pose!);
+      if (this.gizmo.object !== this.gizmoProxy) this.gizmo.attach(this.gizmoProxy);
+    } else if (this.gizmo.object) {
+      this.gizmo.detach();
+    }
+  }
+
+  /** The pose the gizmo is at (motion mode, while it drags). */
+  gizmoPose(): PoseJson {
+    const q = this.gizmoProxy.quaternion;
+    const p = this.gizmoProxy.position;
+    return { q: [q.w, q.x, q.y, q.z], t: [p.x, p.y, p.z] };
+  }
+
+  setRingHover(on: boolean): void {
+    if (on === this.ringHover) return;
+    this.ringHover = on;
+    if (this.ring) {
+      const m = on ? this.materials.ringHover : this.materials.ring;
+      this.ring.material = m;
+      for (const c of this.ring.children) (c as THREE.Mesh).material = m;
+      this.requestRender();
+    }
+  }
+
+  // ---- picking ----
+
+  private ndc(clientX: number, clientY: number): THREE.Vector2 {
+    const r = this.canvas.getBoundingClientRect();
+    return new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+  }
+
+  private ray(clientX: number, clientY: number): THREE.Raycaster {
+    this.raycaster.setFromCamera(this.ndc(clientX, clientY), this.camera);
+    return this.raycaster;
+  }
+
+  /** Whether the client point lies in the inset (which is not part of the 3D scene). */
+  inInset(clientX: number, clientY: number): boolean {
+    const rect = this.insetRect;
+    if (!rect || !this.insetShown()) return false;
+    const r = this.canvas.getBoundingClientRect();
+    const x = clientX - r.left;
+    const y = r.bottom - clientY;
+    return x >= rect.left && x <= rect.left + rect.width && y >= rect.bottom && y <= rect.bottom + rect.height;
+  }
+
+  /** Where the pointer meets the fixed surface (the drawn or pick mesh), with the mesh's parameters there. */
+  raycastFixed(clientX: number, clientY: number): { point: Vec3; uv: Vec2 } | null {
+    if (!this.pickMesh) return null;
+    const hit = this.ray(clientX, clientY).intersectObject(this.pickMesh, false)[0];
+    if (!hit || !hit.uv) return null;
+    return { point: [hit.point.x, hit.point.y, hit.point.z], uv: [hit.uv.x, hit.uv.y] };
+  }
+
+  /** The key pose under the pointer: its ring, its contact marker (within a few pixels) or its body. */
+  pickKey(clientX: number, clientY: number): { index: number; part: KeyPart } | null {
+    if (this.inInset(clientX, clientY)) return null;
+    const ray = this.ray(clientX, clientY);
+    if (this.ring && ray.intersectObject(this.ring, true).length > 0) return { index: this.selected!, part: 'ring' };
+    const r = this.canvas.getBoundingClientRect();
+    let best: { index: number; d: number } | null = null;
+    for (const m of this.markerGroup.children) {
+      if (!(m instanceof THREE.Mesh)) continue;
+      const s = m.position.clone().project(this.camera);
+      const d = Math.hypot(((s.x + 1) / 2) * r.width - (clientX - r.left), ((1 - s.y) / 2) * r.height - (clientY - r.top));
+      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: m.userData.key as number, d };
+    }
+    if (best) return { index: best.index, part: 'marker' };
+    const hit = ray.intersectObjects(this.keyGroup.children, true)[0];
+    if (hit) {
+      let o: THREE.Object3D | null = hit.object;
+      while (o && o.userData.key === undefined) o = o.parent;
+      if (o) return { index: o.userData.key as number, part: 'body' };
+    }
+    return null;
+  }
+
+  /** Whether the pointer is over the motion-mode gizmo (so that it, not the app, takes the drag). */
+  overGizmo(clientX: number, clientY: number): boolean {
+    if (!this.gizmo.object) return false;
+    const p = this.ndc(clientX, clientY);
+    this.gizmo.pointerHover({ x: p.x, y: p.y, button: 0 } as never);
+    return this.gizmo.axis !== null;
+  }
+
+  /** Where the pointer ray meets the tangent plane of key `i`'s contact point. */
+  tangentPlaneHit(clientX: number, clientY: number, i: number): THREE.Vector3 | null {
+    const k = this.keys[i];
+    if (!k?.point || !k.normal) return null;
+    const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(new THREE.Vector3(...k.normal), new THREE.Vector3(...k.point));
+    return this.ray(clientX, clientY).ray.intersectPlane(plane, new THREE.Vector3());
+  }
+
+  /** Key `i`'s contact point, normal and pose as drawn. */
+  key(i: number): KeyView | undefined {
+    return this.keys[i];
+  }
+
+  /** Screen position (client pixels) of a point in the scene. */
+  toClient(p: Vec3): { x: number; y: number } {
+    const r = this.canvas.getBoundingClientRect();
+    const s = new THREE.Vector3(...p).project(this.camera);
+    return { x: r.left + ((s.x + 1) / 2) * r.width, y: r.top + ((1 - s.y) / 2) * r.height };
   }
 
   /** Screen rectangles (CSS pixels, relative to the canvas) of the bodies at the key poses. */
   keyScreenBoxes(): ScreenBox[] {
     this.scene.updateMatrixWorld();
-    return this.keyGroup.children.map((o) => {
-      const box = new THREE.Box3().setFromObject(o);
-      const out: ScreenBox = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
-      const w = this.canvas.clientWidth;
-      const h = this.canvas.clientHeight;
-      for (let c = 0; c < 8; c++) {
-        const v = new THREE.Vector3(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
-        v.project(this.camera);
-        const x = ((v.x + 1) / 2) * w;
-        const y = ((1 - v.y) / 2) * h;
-        out.x0 = Math.min(out.x0, x);
-        out.y0 = Math.min(out.y0, y);
-        out.x1 = Math.max(out.x1, x);
-        out.y1 = Math.max(out.y1, y);
-      }
-      return out;
+    return this.keyGroup.children.map((o) => this.screenBox(new THREE.Box3().setFromObject(o)));
+  }
+
+  private screenBox(box: THREE.Box3): ScreenBox {
+    const out: ScreenBox = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
+    const w = this.canvas.clientWidth;
+    const h = this.canvas.clientHeight;
+    for (let c = 0; c < 8; c++) {
+      const v = new THREE.Vector3(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
+      v.project(this.camera);
+      const x = ((v.x + 1) / 2) * w;
+      const y = ((1 - v.y) / 2) * h;
+      out.x0 = Math.min(out.x0, x);
+      out.y0 = Math.min(out.y0, y);
+      out.x1 = Math.max(out.x1, x);
+      out.y1 = Math.max(out.y1, y);
+    }
+    return out;
+  }
+
+  /** Screen points (CSS pixels, relative to the canvas) of each key's handle: its contact point, or its pose's origin. */
+  keyScreenPoints(): { x: number; y: number }[] {
+    const r = this.canvas.getBoundingClientRect();
+    return this.keys.map((k) => {
+      const p = k.point ?? k.pose?.t ?? [0, 0, 0];
+      const c = this.toClient(p);
+      return { x: c.x - r.left, y: c.y - r.top };
     });
   }
+
+  /** Screen points (relative to the canvas) on the selected key's ring: its centre and radius along the screen's x. */
+  ringScreen(): { x: number; y: number; r: number } | null {
+    if (!this.ring || this.selected === null) return null;
+    const r = this.canvas.getBoundingClientRect();
+    const k = this.keys[this.selected];
+    const c = this.toClient(k.point!);
+    const radius = (this.ring.geometry as THREE.TorusGeometry).parameters.radius;
+    const n = new THREE.Vector3(...k.normal!);
+    // A point on the ring on the side facing the camera's right.
+    const right = new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion);
+    right.addScaledVector(n, -right.dot(n)).normalize();
+    const e = this.toClient(new THREE.Vector3(...k.point!).addScaledVector(right, radius).toArray() as Vec3);
+    return { x: c.x - r.left, y: c.y - r.top, r: Math.hypot(e.x - c.x, e.y - c.y) };
+  }
+
+  private insetShown(): boolean {
+    return this.options.inset && this.insetRect !== null && !this.inset.empty && this.keyMode === 'contact';
+  }
+
+  // ---- frames ----
 
   requestRender(): void {
     if (this.frameRequested) return;
@@ -293,12 +704,24 @@ export class Viewport {
     });
   }
 
+  /** Called after each drawn frame with its number and time. */
+  onFrame(fn: (frame: number, time: number) => void): () => void {
+    this.frameListeners.add(fn);
+    return () => this.frameListeners.delete(fn);
+  }
+
   private frame(): void {
     this.frameRequested = false;
     const moving = this.controls.update();
+    const { w, h } = this.size;
+    this.renderer.setViewport(0, 0, w, h);
     this.renderer.render(this.scene, this.camera);
+    if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
+    this.labels.render(this.scene, this.camera);
     this.frames++;
+    const now = performance.now();
+    for (const fn of this.frameListeners) fn(this.frames, now);
     if (moving) this.requestRender();
-    for (const w of this.waiters.splice(0)) w();
+    for (const wtr of this.waiters.splice(0)) wtr();
   }
 }

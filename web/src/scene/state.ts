@@ -38,21 +38,43 @@ export const DEFAULT_KEY_POSITIONS: Vec2[] = [
 ];
 export const DEFAULT_KEY_ANGLES = [0, 1 / 3, 2 / 3, 1];
 
-/** Motion mode's default: a small body's feature points, in its own frame. */
-export const DEFAULT_FEATURES: Vec3[] = [
-  [0, 0, 0],
-  [0.35, 0, 0],
-  [0, 0.25, 0],
-  [0, 0, 0.3],
-];
+/**
+ * Motion mode's default body: the simplified robot gripper of the paper's Fig. 3 (a palm and two
+ * fingers, 8 vertices each; the solver's `gripper_vertices`), as its 24 feature points.
+ */
+export const DEFAULT_FEATURES: Vec3[] = (() => {
+  const boxes: [Vec3, Vec3][] = [
+    [[-0.5, -0.3, 0.0], [0.5, 0.3, 0.4]],
+    [[-0.5, -0.12, 0.4], [-0.32, 0.12, 1.1]],
+    [[0.32, -0.12, 0.4], [0.5, 0.12, 1.1]],
+  ];
+  return boxes.flatMap(([lo, hi]) =>
+    Array.from({ length: 8 }, (_, i): Vec3 => [i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]]),
+  );
+})();
 
-/** Motion mode's default poses: turning about z while travelling over the fixed surface. */
-export const DEFAULT_POSES: PoseJson[] = [
-  { q: [1, 0, 0, 0], t: [-2, -1.5, 0.9] },
-  { q: [0.9659258262890683, 0, 0, 0.25881904510252074], t: [-0.7, 0.8, 1.1] },
-  { q: [0.8660254037844387, 0, 0, 0.5], t: [0.8, -0.6, 0.9] },
-  { q: [0.7071067811865476, 0, 0, 0.7071067811865476], t: [2.1, 1.2, 1.2] },
-];
+function axisAngle(axis: Vec3, angle: number): PoseJson['q'] {
+  const n = Math.hypot(...axis);
+  const s = Math.sin(angle / 2);
+  return [Math.cos(angle / 2), (s * axis[0]) / n, (s * axis[1]) / n, (s * axis[2]) / n];
+}
+
+/** Where motion mode's default poses are moved to: over the middle of the fixed surface. */
+export const MOTION_OFFSET: Vec3 = [-2.5, 0.75, 0.5];
+
+/**
+ * Motion mode's default key poses: the five of the paper's Fig. 7 (the solver's example
+ * `gripper-open`), moved by {@link MOTION_OFFSET} so that they hover over the fixed surface.
+ */
+export const DEFAULT_POSES: PoseJson[] = (
+  [
+    [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], 0.0],
+    [[2.5, 1.5, 0.8], [1.0, 0.3, 0.2], 0.9],
+    [[5.0, 0.5, 1.6], [0.2, 1.0, 0.5], 1.7],
+    [[4.5, -2.5, 0.9], [-0.4, 0.3, 1.0], 2.6],
+    [[1.5, -3.0, 0.2], [0.6, -0.8, 0.3], 1.2],
+  ] as [Vec3, Vec3, number][]
+).map(([t, axis, angle]) => ({ q: axisAngle(axis, angle), t: t.map((x, k) => x + MOTION_OFFSET[k]) as Vec3 }));
 
 function rangeBounds(r: ParamRangeJson): [number, number] {
   return r.kind === 'periodic' ? [0, r.period] : [r.min, r.max];
@@ -124,9 +146,9 @@ export function defaultScene(): SceneState {
 }
 
 const MODE_FIELDS: Record<Mode, (keyof SceneJson)[]> = {
-  glide: ['moving', 'contacts', 'features'],
-  motion: ['poses', 'features'],
-  curve: ['points'],
+  glide: ['moving', 'contacts', 'features', 'feature_points', 'constrained_from_step'],
+  motion: ['poses', 'features', 'feature_points'],
+  curve: ['points', 'method'],
 };
 
 /** The scene document of a state: only the fields its mode uses. */
@@ -141,6 +163,7 @@ export function toScene(s: SceneState): SceneJson {
     fixed: structuredClone(s.fixed),
   };
   if (s.name !== undefined) out.name = s.name;
+  if (s.time_budget_ms !== undefined) out.time_budget_ms = s.time_budget_ms;
   for (const k of MODE_FIELDS[s.mode]) {
     if (s[k] !== undefined) (out as unknown as Record<string, unknown>)[k] = structuredClone(s[k]);
   }

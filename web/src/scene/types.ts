@@ -52,6 +52,11 @@ export interface SceneJson {
   features?: Vec3[];
   contacts?: ContactPoseJson[];
   name?: string;
+  /** Extensions of this solver (README, "Extensions"). */
+  method?: 'tangential' | 'parameter_domain';
+  feature_points?: 'given' | 'inertia';
+  constrained_from_step?: number;
+  time_budget_ms?: number;
 }
 
 export interface LevelJson {

@@ -38,6 +38,8 @@ export class SolverClient {
   /** Milliseconds the worker took to fetch, compile and instantiate the wasm. */
   initMs: number | null = null;
   failure: string | null = null;
+  /** Whether the worker crashed after it was ready (a panic in the wasm, a script error). */
+  crashed = false;
   /** Resolves when the wasm is ready; rejects if the worker cannot start. */
   readonly ready: Promise<void>;
   private readonly worker: WorkerLike;
@@ -58,6 +60,7 @@ export class SolverClient {
         this.setState('ready');
         markReady();
       } else if (msg.type === 'fatal') {
+        this.crashed = msg.crashed === true;
         this.fail(msg.error);
         markFailed(new SolverError(msg.error, true));
       } else {
@@ -66,6 +69,7 @@ export class SolverClient {
     });
     this.worker.addEventListener('error', (e: ErrorEvent) => {
       const why = `the solver worker failed: ${e.message || 'script error'}`;
+      this.crashed = this.state === 'ready';
       this.fail(why);
       markFailed(new SolverError(why, true));
     });
@@ -94,7 +98,7 @@ export class SolverClient {
 
   terminate(): void {
     this.worker.terminate();
-    this.fail('the solver worker was stopped');
+    if (this.state !== 'failed') this.fail('the solver worker was stopped');
   }
 
   private answer(msg: Exclude<FromWorker, { type: 'ready' | 'fatal' }>): void {

@@ -1,12 +1,23 @@
 // What the worker does for each request, given the wasm module (the real one in the worker,
 // the same package loaded in Node by the unit tests). Routing only: all geometry is wasm's.
 import type * as Wasm from '../../pkg/glide_wasm.js';
-import type { SceneJson, Vec3 } from '../scene/types';
-import type { KeyEntry, Params, RequestKind, Result } from './protocol';
+import { apply, distance } from '../motion/poses';
+import type { ResultJson, SceneJson, Vec2, Vec3 } from '../scene/types';
+import type { ContactCurves, KeyEntry, Params, RequestKind, Result } from './protocol';
 
 export type GlideWasm = Pick<
   typeof Wasm,
-  'solve' | 'validate' | 'tessellate' | 'contact_pose' | 'surface_point' | 'surface_domain'
+  | 'solve'
+  | 'validate'
+  | 'tessellate'
+  | 'contact_pose'
+  | 'surface_point'
+  | 'surface_points'
+  | 'surface_domain'
+  | 'project'
+  | 'example'
+  | 'example_names'
+  | 'debug_panic'
 >;
 
 export type Handlers = { [K in RequestKind]: (p: Params<K>) => Result<K> };
@@ -17,6 +28,23 @@ export function errorMessage(e: unknown): string {
 
 const json = (x: unknown) => JSON.stringify(x);
 const vec3 = (a: ArrayLike<number>, at: number): Vec3 => [a[at], a[at + 1], a[at + 2]];
+
+function points(flat: ArrayLike<number>): Vec3[] {
+  const out: Vec3[] = [];
+  for (let i = 0; i + 2 < flat.length; i += 3) out.push(vec3(flat, i));
+  return out;
+}
+
+/** The final level's contact points on both surfaces and the gap of each pose. */
+export function contactCurves(wasm: GlideWasm, scene: SceneJson, result: ResultJson): ContactCurves | null {
+  const level = result.levels[result.levels.length - 1];
+  if (result.mode !== 'glide' || !level?.contacts || !level.poses || !scene.moving) return null;
+  const flat = (pick: (c: { fixed_uv: Vec2; moving_uv: Vec2 }) => Vec2) => level.contacts!.flatMap(pick);
+  const fixed = points(wasm.surface_points(json(scene.fixed), flat((c) => c.fixed_uv)));
+  const moving = points(wasm.surface_points(json(scene.moving), flat((c) => c.moving_uv)));
+  const gaps = level.poses.map((p, i) => distance(fixed[i], apply(p, moving[i])));
+  return { fixed, moving, gaps };
+}
 
 export function makeHandlers(wasm: GlideWasm, now: () => number = () => performance.now()): Handlers {
   function keys(scene: SceneJson): KeyEntry[] {
@@ -37,7 +65,8 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
       return (scene.contacts ?? []).map((c) =>
         entry(() => {
           const p = wasm.contact_pose(fixed, moving, ...c.fixed_uv, ...c.moving_uv, c.angle);
-          return { ok: true, pose: { q: [p[0], p[1], p[2], p[3]], t: vec3(p, 4) }, ...onFixed(...c.fixed_uv) };
+          const movingPoint = vec3(wasm.surface_point(moving, ...c.moving_uv), 0);
+          return { ok: true, pose: { q: [p[0], p[1], p[2], p[3]], t: vec3(p, 4) }, ...onFixed(...c.fixed_uv), movingPoint };
         }),
       );
     }
@@ -60,10 +89,32 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     },
     keys: ({ scene }) => ({ entries: keys(scene) }),
     validate: ({ scene }) => ({ error: wasm.validate(json(scene)) ?? null }),
+    validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
     solve: ({ scene }) => {
       const t0 = now();
-      const result = JSON.parse(wasm.solve(json(scene)));
-      return { result, ms: now() - t0 };
+      const result = JSON.parse(wasm.solve(json(scene))) as ResultJson;
+      const ms = now() - t0;
+      return { result, ms, curves: contactCurves(wasm, scene, result) };
+    },
+    levelTimes: ({ scene }) => {
+      const times = [0];
+      for (let steps = 1; steps <= scene.steps; steps++) {
+        const r = JSON.parse(wasm.solve(json({ ...scene, steps }))) as ResultJson;
+        times.push(r.stats.time_ms);
+      }
+      return { times };
+    },
+    project: ({ surface, point, seed }) => {
+      const r = wasm.project(json(surface), ...point, ...seed);
+      return { uv: [r[0], r[1]], point: vec3(r, 2), distance: r[5], clamped: r[6] === 1 };
+    },
+    example: ({ name }) => {
+      const text = name === null ? undefined : wasm.example(name);
+      return { names: JSON.parse(wasm.example_names()) as string[], scene: text ? (JSON.parse(text) as SceneJson) : null };
+    },
+    crash: ({ message }) => {
+      wasm.debug_panic(message);
+      throw new Error('the solver did not stop');
     },
   };
 }

@@ -2,7 +2,7 @@
 // answer carries the same id. A request may name a `channel`: of several requests queued on
 // one channel only the latest runs, the others are answered `dropped` (latest wins), so a
 // drag that sends a solve per pointer move never queues up work.
-import type { DomainJson, PoseJson, ResultJson, SceneJson, SurfaceJson, Vec3 } from '../scene/types';
+import type { DomainJson, PoseJson, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from '../scene/types';
 
 /** A triangle mesh in three.js BufferGeometry layout (flat arrays). */
 export interface MeshData {
@@ -31,8 +31,20 @@ export type KeyEntry =
       point?: Vec3;
       /** The fixed surface's unit normal there. */
       normal?: Vec3;
+      /** Glide: the contact point on the moving surface, in its own frame. */
+      movingPoint?: Vec3;
     }
   | { ok: false; error: string };
+
+/** What the worker adds to a result for drawing and diagnostics (final level, glide only). */
+export interface ContactCurves {
+  /** The contact points on the fixed surface, `Psi(a_j)`. */
+  fixed: Vec3[];
+  /** The contact points on the moving surface in its own frame, `Phi(b_j)`. */
+  moving: Vec3[];
+  /** The gap `|Psi(a_j) - (R_j Phi(b_j) + t_j)|` of each pose. */
+  gaps: number[];
+}
 
 /** Each request kind with its parameters and its answer. */
 export interface Requests {
@@ -42,8 +54,22 @@ export interface Requests {
   keys: { params: { scene: SceneJson }; result: { entries: KeyEntry[] } };
   /** Validation only: `error` is the solver's message, or null for a good scene. */
   validate: { params: { scene: SceneJson }; result: { error: string | null } };
+  /** Validation of a scene document given as text (an imported file, a link). */
+  validateText: { params: { text: string }; result: { error: string | null } };
   /** Validation and solve; an error answer carries the solver's message. */
-  solve: { params: { scene: SceneJson }; result: { result: ResultJson; ms: number } };
+  solve: { params: { scene: SceneJson }; result: { result: ResultJson; ms: number; curves: ContactCurves | null } };
+  /** Time to reach each level: the scene solved with S = 1, 2, ... (level l of S steps is the
+   *  result of l steps); `times[l]` is the solver's time to level l. */
+  levelTimes: { params: { scene: SceneJson }; result: { times: number[] } };
+  /** Orthogonal projection of a point onto a surface from a seed (a ray's hit on the mesh). */
+  project: {
+    params: { surface: SurfaceJson; point: Vec3; seed: Vec2 };
+    result: { uv: Vec2; point: Vec3; distance: number; clamped: boolean };
+  };
+  /** The solver's example scenes: their names, and the one asked for (null if unknown). */
+  example: { params: { name: string | null }; result: { names: string[]; scene: SceneJson | null } };
+  /** Makes the wasm panic (tests of the crash recovery). Never answers: the worker stops. */
+  crash: { params: { message: string }; result: never };
 }
 export type RequestKind = keyof Requests;
 export type Params<K extends RequestKind> = Requests[K]['params'];
@@ -60,8 +86,11 @@ export type Response<K extends RequestKind = RequestKind> = K extends RequestKin
       | { type: 'dropped'; id: number; kind: K }
   : never;
 
-/** Unsolicited messages: the worker's wasm is ready, or it could not start. */
-export type WorkerEvent = { type: 'ready'; initMs: number } | { type: 'fatal'; error: string };
+/**
+ * Unsolicited messages: the worker's wasm is ready, or it could not start (`crashed` false), or
+ * it crashed (a panic or trap in the wasm: the instance is unusable, the app starts a new worker).
+ */
+export type WorkerEvent = { type: 'ready'; initMs: number } | { type: 'fatal'; error: string; crashed?: boolean };
 
 export type FromWorker = Response | WorkerEvent;
 

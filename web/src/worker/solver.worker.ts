@@ -13,6 +13,14 @@ function post(msg: FromWorker, transfer: Transferable[] = []): void {
 const handlers = makeHandlers(wasm);
 const started = performance.now();
 let wasmReady = false;
+let crashed = false;
+
+// The wasm's panic hook reports here (its message: "panicked at FILE:LINE:COL:\nMESSAGE") just
+// before the instance traps.
+let lastPanic: string | null = null;
+(globalThis as { __glidePanic?: (m: string) => void }).__glidePanic = (m) => {
+  lastPanic = m;
+};
 const ready = init().then(
   () => {
     wasmReady = true;
@@ -28,12 +36,16 @@ function run(req: Request): void {
     const msg = { type: 'response', id: req.id, kind: req.kind, ok: true, result, ms: performance.now() - t0 };
     post(msg as FromWorker, transferables(result));
   } catch (e) {
-    post({ type: 'response', id: req.id, kind: req.kind as RequestKind, ok: false, error: errorMessage(e) } as FromWorker);
     if (e instanceof WebAssembly.RuntimeError) {
       // A trap (a panic, with panic = "abort") leaves the instance unusable: say so, so that
-      // the main thread can start a fresh worker.
-      post({ type: 'fatal', error: `the solver stopped: ${errorMessage(e)}` });
+      // the main thread can start a fresh worker, and take nothing more.
+      crashed = true;
+      const why = `the solver crashed: ${lastPanic ?? errorMessage(e)}`;
+      post({ type: 'response', id: req.id, kind: req.kind as RequestKind, ok: false, error: why } as FromWorker);
+      post({ type: 'fatal', error: why, crashed: true });
+      return;
     }
+    post({ type: 'response', id: req.id, kind: req.kind as RequestKind, ok: false, error: errorMessage(e) } as FromWorker);
   }
 }
 
@@ -51,7 +63,7 @@ function pump(): void {
 }
 
 function schedule(): void {
-  if (!scheduled && pending.length > 0 && wasmReady) {
+  if (!scheduled && pending.length > 0 && wasmReady && !crashed) {
     scheduled = true;
     setTimeout(pump, 0);
   }

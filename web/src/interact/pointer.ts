@@ -1,0 +1,195 @@
+// Direct manipulation on the canvas with pointer events (mouse, pen, touch):
+// - click a key pose (its body or contact point) to select it; click empty space to deselect;
+// - drag a key's contact point over the fixed surface (glide) or a curve point (curve): the
+//   pointer ray meets the drawn surface, the worker projects that point for exact parameters;
+// - turn a glide key about the common normal: drag its ring, shift-drag it, or the wheel over it;
+// - double-click the fixed surface to add a key there;
+// - motion mode: the selected key pose gets a gizmo (move / turn), orbiting pauses while it drags.
+// Orbiting (OrbitControls) gets every pointer gesture these do not take. In an embedded page
+// on a touch device one finger scrolls the page and two fingers orbit (see `touchScrolls`).
+import { TOUCH } from 'three';
+import type { App } from '../app';
+import type { Viewport } from '../render/viewport';
+
+type Drag =
+  | { kind: 'move'; index: number; pointerId: number; dx: number; dy: number; moved: boolean }
+  | { kind: 'ring'; index: number; pointerId: number; angle: number; last: { x: number; y: number; z: number } | null }
+  | { kind: 'shift'; index: number; pointerId: number; x0: number; angle0: number };
+
+/** Radians per pixel of a shift-drag, and per wheel notch. */
+const SHIFT_TURN = Math.PI / 240;
+const WHEEL_TURN = Math.PI / 36;
+const CLICK_SLOP = 5;
+
+export class PointerInput {
+  private drag: Drag | null = null;
+  private down: { x: number; y: number; onKey: boolean } | null = null;
+  private hoverQueued = false;
+  private lastHover: PointerEvent | null = null;
+
+  constructor(
+    private readonly app: App,
+    private readonly view: Viewport,
+    root: HTMLElement,
+    /** Embedded on a touch device: one finger scrolls the page, two orbit. */
+    private readonly touchScrolls: boolean,
+  ) {
+    const canvas = view.canvas;
+    // Capture on the parent: runs before OrbitControls' listeners on the canvas, so a gesture
+    // that starts on a key pose never orbits.
+    root.addEventListener('pointerdown', (e) => this.onDown(e), { capture: true });
+    canvas.addEventListener('pointermove', (e) => this.onMove(e));
+    canvas.addEventListener('pointerup', (e) => this.onUp(e));
+    canvas.addEventListener('pointercancel', (e) => this.onUp(e));
+    canvas.addEventListener('dblclick', (e) => this.onDoubleClick(e));
+    root.addEventListener('wheel', (e) => this.onWheel(e), { capture: true, passive: false });
+    canvas.addEventListener('touchstart', (e) => this.onTouchStart(e), { passive: false });
+    canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+
+    if (touchScrolls) view.controls.touches = { ONE: null as never, TWO: TOUCH.DOLLY_ROTATE };
+    canvas.style.touchAction = touchScrolls ? 'pan-x pan-y' : 'none';
+
+    view.gizmo.addEventListener('objectChange', () => {
+      const i = app.selected;
+      if (i === null || app.state.mode !== 'motion') return;
+      app.setKeyPose(i, view.gizmoPose(), { stamp: { time: performance.now(), frame: view.frames }, persist: false });
+    });
+    view.gizmo.addEventListener('mouseUp', () => app.dragEnd());
+  }
+
+  /** Whether a drag of the app's is running (the benchmark and tests read it). */
+  get dragging(): boolean {
+    return this.drag !== null;
+  }
+
+  private onDown(e: PointerEvent): void {
+    if (e.target !== this.view.canvas || e.button !== 0 || this.drag) return;
+    const mode = this.app.state.mode;
+    if (mode === 'motion' && this.view.overGizmo(e.clientX, e.clientY)) return; // the gizmo takes it
+    const hit = this.view.pickKey(e.clientX, e.clientY);
+    this.down = { x: e.clientX, y: e.clientY, onKey: hit !== null };
+    if (!hit) return;
+    e.stopPropagation();
+    e.preventDefault();
+    this.app.select(hit.index);
+    if (mode === 'motion') return; // selected: the gizmo appears on it
+    this.view.canvas.setPointerCapture(e.pointerId);
+    const contact = this.app.state.contacts?.[hit.index];
+    if (mode === 'glide' && contact && hit.part === 'ring') {
+      const p = this.view.tangentPlaneHit(e.clientX, e.clientY, hit.index);
+      this.drag = { kind: 'ring', index: hit.index, pointerId: e.pointerId, angle: contact.angle, last: p && { x: p.x, y: p.y, z: p.z } };
+    } else if (mode === 'glide' && contact && (e.shiftKey || e.altKey)) {
+      this.drag = { kind: 'shift', index: hit.index, pointerId: e.pointerId, x0: e.clientX, angle0: contact.angle };
+    } else {
+      const anchor = this.view.keyScreenPoints()[hit.index];
+      const r = this.view.canvas.getBoundingClientRect();
+      const dx = anchor ? e.clientX - (r.left + anchor.x) : 0;
+      const dy = anchor ? e.clientY - (r.top + anchor.y) : 0;
+      this.drag = { kind: 'move', index: hit.index, pointerId: e.pointerId, dx, dy, moved: false };
+    }
+    this.view.canvas.style.cursor = 'grabbing';
+  }
+
+  private onMove(e: PointerEvent): void {
+    const d = this.drag;
+    if (!d) {
+      if (e.buttons === 0) this.queueHover(e);
+      return;
+    }
+    if (e.pointerId !== d.pointerId) return;
+    const stamp = { time: e.timeStamp, frame: this.view.frames };
+    if (d.kind === 'move') {
+      const hit = this.view.raycastFixed(e.clientX - d.dx, e.clientY - d.dy);
+      if (!hit) return; // off the surface: the key stays at its last place
+      d.moved = true;
+      void this.app.dragKeyTo(d.index, hit.point, hit.uv, { stamp });
+    } else if (d.kind === 'ring') {
+      const p = this.view.tangentPlaneHit(e.clientX, e.clientY, d.index);
+      const k = this.view.key(d.index);
+      if (!p || !k?.point || !k.normal) return;
+      if (d.last) {
+        const c = k.point;
+        const a = [d.last.x - c[0], d.last.y - c[1], d.last.z - c[2]];
+        const b = [p.x - c[0], p.y - c[1], p.z - c[2]];
+        const n = k.normal;
+        const cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+        const sin = n[0] * cross[0] + n[1] * cross[1] + n[2] * cross[2];
+        const cos = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        // The angle turns counter-clockwise about the fixed surface's normal (e2 = n x e1).
+        d.angle += Math.atan2(sin, cos);
+        this.app.turnKey(d.index, d.angle, { stamp, persist: false });
+      }
+      d.last = { x: p.x, y: p.y, z: p.z };
+    } else {
+      this.app.turnKey(d.index, d.angle0 + (e.clientX - d.x0) * SHIFT_TURN, { stamp, persist: false });
+    }
+  }
+
+  private onUp(e: PointerEvent): void {
+    const d = this.drag;
+    if (d && e.pointerId === d.pointerId) {
+      this.drag = null;
+      if (this.view.canvas.hasPointerCapture(e.pointerId)) this.view.canvas.releasePointerCapture(e.pointerId);
+      this.view.canvas.style.cursor = '';
+      this.app.dragEnd();
+      return;
+    }
+    const down = this.down;
+    this.down = null;
+    if (down && !down.onKey && e.type === 'pointerup' && Math.hypot(e.clientX - down.x, e.clientY - down.y) < CLICK_SLOP) {
+      // A click on empty space (not an orbit): nothing selected.
+      if (!(this.app.state.mode === 'motion' && this.view.gizmo.dragging)) this.app.select(null);
+    }
+  }
+
+  private onDoubleClick(e: MouseEvent): void {
+    if (this.view.pickKey(e.clientX, e.clientY)) return;
+    const mode = this.app.state.mode;
+    if (mode === 'motion') {
+      void this.app.addKeyAfter();
+      return;
+    }
+    const hit = this.view.raycastFixed(e.clientX, e.clientY);
+    if (hit) void this.app.addKeyAt(hit.point, hit.uv);
+  }
+
+  private onWheel(e: WheelEvent): void {
+    if (e.target !== this.view.canvas) return;
+    const i = this.app.selected;
+    const contact = i === null ? undefined : this.app.state.contacts?.[i];
+    if (this.app.state.mode !== 'glide' || !contact) return;
+    const hit = this.view.pickKey(e.clientX, e.clientY);
+    if (!(hit && hit.index === i) && !e.altKey) return; // elsewhere the wheel zooms
+    e.preventDefault();
+    e.stopPropagation();
+    const notches = Math.sign(e.deltaY) * Math.max(1, Math.min(4, Math.round(Math.abs(e.deltaY) / 100)));
+    this.app.turnKey(i!, contact.angle - notches * WHEEL_TURN, { stamp: { time: e.timeStamp, frame: this.view.frames } });
+  }
+
+  private onTouchStart(e: TouchEvent): void {
+    if (!this.touchScrolls) return;
+    // Two fingers orbit (not the page's pinch or scroll); one finger on a key pose drags it;
+    // one finger elsewhere scrolls the page.
+    if (e.touches.length >= 2) {
+      e.preventDefault();
+      return;
+    }
+    const t = e.touches[0];
+    if (t && this.view.pickKey(t.clientX, t.clientY)) e.preventDefault();
+  }
+
+  /** Hover feedback (cursor, ring highlight), at most once a frame. */
+  private queueHover(e: PointerEvent): void {
+    this.lastHover = e;
+    if (this.hoverQueued) return;
+    this.hoverQueued = true;
+    requestAnimationFrame(() => {
+      this.hoverQueued = false;
+      const ev = this.lastHover;
+      if (!ev || this.drag) return;
+      const hit = this.view.pickKey(ev.clientX, ev.clientY);
+      this.view.setRingHover(hit?.part === 'ring');
+      this.view.canvas.style.cursor = hit ? (hit.part === 'ring' ? 'ew-resize' : this.app.state.mode === 'motion' ? 'pointer' : 'grab') : '';
+    });
+  }
+}

@@ -1,0 +1,259 @@
+// The diagnostics folder: per subdivision level the optimisation steps (glide: the rotation
+// phase and the constrained phase, as in the paper's Table 2), the solver's time to reach the
+// level and the fairness energy; the largest contact gap and normal angle; and a plot along the
+// motion (speed of the contact point, turning rate, or contact gap per pose) with uPlot.
+import type GUI from 'lil-gui';
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import type { App } from '../app';
+import { distance, entryParameter, rotationAngle } from '../motion/poses';
+import type { ResultJson, SceneJson } from '../scene/types';
+import { Superseded } from '../worker/client';
+import type { ContactCurves } from '../worker/protocol';
+
+type Series = 'speed' | 'turning' | 'gap';
+
+const SERIES_LABELS: Record<Series, string> = {
+  speed: 'speed of the contact point',
+  turning: 'turning rate (° per unit of motion)',
+  gap: 'contact gap per pose (log)',
+};
+
+const fmtMs = (x: number) => (x < 10 ? x.toFixed(2) : x.toFixed(1));
+const fmtE = (x: number | undefined) => (x === undefined ? '–' : x === 0 ? '0' : x.toExponential(2));
+
+/** The plot's data along the final level: x is the parameter along the motion in [0, 1]. */
+export function seriesData(result: ResultJson, curves: ContactCurves | null, which: Series): [number[], number[]] {
+  const last = result.levels[result.levels.length - 1];
+  const closed = result.closed;
+  if (!last) return [[], []];
+  if (which === 'gap') {
+    const gaps = curves?.gaps ?? [];
+    return [gaps.map((_, i) => entryParameter(i, gaps.length, closed)), gaps.map((g) => Math.max(g, 1e-18))];
+  }
+  const n = (last.poses ?? last.points ?? []).length;
+  const segments = closed ? n : n - 1;
+  if (segments <= 0) return [[], []];
+  const xs: number[] = [];
+  const ys: number[] = [];
+  for (let j = 0; j < segments; j++) {
+    const k = (j + 1) % n;
+    let y: number;
+    if (which === 'turning') {
+      if (!last.poses) return [[], []];
+      y = (rotationAngle(last.poses[j].q, last.poses[k].q) * 180) / Math.PI;
+    } else {
+      const pts = curves?.fixed ?? last.points ?? last.poses?.map((p) => p.t) ?? [];
+      y = distance(pts[j], pts[k]);
+    }
+    xs.push((j + 0.5) / segments);
+    ys.push(y * segments);
+  }
+  return [xs, ys];
+}
+
+export class Diagnostics {
+  private readonly table: HTMLTableElement;
+  private readonly stats: HTMLElement;
+  private readonly notes: HTMLElement;
+  private readonly plotBox: HTMLElement;
+  private readonly select: HTMLSelectElement;
+  private plot: uPlot | null = null;
+  private plotKind: Series | null = null;
+  private marker: HTMLElement | null = null;
+  private times: { key: string; times: number[] } | null = null;
+  private timesTimer = 0;
+  private pending = false;
+
+  constructor(
+    private readonly folder: GUI,
+    private readonly app: App,
+  ) {
+    const box = document.createElement('div');
+    box.className = 'diagnostics';
+    box.dataset.testid = 'diagnostics';
+    this.table = document.createElement('table');
+    this.table.className = 'levels';
+    this.table.dataset.testid = 'diag-levels';
+    this.stats = document.createElement('dl');
+    this.stats.className = 'stats';
+    this.stats.dataset.testid = 'diag-stats';
+    this.notes = document.createElement('ul');
+    this.notes.className = 'notes';
+    this.select = document.createElement('select');
+    this.select.dataset.testid = 'plot-series';
+    this.select.setAttribute('aria-label', 'what to plot along the motion');
+    this.select.addEventListener('change', () => this.draw());
+    this.plotBox = document.createElement('div');
+    this.plotBox.className = 'plot';
+    this.plotBox.dataset.testid = 'diag-plot';
+    box.append(this.table, this.stats, this.notes, this.select, this.plotBox);
+    folder.$children.append(box);
+    folder.onOpenClose(() => this.update());
+    app.on('solved', () => this.update());
+    app.on('solve-error', () => this.update());
+  }
+
+  /** Moves the plot's marker to the glider's place. */
+  setPlayhead(s: number): void {
+    if (!this.plot || !this.marker) return;
+    this.marker.style.transform = `translateX(${this.plot.valToPos(s, 'x').toFixed(1)}px)`;
+  }
+
+  private get open(): boolean {
+    return !this.folder._closed;
+  }
+
+  private sceneKey(scene: SceneJson): string {
+    return JSON.stringify(scene);
+  }
+
+  update(): void {
+    if (!this.open) return;
+    const r = this.app.lastResult;
+    if (!r) return;
+    this.renderTable(r);
+    this.renderStats(r);
+    this.draw();
+    this.scheduleTimes();
+  }
+
+  /** Level times come from extra solves (S = 1, 2, ...): asked for only once edits pause. */
+  private scheduleTimes(): void {
+    clearTimeout(this.timesTimer);
+    const scene = this.app.getScene();
+    const key = this.sceneKey(scene);
+    if (this.times?.key === key) return;
+    this.timesTimer = window.setTimeout(() => {
+      if (this.pending || this.app.service.inFlight > 0) {
+        this.scheduleTimes();
+        return;
+      }
+      this.pending = true;
+      this.app.service
+        .request('levelTimes', { scene }, { channel: 'diag' })
+        .then(({ times }) => {
+          this.times = { key, times };
+          if (this.sceneKey(this.app.getScene()) === key && this.app.lastResult) this.renderTable(this.app.lastResult);
+        })
+        .catch((e: unknown) => {
+          if (!(e instanceof Superseded)) this.times = { key, times: [] };
+        })
+        .finally(() => (this.pending = false));
+    }, 400);
+  }
+
+  private renderTable(r: ResultJson): void {
+    const glide = r.mode === 'glide';
+    const key = this.sceneKey(this.app.getScene());
+    const times = this.times?.key === key ? this.times.times : null;
+    const head = ['level', r.mode === 'curve' ? 'points' : 'poses', ...(glide ? ['rot.', 'constr.'] : ['steps']), 'ms', 'energy'];
+    const rows = r.levels.map((l, i) => {
+      const n = (l.poses ?? l.points ?? []).length;
+      const it = glide ? [l.iterations[0], l.iterations[1]] : [l.iterations[0]];
+      const t = i === 0 ? '' : times?.[i] !== undefined ? fmtMs(times[i]) : '…';
+      return [String(i), String(n), ...it.map((k) => (k === undefined ? '–' : String(k))), t, fmtE(l.energy)].map((x, j) =>
+        j === 0 && l.converged === false ? `${x} ⚠` : x,
+      );
+    });
+    const thead = document.createElement('thead');
+    thead.innerHTML = `<tr>${head.map((h) => `<th>${h}</th>`).join('')}</tr>`;
+    const tbody = document.createElement('tbody');
+    for (const row of rows) {
+      const tr = document.createElement('tr');
+      for (const c of row) {
+        const td = document.createElement('td');
+        td.textContent = c;
+        tr.append(td);
+      }
+      tbody.append(tr);
+    }
+    this.table.replaceChildren(thead, tbody);
+    this.table.title = glide
+      ? 'Optimisation steps per level: the rotation phase (eq. 36), then the constrained phase (eq. 46); the solver’s time to reach the level (ms, the scene solved with S = level); the fairness energy F2.'
+      : 'Optimisation steps per level; the solver’s time to reach the level (ms); the fairness energy F2.';
+  }
+
+  private renderStats(r: ResultJson): void {
+    const s = r.stats;
+    const t = this.app.lastTiming;
+    const rows: [string, string, string][] = [
+      ['solver time', `${fmtMs(s.time_ms)} ms`, 'stat-time'],
+      ['worker round trip', t ? `${fmtMs(t.roundTripMs)} ms` : '–', 'stat-roundtrip'],
+    ];
+    if (s.max_contact_gap !== undefined) rows.push(['max contact gap', fmtE(s.max_contact_gap), 'stat-gap']);
+    if (s.max_normal_angle !== undefined) rows.push(['max normal angle', `${fmtE(s.max_normal_angle)} rad`, 'stat-angle']);
+    rows.push(['fairness energy', fmtE(s.energy), 'stat-energy']);
+    rows.push(['converged', s.converged === false ? 'no (best result within M steps)' : 'yes', 'stat-converged']);
+    if (s.budget_exceeded) rows.push(['time budget', 'exceeded: levels cut short', 'stat-budget']);
+    this.stats.replaceChildren(
+      ...rows.flatMap(([k, v, id]) => {
+        const dt = document.createElement('dt');
+        dt.textContent = k;
+        const dd = document.createElement('dd');
+        dd.textContent = v;
+        dd.dataset.testid = id;
+        return [dt, dd];
+      }),
+    );
+    this.notes.replaceChildren(
+      ...(s.notes ?? []).map((n) => {
+        const li = document.createElement('li');
+        li.textContent = n;
+        return li;
+      }),
+    );
+  }
+
+  private draw(): void {
+    const r = this.app.lastResult;
+    if (!r || !this.open) return;
+    const kinds: Series[] = r.mode === 'glide' ? ['speed', 'turning', 'gap'] : r.mode === 'motion' ? ['speed', 'turning'] : ['speed'];
+    const current = kinds.includes(this.select.value as Series) ? (this.select.value as Series) : kinds[0];
+    if (this.select.options.length !== kinds.length || [...this.select.options].some((o, i) => o.value !== kinds[i])) {
+      this.select.replaceChildren(
+        ...kinds.map((k) => {
+          const o = document.createElement('option');
+          o.value = k;
+          o.textContent = r.mode === 'motion' && k === 'speed' ? 'speed of the body’s origin' : r.mode === 'curve' && k === 'speed' ? 'speed along the curve' : SERIES_LABELS[k];
+          return o;
+        }),
+      );
+    }
+    this.select.value = current;
+    const data = seriesData(r, this.app.lastCurves, current);
+    if (this.plot && this.plotKind === current) {
+      this.plot.setData([data[0], data[1]]);
+      return;
+    }
+    this.plot?.destroy();
+    this.plotKind = current;
+    const width = Math.max(200, this.plotBox.clientWidth || 250);
+    this.plot = new uPlot(
+      {
+        width,
+        height: 130,
+        legend: { show: false },
+        cursor: { y: false, points: { size: 6 } },
+        scales: { x: { time: false, range: [0, 1] }, y: current === 'gap' ? { distr: 3 } : { range: (_u, _a, b) => [0, b * 1.1 || 1] } },
+        axes: [
+          { stroke: '#8796ab', grid: { stroke: 'rgba(135,150,171,0.12)' }, ticks: { show: false }, size: 26, font: '10px system-ui' },
+          {
+            stroke: '#8796ab',
+            grid: { stroke: 'rgba(135,150,171,0.12)' },
+            ticks: { show: false },
+            size: 44,
+            font: '10px system-ui',
+            values: current === 'gap' ? (_u, v) => v.map((x) => x.toExponential(0)) : undefined,
+          },
+        ],
+        series: [{}, { stroke: current === 'gap' ? '#ff9f7a' : '#7fc6ff', width: 1.5, fill: current === 'gap' ? undefined : 'rgba(127,198,255,0.12)', points: { show: false } }],
+      },
+      [data[0], data[1]],
+      this.plotBox,
+    );
+    this.marker = document.createElement('div');
+    this.marker.className = 'plot-marker';
+    this.plot.over.append(this.marker);
+  }
+}

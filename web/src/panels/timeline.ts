@@ -1,0 +1,135 @@
+// The timeline: a copy of the moving body glides along the solved motion; play/pause, speed
+// and a scrubber. At 1x one pass takes `PASS_SECONDS`; an open motion starts over after a
+// short rest at its end, a closed one goes round and round.
+import type { App } from '../app';
+import type { Viewport } from '../render/viewport';
+
+export const PASS_SECONDS = 6;
+const REST_SECONDS = 0.6;
+const SPEEDS = [0.25, 0.5, 1, 2, 4];
+
+export class Timeline {
+  /** The glider's parameter along the motion, in [0, 1]. */
+  s = 0;
+  playing = false;
+  speed = 1;
+  private rest = 0;
+  private last: number | null = null;
+  private raf = 0;
+  private readonly play: HTMLButtonElement;
+  private readonly scrubber: HTMLInputElement;
+  private readonly label: HTMLElement;
+  private readonly listeners = new Set<(s: number) => void>();
+
+  constructor(
+    readonly el: HTMLElement,
+    private readonly app: App,
+    private readonly view: Viewport,
+  ) {
+    el.dataset.testid = 'timeline';
+    this.play = document.createElement('button');
+    this.play.type = 'button';
+    this.play.className = 'play';
+    this.play.dataset.testid = 'play';
+    this.play.addEventListener('click', () => this.toggle());
+    this.scrubber = document.createElement('input');
+    this.scrubber.type = 'range';
+    this.scrubber.min = '0';
+    this.scrubber.max = '1000';
+    this.scrubber.step = '1';
+    this.scrubber.value = '0';
+    this.scrubber.dataset.testid = 'scrubber';
+    this.scrubber.setAttribute('aria-label', 'position along the motion');
+    this.scrubber.addEventListener('input', () => {
+      this.pause();
+      this.seek(Number(this.scrubber.value) / 1000);
+    });
+    const speed = document.createElement('select');
+    speed.dataset.testid = 'speed';
+    speed.setAttribute('aria-label', 'speed');
+    for (const x of SPEEDS) {
+      const o = document.createElement('option');
+      o.value = String(x);
+      o.textContent = `${x}×`;
+      o.selected = x === 1;
+      speed.append(o);
+    }
+    speed.addEventListener('change', () => (this.speed = Number(speed.value)));
+    this.label = document.createElement('span');
+    this.label.className = 'where';
+    this.label.dataset.testid = 'timeline-label';
+    el.append(this.play, this.scrubber, speed, this.label);
+    app.on('solved', () => this.show());
+    this.render();
+  }
+
+  onChange(fn: (s: number) => void): () => void {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  toggle(): void {
+    if (this.playing) this.pause();
+    else this.start();
+  }
+
+  start(): void {
+    if (this.playing) return;
+    this.playing = true;
+    if (this.s >= 1 && !this.app.state.closed) this.s = 0;
+    this.last = null;
+    this.raf = requestAnimationFrame((t) => this.tick(t));
+    this.render();
+  }
+
+  pause(): void {
+    this.playing = false;
+    cancelAnimationFrame(this.raf);
+    this.render();
+  }
+
+  seek(s: number): void {
+    this.s = Math.min(1, Math.max(0, s));
+    this.show();
+  }
+
+  private tick(t: number): void {
+    if (!this.playing) return;
+    const dt = this.last === null ? 0 : Math.min(0.1, (t - this.last) / 1000);
+    this.last = t;
+    if (this.rest > 0) {
+      this.rest -= dt;
+      if (this.rest <= 0) this.s = 0;
+    } else {
+      this.s += (dt * this.speed) / PASS_SECONDS;
+      if (this.s >= 1) {
+        if (this.app.state.closed) this.s -= 1;
+        else {
+          this.s = 1;
+          this.rest = REST_SECONDS;
+        }
+      }
+    }
+    this.show();
+    this.raf = requestAnimationFrame((t2) => this.tick(t2));
+  }
+
+  private show(): void {
+    this.view.setPlayhead(this.app.lastResult ? this.s : null);
+    // Touch the DOM only when what it shows changes (each change is a repaint of the bar).
+    const value = String(Math.round(this.s * 1000));
+    if (this.scrubber.value !== value && (!this.playing || this.view.frames % (this.view.software ? 3 : 1) === 0)) {
+      this.scrubber.value = value;
+    }
+    const label = `${Math.round(this.s * 100)} %`;
+    if (this.label.textContent !== label) this.label.textContent = label;
+    for (const fn of this.listeners) fn(this.s);
+  }
+
+  private render(): void {
+    this.play.textContent = this.playing ? '❚❚' : '▶';
+    this.play.setAttribute('aria-label', this.playing ? 'pause' : 'play');
+    this.play.setAttribute('aria-pressed', String(this.playing));
+    this.el.dataset.playing = String(this.playing);
+  }
+}

@@ -1,0 +1,142 @@
+// The inset: the moving surface in its own frame with the contact curve it traces (paper
+// Fig. 11, right), its key contact points and where the gliding copy touches now. Drawn into a
+// corner of the main canvas (scissor), from the side where the contacts are.
+import * as THREE from 'three';
+import { Line2 } from 'three/addons/lines/Line2.js';
+import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import type { Vec3 } from '../scene/types';
+import { PALETTE } from './palette';
+
+export interface InsetRect {
+  /** CSS pixels from the canvas' left and bottom edges. */
+  left: number;
+  bottom: number;
+  width: number;
+  height: number;
+}
+
+export class Inset {
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(30, 1.4, 0.01, 100);
+  private surface: THREE.Mesh | null = null;
+  private readonly keyGroup = new THREE.Group();
+  private curve: Line2 | null = null;
+  private readonly lineMaterial = new LineMaterial({ color: PALETTE.contactCurve, linewidth: 2.5, depthTest: true });
+  private readonly marker = new THREE.Mesh(
+    new THREE.SphereGeometry(1, 16, 12),
+    new THREE.MeshBasicMaterial({ color: PALETTE.glider }),
+  );
+  private radius = 1;
+  private readonly center = new THREE.Vector3();
+  private readonly material = new THREE.MeshStandardMaterial({
+    color: PALETTE.body,
+    roughness: 0.45,
+    metalness: 0.2,
+    side: THREE.DoubleSide,
+    polygonOffset: true,
+    polygonOffsetFactor: 1,
+    polygonOffsetUnits: 1,
+  });
+  private readonly keyMaterial = new THREE.MeshBasicMaterial({ color: PALETTE.contact });
+  private readonly selectedMaterial = new THREE.MeshBasicMaterial({ color: PALETTE.selected });
+
+  constructor() {
+    this.scene.add(new THREE.HemisphereLight(PALETTE.hemisphereSky, PALETTE.hemisphereGround, 1.1));
+    const key = new THREE.DirectionalLight(0xffffff, 1.6);
+    key.position.set(2, -3, -4);
+    this.scene.add(key, this.camera);
+    this.camera.add(new THREE.DirectionalLight(0xffffff, 0.8));
+    this.camera.up.set(0, 0, 1);
+    this.marker.visible = false;
+    this.scene.add(this.keyGroup, this.marker);
+  }
+
+  /** The moving surface (its own frame); null hides the inset's content. */
+  setSurface(g: THREE.BufferGeometry | null): void {
+    if (this.surface) this.scene.remove(this.surface);
+    this.surface = null;
+    if (!g) return;
+    this.surface = new THREE.Mesh(g, this.material);
+    this.scene.add(this.surface);
+    g.computeBoundingSphere();
+    this.radius = g.boundingSphere!.radius;
+    this.center.copy(g.boundingSphere!.center);
+    this.aim([]);
+  }
+
+  /** Points the camera from the side of the contact points (below a cutter touching from above). */
+  private aim(points: Vec3[]): void {
+    const dir = new THREE.Vector3();
+    for (const p of points) dir.add(new THREE.Vector3(...p).sub(this.center));
+    if (dir.lengthSq() < 1e-12 * this.radius) dir.set(0.5, -0.8, -0.6);
+    dir.normalize();
+    // Tilt a little sideways so the curve shows as a curve, not edge-on.
+    const side = new THREE.Vector3(0, 0, 1).cross(dir);
+    if (side.lengthSq() < 1e-6) side.set(1, 0, 0);
+    dir.addScaledVector(side.normalize(), 0.45).addScaledVector(new THREE.Vector3(0, 0, 1), dir.z < 0 ? -0.25 : 0.25);
+    dir.normalize();
+    const distance = (this.radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov) / 2)) * 0.95;
+    this.camera.position.copy(this.center).addScaledVector(dir, distance);
+    this.camera.near = distance / 50;
+    this.camera.far = distance * 4;
+    this.camera.lookAt(this.center);
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** The contact curve on the moving surface and its key contact points. */
+  setCurve(points: Vec3[] | null, keys: Vec3[], selected: number | null, closed: boolean): void {
+    if (this.curve) {
+      this.scene.remove(this.curve);
+      this.curve.geometry.dispose();
+      this.curve = null;
+    }
+    this.keyGroup.clear();
+    if (points && points.length > 1) {
+      const flat = points.flat();
+      if (closed) flat.push(...points[0]);
+      const g = new LineGeometry();
+      g.setPositions(flat);
+      this.curve = new Line2(g, this.lineMaterial);
+      this.scene.add(this.curve);
+    }
+    const r = this.radius * 0.035;
+    keys.forEach((p, i) => {
+      const m = new THREE.Mesh(this.marker.geometry, i === selected ? this.selectedMaterial : this.keyMaterial);
+      m.scale.setScalar(i === selected ? r * 1.5 : r);
+      m.position.set(...p);
+      this.keyGroup.add(m);
+    });
+    this.aim(points && points.length > 0 ? points : keys);
+  }
+
+  /** Where the gliding copy touches now (its own frame); null hides it. */
+  setPlayhead(p: Vec3 | null): void {
+    this.marker.visible = p !== null;
+    if (p) {
+      this.marker.position.set(...p);
+      this.marker.scale.setScalar(this.radius * 0.045);
+    }
+  }
+
+  get empty(): boolean {
+    return this.surface === null;
+  }
+
+  render(renderer: THREE.WebGLRenderer, rect: InsetRect): void {
+    if (!this.surface) return;
+    this.camera.aspect = rect.width / rect.height;
+    this.camera.updateProjectionMatrix();
+    this.lineMaterial.resolution.set(rect.width, rect.height);
+    const old = renderer.getClearColor(new THREE.Color());
+    const oldAlpha = renderer.getClearAlpha();
+    renderer.setScissorTest(true);
+    renderer.setScissor(rect.left, rect.bottom, rect.width, rect.height);
+    renderer.setViewport(rect.left, rect.bottom, rect.width, rect.height);
+    renderer.setClearColor(PALETTE.inset, 1);
+    renderer.clear(true, true, false);
+    renderer.render(this.scene, this.camera);
+    renderer.setScissorTest(false);
+    renderer.setClearColor(old, oldAlpha);
+  }
+}
