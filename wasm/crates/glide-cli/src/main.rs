@@ -5,7 +5,7 @@
 
 use clap::{Parser, Subcommand};
 use glide_solver::examples::{example, EXAMPLE_NAMES};
-use glide_solver::scene::parse_scene;
+use glide_solver::scene::{parse_scene, Scene};
 use glide_solver::{solve, SolveError};
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -40,14 +40,23 @@ enum Command {
     Example { name: Option<String> },
 }
 
-fn read_input(path: &str) -> Result<String, String> {
+fn read_input(path: &str) -> Result<Vec<u8>, String> {
     if path == "-" {
-        let mut s = String::new();
-        std::io::stdin().read_to_string(&mut s).map_err(|e| format!("cannot read standard input: {e}"))?;
+        let mut s = Vec::new();
+        std::io::stdin().read_to_end(&mut s).map_err(|e| format!("cannot read standard input: {e}"))?;
         Ok(s)
     } else {
-        std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))
+        std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))
     }
+}
+
+/// The scene in `bytes`, or the message of exit status 2 (bad input, naming the field; bytes
+/// that are not UTF-8 text are malformed JSON).
+fn scene_from_bytes(bytes: &[u8]) -> Result<Scene, String> {
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        format!("invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset {})", e.valid_up_to())
+    })?;
+    parse_scene(text).map_err(|e| format!("invalid scene: {e}"))
 }
 
 /// `--time-budget-ms`: a finite number of milliseconds > 0.
@@ -79,13 +88,13 @@ fn print(text: &str) -> ExitCode {
 }
 
 fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Option<f64>) -> ExitCode {
-    let text = match read_input(path) {
+    let bytes = match read_input(path) {
         Ok(t) => t,
         Err(e) => return fail(1, &e),
     };
-    let mut scene = match parse_scene(&text) {
+    let mut scene = match scene_from_bytes(&bytes) {
         Ok(s) => s,
-        Err(e) => return fail(2, &format!("invalid scene: {e}")),
+        Err(e) => return fail(2, &e),
     };
     if let Some(t) = time_budget_ms {
         scene.options.time_budget_ms = t;
@@ -124,9 +133,9 @@ fn main() -> ExitCode {
             Some(scene) => print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON")),
             None => fail(2, &format!("no example named `{name}` (try: {})", EXAMPLE_NAMES.join(", "))),
         },
-        Command::Validate { scene } => match read_input(&scene).map(|t| parse_scene(&t)) {
+        Command::Validate { scene } => match read_input(&scene).map(|t| scene_from_bytes(&t)) {
             Err(e) => fail(1, &e),
-            Ok(Err(e)) => fail(2, &format!("invalid scene: {e}")),
+            Ok(Err(e)) => fail(2, &e),
             Ok(Ok(s)) => {
                 for w in &s.warnings {
                     note(&format!("note: {w}"));

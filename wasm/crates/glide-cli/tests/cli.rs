@@ -133,6 +133,12 @@ fn standard_input_with_a_dash() {
     assert!(text(&out.stderr).starts_with("glide: invalid scene: (document): malformed JSON: EOF while parsing"));
     let out = glide_stdin(&["solve", "-"], "");
     assert_eq!(out.status.code(), Some(2));
+    // Not text at all: malformed JSON too.
+    let path = temp_file("binary.json", "");
+    std::fs::write(&path, b"{\"mode\": \"curve\xff\"}").unwrap();
+    let out = glide(&["solve", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(text(&out.stderr), "glide: invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset 15)\n");
 }
 
 /// Valid, but the fair curve through the points runs off the plane's patch: exit 3, saying where.
