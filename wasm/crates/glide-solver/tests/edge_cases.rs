@@ -559,3 +559,21 @@ fn numbers_beyond_a_double_name_their_field() {
         );
     }
 }
+
+/// Regression: a huge radius or translation was accepted, and the fairness energy (squared
+/// second differences) overflowed to infinity, which the result document wrote as `null`.
+/// Coordinates and parameters are now limited to 1e6 in magnitude.
+#[test]
+fn regression_huge_parameters_gave_a_non_finite_energy() {
+    let sphere = json!({"mode": "curve", "steps": 0, "fixed": {"preset": "sphere", "params": {"r": 1e300}},
+                        "points": [[0, 0], [1, 0.5], [2, -0.5]]});
+    assert_eq!(refused(&sphere), ("fixed.params.r".into(), "must be at most 1e6 in magnitude, got 1e300".into()));
+    let far = motion(json!([{"q": [1, 0, 0, 0], "t": [0, 0, 0]}, {"q": [1, 0, 0, 0], "t": [1e200, 0, 0]},
+                            {"q": [1, 0, 0, 0], "t": [0, 0, 0]}]));
+    assert_eq!(refused(&far), ("poses[1].t[0]".into(), "must be at most 1e6 in magnitude, got 1e200".into()));
+    // At the limit everything stays finite.
+    let mut big = sphere.clone();
+    big["fixed"]["params"]["r"] = json!(1e6);
+    big["steps"] = json!(3);
+    solved(&big);
+}

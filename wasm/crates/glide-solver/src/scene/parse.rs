@@ -116,11 +116,20 @@ fn number(v: &Value, path: &str) -> R<f64> {
     }
 }
 
+/// `x` for a message: huge and tiny magnitudes in exponent notation (`1e300`, not 301 digits).
+fn shown(x: f64) -> String {
+    if x != 0.0 && !(1e-6..1e15).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// A finite number at most [`MAX_MAGNITUDE`] in magnitude: a coordinate, parameter or angle.
 fn coordinate(v: &Value, path: &str) -> R<f64> {
     let x = number(v, path)?;
     if x.abs() > MAX_MAGNITUDE {
-        return Err(InputError::new(path, format!("must be at most {MAX_MAGNITUDE:e} in magnitude, got {x}")));
+        return Err(InputError::new(path, format!("must be at most {MAX_MAGNITUDE:e} in magnitude, got {}", shown(x))));
     }
     Ok(x)
 }
@@ -150,10 +159,10 @@ fn vector<const N: usize>(v: &Value, path: &str) -> R<[f64; N]> {
 fn integer(v: &Value, path: &str, max: usize) -> R<usize> {
     let x = number(v, path)?;
     if x < 0.0 || x.fract() != 0.0 {
-        return Err(InputError::new(path, format!("must be a non-negative integer, got {x}")));
+        return Err(InputError::new(path, format!("must be a non-negative integer, got {}", shown(x))));
     }
     if x > max as f64 {
-        return Err(InputError::new(path, format!("must be at most {max}, got {x}")));
+        return Err(InputError::new(path, format!("must be at most {max}, got {}", shown(x))));
     }
     Ok(x as usize)
 }
