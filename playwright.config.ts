@@ -36,6 +36,8 @@ export default defineConfig({
     ...devices['Desktop Chrome'],
     viewport: { width: 960, height: 600 },
     deviceScaleFactor: 1,
+    // The gliding copy stays still unless a test plays it (stable pixels, less CPU).
+    reducedMotion: 'reduce',
     launchOptions: { executablePath: '/usr/bin/chromium', args: chromiumArgs },
     trace: 'retain-on-failure',
     screenshot: 'only-on-failure',

@@ -25,7 +25,7 @@ test.describe('default scene', () => {
     expect(scene.contacts).toHaveLength(4);
 
     const img = await capture(page);
-    expect(drawnFraction(img)).toBeGreaterThan(0.2);
+    expect(drawnFraction(img)).toBeGreaterThan(0.15);
     expect(bluePixels(img) / (img.width * img.height)).toBeGreaterThan(0.15);
 
     // A body at each key pose, each where the view says it is.
@@ -143,5 +143,60 @@ test.describe('panel', () => {
     await choose(page, 'mode', 'gliding motion');
     expect(await page.evaluate(() => window.glide.getScene().contacts![3].fixed_uv)).toEqual([2.1, 1.2]);
     expect(amberPixels(await capture(page))).toBeGreaterThan(amberPixels(before) * 0.8);
+  });
+});
+
+test.describe('results', () => {
+  test('diagnostics: iterations of both phases and time per level, gap, angle, energy, a plot along the motion', async ({ page }) => {
+    await openApp(page);
+    const r = await page.evaluate(() => window.glide.solved());
+    const rows = page.getByTestId('diag-levels').locator('tbody tr');
+    await expect(rows).toHaveCount(5);
+    // Level 3: the rotation phase's and the constrained phase's steps, as the result says.
+    const cells = rows.nth(3).locator('td');
+    await expect(cells.nth(2)).toHaveText(String(r.levels[3].iterations[0]));
+    await expect(cells.nth(3)).toHaveText(String(r.levels[3].iterations[1]));
+    // The time to each level comes once the edits pause.
+    await expect(cells.nth(4)).toHaveText(/^\d+\.\d+$/);
+    await expect(page.getByTestId('stat-gap')).toHaveText(r.stats.max_contact_gap!.toExponential(2));
+    await expect(page.getByTestId('stat-angle')).toContainText('rad');
+    await expect(page.getByTestId('stat-energy')).toHaveText(r.stats.energy!.toExponential(2));
+    const plot = page.getByTestId('diag-plot').locator('canvas');
+    await expect(plot).toHaveCount(1);
+    await page.getByTestId('plot-series').selectOption('gap');
+    await expect(plot).toHaveCount(1);
+  });
+
+  test('the level slider shows the computed poses of that level; the timeline moves the gliding copy', async ({ page }) => {
+    await openApp(page);
+    const at4 = await capture(page);
+    await page.evaluate(() => window.glide.setLevel(1));
+    await page.evaluate(() => window.glide.idle());
+    await expect(page.getByTestId('level').locator('input')).toHaveValue('1');
+    const at1 = await capture(page);
+    // 49 faint copies against 7: much less of the faint amber between the keys.
+    expect(changedFraction(at4, at1)).toBeGreaterThan(0.01);
+
+    const glider = (img: Awaited<ReturnType<typeof capture>>) => {
+      let n = 0;
+      for (let i = 0; i < img.data.length; i += 4) {
+        const [r, g, b] = [img.data[i], img.data[i + 1], img.data[i + 2]];
+        if (b > 150 && g > 130 && r < g - 20 && b > r + 40 && g > b - 90) n++;
+      }
+      return n;
+    };
+    await page.evaluate(() => window.glide.seek(0.5));
+    await page.evaluate(() => window.glide.idle());
+    const mid = await capture(page);
+    expect(glider(mid), 'the gliding copy is drawn').toBeGreaterThan(100);
+    await page.getByTestId('scrubber').fill('900');
+    await page.evaluate(() => window.glide.idle());
+    await expect(page.getByTestId('timeline-label')).toHaveText('90 %');
+    expect(changedFraction(mid, await capture(page))).toBeGreaterThan(0.002);
+    await page.getByTestId('play').click();
+    await expect(page.getByTestId('timeline')).toHaveAttribute('data-playing', 'true');
+    await expect(page.getByTestId('timeline-label')).not.toHaveText('90 %');
+    await page.getByTestId('play').click();
+    await expect(page.getByTestId('timeline')).toHaveAttribute('data-playing', 'false');
   });
 });

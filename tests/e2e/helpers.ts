@@ -42,10 +42,22 @@ export async function openApp(page: Page): Promise<void> {
   await page.evaluate(() => window.glide.idle());
 }
 
-/** The canvas as drawn: DOM overlays (title, panel, status) painted over in the background colour. */
+/**
+ * The 3D view as drawn: DOM overlays (title, panel, status, timeline, key labels, notices) and
+ * the inset (the moving surface, drawn in a corner of the canvas) painted over in the
+ * background colour.
+ */
 export async function capture(page: Page): Promise<PNG> {
   const png = await page.locator('#view').screenshot({
-    mask: [page.locator('#hint'), page.locator('#panel'), page.locator('#status')],
+    mask: [
+      page.locator('#hint'),
+      page.locator('#panel'),
+      page.locator('#status'),
+      page.locator('#timeline'),
+      page.locator('#notice'),
+      page.locator('#inset'),
+      page.locator('.key-label'),
+    ],
     maskColor: BACKGROUND_CSS,
     animations: 'disabled',
   });
@@ -111,4 +123,53 @@ export async function choose(page: Page, testId: string, label: string): Promise
   // The change goes to the worker and back; wait until it is on screen.
   await page.waitForFunction(() => window.glide !== undefined);
   await page.evaluate(() => window.glide.idle());
+}
+
+export interface Point {
+  x: number;
+  y: number;
+}
+
+/** A point given relative to the canvas, in page coordinates (for page.mouse). */
+export async function onCanvas(page: Page, p: Point): Promise<Point> {
+  const box = (await page.locator('#view').boundingBox())!;
+  return { x: box.x + p.x, y: box.y + p.y };
+}
+
+/** Where key entry `i`'s handle (contact point, curve point, pose origin) is on the page. */
+export async function keyPoint(page: Page, i: number): Promise<Point> {
+  const pts = await page.evaluate(() => window.glide.debug.keyScreenPoints());
+  expect(pts.length, 'key entries on screen').toBeGreaterThan(i);
+  return onCanvas(page, pts[i]);
+}
+
+/** A real mouse drag: press at `from`, move to `to` in steps, release. */
+export async function drag(page: Page, from: Point, to: Point, steps = 12): Promise<void> {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps });
+  await page.mouse.up();
+  await page.evaluate(() => window.glide.idle());
+}
+
+/** The current scene's result (waits for the solve). */
+export async function result(page: Page) {
+  return page.evaluate(() => window.glide.solved());
+}
+
+/** A canvas point (page coordinates) on the fixed surface, at least `clear` pixels from every key handle. */
+export async function freeSurfacePoint(page: Page, clear = 60): Promise<Point> {
+  const p = await page.evaluate((clear) => {
+    const keys = window.glide.debug.keyScreenPoints();
+    const canvas = document.querySelector('#view')!.getBoundingClientRect();
+    for (let y = canvas.height * 0.75; y > canvas.height * 0.3; y -= 9) {
+      for (let x = canvas.width * 0.3; x < canvas.width * 0.65; x += 9) {
+        if (keys.some((k) => Math.hypot(k.x - x, k.y - y) < clear)) continue;
+        if (window.glide.debug.surfaceAt(x, y)) return { x, y };
+      }
+    }
+    return null;
+  }, clear);
+  expect(p, 'a free point on the surface').not.toBeNull();
+  return onCanvas(page, p!);
 }

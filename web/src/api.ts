@@ -50,6 +50,10 @@ export interface GlideApi {
     keyScreenBoxes(): ScreenBox[];
     keyScreenPoints(): { x: number; y: number }[];
     ringScreen(): { x: number; y: number; r: number } | null;
+    /** The fixed surface's mesh parameters under a canvas point, or null. */
+    surfaceAt(x: number, y: number): [number, number] | null;
+    /** A canvas point on the motion-mode gizmo's handle for an axis ('X', 'Y', 'Z', ...). */
+    gizmoHandle(axis: string): { x: number; y: number } | null;
     frames(): number;
     latencies(): Latency[];
     dragging(): boolean;
@@ -89,6 +93,11 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
       keyScreenBoxes: () => app.view.keyScreenBoxes(),
       keyScreenPoints: () => app.view.keyScreenPoints(),
       ringScreen: () => app.view.ringScreen(),
+      surfaceAt: (x, y) => {
+        const r = app.view.canvas.getBoundingClientRect();
+        return app.view.raycastFixed(r.left + x, r.top + y)?.uv ?? null;
+      },
+      gizmoHandle: (axis) => app.view.gizmoHandle(axis),
       frames: () => app.view.frames,
       latencies: () => app.latencies.slice(),
       dragging: () => parts.pointer.dragging,

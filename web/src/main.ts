@@ -186,7 +186,8 @@ app.on('change', syncModeClass);
 // ---- what went wrong, said in words ----
 
 app.on('crash', (d) => {
-  const { message, giveUp } = d as { message: string; giveUp: boolean };
+  const { giveUp } = d as { message: string; giveUp: boolean };
+  const message = (d as { message: string }).message.replace(/^the solver crashed: /, '');
   if (giveUp) {
     notice.show(
       'error',

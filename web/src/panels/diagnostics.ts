@@ -244,7 +244,7 @@ export class Diagnostics {
             ticks: { show: false },
             size: 44,
             font: '10px system-ui',
-            values: current === 'gap' ? (_u, v) => v.map((x) => x.toExponential(0)) : undefined,
+            values: current === 'gap' ? (_u, v) => v.map((x) => (x == null ? '' : Number(x).toExponential(0))) : undefined,
           },
         ],
         series: [{}, { stroke: current === 'gap' ? '#ff9f7a' : '#7fc6ff', width: 1.5, fill: current === 'gap' ? undefined : 'rgba(127,198,255,0.12)', points: { show: false } }],

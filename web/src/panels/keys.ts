@@ -13,6 +13,9 @@ import { testId } from './panel';
 
 const DEG = 180 / Math.PI;
 
+/** A slider's value on its step's grid from zero (lil-gui snaps from the slider's minimum). */
+const onGrid = (x: number, step = 0.001) => Number((Math.round(x / step) * step).toFixed(9));
+
 const HELP: Record<SceneState['mode'], string> = {
   glide:
     'Drag a contact point over the surface. Turn a key pose with its ring, shift-drag or the wheel over it. Double-click the surface to add one; Delete removes the selected one.',
@@ -198,7 +201,7 @@ export class KeysPanel {
     };
     const fd = this.fixedDomain!;
     if (s.mode === 'glide' || s.mode === 'curve') {
-      const move = () => this.app.moveKey(this.app.selected!, [v.u, v.v], live);
+      const move = () => this.app.moveKey(this.app.selected!, [onGrid(v.u), onGrid(v.v)], live);
       add(ed.add(v, 'u', ...range(fd.u), 0.001).name(s.mode === 'glide' ? 'contact u' : 'u'), 'key-u', move);
       add(ed.add(v, 'v', ...range(fd.v), 0.001).name(s.mode === 'glide' ? 'contact v' : 'v'), 'key-v', move);
     }
@@ -210,7 +213,7 @@ export class KeysPanel {
         1,
       );
       const md = this.movingDomain!;
-      const moving = () => this.app.setMovingContact(this.app.selected!, [v.mu, v.mv] as Vec2, live);
+      const moving = () => this.app.setMovingContact(this.app.selected!, [onGrid(v.mu), onGrid(v.mv)] as Vec2, live);
       const cutter = s.moving?.preset === 'cutter' || s.moving?.preset === 'torus';
       add(ed.add(v, 'mu', ...range(md.u), 0.001).name(cutter ? 'tool: round the axis u′' : 'moving u′'), 'key-moving-u', moving);
       add(ed.add(v, 'mv', ...range(md.v, true), 0.001).name(cutter ? 'tool: contact latitude v′' : 'moving v′'), 'key-moving-v', moving);

@@ -13,6 +13,8 @@ export class Timeline {
   s = 0;
   playing = false;
   speed = 1;
+  /** The glider is shown once the timeline was played or scrubbed (at rest it would hide key pose 1). */
+  private used = false;
   private rest = 0;
   private last: number | null = null;
   private raf = 0;
@@ -76,6 +78,7 @@ export class Timeline {
   start(): void {
     if (this.playing) return;
     this.playing = true;
+    this.used = true;
     if (this.s >= 1 && !this.app.state.closed) this.s = 0;
     this.last = null;
     this.raf = requestAnimationFrame((t) => this.tick(t));
@@ -89,6 +92,7 @@ export class Timeline {
   }
 
   seek(s: number): void {
+    this.used = true;
     this.s = Math.min(1, Math.max(0, s));
     this.show();
   }
@@ -115,7 +119,7 @@ export class Timeline {
   }
 
   private show(): void {
-    this.view.setPlayhead(this.app.lastResult ? this.s : null);
+    this.view.setPlayhead(this.app.lastResult && this.used ? this.s : null);
     // Touch the DOM only when what it shows changes (each change is a repaint of the bar).
     const value = String(Math.round(this.s * 1000));
     if (this.scrubber.value !== value && (!this.playing || this.view.frames % (this.view.software ? 3 : 1) === 0)) {

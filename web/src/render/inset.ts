@@ -65,22 +65,34 @@ export class Inset {
     this.aim([]);
   }
 
-  /** Points the camera from the side of the contact points (below a cutter touching from above). */
+  /**
+   * Points the camera at the contact region from outside (a cutter touching from above is seen
+   * from below): the contact points and some of the surface around them fill the inset.
+   */
   private aim(points: Vec3[]): void {
-    const dir = new THREE.Vector3();
-    for (const p of points) dir.add(new THREE.Vector3(...p).sub(this.center));
-    if (dir.lengthSq() < 1e-12 * this.radius) dir.set(0.5, -0.8, -0.6);
+    const box = new THREE.Box3();
+    for (const p of points) box.expandByPoint(new THREE.Vector3(...p));
+    const target = this.center.clone();
+    let radius = this.radius;
+    const dir = new THREE.Vector3(0.5, -0.8, -0.6);
+    if (!box.isEmpty()) {
+      const c = box.getCenter(new THREE.Vector3());
+      const out = c.clone().sub(this.center);
+      if (out.lengthSq() > 1e-12 * this.radius * this.radius) dir.copy(out);
+      target.lerp(c, 0.65);
+      radius = Math.max(box.getSize(new THREE.Vector3()).length() * 0.75, this.radius * 0.6);
+    }
     dir.normalize();
-    // Tilt a little sideways so the curve shows as a curve, not edge-on.
+    // Tilt sideways and off the equator so the curve shows as a curve, not edge-on.
     const side = new THREE.Vector3(0, 0, 1).cross(dir);
     if (side.lengthSq() < 1e-6) side.set(1, 0, 0);
-    dir.addScaledVector(side.normalize(), 0.45).addScaledVector(new THREE.Vector3(0, 0, 1), dir.z < 0 ? -0.25 : 0.25);
+    dir.addScaledVector(side.normalize(), 0.5).addScaledVector(new THREE.Vector3(0, 0, 1), dir.z < 0 ? -0.35 : 0.35);
     dir.normalize();
-    const distance = (this.radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov) / 2)) * 0.95;
-    this.camera.position.copy(this.center).addScaledVector(dir, distance);
+    const distance = (radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov) / 2)) * 1.05;
+    this.camera.position.copy(target).addScaledVector(dir, distance);
     this.camera.near = distance / 50;
-    this.camera.far = distance * 4;
-    this.camera.lookAt(this.center);
+    this.camera.far = distance + this.radius * 4;
+    this.camera.lookAt(target);
     this.camera.updateProjectionMatrix();
   }
 
@@ -107,7 +119,7 @@ export class Inset {
       m.position.set(...p);
       this.keyGroup.add(m);
     });
-    this.aim(points && points.length > 0 ? points : keys);
+    this.aim([...(points ?? []), ...keys]);
   }
 
   /** Where the gliding copy touches now (its own frame); null hides it. */

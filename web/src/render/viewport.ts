@@ -336,13 +336,15 @@ export class Viewport {
         applyPose(b, e.pose);
         this.keyGroup.add(b);
       }
-      if (e.point) {
+      // The key's handle: its contact point or curve point, or (motion) its frame's origin.
+      const at = e.point ?? (mode === 'pose' ? e.pose?.t : undefined);
+      if (at) {
         const m = new THREE.Mesh(
           this.markerGeometry,
           selected ? this.materials.markerSelected : mode === 'curve' ? this.materials.curvePoint : this.materials.contact,
         );
         m.scale.setScalar((mode === 'curve' ? 0.02 : 0.011) * this.sceneRadius * (selected ? 1.45 : 1));
-        m.position.set(...e.point);
+        m.position.set(...at);
         m.userData.key = i;
         this.markerGroup.add(m);
       }
@@ -614,6 +616,32 @@ export class Viewport {
     const p = this.ndc(clientX, clientY);
     this.gizmo.pointerHover({ x: p.x, y: p.y, button: 0 } as never);
     return this.gizmo.axis !== null;
+  }
+
+  /**
+   * A screen point (relative to the canvas) on the gizmo's handle for `axis` ('X', 'Y', 'Z':
+   * move along; 'XY', ...: move in a plane), found by probing along the handle's direction;
+   * null without a gizmo. For tests.
+   */
+  gizmoHandle(axis: string): { x: number; y: number } | null {
+    if (!this.gizmo.object) return null;
+    const r = this.canvas.getBoundingClientRect();
+    this.scene.updateMatrixWorld();
+    const o = this.gizmoProxy.position.clone();
+    const c = this.toClient(o.toArray() as Vec3);
+    for (let radius = 4; radius < 260; radius += 3) {
+      for (let k = 0; k < 48; k++) {
+        const a = (k / 48) * Math.PI * 2;
+        const x = c.x + radius * Math.cos(a);
+        const y = c.y + radius * Math.sin(a);
+        if (this.overGizmo(x, y) && this.gizmo.axis === axis) {
+          this.gizmo.axis = null;
+          return { x: x - r.left, y: y - r.top };
+        }
+      }
+    }
+    this.gizmo.axis = null;
+    return null;
   }
 
   /** Where the pointer ray meets the tangent plane of key `i`'s contact point. */
