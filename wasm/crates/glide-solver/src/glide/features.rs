@@ -6,7 +6,7 @@ use crate::surface::{ParamRange, Surface};
 use nalgebra::{Point3, Vector2};
 
 /// Samples per parameter direction of the area-weighted sampling.
-pub const SURFACE_SAMPLES: usize = 64;
+pub const SURFACE_SAMPLES: usize = 32;
 
 /// Six weighted points with the mass, barycentre and central inertia of the surface area.
 pub fn surface_features<S: Surface + ?Sized>(surface: &S) -> FeatureSet {
