@@ -70,10 +70,16 @@ export function entryParameter(i: number, n: number, closed: boolean): number {
   return segments > 0 ? i / segments : 0;
 }
 
-/** The angle of the rotation taking `a` to `b`, in radians. */
+/** The angle of the rotation taking `a` to `b`, in radians (stable for small angles too). */
 export function rotationAngle(a: Quat, b: Quat): number {
-  const dot = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
-  return 2 * Math.acos(Math.min(1, dot));
+  // The relative rotation conj(a) b = (w, v): w = a.b, v = a_w b_v - b_w a_v - a_v x b_v.
+  const w = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  const v = [
+    a[0] * b[1] - b[0] * a[1] - (a[2] * b[3] - a[3] * b[2]),
+    a[0] * b[2] - b[0] * a[2] - (a[3] * b[1] - a[1] * b[3]),
+    a[0] * b[3] - b[0] * a[3] - (a[1] * b[2] - a[2] * b[1]),
+  ];
+  return 2 * Math.atan2(Math.hypot(v[0], v[1], v[2]), Math.abs(w));
 }
 
 export function distance(a: Vec3, b: Vec3): number {

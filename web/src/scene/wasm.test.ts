@@ -3,7 +3,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadWasm } from '../testing/load-wasm';
 import { makeHandlers } from '../worker/handlers';
-import { defaultScene, toScene, withFixed, withMode, withMoving } from './state';
+import { DEFAULT_FEATURES, DEFAULT_POSES, MOTION_OFFSET, defaultScene, toScene, withFixed, withMode, withMoving } from './state';
 import { PRESETS } from './presets';
 import { PRESET_NAMES, type DomainJson, type PresetName, type Quat, type ResultJson, type Vec3 } from './types';
 
@@ -123,4 +123,62 @@ describe('worker handlers', () => {
       expect(r.levels[scene.steps].poses).toHaveLength(3 * 2 ** scene.steps + 1);
     }
   });
+});
+
+describe('adapters the app added', () => {
+  it('project finds the foot point from a nearby seed and stops at the edge of a bounded domain', () => {
+    const wave = JSON.stringify({ preset: 'wave' });
+    const p = wasm.surface_point(wave, 0.6, -0.4);
+    const above: Vec3 = [p[0] + 0.2 * p[3], p[1] + 0.2 * p[4], p[2] + 0.2 * p[5]];
+    const { uv, point, distance, clamped } = handlers.project({ surface: { preset: 'wave' }, point: above, seed: [0.55, -0.35] });
+    expect(uv[0]).toBeCloseTo(0.6, 10);
+    expect(uv[1]).toBeCloseTo(-0.4, 10);
+    expect(distance).toBeCloseTo(0.2, 10);
+    expect(point[0]).toBeCloseTo(p[0], 10);
+    expect(clamped).toBe(false);
+    const past = handlers.project({ surface: { preset: 'wave' }, point: [3.5, 0.5, 0], seed: [2.9, 0.5] });
+    expect(past.clamped).toBe(true);
+    expect(past.uv[0]).toBe(3);
+  });
+
+  it('the solve answer carries the contact curves; their gaps are the result’s', () => {
+    const scene = toScene(defaultScene());
+    const { result, curves } = handlers.solve({ scene });
+    const n = result.levels[4].poses!.length;
+    expect(curves!.fixed).toHaveLength(n);
+    expect(curves!.moving).toHaveLength(n);
+    expect(Math.max(...curves!.gaps)).toBeLessThan(1e-12);
+    expect(Math.max(...curves!.gaps)).toBeCloseTo(result.stats.max_contact_gap!, 14);
+  });
+
+  it('the motion mode default is the solver’s gripper example, moved over the fixed surface', () => {
+    const { scene, names } = handlers.example({ name: 'gripper-open' });
+    expect(names).toContain('cutter-torus-closed');
+    expect(DEFAULT_FEATURES).toEqual(scene!.features);
+    scene!.poses!.forEach((p, i) => {
+      p.q.forEach((x, k) => expect(DEFAULT_POSES[i].q[k]).toBeCloseTo(x, 15));
+      p.t.forEach((x, k) => expect(DEFAULT_POSES[i].t[k]).toBeCloseTo(x + MOTION_OFFSET[k], 15));
+    });
+    expect(handlers.example({ name: 'nope' }).scene).toBeNull();
+  });
+
+  it('levelTimes: one time per level, increasing', () => {
+    const { times } = handlers.levelTimes({ scene: toScene(defaultScene()) });
+    expect(times).toHaveLength(5);
+    expect(times[0]).toBe(0);
+    expect(times[4]).toBeGreaterThan(0);
+  });
+  // Last: the trap leaves this file's shared wasm instance in an unknown state.
+  it('a panic is reported with its message before the instance traps', () => {
+    const reported: string[] = [];
+    (globalThis as { __glidePanic?: (m: string) => void }).__glidePanic = (m) => reported.push(m);
+    try {
+      expect(() => handlers.crash({ message: 'unit-test panic' })).toThrow(WebAssembly.RuntimeError);
+    } finally {
+      delete (globalThis as { __glidePanic?: unknown }).__glidePanic;
+    }
+    expect(reported).toHaveLength(1);
+    expect(reported[0]).toMatch(/^panicked at .*glide-wasm.*\nunit-test panic$/);
+  });
+
 });
