@@ -28,7 +28,7 @@ import {
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
 import { SolverError, Superseded } from './worker/client';
-import type { ContactCurves, SurfaceInfo } from './worker/protocol';
+import type { ContactCurves, Result, SurfaceInfo } from './worker/protocol';
 import type { ServiceEvent, SolverService } from './worker/service';
 
 export type AppEvent =
@@ -49,6 +49,8 @@ export interface CommitOptions {
   stamp?: { time: number; frame: number };
   /** Leave the URL and local storage alone (e.g. re-solving after a restart). */
   persist?: boolean;
+  /** The worker's answers for this state, already there (a drag step). */
+  answered?: Result<'drag'>;
 }
 
 /** One measured pointer-move-to-screen latency. */
@@ -317,12 +319,17 @@ export class App {
    * Latest wins: a newer drag position overtakes one still waiting.
    */
   dragKeyTo(i: number, point: Vec3, seed: Vec2, opts: CommitOptions = {}): Promise<void> {
-    const surface = this.state.fixed;
+    const scene = toScene(this.state);
+    // Projection, key poses and solve in one round trip; on the solve channel, so that a newer
+    // drag step (or any newer solve) overtakes it.
     const p = this.service
-      .request('project', { surface, point, seed }, { channel: 'project' })
-      .then(({ uv }) => {
-        if (surfaceKey(this.state.fixed) !== surfaceKey(surface) || i >= keysOf(this.state).length) return;
-        this.moveKey(i, uv, { ...opts, persist: false });
+      .request('drag', { scene, index: i, point, seed }, { channel: 'solve' })
+      .then((answer) => {
+        if (surfaceKey(this.state.fixed) !== surfaceKey(scene.fixed) || i >= keysOf(this.state).length) return;
+        const next = moveOnFixed(this.state, i, answer.uv);
+        // The worker's answers hold for the state only if nothing else changed meanwhile.
+        const fits = JSON.stringify(toScene(next)) === JSON.stringify(answer.scene);
+        this.commit(next, { ...opts, persist: false, ...(fits ? { answered: answer } : {}) });
       })
       .catch((e: unknown) => {
         // Overtaken, or no foot point here (the key stays where it was).
@@ -502,11 +509,16 @@ export class App {
     const sceneKey = JSON.stringify(scene);
     const sent = performance.now();
     // The solve is sent at once (latest wins in the worker); drawing does not wait for it.
-    const solve = this.service.request('solve', { scene }, { channel: 'solve' });
+    const answered = opts.answered;
+    const solve = answered
+      ? answered.solve.ok
+        ? Promise.resolve(answered.solve)
+        : Promise.reject(new SolverError(answered.solve.error))
+      : this.service.request('solve', { scene }, { channel: 'solve' });
     this.currentSolve = solve.then((r) => r.result);
     this.currentSolve.catch(() => {});
-    this.status.setSolve('running', 'solving…');
-    const keys = this.service.request('keys', { scene }, { channel: 'keys' });
+    if (!answered) this.status.setSolve('running', 'solving…');
+    const keys = answered ? Promise.resolve({ entries: answered.entries }) : this.service.request('keys', { scene }, { channel: 'keys' });
     try {
       const key = drawnKey(s);
       if (key !== this.drawn) {

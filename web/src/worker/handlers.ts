@@ -76,6 +76,18 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     return (scene.poses ?? []).map((pose) => ({ ok: true, pose }));
   }
 
+  function project({ surface, point, seed }: Params<'project'>): Result<'project'> {
+    const r = wasm.project(json(surface), ...point, ...seed);
+    return { uv: [r[0], r[1]], point: vec3(r, 2), distance: r[5], clamped: r[6] === 1 };
+  }
+
+  function solve(scene: SceneJson): Result<'solve'> {
+    const t0 = now();
+    const result = JSON.parse(wasm.solve(json(scene))) as ResultJson;
+    const ms = now() - t0;
+    return { result, ms, curves: contactCurves(wasm, scene, result) };
+  }
+
   return {
     surface: ({ surface, nu, nv }) => {
       const text = json(surface);
@@ -90,11 +102,20 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     keys: ({ scene }) => ({ entries: keys(scene) }),
     validate: ({ scene }) => ({ error: wasm.validate(json(scene)) ?? null }),
     validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
-    solve: ({ scene }) => {
-      const t0 = now();
-      const result = JSON.parse(wasm.solve(json(scene))) as ResultJson;
-      const ms = now() - t0;
-      return { result, ms, curves: contactCurves(wasm, scene, result) };
+    solve: ({ scene }) => solve(scene),
+    drag: ({ scene, index, point, seed }) => {
+      const { uv } = project({ surface: scene.fixed, point, seed });
+      const next: SceneJson = structuredClone(scene);
+      if (next.mode === 'glide' && next.contacts?.[index]) next.contacts[index].fixed_uv = uv;
+      else if (next.mode === 'curve' && next.points?.[index]) next.points[index] = uv;
+      else throw new Error(`no key entry ${index + 1} to drag`);
+      const entries = keys(next);
+      try {
+        return { uv, scene: next, entries, solve: { ok: true, ...solve(next) } };
+      } catch (e) {
+        if (e instanceof WebAssembly.RuntimeError) throw e;
+        return { uv, scene: next, entries, solve: { ok: false, error: errorMessage(e) } };
+      }
     },
     levelTimes: ({ scene }) => {
       const times = [0];
@@ -104,10 +125,7 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
       }
       return { times };
     },
-    project: ({ surface, point, seed }) => {
-      const r = wasm.project(json(surface), ...point, ...seed);
-      return { uv: [r[0], r[1]], point: vec3(r, 2), distance: r[5], clamped: r[6] === 1 };
-    },
+    project,
     example: ({ name }) => {
       const text = name === null ? undefined : wasm.example(name);
       return { names: JSON.parse(wasm.example_names()) as string[], scene: text ? (JSON.parse(text) as SceneJson) : null };

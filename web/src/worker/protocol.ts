@@ -61,6 +61,20 @@ export interface Requests {
   /** Time to reach each level: the scene solved with S = 1, 2, ... (level l of S steps is the
    *  result of l steps); `times[l]` is the solver's time to level l. */
   levelTimes: { params: { scene: SceneJson }; result: { times: number[] } };
+  /**
+   * One step of a drag, in one round trip: key entry `index` (glide: its contact point, curve:
+   * the point) goes to the projection of `point` onto the fixed surface (from `seed`), then the
+   * key poses and the solve of the scene so changed. `scene` is the scene with that change.
+   */
+  drag: {
+    params: { scene: SceneJson; index: number; point: Vec3; seed: Vec2 };
+    result: {
+      uv: Vec2;
+      scene: SceneJson;
+      entries: KeyEntry[];
+      solve: { ok: true; result: ResultJson; ms: number; curves: ContactCurves | null } | { ok: false; error: string };
+    };
+  };
   /** Orthogonal projection of a point onto a surface from a seed (a ray's hit on the mesh). */
   project: {
     params: { surface: SurfaceJson; point: Vec3; seed: Vec2 };

@@ -1,0 +1,41 @@
+import { defineConfig } from '@playwright/test';
+
+// The browser benchmark (`npm run bench:web`), apart from the test suite: it measures, it does
+// not assert, and it writes docs/benchmarks/web.md. Production build, headless Chromium.
+const PORT = Number(process.env.GLIDE_BENCH_PORT ?? 4176);
+const DIST = '../node_modules/.cache/glide-bench/dist';
+
+export default defineConfig({
+  testDir: '.',
+  testMatch: '*.bench.ts',
+  workers: 1,
+  timeout: 300_000,
+  reporter: [['list']],
+  outputDir: '../../test-results/bench',
+  use: {
+    baseURL: `http://127.0.0.1:${PORT}/`,
+    deviceScaleFactor: 1,
+    launchOptions: {
+      executablePath: '/usr/bin/chromium',
+      args: [
+        '--no-first-run',
+        '--disable-background-networking',
+        '--disable-component-update',
+        '--disable-sync',
+        '--disable-quic',
+        '--use-angle=swiftshader',
+        '--enable-unsafe-swiftshader',
+        '--ignore-gpu-blocklist',
+      ],
+    },
+  },
+  webServer: {
+    command: `npx vite build --bypass-lock --logLevel warn --outDir ${DIST} && npx vite preview --bypass-lock --outDir ${DIST} --port ${PORT} --strictPort`,
+    url: `http://127.0.0.1:${PORT}/`,
+    cwd: '../..',
+    reuseExistingServer: false,
+    timeout: 180_000,
+    stdout: 'ignore',
+    stderr: 'pipe',
+  },
+});

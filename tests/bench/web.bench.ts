@@ -1,0 +1,237 @@
+// Browser benchmark of the app (production build, headless Chromium, software WebGL):
+// - the worker's solve time of the default scene in WebAssembly, against the native CLI;
+// - the time from a pointer move to its motion on screen during a scripted drag (and in frames);
+// - frames per second during the drag, with the viewport size;
+// - the main thread's long tasks (> 50 ms, Long Tasks API) and its longest task during the drag.
+// Writes docs/benchmarks/web.md. Run with `npm run bench:web`; not part of `npm test`.
+import { execFileSync } from 'node:child_process';
+import { cpus, loadavg } from 'node:os';
+import { writeFileSync } from 'node:fs';
+import { test, type Page } from '@playwright/test';
+
+const ROOT = new URL('../../', import.meta.url).pathname;
+const SOLVES = 40;
+const NATIVE_RUNS = 15;
+const DRAG_MOVES = 150;
+const MOVE_INTERVAL_MS = 16;
+
+const median = (xs: number[]) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? (s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
+};
+const quantile = (xs: number[], q: number) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))] : NaN;
+};
+const f = (x: number, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : '–');
+
+declare global {
+  interface Window {
+    __bench: { longTasks: { start: number; duration: number }[]; taskGaps: number[] };
+  }
+}
+
+/** Long tasks and, as a finer probe, the longest stretch the main thread could not run a posted task. */
+async function instrument(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const longTasks: { start: number; duration: number }[] = [];
+    const taskGaps: number[] = [];
+    window.__bench = { longTasks, taskGaps };
+    try {
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) longTasks.push({ start: e.startTime, duration: e.duration });
+      }).observe({ type: 'longtask', buffered: true });
+    } catch {
+      // no Long Tasks API
+    }
+    // A message-channel ping-pong: the delay between posting and running measures how long
+    // the main thread was busy (each sample covers whatever task ran in between).
+    const ch = new MessageChannel();
+    let sent = performance.now();
+    ch.port1.onmessage = () => {
+      const now = performance.now();
+      taskGaps.push(now - sent);
+      if (taskGaps.length > 200_000) taskGaps.splice(0, 100_000);
+      sent = now;
+      setTimeout(() => {
+        sent = performance.now();
+        ch.port2.postMessage(0);
+      }, 0);
+    };
+    ch.port2.postMessage(0);
+  });
+}
+
+function nativeSolves(scene: unknown): number[] {
+  const text = JSON.stringify(scene);
+  // Built once (not timed), then one process per solve.
+  execFileSync('cargo', ['build', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'glide'], { cwd: ROOT, stdio: 'inherit' });
+  const out: number[] = [];
+  for (let i = 0; i < NATIVE_RUNS; i++) {
+    const r = execFileSync('cargo', ['run', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'glide', '--', 'solve', '-'], {
+      cwd: ROOT,
+      input: text,
+      encoding: 'utf8',
+      maxBuffer: 64 << 20,
+    });
+    out.push(JSON.parse(r).stats.time_ms);
+  }
+  return out;
+}
+
+async function openApp(page: Page): Promise<void> {
+  await page.goto('./');
+  await page.waitForFunction(() => window.glide !== undefined);
+  await page.evaluate(() => window.glide.ready());
+  await page.evaluate(() => window.glide.pause());
+  await page.evaluate(() => window.glide.idle());
+}
+
+async function solveTimes(page: Page): Promise<{ solver: number[]; roundTrip: number[] }> {
+  return page.evaluate(async (n) => {
+    const base = window.glide.getScene();
+    const solver: number[] = [];
+    const roundTrip: number[] = [];
+    for (let i = 0; i < n; i++) {
+      // The same scene each time, but a fresh document: nothing is cached anywhere.
+      const s = structuredClone(base);
+      s.contacts![0].angle = i % 2 === 0 ? 0 : 1e-12;
+      const t0 = performance.now();
+      await window.glide.setScene(s);
+      const r = await window.glide.solved();
+      roundTrip.push(performance.now() - t0);
+      solver.push(r.stats.time_ms);
+    }
+    return { solver, roundTrip };
+  }, SOLVES);
+}
+
+interface DragStats {
+  latencies: { ms: number; frames: number }[];
+  fps: number;
+  frames: number;
+  seconds: number;
+  longTasks: number[];
+  maxGap: number;
+  gapsOver16: number;
+  moves: number;
+}
+
+/** Moves key pose 2's contact point round a small circle, one pointer move every 16 ms. */
+async function scriptedDrag(page: Page): Promise<DragStats> {
+  const box = (await page.locator('#view').boundingBox())!;
+  const k = (await page.evaluate(() => window.glide.debug.keyScreenPoints()))[1];
+  const cx = box.x + k.x;
+  const cy = box.y + k.y;
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.evaluate(() => window.glide.idle());
+  const t0 = await page.evaluate(() => {
+    window.__bench.longTasks.length = 0;
+    window.__bench.taskGaps.length = 0;
+    return { frames: window.glide.debug.frames(), time: performance.now(), lat: window.glide.debug.latencies().length };
+  });
+  for (let i = 1; i <= DRAG_MOVES; i++) {
+    const a = (i / DRAG_MOVES) * 2 * Math.PI;
+    await page.mouse.move(cx + 70 * Math.sin(a), cy + 35 * (1 - Math.cos(a)));
+    await page.waitForTimeout(MOVE_INTERVAL_MS);
+  }
+  await page.mouse.up();
+  await page.evaluate(() => window.glide.idle());
+  const end = await page.evaluate(() => ({
+    frames: window.glide.debug.frames(),
+    time: performance.now(),
+    latencies: window.glide.debug.latencies(),
+    longTasks: window.__bench.longTasks.map((t) => t.duration),
+    maxGap: window.__bench.taskGaps.reduce((m, g) => Math.max(m, g), 0),
+    gapsOver16: window.__bench.taskGaps.filter((g) => g > 16).length,
+  }));
+  const seconds = (end.time - t0.time) / 1000;
+  return {
+    latencies: end.latencies.slice(t0.lat),
+    frames: end.frames - t0.frames,
+    seconds,
+    fps: (end.frames - t0.frames) / seconds,
+    longTasks: end.longTasks,
+    maxGap: end.maxGap,
+    gapsOver16: end.gapsOver16,
+    moves: DRAG_MOVES,
+  };
+}
+
+test('web benchmark', async ({ browser }) => {
+  const loadBefore = loadavg()[0];
+  const sizes = [
+    { width: 800, height: 500 },
+    { width: 1280, height: 720 },
+  ];
+  const runs: { size: { width: number; height: number }; drag: DragStats }[] = [];
+  let solves: { solver: number[]; roundTrip: number[] } | null = null;
+  let scene: unknown = null;
+  let renderer = '';
+  let initMs = 0;
+  for (const size of sizes) {
+    const context = await browser.newContext({ viewport: size, reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    await instrument(page);
+    await openApp(page);
+    if (!solves) {
+      scene = await page.evaluate(() => window.glide.getScene());
+      renderer = await page.evaluate(() => {
+        const gl = document.createElement('canvas').getContext('webgl2')!;
+        const info = gl.getExtension('WEBGL_debug_renderer_info');
+        return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+      });
+      initMs = (await page.evaluate(() => window.glide.status().initMs)) ?? 0;
+      solves = await solveTimes(page);
+    }
+    runs.push({ size, drag: await scriptedDrag(page) });
+    await context.close();
+  }
+  const native = nativeSolves(scene);
+  const warm = solves!.solver.slice(5);
+  const wasmMedian = median(warm);
+  const nativeMedian = median(native);
+  const lines: string[] = [];
+  lines.push('# Browser benchmark of the app');
+  lines.push('');
+  lines.push('`npm run bench:web` (tests/bench/web.bench.ts): the production build in headless Chromium, software');
+  lines.push(`WebGL. Measured ${new Date().toISOString().slice(0, 10)} on ${cpus().length} cores of ${cpus()[0]?.model ?? 'an unknown CPU'}`);
+  lines.push(`(a VM shared with other work: upper bounds; load average ${f(loadBefore, 1)} before, ${f(loadavg()[0], 1)} after).`);
+  lines.push(`Renderer: ${renderer}. The wasm loaded in ${f(initMs, 0)} ms.`);
+  lines.push('');
+  lines.push('## Solve of the default scene (cutter on the wave, 4 key poses, S = 4, 49 poses)');
+  lines.push('');
+  lines.push('| | median | 90 % | min |');
+  lines.push('|---|---|---|---|');
+  lines.push(`| WebAssembly in the worker (solver time, \`stats.time_ms\`, ${warm.length} solves after 5 warm-ups) | ${f(wasmMedian)} ms | ${f(quantile(warm, 0.9))} ms | ${f(Math.min(...warm))} ms |`);
+  lines.push(`| the same, first 5 solves (the engine still compiling) | ${f(median(solves!.solver.slice(0, 5)))} ms | | ${f(Math.min(...solves!.solver.slice(0, 5)))} ms |`);
+  lines.push(`| \`setScene\` to \`solved()\`: validation, solve, drawing, in the page | ${f(median(solves!.roundTrip.slice(5)))} ms | ${f(quantile(solves!.roundTrip.slice(5), 0.9))} ms | ${f(Math.min(...solves!.roundTrip.slice(5)))} ms |`);
+  lines.push(`| native, \`glide solve\` (one process per solve, ${native.length} runs) | ${f(nativeMedian)} ms | ${f(quantile(native, 0.9))} ms | ${f(Math.min(...native))} ms |`);
+  lines.push('');
+  lines.push(`WebAssembly / native (medians): ${f(wasmMedian / nativeMedian)}. Goal: under 5 ms in WebAssembly, within 1.5x native.`);
+  lines.push('');
+  lines.push(`## A scripted drag (${DRAG_MOVES} pointer moves, one every ${MOVE_INTERVAL_MS} ms, key pose 2's contact point round a circle)`);
+  lines.push('');
+  lines.push('Latency: from the pointer event to the end of the frame that shows the solved motion of that move (or of a');
+  lines.push('later one that overtook it); frames: how many frames the view drew in between (1 = the next frame).');
+  lines.push('');
+  lines.push('| viewport | frames per second | latency median / 90 % / max | frames median / max | moves shown | long tasks (> 50 ms) | longest main-thread task | tasks > 16 ms |');
+  lines.push('|---|---|---|---|---|---|---|---|');
+  for (const { size, drag } of runs) {
+    const ms = drag.latencies.map((l) => l.ms);
+    const fr = drag.latencies.map((l) => l.frames);
+    lines.push(
+      `| ${size.width} x ${size.height} | ${f(drag.fps, 1)} | ${f(median(ms), 0)} / ${f(quantile(ms, 0.9), 0)} / ${f(Math.max(...ms), 0)} ms | ${median(fr)} / ${Math.max(...fr)} | ${drag.latencies.length} of ${drag.moves} | ${drag.longTasks.length}${drag.longTasks.length ? ` (max ${f(Math.max(...drag.longTasks), 0)} ms)` : ''} | ${f(drag.maxGap, 1)} ms | ${drag.gapsOver16} |`,
+    );
+  }
+  lines.push('');
+  lines.push('"Longest main-thread task" is the longest delay a message-channel ping saw (it includes the');
+  lines.push('task the ping waited behind). Goals: a pointer move shows its motion within two frames, no');
+  lines.push('main-thread task over 16 ms. Software rendering (SwiftShader on the same two cores as the');
+  lines.push('worker, the page and the browser) makes frames slow; on a GPU a frame takes a few milliseconds.');
+  lines.push('');
+  const text = lines.join('\n');
+  writeFileSync(`${ROOT}docs/benchmarks/web.md`, text);
+  console.log(text);
+});
