@@ -64,6 +64,7 @@ export class Diagnostics {
   private times: { key: string; times: number[] } | null = null;
   private timesTimer = 0;
   private pending = false;
+  private queued = false;
 
   constructor(
     private readonly folder: GUI,
@@ -108,7 +109,17 @@ export class Diagnostics {
     return JSON.stringify(scene);
   }
 
+  /** Redraws at most once a frame (a drag solves many times a frame). */
   update(): void {
+    if (this.queued) return;
+    this.queued = true;
+    requestAnimationFrame(() => {
+      this.queued = false;
+      this.redraw();
+    });
+  }
+
+  private redraw(): void {
     if (!this.open) return;
     const r = this.app.lastResult;
     if (!r) return;
