@@ -8,6 +8,9 @@ export class StatusLine {
   private workerText = 'starting the solver…';
   private solve: SolveState = 'idle';
   private solveText = '';
+  private dot: HTMLElement | null = null;
+  private workerEl: HTMLElement | null = null;
+  private solveEl: HTMLElement | null = null;
 
   constructor(readonly el: HTMLElement) {
     this.render();
@@ -32,19 +35,24 @@ export class StatusLine {
   private render(): void {
     this.el.dataset.worker = this.worker;
     this.el.dataset.solve = this.solve;
-    this.el.replaceChildren();
-    const dot = document.createElement('span');
-    dot.className = `dot ${this.worker}`;
-    const w = document.createElement('span');
-    w.className = 'worker';
-    w.textContent = this.workerText;
-    this.el.append(dot, w);
+    // Built once, then only the texts and classes change (a drag solves many times a second).
+    if (!this.dot) {
+      this.dot = document.createElement('span');
+      this.workerEl = document.createElement('span');
+      this.workerEl.className = 'worker';
+      this.solveEl = document.createElement('span');
+      this.solveEl.dataset.testid = 'solve-message';
+      this.el.replaceChildren(this.dot, this.workerEl);
+    }
+    this.dot.className = `dot ${this.worker}`;
+    if (this.workerEl!.textContent !== this.workerText) this.workerEl!.textContent = this.workerText;
+    const solve = this.solveEl!;
     if (this.solveText) {
-      const s = document.createElement('span');
-      s.className = `solve ${this.solve}`;
-      s.dataset.testid = 'solve-message';
-      s.textContent = this.solveText;
-      this.el.append(s);
+      solve.className = `solve ${this.solve}`;
+      if (solve.textContent !== this.solveText) solve.textContent = this.solveText;
+      if (!solve.isConnected) this.el.append(solve);
+    } else if (solve.isConnected) {
+      solve.remove();
     }
   }
 }

@@ -139,25 +139,38 @@ export class KeysPanel {
     const list = keysOf(s);
     const sel = this.app.selected;
     this.help.textContent = HELP[s.mode];
-    const items = list.map((_, i) => {
-      const li = document.createElement('li');
-      li.setAttribute('role', 'option');
-      li.id = `key-item-${i}`;
-      li.dataset.testid = 'key-item';
-      li.setAttribute('aria-selected', String(i === sel));
-      const num = document.createElement('span');
-      num.className = 'num';
-      num.textContent = String(i + 1);
-      const text = document.createElement('span');
-      text.textContent = describe(s, i);
-      li.append(num, text);
-      li.addEventListener('click', () => {
-        this.app.select(i);
-        this.list.focus();
+    // The same entries as before (a drag step): change only what they show.
+    const items = [...this.list.children] as HTMLLIElement[];
+    if (items.length === list.length) {
+      items.forEach((li, i) => {
+        const text = li.lastElementChild as HTMLElement;
+        const d = describe(s, i);
+        if (text.textContent !== d) text.textContent = d;
+        const on = String(i === sel);
+        if (li.getAttribute('aria-selected') !== on) li.setAttribute('aria-selected', on);
       });
-      return li;
-    });
-    this.list.replaceChildren(...items);
+    } else {
+      this.list.replaceChildren(
+        ...list.map((_, i) => {
+          const li = document.createElement('li');
+          li.setAttribute('role', 'option');
+          li.id = `key-item-${i}`;
+          li.dataset.testid = 'key-item';
+          li.setAttribute('aria-selected', String(i === sel));
+          const num = document.createElement('span');
+          num.className = 'num';
+          num.textContent = String(i + 1);
+          const text = document.createElement('span');
+          text.textContent = describe(s, i);
+          li.append(num, text);
+          li.addEventListener('click', () => {
+            this.app.select(i);
+            this.list.focus();
+          });
+          return li;
+        }),
+      );
+    }
     if (sel !== null) this.list.setAttribute('aria-activedescendant', `key-item-${sel}`);
     else this.list.removeAttribute('aria-activedescendant');
     this.deleteButton.disabled = sel === null || list.length <= minKeys(s);
