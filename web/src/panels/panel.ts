@@ -60,7 +60,7 @@ export class Panel {
   private readonly exampleController: Controller;
 
   constructor(container: HTMLElement, handlers: PanelHandlers, initial: SceneState) {
-    this.gui = new GUI({ container, title: 'Gliding Motion Designer', width: 300 });
+    this.gui = new GUI({ container, title: 'controls', width: 300 });
     this.gui.domElement.dataset.testid = 'panel';
     this.params = {
       mode: initial.mode,
