@@ -531,6 +531,8 @@ export class Viewport {
       this.ring = ring;
     }
     const gizmoOn = this.keyMode === 'pose' && k?.pose !== undefined;
+    // Off while nothing is attached (it would capture every pointer otherwise).
+    this.gizmo.enabled = gizmoOn;
     if (gizmoOn) {
       if (!this.gizmo.dragging) applyPose(this.gizmoProxy, k!.pose!);
       if (this.gizmo.object !== this.gizmoProxy) this.gizmo.attach(this.gizmoProxy);
