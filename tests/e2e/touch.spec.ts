@@ -1,0 +1,45 @@
+// Embedded on a touch device: one finger on empty canvas leaves the view alone (the page
+// scrolls), two fingers orbit; one finger on a key pose drags it.
+import { capture, changedFraction, expect, test } from './helpers';
+
+test.use({ hasTouch: true, viewport: { width: 800, height: 500 } });
+
+test('embedded: one finger does not orbit, two fingers do, one finger on a key pose drags it', async ({ page }) => {
+  await page.goto('./?embed=1');
+  await page.waitForFunction(() => window.glide !== undefined);
+  await page.evaluate(() => window.glide.ready());
+  await page.evaluate(() => window.glide.pause());
+  await page.evaluate(() => window.glide.idle());
+  const cdp = await page.context().newCDPSession(page);
+  const touch = async (type: string, points: { x: number; y: number }[]) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p, id) => ({ ...p, id })) });
+  const swipe = async (from: { x: number; y: number }[], by: { x: number; y: number }) => {
+    await touch('touchStart', from);
+    for (let k = 1; k <= 8; k++) await touch('touchMove', from.map((p) => ({ x: p.x + (by.x * k) / 8, y: p.y + (by.y * k) / 8 })));
+    await touch('touchEnd', []);
+    await page.waitForTimeout(500);
+    await page.evaluate(() => window.glide.idle());
+  };
+  const before = await capture(page);
+  const scene = await page.evaluate(() => window.glide.getScene());
+  await swipe([{ x: 400, y: 420 }], { x: 0, y: -120 });
+  expect(changedFraction(before, await capture(page)), 'one finger leaves the view').toBeLessThan(0.002);
+  expect(await page.evaluate(() => window.glide.getScene())).toEqual(scene);
+
+  await swipe(
+    [
+      { x: 330, y: 300 },
+      { x: 470, y: 300 },
+    ],
+    { x: 90, y: 0 },
+  );
+  const orbited = await capture(page);
+  expect(changedFraction(before, orbited), 'two fingers orbit').toBeGreaterThan(0.03);
+  expect(await page.evaluate(() => window.glide.getScene())).toEqual(scene);
+
+  const k = (await page.evaluate(() => window.glide.debug.keyScreenPoints()))[1];
+  await swipe([k], { x: 40, y: 30 });
+  const dragged = await page.evaluate(() => window.glide.getScene());
+  expect(dragged.contacts![1].fixed_uv).not.toEqual(scene.contacts![1].fixed_uv);
+  expect((await page.evaluate(() => window.glide.solved())).stats.max_contact_gap!).toBeLessThan(1e-9);
+});
