@@ -79,6 +79,16 @@ function nativeSolves(scene: unknown): number[] {
   return out;
 }
 
+/** Native solves repeated in one process (warm, like the worker's), glide-wasm's example. */
+function nativeWarmSolves(scene: unknown): number[] {
+  const r = execFileSync(
+    'cargo',
+    ['run', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '-p', 'glide-wasm', '--example', 'native_timing', '--', String(SOLVES)],
+    { cwd: ROOT, input: JSON.stringify(scene), encoding: 'utf8' },
+  );
+  return r.trim().split('\n').map(Number);
+}
+
 async function openApp(page: Page): Promise<void> {
   await page.goto('./');
   await page.waitForFunction(() => window.glide !== undefined);
@@ -189,6 +199,7 @@ test('web benchmark', async ({ browser }) => {
     await context.close();
   }
   const native = nativeSolves(scene);
+  const nativeWarm = nativeWarmSolves(scene).slice(5);
   const warm = solves!.solver.slice(5);
   const wasmMedian = median(warm);
   const nativeMedian = median(native);
@@ -208,8 +219,11 @@ test('web benchmark', async ({ browser }) => {
   lines.push(`| the same, first 5 solves (the engine still compiling) | ${f(median(solves!.solver.slice(0, 5)))} ms | | ${f(Math.min(...solves!.solver.slice(0, 5)))} ms |`);
   lines.push(`| \`setScene\` to \`solved()\`: validation, solve, drawing, in the page | ${f(median(solves!.roundTrip.slice(5)))} ms | ${f(quantile(solves!.roundTrip.slice(5), 0.9))} ms | ${f(Math.min(...solves!.roundTrip.slice(5)))} ms |`);
   lines.push(`| native, \`glide solve\` (one process per solve, ${native.length} runs) | ${f(nativeMedian)} ms | ${f(quantile(native, 0.9))} ms | ${f(Math.min(...native))} ms |`);
+  lines.push(`| native, repeated in one process (\`glide-wasm --example native_timing\`, ${nativeWarm.length} solves after 5) | ${f(median(nativeWarm))} ms | ${f(quantile(nativeWarm, 0.9))} ms | ${f(Math.min(...nativeWarm))} ms |`);
   lines.push('');
-  lines.push(`WebAssembly / native (medians): ${f(wasmMedian / nativeMedian)}. Goal: under 5 ms in WebAssembly, within 1.5x native.`);
+  lines.push(`WebAssembly / native (medians): ${f(wasmMedian / nativeMedian)} against \`glide solve\`, ${f(wasmMedian / median(nativeWarm))} against the`);
+  lines.push('warm native solves. Goal: under 5 ms in WebAssembly, within 1.5x native. (The worker\'s clock');
+  lines.push('has 0.1 ms resolution: the page is not cross-origin isolated.)');
   lines.push('');
   lines.push(`## A scripted drag (${DRAG_MOVES} pointer moves, one every ${MOVE_INTERVAL_MS} ms, key pose 2's contact point round a circle)`);
   lines.push('');

@@ -11,7 +11,7 @@ test('embedded: one finger does not orbit, two fingers do, one finger on a key p
   await page.evaluate(() => window.glide.pause());
   await page.evaluate(() => window.glide.idle());
   const cdp = await page.context().newCDPSession(page);
-  const touch = async (type: string, points: { x: number; y: number }[]) =>
+  const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: { x: number; y: number }[]) =>
     cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p, id) => ({ ...p, id })) });
   const swipe = async (from: { x: number; y: number }[], by: { x: number; y: number }) => {
     await touch('touchStart', from);
