@@ -177,8 +177,15 @@ function placeInset(): void {
 }
 new ResizeObserver(placeInset).observe(insetEl);
 window.addEventListener('resize', placeInset);
+const HINTS: Record<string, string> = {
+  glide: 'drag a contact point · its ring or shift-drag turns it · double-click adds · drag empty space to orbit',
+  motion: 'click a key pose, then move it with the gizmo (R: turn) · drag empty space to orbit',
+  curve: 'drag a point over the surface · double-click adds · drag empty space to orbit',
+};
+const hint = document.querySelector<HTMLElement>('#hint .full');
 const syncModeClass = () => {
   for (const m of ['glide', 'motion', 'curve']) document.body.classList.toggle(`mode-${m}`, app.state.mode === m);
+  if (hint) hint.textContent = HINTS[app.state.mode];
   placeInset();
 };
 app.on('change', syncModeClass);
