@@ -274,6 +274,9 @@ installApi(app, { timeline, pointer, base });
 
 void initialScene().then(async ({ scene, write }) => {
   await app.start(scene);
+  // Shader programs for what the first interactions draw, compiled while nothing happens.
+  const idle = (fn: () => void) => ('requestIdleCallback' in window ? requestIdleCallback(fn, { timeout: 2000 }) : setTimeout(fn, 200));
+  idle(() => view.warmUp());
   if (write) writeScene(app.getScene());
   else title.href = `${base}${location.hash}`;
   syncModeClass();

@@ -559,6 +559,46 @@ export class Viewport {
     }
   }
 
+  /**
+   * Compiles the shader programs of every material the view may use (selected key, ring, the
+   * gliding copy, the faint copies, curves, the inset), so that the first drag or selection
+   * does not stall a frame for it (tens of milliseconds in software rendering).
+   */
+  warmUp(): void {
+    const box = new THREE.BoxGeometry(1e-3, 1e-3, 1e-3);
+    const group = new THREE.Group();
+    const meshes = [
+      this.materials.fixed,
+      this.materials.body,
+      this.materials.selected,
+      this.materials.glider,
+      this.materials.contact,
+      this.materials.markerSelected,
+      this.materials.curvePoint,
+      this.materials.levelPoint,
+      this.materials.ring,
+      this.materials.ringHover,
+    ];
+    for (const m of meshes) group.add(new THREE.Mesh(box, m));
+    group.add(new THREE.InstancedMesh(box, this.materials.bodyFaint, 1));
+    for (const m of [this.materials.fixedLines, this.materials.levelLine, this.materials.trajectory, this.materials.edges, this.materials.glyphLines]) {
+      group.add(new THREE.LineSegments(box, m));
+    }
+    const lineGeometry = new LineGeometry();
+    lineGeometry.setPositions([0, 0, 0, 1e-3, 0, 0]);
+    for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) group.add(new Line2(lineGeometry, m));
+    group.position.copy(this.controls.target);
+    this.scene.add(group);
+    try {
+      this.renderer.compile(this.scene, this.camera);
+      this.renderer.compile(this.inset.scene, this.inset.camera);
+    } finally {
+      this.scene.remove(group);
+      box.dispose();
+      lineGeometry.dispose();
+    }
+  }
+
   // ---- picking ----
 
   private ndc(clientX: number, clientY: number): THREE.Vector2 {
