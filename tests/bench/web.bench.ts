@@ -148,20 +148,23 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
   }
   await page.mouse.up();
   await page.evaluate(() => window.glide.idle());
-  const end = await page.evaluate(() => ({
+  const stopped = await page.evaluate(() => ({ frames: window.glide.debug.frames(), time: performance.now() }));
+  await page.waitForTimeout(200); // long-task entries arrive asynchronously
+  const end = await page.evaluate((since) => ({
     frames: window.glide.debug.frames(),
     time: performance.now(),
     latencies: window.glide.debug.latencies(),
-    longTasks: window.__bench.longTasks.map((t) => t.duration),
+    // Only those of the drag (an entry may arrive late, from before it).
+    longTasks: window.__bench.longTasks.filter((t) => t.start >= since).map((t) => t.duration),
     maxGap: window.__bench.taskGaps.reduce((m, g) => Math.max(m, g), 0),
     gapsOver16: window.__bench.taskGaps.filter((g) => g > 16).length,
-  }));
-  const seconds = (end.time - t0.time) / 1000;
+  }), t0.time);
+  const seconds = (stopped.time - t0.time) / 1000;
   return {
     latencies: end.latencies.slice(t0.lat),
-    frames: end.frames - t0.frames,
+    frames: stopped.frames - t0.frames,
     seconds,
-    fps: (end.frames - t0.frames) / seconds,
+    fps: (stopped.frames - t0.frames) / seconds,
     longTasks: end.longTasks,
     maxGap: end.maxGap,
     gapsOver16: end.gapsOver16,
