@@ -44,8 +44,9 @@ async function instrument(page: Page): Promise<void> {
     } catch {
       // no Long Tasks API
     }
-    // A message-channel ping-pong: the delay between posting and running measures how long
-    // the main thread was busy (each sample covers whatever task ran in between).
+    // A message-channel ping-pong with a timer in between: the delay of the message and the
+    // lateness of the timer measure how long the main thread was busy (each sample covers
+    // whatever task ran in between; the timer's own minimum delay, 1-4 ms, is included).
     const ch = new MessageChannel();
     let sent = performance.now();
     ch.port1.onmessage = () => {
@@ -53,8 +54,11 @@ async function instrument(page: Page): Promise<void> {
       taskGaps.push(now - sent);
       if (taskGaps.length > 200_000) taskGaps.splice(0, 100_000);
       sent = now;
+      const scheduled = now;
       setTimeout(() => {
+        // A timer that fires late waited behind a task too.
         sent = performance.now();
+        taskGaps.push(sent - scheduled);
         ch.port2.postMessage(0);
       }, 0);
     };

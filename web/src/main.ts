@@ -274,9 +274,8 @@ installApi(app, { timeline, pointer, base });
 
 void initialScene().then(async ({ scene, write }) => {
   await app.start(scene);
-  // Shader programs for what the first interactions draw, compiled while nothing happens.
-  const idle = (fn: () => void) => ('requestIdleCallback' in window ? requestIdleCallback(fn, { timeout: 2000 }) : setTimeout(fn, 200));
-  idle(() => view.warmUp());
+  // Shader programs for what the first interactions draw, compiled right after the first frame.
+  setTimeout(() => void view.warmUp().catch(() => {}), 0);
   if (write) writeScene(app.getScene());
   else title.href = `${base}${location.hash}`;
   syncModeClass();

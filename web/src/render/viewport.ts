@@ -564,7 +564,7 @@ export class Viewport {
    * gliding copy, the faint copies, curves, the inset), so that the first drag or selection
    * does not stall a frame for it (tens of milliseconds in software rendering).
    */
-  warmUp(): void {
+  warmUp(): Promise<void> {
     const box = new THREE.BoxGeometry(1e-3, 1e-3, 1e-3);
     const group = new THREE.Group();
     const meshes = [
@@ -589,14 +589,17 @@ export class Viewport {
     for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) group.add(new Line2(lineGeometry, m));
     group.position.copy(this.controls.target);
     this.scene.add(group);
-    try {
-      this.renderer.compile(this.scene, this.camera);
-      this.renderer.compile(this.inset.scene, this.inset.camera);
-    } finally {
-      this.scene.remove(group);
+    // compileAsync lets the driver link the programs in parallel (KHR_parallel_shader_compile)
+    // instead of blocking the page; the materials are taken from the scene at once.
+    const done = Promise.all([
+      this.renderer.compileAsync(this.scene, this.camera),
+      this.renderer.compileAsync(this.inset.scene, this.inset.camera),
+    ]).then(() => {});
+    this.scene.remove(group);
+    return done.finally(() => {
       box.dispose();
       lineGeometry.dispose();
-    }
+    });
   }
 
   // ---- picking ----
