@@ -43,7 +43,8 @@ if [ "$purpose" = "test" ] && [ ! -x /usr/bin/chromium ]; then
 fi
 
 step "building the solver to WebAssembly"
-cargo build --manifest-path wasm/Cargo.toml --profile wasm --target wasm32-unknown-unknown -p glide-wasm \
+# From inside wasm/, so that wasm/.cargo/config.toml (SIMD) applies.
+(cd wasm && cargo build --profile wasm --target wasm32-unknown-unknown -p glide-wasm) \
   || die "cargo build (wasm32)"
 WASM=wasm/target/wasm32-unknown-unknown/wasm/glide_wasm.wasm
 OUT=web/pkg
@@ -51,7 +52,7 @@ if [ ! -f "$OUT/glide_wasm_bg.wasm" ] || [ "$WASM" -nt "$OUT/glide_wasm_bg.wasm"
   "$WBG" --target web --out-dir "$OUT" "$WASM" || die "wasm-bindgen"
   # Debian's wasm-opt is too old (its output fails to load); use the npm binaryen package.
   node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
-    --enable-reference-types --enable-sign-ext --enable-mutable-globals \
+    --enable-reference-types --enable-sign-ext --enable-mutable-globals --enable-simd \
     "$OUT/glide_wasm_bg.wasm" -o "$OUT/glide_wasm_bg.wasm" || die "wasm-opt"
 fi
 step "ready ($(du -k "$OUT/glide_wasm_bg.wasm" | cut -f1) KB of WebAssembly)"
