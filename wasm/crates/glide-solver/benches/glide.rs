@@ -10,9 +10,16 @@ use serde_json::{json, Value};
 use std::hint::black_box;
 
 fn table2(c: &mut Criterion) {
-    for name in ["cutter-wave", "cutter-hypar", "cutter-ellipsoid", "cutter-torus-closed"] {
+    for name in [
+        "cutter-wave",
+        "cutter-hypar",
+        "cutter-ellipsoid",
+        "cutter-torus-closed",
+    ] {
         let scene = scene_from_value(&example(name).unwrap()).unwrap();
-        c.bench_function(&format!("glide/table2/{name}"), |b| b.iter(|| solve(black_box(&scene)).unwrap()));
+        c.bench_function(&format!("glide/table2/{name}"), |b| {
+            b.iter(|| solve(black_box(&scene)).unwrap())
+        });
     }
 }
 
@@ -35,7 +42,9 @@ fn scaling(c: &mut Criterion) {
     group.sample_size(10);
     for n in [10, 100, 1000] {
         let scene = scene_from_value(&torus_loop(n)).unwrap();
-        group.bench_with_input(BenchmarkId::from_parameter(n), &scene, |b, s| b.iter(|| solve(black_box(s)).unwrap()));
+        group.bench_with_input(BenchmarkId::from_parameter(n), &scene, |b, s| {
+            b.iter(|| solve(black_box(s)).unwrap())
+        });
     }
     group.finish();
 }

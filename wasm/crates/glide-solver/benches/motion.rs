@@ -11,7 +11,9 @@ use std::hint::black_box;
 fn fig7(c: &mut Criterion) {
     for name in ["gripper-open", "gripper-closed"] {
         let scene = scene_from_value(&example(name).unwrap()).unwrap();
-        c.bench_function(&format!("motion/fig7/{name}"), |b| b.iter(|| solve(black_box(&scene)).unwrap()));
+        c.bench_function(&format!("motion/fig7/{name}"), |b| {
+            b.iter(|| solve(black_box(&scene)).unwrap())
+        });
     }
 }
 
@@ -36,7 +38,9 @@ fn scaling(c: &mut Criterion) {
     group.sample_size(10);
     for n in [10, 100, 1000, 10000] {
         let scene = scene_from_value(&loop_scene(n)).unwrap();
-        group.bench_with_input(BenchmarkId::from_parameter(n), &scene, |b, s| b.iter(|| solve(black_box(s)).unwrap()));
+        group.bench_with_input(BenchmarkId::from_parameter(n), &scene, |b, s| {
+            b.iter(|| solve(black_box(s)).unwrap())
+        });
     }
     group.finish();
 }

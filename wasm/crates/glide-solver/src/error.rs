@@ -10,7 +10,10 @@ pub struct InputError {
 
 impl InputError {
     pub fn new(path: impl Into<String>, reason: impl Into<String>) -> Self {
-        InputError { path: path.into(), reason: reason.into() }
+        InputError {
+            path: path.into(),
+            reason: reason.into(),
+        }
     }
 }
 
@@ -19,10 +22,20 @@ impl InputError {
 pub enum NumericError {
     #[error("subdivision step {step}: the optimisation's linear system is not positive definite ({what})")]
     NotPositiveDefinite { step: usize, what: String },
-    #[error("subdivision step {step}, point {index}: projection onto the surface failed: {reason}")]
-    Projection { step: usize, index: usize, reason: String },
+    #[error(
+        "subdivision step {step}, point {index}: projection onto the surface failed: {reason}"
+    )]
+    Projection {
+        step: usize,
+        index: usize,
+        reason: String,
+    },
     #[error("subdivision step {step}, inserted pose {index}: {reason}")]
-    Pose { step: usize, index: usize, reason: String },
+    Pose {
+        step: usize,
+        index: usize,
+        reason: String,
+    },
 }
 
 /// Anything `solve` can refuse or fail with.

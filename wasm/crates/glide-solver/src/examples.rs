@@ -5,8 +5,14 @@
 use serde_json::{json, Value};
 
 /// Names of the example scenes.
-pub const EXAMPLE_NAMES: [&str; 6] =
-    ["gripper-open", "gripper-closed", "cutter-wave", "cutter-hypar", "cutter-ellipsoid", "cutter-torus-closed"];
+pub const EXAMPLE_NAMES: [&str; 6] = [
+    "gripper-open",
+    "gripper-closed",
+    "cutter-wave",
+    "cutter-hypar",
+    "cutter-ellipsoid",
+    "cutter-torus-closed",
+];
 
 /// The 24 vertices of a simplified robot gripper (Fig. 3): a palm and two fingers, 8 each.
 pub fn gripper_vertices() -> Vec<[f64; 3]> {
@@ -43,7 +49,9 @@ pub fn gripper_poses() -> Vec<Value> {
         ([4.5, -2.5, 0.9], [-0.4, 0.3, 1.0], 2.6),
         ([1.5, -3.0, 0.2], [0.6, -0.8, 0.3], 1.2),
     ];
-    keys.iter().map(|(t, axis, angle)| json!({ "q": quat_from_axis_angle(*axis, *angle), "t": t })).collect()
+    keys.iter()
+        .map(|(t, axis, angle)| json!({ "q": quat_from_axis_angle(*axis, *angle), "t": t }))
+        .collect()
 }
 
 fn gripper(closed: bool) -> Value {

@@ -18,6 +18,6 @@ pub mod variational;
 mod solve;
 
 pub use error::{InputError, NumericError, SolveError};
-pub use solve::{solve_with_clock, Budget, Clock};
 #[cfg(not(target_arch = "wasm32"))]
 pub use solve::{solve, solve_json};
+pub use solve::{solve_with_clock, Budget, Clock};

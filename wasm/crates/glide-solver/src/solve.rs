@@ -28,7 +28,11 @@ pub struct Budget<'a> {
 
 impl<'a> Budget<'a> {
     pub fn new(clock: &'a dyn Clock, limit_ms: f64) -> Self {
-        Budget { clock, start: clock.now_ms(), limit_ms }
+        Budget {
+            clock,
+            start: clock.now_ms(),
+            limit_ms,
+        }
     }
 
     pub fn elapsed_ms(&self) -> f64 {
@@ -90,6 +94,9 @@ pub fn solve_with_clock(scene: &Scene, clock: &dyn Clock) -> Result<SolveResult,
         Mode::Glide => crate::glide::solve(scene, &budget)?,
     };
     result.stats.time_ms = budget.elapsed_ms();
-    result.stats.notes.splice(0..0, scene.warnings.iter().cloned());
+    result
+        .stats
+        .notes
+        .splice(0..0, scene.warnings.iter().cloned());
     Ok(result)
 }

@@ -173,7 +173,9 @@ mod tests {
             })
             .collect();
         let m = if closed { n } else { n - 1 };
-        let new = (0..m).map(|i| (old[i] + old[(i + 1) % n]) / 2.0 + Vector3::new(0.1, -0.2, 0.05)).collect();
+        let new = (0..m)
+            .map(|i| (old[i] + old[(i + 1) % n]) / 2.0 + Vector3::new(0.1, -0.2, 0.05))
+            .collect();
         (old, new)
     }
 
@@ -183,12 +185,24 @@ mod tests {
         for closed in [false, true] {
             let (old, mut new) = polygon(6, closed);
             let w = [1.0];
-            let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed };
+            let s = Sequences {
+                k: 1,
+                weights: &w,
+                old: &old,
+                new: &new,
+                closed,
+            };
             let x = s.minimise::<3>(|_, _| Matrix3::identity()).unwrap();
             for (q, d) in new.iter_mut().zip(&x) {
                 *q += d;
             }
-            let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed };
+            let s = Sequences {
+                k: 1,
+                weights: &w,
+                old: &old,
+                new: &new,
+                closed,
+            };
             let e0 = s.energy();
             let g = s.normal_equations::<3>(|_, _| Matrix3::identity());
             assert!(g.rhs.iter().all(|r| r.norm() < 1e-12), "closed = {closed}");
@@ -196,7 +210,13 @@ mod tests {
             for i in 0..new.len() {
                 let mut p = new.clone();
                 p[i].x += 1e-3;
-                let s = Sequences { k: 1, weights: &w, old: &old, new: &p, closed };
+                let s = Sequences {
+                    k: 1,
+                    weights: &w,
+                    old: &old,
+                    new: &p,
+                    closed,
+                };
                 assert!(s.energy() > e0);
             }
         }
@@ -207,7 +227,13 @@ mod tests {
     fn stencil_weights_match_the_paper() {
         let (old, new) = polygon(5, false);
         let w = [1.0];
-        let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed: false };
+        let s = Sequences {
+            k: 1,
+            weights: &w,
+            old: &old,
+            new: &new,
+            closed: false,
+        };
         let sys = s.normal_equations::<3>(|_, _| Matrix3::identity());
         assert_eq!(sys.diag[0], Matrix3::identity() * 5.0);
         assert_eq!(sys.diag[1], Matrix3::identity() * 6.0);
@@ -227,17 +253,31 @@ mod tests {
             assert_eq!(all[2], old[1]);
             assert_eq!(all[3], new[1]);
             let w = [1.0];
-            let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed };
+            let s = Sequences {
+                k: 1,
+                weights: &w,
+                old: &old,
+                new: &new,
+                closed,
+            };
             assert!((s.energy() - polygon_energy(&all, closed)).abs() < 1e-12);
         }
     }
 
     #[test]
     fn linear_sequences_have_zero_energy_and_stay_put() {
-        let old: Vec<_> = (0..5).map(|i| Vector3::new(i as f64, 2.0 * i as f64, 1.0)).collect();
+        let old: Vec<_> = (0..5)
+            .map(|i| Vector3::new(i as f64, 2.0 * i as f64, 1.0))
+            .collect();
         let new: Vec<_> = (0..4).map(|i| (old[i] + old[i + 1]) / 2.0).collect();
         let w = [1.0];
-        let s = Sequences { k: 1, weights: &w, old: &old, new: &new, closed: false };
+        let s = Sequences {
+            k: 1,
+            weights: &w,
+            old: &old,
+            new: &new,
+            closed: false,
+        };
         assert!(s.energy() < 1e-24);
         let x = s.minimise::<3>(|_, _| Matrix3::identity()).unwrap();
         assert!(x.iter().all(|d| d.norm() < 1e-12));

@@ -607,8 +607,12 @@ fn bad_curve_scenes_name_the_field() {
 /// ellipsoid, 20 -> 305 on the torus (4 steps), 12 -> 353 on the wave (5 steps).
 #[test]
 fn table1_counts_with_open_polygons() {
-    let cases: [(&str, usize, usize, usize); 4] =
-        [("moebius", 7, 4, 97), ("torus", 20, 4, 305), ("wave", 12, 5, 353), ("ellipsoid", 7, 4, 97)];
+    let cases: [(&str, usize, usize, usize); 4] = [
+        ("moebius", 7, 4, 97),
+        ("torus", 20, 4, 305),
+        ("wave", 12, 5, 353),
+        ("ellipsoid", 7, 4, 97),
+    ];
     for (preset, n0, steps, expected) in cases {
         let points: Vec<Value> = (0..n0)
             .map(|i| {
@@ -624,7 +628,8 @@ fn table1_counts_with_open_polygons() {
         let scene = serde_json::json!({
             "mode": "curve", "steps": steps, "fixed": { "preset": preset }, "points": points,
         });
-        let r = glide_solver::solve(&glide_solver::scene::scene_from_value(&scene).unwrap()).unwrap();
+        let r =
+            glide_solver::solve(&glide_solver::scene::scene_from_value(&scene).unwrap()).unwrap();
         assert_eq!(r.levels[steps].points.len(), expected, "{preset}");
         assert!(r.stats.converged, "{preset}: {:?}", r.stats.notes);
     }

@@ -4,7 +4,9 @@
 //! steps, the time budget inside the optimisation loops, and every limit of `scene/limits.rs`.
 
 use glide_solver::glide::contact_error;
-use glide_solver::scene::{level_len, scene_from_value, Mode, Scene, SolveResult, MAX_INPUT_ENTRIES, MAX_OUTPUT_ENTRIES};
+use glide_solver::scene::{
+    level_len, scene_from_value, Mode, Scene, SolveResult, MAX_INPUT_ENTRIES, MAX_OUTPUT_ENTRIES,
+};
 use glide_solver::surface::{Surface, POLE_MARGIN};
 use glide_solver::{solve, solve_with_clock, Clock, SolveError};
 use serde_json::{json, Value};
@@ -52,7 +54,10 @@ fn check(s: &Scene, r: &SolveResult) {
         for (p, c) in last.poses.iter().zip(&last.contacts) {
             let (gap, angle) = contact_error(f, m, p, c.fixed_uv, c.moving_uv);
             assert!(gap < 1e-9 && angle < 1e-8, "gap {gap}, angle {angle}");
-            assert!(f.domain().contains(c.fixed_uv) && m.domain().contains(c.moving_uv), "{c:?}");
+            assert!(
+                f.domain().contains(c.fixed_uv) && m.domain().contains(c.moving_uv),
+                "{c:?}"
+            );
         }
     }
 }
@@ -109,7 +114,10 @@ fn a_fair_curve_over_a_pole_steps_next_to_it() {
                        "points": [[0.0, 1.4], [PI, 1.4]]});
         let (s, r) = solved(&v);
         let top = r.levels[1].uv[1];
-        assert!(top.y < FRAC_PI_2 && top.y > FRAC_PI_2 - 64.0 * POLE_MARGIN, "{method}: {top:?}");
+        assert!(
+            top.y < FRAC_PI_2 && top.y > FRAC_PI_2 - 64.0 * POLE_MARGIN,
+            "{method}: {top:?}"
+        );
         if method == "tangential" {
             assert!(s.fixed.surface.jet(top).frame().is_some());
         }
@@ -152,10 +160,14 @@ fn regression_curve_insertion_on_a_pole_was_singular() {
 #[test]
 fn a_contact_on_a_pole_has_no_normal() {
     let cutter = json!({"preset": "cutter"});
-    let near_pole = glide(json!({"preset": "ellipsoid"}), cutter.clone(), vec![
-        contact([0.5, 1.5707963], [0.0, -1.0], 0.0),
-        contact([1.0, 0.0], [0.0, -1.0], 0.0),
-    ]);
+    let near_pole = glide(
+        json!({"preset": "ellipsoid"}),
+        cutter.clone(),
+        vec![
+            contact([0.5, 1.5707963], [0.0, -1.0], 0.0),
+            contact([1.0, 0.0], [0.0, -1.0], 0.0),
+        ],
+    );
     assert_eq!(
         refused(&near_pole),
         (
@@ -163,21 +175,29 @@ fn a_contact_on_a_pole_has_no_normal() {
             "`ellipsoid` has no normal at (0.5, 1.5707962999999996): the parametrisation is singular there".into()
         )
     );
-    let moving_pole = glide(json!({"preset": "plane"}), json!({"preset": "sphere"}), vec![
-        contact([0.0, 0.0], [0.0, -1.5707963], 0.0),
-        contact([1.0, 0.0], [0.0, -1.0], 0.0),
-    ]);
+    let moving_pole = glide(
+        json!({"preset": "plane"}),
+        json!({"preset": "sphere"}),
+        vec![
+            contact([0.0, 0.0], [0.0, -1.5707963], 0.0),
+            contact([1.0, 0.0], [0.0, -1.0], 0.0),
+        ],
+    );
     assert_eq!(refused(&moving_pole).0, "contacts[0].moving_uv");
 }
 
 /// Key contacts close to a pole, where the normal still exists, glide in exact contact.
 #[test]
 fn contacts_close_to_a_pole_glide_in_contact() {
-    let v = glide(json!({"preset": "ellipsoid"}), json!({"preset": "cutter"}), vec![
-        contact([0.0, 1.5], [0.0, -1.0], 0.0),
-        contact([2.0, 1.55], [1.0, -1.0], 0.5),
-        contact([4.0, 1.5], [2.0, -1.0], 1.0),
-    ]);
+    let v = glide(
+        json!({"preset": "ellipsoid"}),
+        json!({"preset": "cutter"}),
+        vec![
+            contact([0.0, 1.5], [0.0, -1.0], 0.0),
+            contact([2.0, 1.55], [1.0, -1.0], 0.5),
+            contact([4.0, 1.5], [2.0, -1.0], 1.0),
+        ],
+    );
     solved(&v);
 }
 
@@ -188,7 +208,10 @@ fn domain_edges_are_inside_within_the_slack() {
     solved(&curve([3.0 + 1e-10, 3.0]));
     assert_eq!(
         refused(&curve([3.0 + 1e-8, 3.0])),
-        ("points[1]".into(), "(3.00000001, 3) is outside the domain of `wave` (u [-3, 3], v [-3, 3])".into())
+        (
+            "points[1]".into(),
+            "(3.00000001, 3) is outside the domain of `wave` (u [-3, 3], v [-3, 3])".into()
+        )
     );
 }
 
@@ -199,7 +222,9 @@ fn a_curve_running_off_a_patch_is_a_numeric_failure() {
     let v = json!({"mode": "curve", "steps": 2, "fixed": {"preset": "plane"},
                    "points": [[1.0, -1.9], [1.99, -1.0], [1.99, 1.0], [1.0, 1.9]]});
     let err = solve(&scene(&v)).expect_err("the curve leaves [-2, 2]^2");
-    let SolveError::Numeric(e) = err else { panic!("{err}") };
+    let SolveError::Numeric(e) = err else {
+        panic!("{err}")
+    };
     assert_eq!(
         e.to_string(),
         "subdivision step 1, point 1: projection onto the surface failed: the inserted point \
@@ -213,16 +238,22 @@ fn a_curve_running_off_a_patch_is_a_numeric_failure() {
 /// the result is finite, in exact contact, inside the domain, and fast.
 #[test]
 fn contacts_whose_fair_path_leaves_the_fixed_domain_are_noted_per_pose() {
-    let v = glide(json!({"preset": "wave"}), json!({"preset": "cutter"}), vec![
-        contact([3.0, -3.0], [0.0, -1.0], 0.0),
-        contact([3.0, 3.0], [1.0, -1.0], 0.5),
-        contact([-3.0, 3.0], [2.0, -1.0], 1.0),
-    ]);
+    let v = glide(
+        json!({"preset": "wave"}),
+        json!({"preset": "cutter"}),
+        vec![
+            contact([3.0, -3.0], [0.0, -1.0], 0.0),
+            contact([3.0, 3.0], [1.0, -1.0], 0.5),
+            contact([-3.0, 3.0], [2.0, -1.0], 1.0),
+        ],
+    );
     let start = Instant::now();
     let (_, r) = solved(&v);
     assert!(start.elapsed() < Duration::from_secs(2));
     assert!(r.stats.notes.contains(&"subdivision step 1, inserted pose 0: its contact point on the fixed surface would lie outside the domain, at (3.5, 0.5); put on the domain's edge at (3, 0.5)".to_string()), "{:?}", r.stats.notes);
-    assert!(r.stats.notes.iter().any(|n| n.contains("contact not restored: the common normal would leave the fixed surface's domain")));
+    assert!(r.stats.notes.iter().any(|n| n.contains(
+        "contact not restored: the common normal would leave the fixed surface's domain"
+    )));
     assert_eq!(r.levels.len(), 4);
 }
 
@@ -236,20 +267,31 @@ fn a_curve_across_the_moebius_seam_is_continuous() {
     let v = json!({"mode": "curve", "steps": 4, "fixed": {"preset": "moebius"},
                    "points": [[5.6, 0.4], [6.1, 0.3], [TAU + 0.4, -0.2], [TAU + 1.0, -0.5]]});
     let (s, r) = solved(&v);
-    assert!((s.points[2] - nalgebra::Vector2::new(0.4, 0.2)).norm() < 1e-12, "canonical: {:?}", s.points[2]);
+    assert!(
+        (s.points[2] - nalgebra::Vector2::new(0.4, 0.2)).norm() < 1e-12,
+        "canonical: {:?}",
+        s.points[2]
+    );
     let pts = &r.levels[4].points;
-    let longest = pts.windows(2).map(|w| (w[1] - w[0]).norm()).fold(0.0, f64::max);
+    let longest = pts
+        .windows(2)
+        .map(|w| (w[1] - w[0]).norm())
+        .fold(0.0, f64::max);
     assert!(longest < 0.05, "a jump of {longest}");
 }
 
 /// Glide on the strip across its seam (where its normal flips sign): in contact throughout.
 #[test]
 fn a_glide_across_the_moebius_seam_stays_in_contact() {
-    let v = glide(json!({"preset": "moebius"}), json!({"preset": "sphere", "params": {"r": 0.2}}), vec![
-        contact([5.7, 0.2], [0.0, -1.0], 0.0),
-        contact([6.2, 0.1], [0.3, -1.0], 0.2),
-        contact([0.4, -0.1], [0.6, -1.0], 0.4),
-    ]);
+    let v = glide(
+        json!({"preset": "moebius"}),
+        json!({"preset": "sphere", "params": {"r": 0.2}}),
+        vec![
+            contact([5.7, 0.2], [0.0, -1.0], 0.0),
+            contact([6.2, 0.1], [0.3, -1.0], 0.2),
+            contact([0.4, -0.1], [0.6, -1.0], 0.4),
+        ],
+    );
     solved(&v);
 }
 
@@ -260,7 +302,9 @@ fn a_glide_across_the_moebius_seam_stays_in_contact() {
 fn coincident_and_nearly_coincident_key_poses_give_finite_fair_results() {
     let turned = json!({"q": [0.8775825618903728, 0.479425538604203, 0, 0], "t": [1, 1, 0]});
     for second in [[0.0, 0.0, 0.0], [1e-12, 0.0, 0.0]] {
-        let v = motion(json!([{"q": [1, 0, 0, 0], "t": [0, 0, 0]}, {"q": [1, 0, 0, 0], "t": second}, turned]));
+        let v = motion(
+            json!([{"q": [1, 0, 0, 0], "t": [0, 0, 0]}, {"q": [1, 0, 0, 0], "t": second}, turned]),
+        );
         let (_, r) = solved(&v);
         assert!(r.stats.converged, "{:?}", r.stats.notes);
     }
@@ -270,11 +314,15 @@ fn coincident_and_nearly_coincident_key_poses_give_finite_fair_results() {
         assert!(r.stats.converged, "{:?}", r.stats.notes);
     }
     for (second, angle) in [([0.0, 0.0], 0.0), ([1e-12, 0.0], 1e-12)] {
-        let v = glide(json!({"preset": "wave"}), json!({"preset": "cutter"}), vec![
-            contact([0.0, 0.0], [0.0, -1.0], 0.0),
-            contact(second, [0.0, -1.0], angle),
-            contact([1.0, 0.5], [1.0, -1.0], 0.5),
-        ]);
+        let v = glide(
+            json!({"preset": "wave"}),
+            json!({"preset": "cutter"}),
+            vec![
+                contact([0.0, 0.0], [0.0, -1.0], 0.0),
+                contact(second, [0.0, -1.0], angle),
+                contact([1.0, 0.5], [1.0, -1.0], 0.5),
+            ],
+        );
         let (_, r) = solved(&v);
         assert!(r.stats.converged, "{:?}", r.stats.notes);
     }
@@ -287,7 +335,10 @@ fn coincident_key_poses_insert_nearby_poses() {
     let v = motion(json!([same, same, {"q": [1, 0, 0, 0], "t": [0.1, 0, 0]}]));
     let (_, r) = solved(&v);
     for p in &r.levels[3].poses[..9] {
-        assert!(p.translation.vector.norm() < 0.05 && p.rotation.angle() < 1e-9, "{p:?}");
+        assert!(
+            p.translation.vector.norm() < 0.05 && p.rotation.angle() < 1e-9,
+            "{p:?}"
+        );
     }
 }
 
@@ -299,10 +350,14 @@ fn coincident_key_poses_insert_nearby_poses() {
 /// where it happens is named in a note, with the most negative relative normal curvature.
 #[test]
 fn a_big_moving_surface_in_a_concave_region_is_reported_as_gouging() {
-    let mut v = glide(json!({"preset": "wave"}), json!({"preset": "sphere", "params": {"r": 5.0}}), vec![
-        contact([-1.309, -0.3], [0.0, -1.2], 0.0),
-        contact([-1.309, 0.3], [0.2, -1.2], 0.0),
-    ]);
+    let mut v = glide(
+        json!({"preset": "wave"}),
+        json!({"preset": "sphere", "params": {"r": 5.0}}),
+        vec![
+            contact([-1.309, -0.3], [0.0, -1.2], 0.0),
+            contact([-1.309, 0.3], [0.2, -1.2], 0.0),
+        ],
+    );
     v["steps"] = json!(2);
     let (_, r) = solved(&v);
     assert_eq!(
@@ -311,19 +366,36 @@ fn a_big_moving_surface_in_a_concave_region_is_reported_as_gouging() {
               allows and cuts into it beside the contact point (relative normal curvature -0.232000 at pose 2)"]
     );
     // The same sphere, small (r = 0.2), fits the trough: no note.
-    let small = glide(json!({"preset": "wave"}), json!({"preset": "sphere", "params": {"r": 0.2}}), vec![
-        contact([-1.309, -0.3], [0.0, -1.2], 0.0),
-        contact([-1.309, 0.3], [0.2, -1.2], 0.0),
-    ]);
+    let small = glide(
+        json!({"preset": "wave"}),
+        json!({"preset": "sphere", "params": {"r": 0.2}}),
+        vec![
+            contact([-1.309, -0.3], [0.0, -1.2], 0.0),
+            contact([-1.309, 0.3], [0.2, -1.2], 0.0),
+        ],
+    );
     let (_, r) = solved(&small);
-    assert!(r.stats.notes.iter().all(|n| !n.contains("gouging")), "{:?}", r.stats.notes);
+    assert!(
+        r.stats.notes.iter().all(|n| !n.contains("gouging")),
+        "{:?}",
+        r.stats.notes
+    );
 }
 
 #[test]
 fn the_example_scenes_do_not_gouge() {
-    for name in ["cutter-wave", "cutter-hypar", "cutter-ellipsoid", "cutter-torus-closed"] {
+    for name in [
+        "cutter-wave",
+        "cutter-hypar",
+        "cutter-ellipsoid",
+        "cutter-torus-closed",
+    ] {
         let (_, r) = solved(&glide_solver::examples::example(name).unwrap());
-        assert!(r.stats.notes.iter().all(|n| !n.contains("gouging")), "{name}: {:?}", r.stats.notes);
+        assert!(
+            r.stats.notes.iter().all(|n| !n.contains("gouging")),
+            "{name}: {:?}",
+            r.stats.notes
+        );
     }
 }
 
@@ -343,14 +415,20 @@ fn one_optimisation_step_is_not_enough_and_says_so() {
     m["max_iterations"] = json!(1);
     let (_, r) = solved(&m);
     assert!(!r.stats.converged && !r.levels[1].converged);
-    assert_eq!(r.stats.notes[0], "subdivision step 1: the optimisation did not reach the tolerance in 1 steps");
+    assert_eq!(
+        r.stats.notes[0],
+        "subdivision step 1: the optimisation did not reach the tolerance in 1 steps"
+    );
 
     let mut g = glide_solver::examples::example("cutter-wave").unwrap();
     g["max_iterations"] = json!(1);
     let (_, r) = solved(&g);
     assert!(!r.stats.converged && !r.levels[1].converged);
     assert!(
-        r.stats.notes.contains(&"subdivision step 3: the optimisation did not reach the tolerance in 1 steps".to_string()),
+        r.stats.notes.contains(
+            &"subdivision step 3: the optimisation did not reach the tolerance in 1 steps"
+                .to_string()
+        ),
         "{:?}",
         r.stats.notes
     );
@@ -378,11 +456,28 @@ fn hostile(mode: &str, budget: f64) -> Value {
     let mut v = match mode {
         "curve" => json!({"mode": "curve", "fixed": {"preset": "wave"},
             "points": (0..n).map(|i| { let t = i as f64 * 0.1; [0.4 * t.cos() * (1.0 + t / 7.0), 0.4 * t.sin()] }).collect::<Vec<_>>()}),
-        "motion" => motion(json!((0..n).map(|i| { let a = i as f64 * 0.05;
-            json!({"q": [a.cos(), a.sin(), 0, 0], "t": [i as f64 * 0.1, (i as f64).sin(), 0]}) }).collect::<Vec<_>>())),
-        _ => glide(json!({"preset": "wave"}), json!({"preset": "cutter"}), (0..n).map(|i| {
-            contact([-2.5 + 5.0 * i as f64 / (n - 1) as f64, 1.5 * (i as f64 * 0.7).sin()], [i as f64 * 0.3, -1.0], i as f64 * 0.1)
-        }).collect()),
+        "motion" => motion(json!((0..n)
+            .map(|i| {
+                let a = i as f64 * 0.05;
+                json!({"q": [a.cos(), a.sin(), 0, 0], "t": [i as f64 * 0.1, (i as f64).sin(), 0]})
+            })
+            .collect::<Vec<_>>())),
+        _ => glide(
+            json!({"preset": "wave"}),
+            json!({"preset": "cutter"}),
+            (0..n)
+                .map(|i| {
+                    contact(
+                        [
+                            -2.5 + 5.0 * i as f64 / (n - 1) as f64,
+                            1.5 * (i as f64 * 0.7).sin(),
+                        ],
+                        [i as f64 * 0.3, -1.0],
+                        i as f64 * 0.1,
+                    )
+                })
+                .collect(),
+        ),
     };
     v["steps"] = json!(12);
     v["max_iterations"] = json!(10000);
@@ -398,7 +493,11 @@ fn the_budget_stops_long_optimisations_inside_a_level() {
         let r = solve_with_clock(&s, &Ticking(Cell::new(0.0))).unwrap();
         check(&s, &r);
         assert!(r.stats.budget_exceeded && !r.stats.converged, "{mode}");
-        assert_eq!(r.levels.len(), 2, "{mode}: level 1 is kept, not fully optimised");
+        assert_eq!(
+            r.levels.len(),
+            2,
+            "{mode}: level 1 is kept, not fully optimised"
+        );
         assert!(!r.levels[1].converged);
         let note = r.stats.notes.last().unwrap();
         assert!(
@@ -427,7 +526,10 @@ fn a_budget_spent_before_a_level_stops_before_it() {
         check(&s, &r);
         assert_eq!(r.levels.len(), 1, "{mode}");
         assert!(r.stats.budget_exceeded);
-        assert_eq!(r.stats.notes, vec!["the time budget of 1 ms ran out before level 1: levels 1 to 2 were not computed"]);
+        assert_eq!(
+            r.stats.notes,
+            vec!["the time budget of 1 ms ran out before level 1: levels 1 to 2 were not computed"]
+        );
     }
 }
 
@@ -450,7 +552,14 @@ fn hostile_scenes_return_within_their_budget() {
 // Limits: each one's exact error
 
 fn curve_with(points: usize, steps: usize) -> Value {
-    let pts: Vec<_> = (0..points).map(|i| [-1.9 + 3.8 * i as f64 / points as f64, 0.5 * ((i % 7) as f64 / 7.0)]).collect();
+    let pts: Vec<_> = (0..points)
+        .map(|i| {
+            [
+                -1.9 + 3.8 * i as f64 / points as f64,
+                0.5 * ((i % 7) as f64 / 7.0),
+            ]
+        })
+        .collect();
     json!({"mode": "curve", "steps": steps, "fixed": {"preset": "plane"}, "points": pts})
 }
 
@@ -459,7 +568,10 @@ fn limit_on_steps() {
     let mut v = curve_with(3, 12);
     scene(&v);
     v["steps"] = json!(13);
-    assert_eq!(refused(&v), ("steps".into(), "must be at most 12, got 13".into()));
+    assert_eq!(
+        refused(&v),
+        ("steps".into(), "must be at most 12, got 13".into())
+    );
 }
 
 #[test]
@@ -468,7 +580,13 @@ fn limit_on_optimisation_steps() {
     v["max_iterations"] = json!(10000);
     scene(&v);
     v["max_iterations"] = json!(10001);
-    assert_eq!(refused(&v), ("max_iterations".into(), "must be at most 10000, got 10001".into()));
+    assert_eq!(
+        refused(&v),
+        (
+            "max_iterations".into(),
+            "must be at most 10000, got 10001".into()
+        )
+    );
 }
 
 #[test]
@@ -476,11 +594,20 @@ fn limit_on_input_entries() {
     scene(&curve_with(MAX_INPUT_ENTRIES, 0));
     assert_eq!(
         refused(&curve_with(MAX_INPUT_ENTRIES + 1, 0)),
-        ("points".into(), "at most 100000 entries are accepted, got 100001".into())
+        (
+            "points".into(),
+            "at most 100000 entries are accepted, got 100001".into()
+        )
     );
     let pose = json!({"q": [1, 0, 0, 0], "t": [0, 0, 0]});
     let many = motion(Value::Array(vec![pose; MAX_INPUT_ENTRIES + 1]));
-    assert_eq!(refused(&many), ("poses".into(), "at most 100000 entries are accepted, got 100001".into()));
+    assert_eq!(
+        refused(&many),
+        (
+            "poses".into(),
+            "at most 100000 entries are accepted, got 100001".into()
+        )
+    );
 }
 
 #[test]
@@ -504,11 +631,21 @@ fn limit_on_output_entries() {
 fn limit_on_feature_points() {
     let pose = json!({"q": [1, 0, 0, 0], "t": [0, 0, 0]});
     let mut v = motion(json!([pose, pose]));
-    let features = |n: usize| (0..n).map(|i| [i as f64 * 1e-3, (i % 3) as f64, (i % 5) as f64]).collect::<Vec<_>>();
+    let features = |n: usize| {
+        (0..n)
+            .map(|i| [i as f64 * 1e-3, (i % 3) as f64, (i % 5) as f64])
+            .collect::<Vec<_>>()
+    };
     v["features"] = json!(features(10000));
     scene(&v);
     v["features"] = json!(features(10001));
-    assert_eq!(refused(&v), ("features".into(), "at most 10000 feature points are accepted, got 10001".into()));
+    assert_eq!(
+        refused(&v),
+        (
+            "features".into(),
+            "at most 10000 feature points are accepted, got 10001".into()
+        )
+    );
 }
 
 #[test]
@@ -517,26 +654,54 @@ fn limit_on_magnitudes() {
     scene(&motion(json!([pose(1e6), pose(-1e6)])));
     assert_eq!(
         refused(&motion(json!([pose(1000001.0), pose(0.0)]))),
-        ("poses[0].t[0]".into(), "must be at most 1e6 in magnitude, got 1000001".into())
+        (
+            "poses[0].t[0]".into(),
+            "must be at most 1e6 in magnitude, got 1000001".into()
+        )
     );
     let wave = json!({"mode": "curve", "fixed": {"preset": "wave", "params": {"k": 1e7}}, "points": [[0, 0], [1, 1]]});
-    assert_eq!(refused(&wave), ("fixed.params.k".into(), "must be at most 1e6 in magnitude, got 10000000".into()));
-    let angle = glide(json!({"preset": "plane"}), json!({"preset": "cutter"}), vec![
-        contact([0.0, 0.0], [0.0, -1.0], -2e6),
-        contact([1.0, 0.0], [0.0, -1.0], 0.0),
-    ]);
-    assert_eq!(refused(&angle), ("contacts[0].angle".into(), "must be at most 1e6 in magnitude, got -2000000".into()));
+    assert_eq!(
+        refused(&wave),
+        (
+            "fixed.params.k".into(),
+            "must be at most 1e6 in magnitude, got 10000000".into()
+        )
+    );
+    let angle = glide(
+        json!({"preset": "plane"}),
+        json!({"preset": "cutter"}),
+        vec![
+            contact([0.0, 0.0], [0.0, -1.0], -2e6),
+            contact([1.0, 0.0], [0.0, -1.0], 0.0),
+        ],
+    );
+    assert_eq!(
+        refused(&angle),
+        (
+            "contacts[0].angle".into(),
+            "must be at most 1e6 in magnitude, got -2000000".into()
+        )
+    );
 }
 
 #[test]
 fn limit_on_the_time_budget_and_schedule() {
     let mut v = curve_with(3, 1);
     v["time_budget_ms"] = json!(0);
-    assert_eq!(refused(&v), ("time_budget_ms".into(), "must be > 0, got 0".into()));
+    assert_eq!(
+        refused(&v),
+        ("time_budget_ms".into(), "must be > 0, got 0".into())
+    );
     v["time_budget_ms"] = json!(1e-3);
     scene(&v);
     v["constrained_from_step"] = json!(14);
-    assert_eq!(refused(&v), ("constrained_from_step".into(), "must be at most 13, got 14".into()));
+    assert_eq!(
+        refused(&v),
+        (
+            "constrained_from_step".into(),
+            "must be at most 13, got 14".into()
+        )
+    );
 }
 
 /// JSON has no NaN or infinity: a number too large for a double is how a non-finite number
@@ -544,17 +709,36 @@ fn limit_on_the_time_budget_and_schedule() {
 #[test]
 fn numbers_beyond_a_double_name_their_field() {
     let cases = [
-        (r#"{"mode": "curve", "fixed": {"preset": "wave"}, "points": [[0, 1e999], [1, 1]]}"#, "points[0][1]", "1e999"),
-        (r#"{"mode": "curve", "fixed": {"preset": "wave", "params": {"a": -1E+400}}, "points": [[0, 0], [1, 1]]}"#, "fixed.params.a", "-1E+400"),
-        (r#"{"mode": "curve", "tolerance": 1e999, "fixed": {"preset": "wave"}, "points": []}"#, "tolerance", "1e999"),
-        (r#"{"na\"me\\": "x", "mode": "glide", "contacts": [{"fixed_uv": [0, 0]}, {"angle": 2e308}]}"#, "contacts[1].angle", "2e308"),
+        (
+            r#"{"mode": "curve", "fixed": {"preset": "wave"}, "points": [[0, 1e999], [1, 1]]}"#,
+            "points[0][1]",
+            "1e999",
+        ),
+        (
+            r#"{"mode": "curve", "fixed": {"preset": "wave", "params": {"a": -1E+400}}, "points": [[0, 0], [1, 1]]}"#,
+            "fixed.params.a",
+            "-1E+400",
+        ),
+        (
+            r#"{"mode": "curve", "tolerance": 1e999, "fixed": {"preset": "wave"}, "points": []}"#,
+            "tolerance",
+            "1e999",
+        ),
+        (
+            r#"{"na\"me\\": "x", "mode": "glide", "contacts": [{"fixed_uv": [0, 0]}, {"angle": 2e308}]}"#,
+            "contacts[1].angle",
+            "2e308",
+        ),
         ("1e999", "(document)", "1e999"),
     ];
     for (text, path, literal) in cases {
         let e = glide_solver::scene::parse_scene(text).expect_err(text);
         assert_eq!(
             (e.path.as_str(), e.reason),
-            (path, format!("must be a finite number, got {literal} (beyond the range of a double)")),
+            (
+                path,
+                format!("must be a finite number, got {literal} (beyond the range of a double)")
+            ),
             "{text}"
         );
     }
@@ -567,10 +751,24 @@ fn numbers_beyond_a_double_name_their_field() {
 fn regression_huge_parameters_gave_a_non_finite_energy() {
     let sphere = json!({"mode": "curve", "steps": 0, "fixed": {"preset": "sphere", "params": {"r": 1e300}},
                         "points": [[0, 0], [1, 0.5], [2, -0.5]]});
-    assert_eq!(refused(&sphere), ("fixed.params.r".into(), "must be at most 1e6 in magnitude, got 1e300".into()));
-    let far = motion(json!([{"q": [1, 0, 0, 0], "t": [0, 0, 0]}, {"q": [1, 0, 0, 0], "t": [1e200, 0, 0]},
-                            {"q": [1, 0, 0, 0], "t": [0, 0, 0]}]));
-    assert_eq!(refused(&far), ("poses[1].t[0]".into(), "must be at most 1e6 in magnitude, got 1e200".into()));
+    assert_eq!(
+        refused(&sphere),
+        (
+            "fixed.params.r".into(),
+            "must be at most 1e6 in magnitude, got 1e300".into()
+        )
+    );
+    let far = motion(
+        json!([{"q": [1, 0, 0, 0], "t": [0, 0, 0]}, {"q": [1, 0, 0, 0], "t": [1e200, 0, 0]},
+                            {"q": [1, 0, 0, 0], "t": [0, 0, 0]}]),
+    );
+    assert_eq!(
+        refused(&far),
+        (
+            "poses[1].t[0]".into(),
+            "must be at most 1e6 in magnitude, got 1e200".into()
+        )
+    );
     // At the limit everything stays finite.
     let mut big = sphere.clone();
     big["fixed"]["params"]["r"] = json!(1e6);

@@ -35,7 +35,12 @@ fn corpus() -> Vec<(String, String)> {
         .expect("tests/corpus exists")
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|x| x == "json"))
-        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), std::fs::read_to_string(&p).unwrap()))
+        .map(|p| {
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read_to_string(&p).unwrap(),
+            )
+        })
         .collect();
     out.sort();
     out
@@ -60,12 +65,42 @@ impl Rng {
 }
 
 const EXTREMES: [&str; 22] = [
-    "1e999", "-1e999", "1e308", "-1e308", "1e-320", "-0", "0", "1e6", "-1e6", "1000001", "4294967296",
-    "18446744073709551616", "-1", "0.5", "13", "12", "10000", "10001", "1.5707963267948966", "-1.5707963267948966",
-    "6.283185307179586", "1e-9",
+    "1e999",
+    "-1e999",
+    "1e308",
+    "-1e308",
+    "1e-320",
+    "-0",
+    "0",
+    "1e6",
+    "-1e6",
+    "1000001",
+    "4294967296",
+    "18446744073709551616",
+    "-1",
+    "0.5",
+    "13",
+    "12",
+    "10000",
+    "10001",
+    "1.5707963267948966",
+    "-1.5707963267948966",
+    "6.283185307179586",
+    "1e-9",
 ];
-const PRESETS: [&str; 11] =
-    ["plane", "wave", "hypar", "ellipsoid", "sphere", "cylinder", "torus", "cutter", "moebius", "klein", ""];
+const PRESETS: [&str; 11] = [
+    "plane",
+    "wave",
+    "hypar",
+    "ellipsoid",
+    "sphere",
+    "cylinder",
+    "torus",
+    "cutter",
+    "moebius",
+    "klein",
+    "",
+];
 const SPECIAL_BYTES: &[u8] = b"{}[]:,\"-+0123456789.eE \\nu";
 
 /// Byte-level mutations (the result need not be UTF-8: it is then skipped, as the parser only
@@ -92,7 +127,10 @@ fn mutate_bytes(rng: &mut Rng, b: &mut Vec<u8>) {
         4 => {
             // A number token replaced by an extreme.
             let starts: Vec<usize> = (0..b.len())
-                .filter(|&j| (b[j] == b'-' || b[j].is_ascii_digit()) && (j == 0 || !b[j - 1].is_ascii_alphanumeric()))
+                .filter(|&j| {
+                    (b[j] == b'-' || b[j].is_ascii_digit())
+                        && (j == 0 || !b[j - 1].is_ascii_alphanumeric())
+                })
                 .collect();
             if starts.is_empty() {
                 return;
@@ -152,7 +190,18 @@ fn mutate_value(rng: &mut Rng, doc: &mut Value) {
     // Top-level fields by name: counts, limits and budgets.
     if choice == 7 {
         if let Some(m) = doc.as_object_mut() {
-            let key = *rng.pick(&["steps", "max_iterations", "tolerance", "time_budget_ms", "closed", "constrained_from_step", "format", "mode", "features", "moving"]);
+            let key = *rng.pick(&[
+                "steps",
+                "max_iterations",
+                "tolerance",
+                "time_budget_ms",
+                "closed",
+                "constrained_from_step",
+                "format",
+                "mode",
+                "features",
+                "moving",
+            ]);
             let value = match rng.below(6) {
                 0 => json!(rng.below(15)),
                 1 => json!(*rng.pick(&[0, 1, 10000, 10001])),
@@ -169,7 +218,9 @@ fn mutate_value(rng: &mut Rng, doc: &mut Value) {
         return;
     }
     let (last, parent_path) = path.split_last().unwrap();
-    let Some(parent) = at(doc, parent_path) else { return };
+    let Some(parent) = at(doc, parent_path) else {
+        return;
+    };
     match (choice, parent, last) {
         // Delete a field or an element.
         (0, Value::Object(m), PathStep::Key(k)) => {
@@ -189,13 +240,25 @@ fn mutate_value(rng: &mut Rng, doc: &mut Value) {
         // A number set to an extreme (as JSON can carry it; 1e999 is a byte-level mutation).
         (2, parent, last) => {
             if let Some(x) = at(parent, std::slice::from_ref(last)) {
-                *x = json!(*rng.pick(&[0.0, -0.0, 1e308, -1e308, 1e6, 1e7, 1e-320, 0.5, -1.0, 12.0, 1e-9, 3.5]));
+                *x = json!(*rng.pick(&[
+                    0.0, -0.0, 1e308, -1e308, 1e6, 1e7, 1e-320, 0.5, -1.0, 12.0, 1e-9, 3.5
+                ]));
             }
         }
         // Another type.
         (3, parent, last) => {
             if let Some(x) = at(parent, std::slice::from_ref(last)) {
-                *x = rng.pick(&[Value::Null, json!(true), json!("x"), json!([]), json!({}), json!([1, 2, 3, 4]), json!(0)]).clone();
+                *x = rng
+                    .pick(&[
+                        Value::Null,
+                        json!(true),
+                        json!("x"),
+                        json!([]),
+                        json!({}),
+                        json!([1, 2, 3, 4]),
+                        json!(0),
+                    ])
+                    .clone();
             }
         }
         // Another preset name.
@@ -209,7 +272,20 @@ fn mutate_value(rng: &mut Rng, doc: &mut Value) {
         // A field duplicated under another (known) name.
         (6, Value::Object(m), PathStep::Key(k)) => {
             if let Some(x) = m.get(k).cloned() {
-                let other = *rng.pick(&["points", "poses", "contacts", "features", "fixed", "moving", "params", "q", "t", "fixed_uv", "moving_uv", "angle"]);
+                let other = *rng.pick(&[
+                    "points",
+                    "poses",
+                    "contacts",
+                    "features",
+                    "fixed",
+                    "moving",
+                    "params",
+                    "q",
+                    "t",
+                    "fixed_uv",
+                    "moving_uv",
+                    "angle",
+                ]);
                 m.insert(other.into(), x);
             }
         }
@@ -244,11 +320,14 @@ fn exercise(text: &str) -> Result<bool, String> {
         let result = solve(&scene);
         let took = start.elapsed();
         if took > BOUND {
-            return Err(format!("the solve took {took:?} with a budget of {BUDGET_MS} ms"));
+            return Err(format!(
+                "the solve took {took:?} with a budget of {BUDGET_MS} ms"
+            ));
         }
         match result {
             Ok(r) => {
-                let doc: Value = serde_json::from_str(&r.to_json()).map_err(|e| format!("result is not JSON: {e}"))?;
+                let doc: Value = serde_json::from_str(&r.to_json())
+                    .map_err(|e| format!("result is not JSON: {e}"))?;
                 if !finite(&doc) {
                     return Err("a non-finite number in the result".into());
                 }
@@ -261,14 +340,20 @@ fn exercise(text: &str) -> Result<bool, String> {
     match catch_unwind(AssertUnwindSafe(run)) {
         Ok(r) => r,
         Err(p) => {
-            let msg = p.downcast_ref::<String>().cloned().or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()));
+            let msg = p
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()));
             Err(format!("panic: {}", msg.unwrap_or_default()))
         }
     }
 }
 
 fn env_number(name: &str, default: u64) -> u64 {
-    std::env::var(name).ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
 }
 
 #[test]
@@ -276,7 +361,11 @@ fn mutated_scenes_get_a_result_or_a_clean_error() {
     let iterations = env_number("GLIDE_FUZZ_ITERATIONS", DEFAULT_ITERATIONS as u64) as usize;
     let mut rng = Rng(env_number("GLIDE_FUZZ_SEED", 0x9e37_79b9_7f4a_7c15) | 1);
     let mut seeds: Vec<String> = corpus().into_iter().map(|(_, t)| t).collect();
-    seeds.extend(EXAMPLE_NAMES.iter().map(|n| example(n).unwrap().to_string()));
+    seeds.extend(
+        EXAMPLE_NAMES
+            .iter()
+            .map(|n| example(n).unwrap().to_string()),
+    );
     // Valid mutants become seeds too (up to a point), so mutations pile up on valid scenes.
     let mut pool = seeds.clone();
     let (mut valid, mut skipped) = (0, 0);
@@ -318,7 +407,10 @@ fn mutated_scenes_get_a_result_or_a_clean_error() {
         "fuzz smoke: {iterations} inputs ({valid} valid, {skipped} not UTF-8) in {:?}",
         start.elapsed()
     );
-    assert!(valid > iterations / 20, "too few valid mutants ({valid}) to exercise the solver");
+    assert!(
+        valid > iterations / 20,
+        "too few valid mutants ({valid}) to exercise the solver"
+    );
 }
 
 /// Each corpus file of a bad input gets its exact error: the field path and the reason.
@@ -346,12 +438,27 @@ fn every_bad_corpus_input_gets_its_exact_error() {
         ("bad-zero-quaternion.json", "poses[1].q", "is the zero quaternion (a rotation needs a unit quaternion)"),
     ];
     let files = corpus();
-    let bad: Vec<_> = files.iter().filter(|(n, _)| n.starts_with("bad-")).collect();
-    assert_eq!(bad.len(), expected.len(), "every bad corpus file has its expected error here");
+    let bad: Vec<_> = files
+        .iter()
+        .filter(|(n, _)| n.starts_with("bad-"))
+        .collect();
+    assert_eq!(
+        bad.len(),
+        expected.len(),
+        "every bad corpus file has its expected error here"
+    );
     for (name, path, reason) in expected {
-        let text = &files.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("{name} missing")).1;
+        let text = &files
+            .iter()
+            .find(|(n, _)| n == name)
+            .unwrap_or_else(|| panic!("{name} missing"))
+            .1;
         let e = parse_scene(text).expect_err(name);
-        assert_eq!((e.path.as_str(), e.reason.as_str()), (path, reason), "{name}");
+        assert_eq!(
+            (e.path.as_str(), e.reason.as_str()),
+            (path, reason),
+            "{name}"
+        );
     }
 }
 

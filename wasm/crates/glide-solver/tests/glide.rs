@@ -3,8 +3,8 @@
 
 use glide_solver::examples::example;
 use glide_solver::glide::{
-    contact_error, contact_pose, glide_features, gliding_basis, restore_contact, rotation_basis, subdivide_glide,
-    GlideOptions,
+    contact_error, contact_pose, glide_features, gliding_basis, restore_contact, rotation_basis,
+    subdivide_glide, GlideOptions,
 };
 use glide_solver::kinematics::{Line, Pose};
 use glide_solver::linalg::BlockTridiagonal;
@@ -18,7 +18,12 @@ use serde_json::{json, Value};
 /// An edit of a scene that makes it bad input.
 type Edit = Box<dyn Fn(&mut Value)>;
 
-const EXAMPLES: [&str; 4] = ["cutter-wave", "cutter-hypar", "cutter-ellipsoid", "cutter-torus-closed"];
+const EXAMPLES: [&str; 4] = [
+    "cutter-wave",
+    "cutter-hypar",
+    "cutter-ellipsoid",
+    "cutter-torus-closed",
+];
 
 fn scene(name: &str) -> Scene {
     scene_from_value(&example(name).unwrap()).unwrap()
@@ -30,7 +35,12 @@ fn solved(name: &str) -> (Scene, SolveResult) {
     (s, r)
 }
 
-fn surfaces(s: &Scene) -> (&glide_solver::surface::Preset, &glide_solver::surface::Preset) {
+fn surfaces(
+    s: &Scene,
+) -> (
+    &glide_solver::surface::Preset,
+    &glide_solver::surface::Preset,
+) {
     (&s.fixed.surface, &s.moving.as_ref().unwrap().surface)
 }
 
@@ -47,7 +57,10 @@ fn counts_and_exact_interpolation_at_every_level() {
             for (i, c) in s.contacts.iter().enumerate() {
                 let key = contact_pose(fixed, moving, c.fixed_uv, c.moving_uv, c.angle).unwrap();
                 let got = &level.poses[i << l];
-                assert!((got.translation.vector - key.translation.vector).norm() < 1e-14, "{name}: key {i} moved");
+                assert!(
+                    (got.translation.vector - key.translation.vector).norm() < 1e-14,
+                    "{name}: key {i} moved"
+                );
                 assert!(got.rotation.angle_to(&key.rotation) < 1e-14);
                 assert_eq!(level.contacts[i << l].fixed_uv, c.fixed_uv);
             }
@@ -64,7 +77,10 @@ fn contact_is_exact_at_every_computed_pose() {
         for level in &r.levels {
             for (p, c) in level.poses.iter().zip(&level.contacts) {
                 let (gap, angle) = contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv);
-                assert!(gap < 1e-9 && angle < 1e-8, "{name}: gap {gap}, angle {angle}");
+                assert!(
+                    gap < 1e-9 && angle < 1e-8,
+                    "{name}: gap {gap}, angle {angle}"
+                );
             }
         }
         assert!(r.stats.max_contact_gap.unwrap() < 1e-9);
@@ -90,12 +106,34 @@ fn each_level_reaches_a_stationary_point() {
         let mut m = glide_solver::glide::key_motion(&s, moving).unwrap();
         for step in 1..=s.steps {
             let constrained = step >= s.options.constrained_from_step;
-            let opts = GlideOptions { closed: s.closed, max_iterations: s.max_iterations, tolerance: s.tolerance, constrained };
+            let opts = GlideOptions {
+                closed: s.closed,
+                max_iterations: s.max_iterations,
+                tolerance: s.tolerance,
+                constrained,
+            };
             let out = subdivide_glide(fixed, moving, &m, &features, &opts, step).unwrap();
-            assert!(out.converged && out.iterations.iter().all(|&j| j < s.max_iterations), "{name} step {step}");
+            assert!(
+                out.converged && out.iterations.iter().all(|&j| j < s.max_iterations),
+                "{name} step {step}"
+            );
             let old: Vec<Pose> = out.motion.poses.iter().step_by(2).cloned().collect();
-            let mut new: Vec<Pose> = out.motion.poses.iter().skip(1).step_by(2).cloned().collect();
-            let contacts: Vec<ContactParams> = out.motion.contacts.iter().skip(1).step_by(2).cloned().collect();
+            let mut new: Vec<Pose> = out
+                .motion
+                .poses
+                .iter()
+                .skip(1)
+                .step_by(2)
+                .cloned()
+                .collect();
+            let contacts: Vec<ContactParams> = out
+                .motion
+                .contacts
+                .iter()
+                .skip(1)
+                .step_by(2)
+                .cloned()
+                .collect();
             let body = Homologous::centred(&features, &old);
             let axes: Vec<Line> = contacts
                 .iter()
@@ -106,15 +144,26 @@ fn each_level_reaches_a_stationary_point() {
                 .collect();
             let before = new.clone();
             if constrained {
-                optimisation_step::<5>(&body, &old, &mut new, s.closed, Step::Newton, |i| gliding_basis(&axes[i])).unwrap();
+                optimisation_step::<5>(&body, &old, &mut new, s.closed, Step::Newton, |i| {
+                    gliding_basis(&axes[i])
+                })
+                .unwrap();
                 for (p, c) in new.iter_mut().zip(&contacts) {
-                    *p = restore_contact(fixed, moving, p, c.fixed_uv, c.moving_uv).unwrap().pose;
+                    *p = restore_contact(fixed, moving, p, c.fixed_uv, c.moving_uv)
+                        .unwrap()
+                        .pose;
                 }
             } else {
-                optimisation_step::<1>(&body, &old, &mut new, s.closed, Step::Newton, |i| rotation_basis(&axes[i])).unwrap();
+                optimisation_step::<1>(&body, &old, &mut new, s.closed, Step::Newton, |i| {
+                    rotation_basis(&axes[i])
+                })
+                .unwrap();
             }
             let moved = body.squared_moves(&before, &new);
-            assert!(moved < s.tolerance, "{name} step {step}: a further step moved {moved}");
+            assert!(
+                moved < s.tolerance,
+                "{name} step {step}: a further step moved {moved}"
+            );
             m = out.motion;
         }
     }
@@ -156,7 +205,11 @@ fn the_gliding_motion_is_smooth() {
 fn spline(y: &[f64], closed: bool, per: usize) -> Vec<f64> {
     let n = y.len();
     // Closed: the values wrap; open: natural end conditions (zero second derivative).
-    let inner: Vec<usize> = if closed { (0..n).collect() } else { (1..n - 1).collect() };
+    let inner: Vec<usize> = if closed {
+        (0..n).collect()
+    } else {
+        (1..n - 1).collect()
+    };
     let mut sys = BlockTridiagonal::<1>::zeros(inner.len(), closed);
     for (r, &i) in inner.iter().enumerate() {
         sys.diag[r][(0, 0)] = 4.0;
@@ -188,14 +241,22 @@ fn spline(y: &[f64], closed: bool, per: usize) -> Vec<f64> {
 
 /// Lifts a sequence of parameters so that it is continuous across seams; for a closed
 /// sequence also returns the offset from the last entry back round to the first.
-fn lift<S: Surface + ?Sized>(s: &S, uv: &[Vector2<f64>], closed: bool) -> (Vec<Vector2<f64>>, Vector2<f64>) {
+fn lift<S: Surface + ?Sized>(
+    s: &S,
+    uv: &[Vector2<f64>],
+    closed: bool,
+) -> (Vec<Vector2<f64>>, Vector2<f64>) {
     let d = s.domain();
     let mut out = vec![uv[0]];
     for p in &uv[1..] {
         let prev = *out.last().unwrap();
         out.push(d.unwrap_near(prev, *p));
     }
-    let wrap = if closed { d.unwrap_near(*out.last().unwrap(), uv[0]) - uv[0] } else { Vector2::zeros() };
+    let wrap = if closed {
+        d.unwrap_near(*out.last().unwrap(), uv[0]) - uv[0]
+    } else {
+        Vector2::zeros()
+    };
     (out, wrap)
 }
 
@@ -204,12 +265,24 @@ fn lift<S: Surface + ?Sized>(s: &S, uv: &[Vector2<f64>], closed: bool) -> (Vec<V
 fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
     let (fixed, moving) = surfaces(s);
     let n = s.contacts.len();
-    let (a, wa) = lift(fixed, &s.contacts.iter().map(|c| c.fixed_uv).collect::<Vec<_>>(), s.closed);
-    let (b, wb) = lift(moving, &s.contacts.iter().map(|c| c.moving_uv).collect::<Vec<_>>(), s.closed);
+    let (a, wa) = lift(
+        fixed,
+        &s.contacts.iter().map(|c| c.fixed_uv).collect::<Vec<_>>(),
+        s.closed,
+    );
+    let (b, wb) = lift(
+        moving,
+        &s.contacts.iter().map(|c| c.moving_uv).collect::<Vec<_>>(),
+        s.closed,
+    );
     let theta: Vec<f64> = s.contacts.iter().map(|c| c.angle).collect();
     // Closed: remove the winding linearly, spline periodically, add it back.
     let channel = |vals: Vec<f64>, wind: f64| {
-        let detrended: Vec<f64> = vals.iter().enumerate().map(|(i, v)| v - wind * i as f64 / n as f64).collect();
+        let detrended: Vec<f64> = vals
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v - wind * i as f64 / n as f64)
+            .collect();
         spline(&detrended, s.closed, per)
             .into_iter()
             .enumerate()
@@ -246,7 +319,10 @@ fn fairness_against_the_parameter_domain_interpolation() {
         assert!((e_glide - r.stats.energy).abs() < 1e-12 * e_glide.max(1.0));
         // Clearly fairer where the key poses are far apart; about equal on the mild ruled surface.
         let bound = if name == "cutter-hypar" { 1.0 } else { 0.95 };
-        assert!(e_glide < bound * e_spline, "{name}: {e_glide} vs {e_spline}");
+        assert!(
+            e_glide < bound * e_spline,
+            "{name}: {e_glide} vs {e_spline}"
+        );
     }
 }
 
@@ -259,7 +335,11 @@ fn constrained_phase_converges_from_the_first_step_on_far_apart_wave_poses() {
     assert_eq!(s.options.constrained_from_step, 1);
     for (l, level) in r.levels.iter().enumerate().skip(1) {
         assert!(level.converged, "level {l}");
-        assert!(level.iterations[1] > 0 && level.iterations[1] <= 10, "level {l}: {:?}", level.iterations);
+        assert!(
+            level.iterations[1] > 0 && level.iterations[1] <= 10,
+            "level {l}: {:?}",
+            level.iterations
+        );
     }
     assert!(r.stats.notes.is_empty(), "{:?}", r.stats.notes);
 }
@@ -276,20 +356,45 @@ fn the_papers_schedule_converges_with_exact_contact() {
         assert_eq!(r.levels[1].iterations[1], 0);
         assert_eq!(r.levels[2].iterations[1], 0);
         assert!(r.levels[3].iterations[1] > 0);
-        assert!(r.stats.max_contact_gap.unwrap() < 1e-9 && r.stats.max_normal_angle.unwrap() < 1e-8);
+        assert!(
+            r.stats.max_contact_gap.unwrap() < 1e-9 && r.stats.max_normal_angle.unwrap() < 1e-8
+        );
     }
 }
 
 #[test]
 fn bad_glide_input_names_the_field() {
     let cases: [(&str, Edit); 7] = [
-        ("contacts[1].fixed_uv", Box::new(|v| v["contacts"][1]["fixed_uv"] = json!([3.5, 0.0]))),
-        ("contacts[0].angle", Box::new(|v| v["contacts"][0]["angle"] = json!("x"))),
-        ("contacts[2].moving_uv[1]", Box::new(|v| v["contacts"][2]["moving_uv"] = json!([0.0, null]))),
-        ("moving.params.r", Box::new(|v| v["moving"] = json!({ "preset": "cutter", "params": { "r": 0.5 } }))),
-        ("moving", Box::new(|v| { v.as_object_mut().unwrap().remove("moving"); })),
-        ("contacts", Box::new(|v| v["contacts"] = json!([v["contacts"][0].clone()]))),
-        ("moving.preset", Box::new(|v| v["moving"] = json!({ "preset": "klein-bottle" }))),
+        (
+            "contacts[1].fixed_uv",
+            Box::new(|v| v["contacts"][1]["fixed_uv"] = json!([3.5, 0.0])),
+        ),
+        (
+            "contacts[0].angle",
+            Box::new(|v| v["contacts"][0]["angle"] = json!("x")),
+        ),
+        (
+            "contacts[2].moving_uv[1]",
+            Box::new(|v| v["contacts"][2]["moving_uv"] = json!([0.0, null])),
+        ),
+        (
+            "moving.params.r",
+            Box::new(|v| v["moving"] = json!({ "preset": "cutter", "params": { "r": 0.5 } })),
+        ),
+        (
+            "moving",
+            Box::new(|v| {
+                v.as_object_mut().unwrap().remove("moving");
+            }),
+        ),
+        (
+            "contacts",
+            Box::new(|v| v["contacts"] = json!([v["contacts"][0].clone()])),
+        ),
+        (
+            "moving.preset",
+            Box::new(|v| v["moving"] = json!({ "preset": "klein-bottle" })),
+        ),
     ];
     for (path, edit) in cases {
         let mut v = example("cutter-wave").unwrap();
@@ -300,7 +405,10 @@ fn bad_glide_input_names_the_field() {
     // A pole of the ellipsoid has no normal: outside its open v range.
     let mut v = example("cutter-ellipsoid").unwrap();
     v["contacts"][0]["fixed_uv"] = json!([0.0, std::f64::consts::FRAC_PI_2]);
-    assert_eq!(scene_from_value(&v).unwrap_err().path, "contacts[0].fixed_uv");
+    assert_eq!(
+        scene_from_value(&v).unwrap_err().path,
+        "contacts[0].fixed_uv"
+    );
 }
 
 #[test]
@@ -309,16 +417,30 @@ fn gliding_motion_is_invariant_under_relabelling_of_time() {
     for name in ["cutter-wave", "cutter-hypar"] {
         let (s, r) = solved(name);
         let mut v = example(name).unwrap();
-        let rev: Vec<Value> = v["contacts"].as_array().unwrap().iter().rev().cloned().collect();
+        let rev: Vec<Value> = v["contacts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .rev()
+            .cloned()
+            .collect();
         v["contacts"] = Value::from(rev);
         let t = scene_from_value(&v).unwrap();
         let rr = solve(&t).unwrap();
         let a = &r.levels.last().unwrap().poses;
         let b = &rr.levels.last().unwrap().poses;
         let features = glide_features(&s, surfaces(&s).1);
-        let worst = a.iter().zip(b.iter().rev()).map(|(p, q)| {
-            features.points.iter().map(|x| (p * x - q * x).norm()).fold(0.0, f64::max)
-        }).fold(0.0, f64::max);
+        let worst = a
+            .iter()
+            .zip(b.iter().rev())
+            .map(|(p, q)| {
+                features
+                    .points
+                    .iter()
+                    .map(|x| (p * x - q * x).norm())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max);
         assert!(worst < 1e-7, "{name}: {worst}");
     }
 }

@@ -37,9 +37,16 @@ fn counts_interpolation_and_unit_quaternions_at_every_level() {
         let r = solved(&s);
         assert_eq!(r.levels.len(), s.steps + 1);
         for (l, level) in r.levels.iter().enumerate() {
-            assert_eq!(level.poses.len(), level_len(5, l, s.closed), "{name} level {l}");
+            assert_eq!(
+                level.poses.len(),
+                level_len(5, l, s.closed),
+                "{name} level {l}"
+            );
             for (i, key) in s.poses.iter().enumerate() {
-                assert!(same_pose(&level.poses[i << l], key) < 1e-12, "{name}: key pose {i} moved at level {l}");
+                assert!(
+                    same_pose(&level.poses[i << l], key) < 1e-12,
+                    "{name}: key pose {i} moved at level {l}"
+                );
             }
             for p in &level.poses {
                 assert!((p.rotation.quaternion().norm() - 1.0).abs() < 1e-12);
@@ -56,19 +63,35 @@ fn each_level_reaches_a_stationary_point() {
         let features = FeatureSet::uniform(s.features.as_deref().unwrap());
         let mut poses = s.poses.clone();
         for step in 1..=s.steps {
-            let out = subdivide_motion(&poses, &features, s.closed, s.max_iterations, s.tolerance, step).unwrap();
+            let out = subdivide_motion(
+                &poses,
+                &features,
+                s.closed,
+                s.max_iterations,
+                s.tolerance,
+                step,
+            )
+            .unwrap();
             assert!(out.converged && out.iterations < s.max_iterations);
             // One more optimisation step from the result moves the feature points by less than T.
             let old: Vec<_> = out.poses.iter().step_by(2).cloned().collect();
             let mut new: Vec<_> = out.poses.iter().skip(1).step_by(2).cloned().collect();
             let before = new.clone();
             let body = Homologous::centred(&features, &old);
-            glide_solver::motion::optimisation_step::<6>(&body, &old, &mut new, s.closed, glide_solver::motion::Step::Newton, |_| {
-                nalgebra::SMatrix::<f64, 6, 6>::identity()
-            })
+            glide_solver::motion::optimisation_step::<6>(
+                &body,
+                &old,
+                &mut new,
+                s.closed,
+                glide_solver::motion::Step::Newton,
+                |_| nalgebra::SMatrix::<f64, 6, 6>::identity(),
+            )
             .unwrap();
             let moved = body.squared_moves(&before, &new);
-            assert!(moved < s.tolerance, "{name} step {step}: a further step moved {moved}");
+            assert!(
+                moved < s.tolerance,
+                "{name} step {step}: a further step moved {moved}"
+            );
             poses = out.poses;
         }
     }
@@ -82,7 +105,10 @@ fn displaced(s: &Scene, d: &Isometry3<f64>) -> Scene {
 
 #[test]
 fn moving_the_key_poses_rigidly_moves_the_motion_alike() {
-    let d = Isometry3::from_parts(Translation3::new(10.0, -7.0, 3.0), UnitQuaternion::from_euler_angles(0.4, -1.1, 2.0));
+    let d = Isometry3::from_parts(
+        Translation3::new(10.0, -7.0, 3.0),
+        UnitQuaternion::from_euler_angles(0.4, -1.1, 2.0),
+    );
     for name in ["gripper-open", "gripper-closed"] {
         let s = scene(name);
         let a = solved(&s);
@@ -106,13 +132,20 @@ fn feature_sets_with_equal_inertia_give_the_same_motion() {
         assert_eq!((all.len(), six.len()), (24, 6));
         let (mut a, mut b) = (s.poses.clone(), s.poses.clone());
         for step in 1..=s.steps {
-            a = subdivide_motion(&a, &all, s.closed, s.max_iterations, s.tolerance, step).unwrap().poses;
-            b = subdivide_motion(&b, &six, s.closed, s.max_iterations, s.tolerance, step).unwrap().poses;
+            a = subdivide_motion(&a, &all, s.closed, s.max_iterations, s.tolerance, step)
+                .unwrap()
+                .poses;
+            b = subdivide_motion(&b, &six, s.closed, s.max_iterations, s.tolerance, step)
+                .unwrap()
+                .poses;
         }
         for (pa, pb) in a.iter().zip(&b) {
             assert!(same_pose(pa, pb) < 1e-9, "{name}: {}", same_pose(pa, pb));
         }
-        let (ea, eb) = (glide_solver::motion::motion_energy(&all, &a, s.closed), glide_solver::motion::motion_energy(&six, &b, s.closed));
+        let (ea, eb) = (
+            glide_solver::motion::motion_energy(&all, &a, s.closed),
+            glide_solver::motion::motion_energy(&six, &b, s.closed),
+        );
         assert!((ea - eb).abs() < 1e-9 * ea, "{name}: energies {ea} vs {eb}");
         // The solver's own choice (it reduces to inertia points) agrees as well.
         let r = solved(&s);
@@ -131,7 +164,11 @@ fn smoothness_ratio(r: &SolveResult, closed: bool) -> f64 {
         for v in gripper_vertices() {
             let x = Point3::new(v[0], v[1], v[2]);
             let t: Vec<Vector3<f64>> = poses.iter().map(|p| (p * x).coords).collect();
-            let idx: Vec<usize> = if closed { (0..n).collect() } else { (0..n - 3).collect() };
+            let idx: Vec<usize> = if closed {
+                (0..n).collect()
+            } else {
+                (0..n - 3).collect()
+            };
             for i in idx {
                 let g = |k: usize| t[(i + k) % n];
                 worst = worst.max((g(3) - 3.0 * g(2) + 3.0 * g(1) - g(0)).norm());
@@ -158,12 +195,32 @@ fn the_motion_is_smooth() {
 #[test]
 fn bad_motion_input_names_the_field() {
     let cases: [(&str, Edit); 6] = [
-        ("poses[1].q", Box::new(|v| v["poses"][1]["q"] = serde_json::json!([0.0, 0.0, 0.0, 0.0]))),
-        ("poses[2].q", Box::new(|v| v["poses"][2]["q"] = serde_json::json!([1.0, 1.0, 0.0, 0.0]))),
-        ("poses[0].t[1]", Box::new(|v| v["poses"][0]["t"][1] = Value::from("x"))),
-        ("features", Box::new(|v| v["features"] = serde_json::json!([[0, 0, 0], [1, 1, 1], [2, 2, 2]]))),
-        ("features", Box::new(|v| { v.as_object_mut().unwrap().remove("features"); })),
-        ("poses", Box::new(|v| v["poses"] = serde_json::json!([v["poses"][0].clone()]))),
+        (
+            "poses[1].q",
+            Box::new(|v| v["poses"][1]["q"] = serde_json::json!([0.0, 0.0, 0.0, 0.0])),
+        ),
+        (
+            "poses[2].q",
+            Box::new(|v| v["poses"][2]["q"] = serde_json::json!([1.0, 1.0, 0.0, 0.0])),
+        ),
+        (
+            "poses[0].t[1]",
+            Box::new(|v| v["poses"][0]["t"][1] = Value::from("x")),
+        ),
+        (
+            "features",
+            Box::new(|v| v["features"] = serde_json::json!([[0, 0, 0], [1, 1, 1], [2, 2, 2]])),
+        ),
+        (
+            "features",
+            Box::new(|v| {
+                v.as_object_mut().unwrap().remove("features");
+            }),
+        ),
+        (
+            "poses",
+            Box::new(|v| v["poses"] = serde_json::json!([v["poses"][0].clone()])),
+        ),
     ];
     for (path, edit) in cases {
         let mut v = example("gripper-open").unwrap();
@@ -172,4 +229,3 @@ fn bad_motion_input_names_the_field() {
         assert_eq!(e.path, path, "{e}");
     }
 }
-

@@ -29,14 +29,18 @@ fn surface() -> impl Strategy<Value = Value> {
     prop_oneof![
         Just(json!({"preset": "plane"})),
         Just(json!({"preset": "wave"})),
-        (-0.6..0.6f64, 0.2..2.0f64).prop_map(|(a, k)| json!({"preset": "wave", "params": {"a": a, "k": k}})),
+        (-0.6..0.6f64, 0.2..2.0f64)
+            .prop_map(|(a, k)| json!({"preset": "wave", "params": {"a": a, "k": k}})),
         (-1.0..1.0f64).prop_map(|c| json!({"preset": "hypar", "params": {"c": c}})),
-        (0.5..2.5f64, 0.5..2.5f64, 0.5..2.5f64)
-            .prop_map(|(a, b, c)| json!({"preset": "ellipsoid", "params": {"a": a, "b": b, "c": c}})),
+        (0.5..2.5f64, 0.5..2.5f64, 0.5..2.5f64).prop_map(
+            |(a, b, c)| json!({"preset": "ellipsoid", "params": {"a": a, "b": b, "c": c}})
+        ),
         (0.3..2.0f64).prop_map(|r| json!({"preset": "sphere", "params": {"r": r}})),
         (0.3..2.0f64).prop_map(|r| json!({"preset": "cylinder", "params": {"r": r}})),
-        (0.8..2.0f64, 0.1..0.7f64).prop_map(|(big, f)| json!({"preset": "torus", "params": {"R": big, "r": big * f}})),
-        (0.2..0.5f64, 0.1..0.8f64).prop_map(|(big, f)| json!({"preset": "cutter", "params": {"R": big, "r": big * f}})),
+        (0.8..2.0f64, 0.1..0.7f64)
+            .prop_map(|(big, f)| json!({"preset": "torus", "params": {"R": big, "r": big * f}})),
+        (0.2..0.5f64, 0.1..0.8f64)
+            .prop_map(|(big, f)| json!({"preset": "cutter", "params": {"R": big, "r": big * f}})),
         Just(json!({"preset": "cutter"})),
         Just(json!({"preset": "moebius"})),
     ]
@@ -48,15 +52,26 @@ fn fraction() -> impl Strategy<Value = f64> {
 }
 
 fn domain_of(surface: &Value) -> Domain {
-    glide_solver::scene::surface_from_json(&surface.to_string()).expect("generated surfaces are valid").surface.domain()
+    glide_solver::scene::surface_from_json(&surface.to_string())
+        .expect("generated surfaces are valid")
+        .surface
+        .domain()
 }
 
 /// The point of `domain` at fractions `(s, t)`: bounded ranges edge to edge (open ones, the
 /// ellipsoid's poles, kept 0.05 inside), periodic ones over three periods, not canonical.
 fn in_domain(domain: &Domain, (s, t): (f64, f64)) -> [f64; 2] {
     let map = |r: ParamRange, f: f64| match r {
-        ParamRange::Bounded { min, max, open: false } => min + f * (max - min),
-        ParamRange::Bounded { min, max, open: true } => (min + 0.05) + f * (max - min - 0.1),
+        ParamRange::Bounded {
+            min,
+            max,
+            open: false,
+        } => min + f * (max - min),
+        ParamRange::Bounded {
+            min,
+            max,
+            open: true,
+        } => (min + 0.05) + f * (max - min - 0.1),
         ParamRange::Periodic { period } => -period + 3.0 * period * f,
     };
     [map(domain.u, s), map(domain.v, t)]
@@ -64,20 +79,40 @@ fn in_domain(domain: &Domain, (s, t): (f64, f64)) -> [f64; 2] {
 
 /// Counts: closed or not, and how many inputs (2 to 5 open, 3 to 5 closed).
 fn shape() -> impl Strategy<Value = (bool, usize)> {
-    any::<bool>().prop_flat_map(|closed| (Just(closed), if closed { 3..=5usize } else { 2..=5usize }))
+    any::<bool>()
+        .prop_flat_map(|closed| (Just(closed), if closed { 3..=5usize } else { 2..=5usize }))
 }
 
-fn common(mode: &str, closed: bool, steps: usize, m: usize, fixed: Value) -> serde_json::Map<String, Value> {
+fn common(
+    mode: &str,
+    closed: bool,
+    steps: usize,
+    m: usize,
+    fixed: Value,
+) -> serde_json::Map<String, Value> {
     let v = json!({"format": "glide-scene/1", "mode": mode, "closed": closed, "steps": steps, "max_iterations": m, "fixed": fixed});
     v.as_object().unwrap().clone()
 }
 
 fn curve_scene() -> impl Strategy<Value = Value> {
-    (shape(), surface(), prop::collection::vec((fraction(), fraction()), 5), 0..=4usize, 0..=12usize, any::<bool>())
+    (
+        shape(),
+        surface(),
+        prop::collection::vec((fraction(), fraction()), 5),
+        0..=4usize,
+        0..=12usize,
+        any::<bool>(),
+    )
         .prop_map(|((closed, n), fixed, fr, steps, m, pd)| {
             let d = domain_of(&fixed);
             let mut s = common("curve", closed, steps, m, fixed);
-            s.insert("points".into(), json!(fr[..n].iter().map(|&f| in_domain(&d, f)).collect::<Vec<_>>()));
+            s.insert(
+                "points".into(),
+                json!(fr[..n]
+                    .iter()
+                    .map(|&f| in_domain(&d, f))
+                    .collect::<Vec<_>>()),
+            );
             if pd {
                 s.insert("method".into(), json!("parameter_domain"));
             }
@@ -96,12 +131,25 @@ fn unit_quaternion(q: [f64; 4]) -> [f64; 4] {
 }
 
 fn motion_scene() -> impl Strategy<Value = Value> {
-    let pose = (prop::array::uniform4(-1.0..1.0f64), prop::array::uniform3(-3.0..3.0f64));
+    let pose = (
+        prop::array::uniform4(-1.0..1.0f64),
+        prop::array::uniform3(-3.0..3.0f64),
+    );
     let extra = prop::collection::vec(prop::array::uniform3(-1.0..1.0f64), 0..6);
-    (shape(), prop::collection::vec(pose, 5), extra, 0..=4usize, 0..=12usize, any::<bool>()).prop_map(
-        |((closed, n), poses, extra, steps, m, inertia)| {
+    (
+        shape(),
+        prop::collection::vec(pose, 5),
+        extra,
+        0..=4usize,
+        0..=12usize,
+        any::<bool>(),
+    )
+        .prop_map(|((closed, n), poses, extra, steps, m, inertia)| {
             let mut s = common("motion", closed, steps, m, json!({"preset": "plane"}));
-            let poses: Vec<_> = poses[..n].iter().map(|(q, t)| json!({"q": unit_quaternion(*q), "t": t})).collect();
+            let poses: Vec<_> = poses[..n]
+                .iter()
+                .map(|(q, t)| json!({"q": unit_quaternion(*q), "t": t}))
+                .collect();
             s.insert("poses".into(), json!(poses));
             // Three points off one line, so the features always determine the rotation.
             let mut features = vec![[0.5, 0.0, 0.0], [0.0, 0.7, 0.0], [0.0, 0.0, 0.3]];
@@ -111,12 +159,15 @@ fn motion_scene() -> impl Strategy<Value = Value> {
                 s.insert("feature_points".into(), json!("inertia"));
             }
             Value::Object(s)
-        },
-    )
+        })
 }
 
 fn glide_scene() -> impl Strategy<Value = Value> {
-    let contact = ((fraction(), fraction()), (fraction(), fraction()), -4.0..4.0f64);
+    let contact = (
+        (fraction(), fraction()),
+        (fraction(), fraction()),
+        -4.0..4.0f64,
+    );
     (shape(), surface(), surface(), prop::collection::vec(contact, 5), 0..=4usize, 1..=8usize, 1..=4usize).prop_map(
         |((closed, n), fixed, moving, contacts, steps, m, from)| {
             let (df, dm) = (domain_of(&fixed), domain_of(&moving));
@@ -138,8 +189,13 @@ fn assert_no_null(v: &Value, path: &str) {
     match v {
         Value::Null => panic!("{path} is null (a non-finite number)"),
         Value::Number(n) => assert!(n.as_f64().is_some_and(f64::is_finite), "{path} = {n}"),
-        Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| assert_no_null(x, &format!("{path}[{i}]"))),
-        Value::Object(m) => m.iter().for_each(|(k, x)| assert_no_null(x, &format!("{path}.{k}"))),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| assert_no_null(x, &format!("{path}[{i}]"))),
+        Value::Object(m) => m
+            .iter()
+            .for_each(|(k, x)| assert_no_null(x, &format!("{path}.{k}"))),
         _ => {}
     }
 }
@@ -152,7 +208,11 @@ fn check_result(scene: &Scene, r: &SolveResult) {
     let levels = r.levels.len();
     assert!(levels >= 1 && levels <= scene.steps + 1);
     if levels < scene.steps + 1 {
-        assert!(r.stats.budget_exceeded, "levels missing without the budget: {:?}", r.stats.notes);
+        assert!(
+            r.stats.budget_exceeded,
+            "levels missing without the budget: {:?}",
+            r.stats.notes
+        );
     }
     let n0 = scene.input_len();
     let first = &r.levels[0];
@@ -162,16 +222,27 @@ fn check_result(scene: &Scene, r: &SolveResult) {
             Mode::Curve => {
                 assert_eq!((level.points.len(), level.uv.len()), (n, n), "level {l}");
                 for i in 0..n0 {
-                    assert_eq!(level.uv[i << l], scene.points[i], "level {l}: input point {i} moved");
+                    assert_eq!(
+                        level.uv[i << l],
+                        scene.points[i],
+                        "level {l}: input point {i} moved"
+                    );
                     assert_eq!(level.points[i << l], first.points[i]);
                 }
                 let d = scene.fixed.surface.domain();
-                assert!(level.uv.iter().all(|p| d.contains(*p)), "level {l} leaves the domain");
+                assert!(
+                    level.uv.iter().all(|p| d.contains(*p)),
+                    "level {l} leaves the domain"
+                );
             }
             Mode::Motion | Mode::Glide => {
                 assert_eq!(level.poses.len(), n, "level {l}");
                 for i in 0..n0 {
-                    assert_eq!(level.poses[i << l], first.poses[i], "level {l}: key pose {i} moved");
+                    assert_eq!(
+                        level.poses[i << l],
+                        first.poses[i],
+                        "level {l}: key pose {i} moved"
+                    );
                 }
                 if scene.mode == Mode::Motion {
                     for i in 0..n0 {
@@ -189,13 +260,27 @@ fn check_result(scene: &Scene, r: &SolveResult) {
         }
     }
     if scene.mode == Mode::Glide {
-        let (fixed, moving) = (&scene.fixed.surface, &scene.moving.as_ref().unwrap().surface);
+        let (fixed, moving) = (
+            &scene.fixed.surface,
+            &scene.moving.as_ref().unwrap().surface,
+        );
         let last = r.levels.last().unwrap();
         for (i, (pose, c)) in last.poses.iter().zip(&last.contacts).enumerate() {
             let (gap, angle) = contact_error(fixed, moving, pose, c.fixed_uv, c.moving_uv);
-            let noted = r.stats.notes.iter().any(|n| n.contains(&format!("final pose {i} ")));
-            assert!((gap <= GAP && angle <= ANGLE) || noted, "final pose {i}: gap {gap:e}, angle {angle:e}, notes {:?}", r.stats.notes);
-            assert!(fixed.domain().contains(c.fixed_uv) && moving.domain().contains(c.moving_uv), "final pose {i}: {c:?}");
+            let noted = r
+                .stats
+                .notes
+                .iter()
+                .any(|n| n.contains(&format!("final pose {i} ")));
+            assert!(
+                (gap <= GAP && angle <= ANGLE) || noted,
+                "final pose {i}: gap {gap:e}, angle {angle:e}, notes {:?}",
+                r.stats.notes
+            );
+            assert!(
+                fixed.domain().contains(c.fixed_uv) && moving.domain().contains(c.moving_uv),
+                "final pose {i}: {c:?}"
+            );
         }
         assert!(r.stats.max_contact_gap.unwrap() <= GAP, "{:?}", r.stats);
         assert!(r.stats.max_normal_angle.unwrap() <= ANGLE, "{:?}", r.stats);
@@ -203,7 +288,8 @@ fn check_result(scene: &Scene, r: &SolveResult) {
 }
 
 fn check(v: &Value) {
-    let scene = scene_from_value(v).unwrap_or_else(|e| panic!("a valid scene was refused: {e}\n{v}"));
+    let scene =
+        scene_from_value(v).unwrap_or_else(|e| panic!("a valid scene was refused: {e}\n{v}"));
     match solve(&scene) {
         Ok(r) => check_result(&scene, &r),
         // A fair curve through points near a bounded patch's edge may leave it: a numeric

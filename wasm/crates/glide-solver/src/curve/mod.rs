@@ -152,7 +152,10 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
             ));
         }
         let refined = interleave(uv, &out.inserted);
-        levels.push(level(refined, vec![out.iterations], out.converged));
+        levels.push(Level {
+            time_ms: budget.elapsed_ms(),
+            ..level(refined, vec![out.iterations], out.converged)
+        });
         if cut {
             break;
         }

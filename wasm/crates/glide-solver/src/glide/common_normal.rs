@@ -73,7 +73,11 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
             return Err(ContactLost::Singular);
         }
         let len = step.norm();
-        let step = if len > MAX_STEP { step * (MAX_STEP / len) } else { step };
+        let step = if len > MAX_STEP {
+            step * (MAX_STEP / len)
+        } else {
+            step
+        };
         a = fd.canonicalize(a + Vector2::new(step[0], step[1]));
         b = md.canonicalize(b + Vector2::new(step[2], step[3]));
         if !fd.contains(a) {
@@ -100,7 +104,11 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
         return Err(ContactLost::WrongSide);
     }
     let gap = p.p - (pose * Point3::from(q.p)).coords;
-    Ok(Contact { pose: Translation3::from(gap) * pose, fixed_uv: a, moving_uv: b })
+    Ok(Contact {
+        pose: Translation3::from(gap) * pose,
+        fixed_uv: a,
+        moving_uv: b,
+    })
 }
 
 #[cfg(test)]
@@ -144,6 +152,9 @@ mod tests {
         let (a, b) = (Vector2::new(2.95, 0.0), Vector2::new(0.0, -1.0));
         let pose = contact_pose(&w, &c, a, b, 0.0).unwrap();
         let moved = Translation3::from(Vector3::new(0.4, 0.0, 0.0)) * pose;
-        assert_eq!(restore_contact(&w, &c, &moved, a, b), Err(ContactLost::LeftFixedDomain));
+        assert_eq!(
+            restore_contact(&w, &c, &moved, a, b),
+            Err(ContactLost::LeftFixedDomain)
+        );
     }
 }

@@ -39,7 +39,10 @@ mod tests {
 
     #[test]
     fn gliding_basis_is_orthonormal_and_satisfies_the_constraint() {
-        let l = Line::through(&Vector3::new(0.3, -1.2, 0.7), &Vector3::new(0.2, 0.3, -0.9).normalize());
+        let l = Line::through(
+            &Vector3::new(0.3, -1.2, 0.7),
+            &Vector3::new(0.2, 0.3, -0.9).normalize(),
+        );
         let b = gliding_basis(&l);
         assert!((b.transpose() * b - SMatrix::<f64, 5, 5>::identity()).norm() < 1e-14);
         for c in b.column_iter() {

@@ -35,7 +35,12 @@ pub fn contact_pose<F: Surface + ?Sized, M: Surface + ?Sized>(
     let qj = moving.jet(moving_uv);
     let pf = pj.frame().ok_or(ContactError::FixedSingular)?;
     let qf = qj.frame().ok_or(ContactError::MovingSingular)?;
-    Ok(pose_from_frames(&qf.matrix(), &qj.p, &target_frame(&pf, angle), &pj.p))
+    Ok(pose_from_frames(
+        &qf.matrix(),
+        &qj.p,
+        &target_frame(&pf, angle),
+        &pj.p,
+    ))
 }
 
 /// Gap `|Psi(a) - (R Phi(b) + t)|` and angle between `n_Psi(a)` and `-R n_Phi(b)` of a pose

@@ -23,10 +23,19 @@ pub const MAX_GOUGING_NOTES: usize = 16;
 
 /// The second fundamental form of `jet` (its derivatives turned by `rot`) with respect to `n`,
 /// in the orthonormal tangent frame `f`.
-fn second_form(jet: &Jet, rot: &UnitQuaternion<f64>, n: &Vector3<f64>, f: &Matrix3x2<f64>) -> Option<Matrix2<f64>> {
+fn second_form(
+    jet: &Jet,
+    rot: &UnitQuaternion<f64>,
+    n: &Vector3<f64>,
+    f: &Matrix3x2<f64>,
+) -> Option<Matrix2<f64>> {
     let t = Matrix3x2::from_columns(&[rot * jet.su, rot * jet.sv]);
     let p = (t.transpose() * t).try_inverse()? * t.transpose() * f;
-    let (uu, uv, vv) = (n.dot(&(rot * jet.suu)), n.dot(&(rot * jet.suv)), n.dot(&(rot * jet.svv)));
+    let (uu, uv, vv) = (
+        n.dot(&(rot * jet.suu)),
+        n.dot(&(rot * jet.suv)),
+        n.dot(&(rot * jet.svv)),
+    );
     Some(p.transpose() * Matrix2::new(uu, uv, uv, vv) * p)
 }
 
@@ -64,11 +73,17 @@ pub fn gouges<F: Surface + ?Sized, M: Surface + ?Sized>(
 
 /// Notes naming the final poses where the moving surface gouges the fixed one: one per run of
 /// consecutive poses, with the most negative relative normal curvature of the run.
-pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(fixed: &F, moving: &M, m: &Gliding) -> Vec<String> {
+pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    m: &Gliding,
+) -> Vec<String> {
     let n = m.poses.len();
     let mut runs: Vec<(usize, usize, usize, f64)> = Vec::new();
     for (i, (pose, c)) in m.poses.iter().zip(&m.contacts).enumerate() {
-        let Some((lowest, tol)) = relative_curvature_min(fixed, moving, pose, c) else { continue };
+        let Some((lowest, tol)) = relative_curvature_min(fixed, moving, pose, c) else {
+            continue;
+        };
         if lowest >= -tol {
             continue;
         }
@@ -94,8 +109,14 @@ pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(fixed: &F, moving
         })
         .collect();
     if runs.len() > MAX_GOUGING_NOTES {
-        let rest: usize = runs[MAX_GOUGING_NOTES..].iter().map(|r| r.1 - r.0 + 1).sum();
-        notes.push(format!("local gouging at {rest} more final poses in {} more runs", runs.len() - MAX_GOUGING_NOTES));
+        let rest: usize = runs[MAX_GOUGING_NOTES..]
+            .iter()
+            .map(|r| r.1 - r.0 + 1)
+            .sum();
+        notes.push(format!(
+            "local gouging at {rest} more final poses in {} more runs",
+            runs.len() - MAX_GOUGING_NOTES
+        ));
     }
     notes
 }
@@ -108,8 +129,16 @@ mod tests {
     use nalgebra::Vector2;
     use std::f64::consts::{FRAC_PI_2, PI};
 
-    fn at<F: Surface, M: Surface>(fixed: &F, moving: &M, a: (f64, f64), b: (f64, f64)) -> (f64, f64, bool) {
-        let c = ContactParams { fixed_uv: Vector2::new(a.0, a.1), moving_uv: Vector2::new(b.0, b.1) };
+    fn at<F: Surface, M: Surface>(
+        fixed: &F,
+        moving: &M,
+        a: (f64, f64),
+        b: (f64, f64),
+    ) -> (f64, f64, bool) {
+        let c = ContactParams {
+            fixed_uv: Vector2::new(a.0, a.1),
+            moving_uv: Vector2::new(b.0, b.1),
+        };
         let pose = contact_pose(fixed, moving, c.fixed_uv, c.moving_uv, 0.3).unwrap();
         let (k, tol) = relative_curvature_min(fixed, moving, &pose, &c).unwrap();
         (k, tol, gouges(fixed, moving, &pose, &c))
@@ -126,7 +155,12 @@ mod tests {
     /// osculates (0) and does not count.
     #[test]
     fn osculating_and_convex_contacts_do_not_gouge() {
-        let (k, _, g) = at(&Ellipsoid::sphere(2.0), &Ellipsoid::sphere(0.5), (0.5, 0.2), (2.0, -0.4));
+        let (k, _, g) = at(
+            &Ellipsoid::sphere(2.0),
+            &Ellipsoid::sphere(0.5),
+            (0.5, 0.2),
+            (2.0, -0.4),
+        );
         assert!((k - 2.5).abs() < 1e-12 && !g, "{k}");
         let (k, _, g) = at(&Plane, &Plane, (0.5, 0.2), (-1.0, 0.4));
         assert!(k.abs() < 1e-15 && !g, "{k}");

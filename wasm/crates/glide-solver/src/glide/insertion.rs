@@ -57,21 +57,36 @@ pub fn insert_contact_poses_within<F: Surface + ?Sized, M: Surface + ?Sized>(
     let a_new = contact_points(fixed, &a, closed, opts, step, budget, "fixed", &mut notes)?;
     let b_new = contact_points(moving, &b, closed, opts, step, budget, "moving", &mut notes)?;
     let n = poses.len();
-    let mut out = Inserted { poses: Vec::with_capacity(a_new.len()), contacts: Vec::with_capacity(a_new.len()), notes };
+    let mut out = Inserted {
+        poses: Vec::with_capacity(a_new.len()),
+        contacts: Vec::with_capacity(a_new.len()),
+        notes,
+    };
     // A fair curve over a pole may put a contact point on it, where there is no normal.
     let a_new: Vec<_> = a_new.into_iter().map(|p| off_pole(fixed, p)).collect();
     let b_new: Vec<_> = b_new.into_iter().map(|p| off_pole(moving, p)).collect();
     for (i, (fa, mb)) in a_new.iter().zip(&b_new).enumerate() {
-        let fail = |reason: String| NumericError::Pose { step, index: i, reason };
-        let frame = fixed.jet(*fa).frame().ok_or_else(|| fail("the fixed surface has no normal at the new contact point".into()))?;
-        let mframe = moving.jet(*mb).frame().ok_or_else(|| fail("the moving surface has no normal at the new contact point".into()))?;
+        let fail = |reason: String| NumericError::Pose {
+            step,
+            index: i,
+            reason,
+        };
+        let frame = fixed.jet(*fa).frame().ok_or_else(|| {
+            fail("the fixed surface has no normal at the new contact point".into())
+        })?;
+        let mframe = moving.jet(*mb).frame().ok_or_else(|| {
+            fail("the moving surface has no normal at the new contact point".into())
+        })?;
         // The angle about the common normal that best matches the neighbours' mean rotation.
         let mean = half_rotation(&poses[i].rotation, &poses[(i + 1) % n].rotation);
         let f1 = mean * mframe.e1;
         let angle = f1.dot(&frame.e2).atan2(f1.dot(&frame.e1));
         let pose = contact_pose(fixed, moving, *fa, *mb, angle).map_err(|e| fail(e.to_string()))?;
         out.poses.push(pose);
-        out.contacts.push(ContactParams { fixed_uv: *fa, moving_uv: *mb });
+        out.contacts.push(ContactParams {
+            fixed_uv: *fa,
+            moving_uv: *mb,
+        });
     }
     Ok(out)
 }
@@ -95,9 +110,11 @@ fn contact_points<S: Surface + ?Sized>(
         Err(e) => return Err(e),
     };
     let domain = surface.domain();
-    let guess = parameter_domain_insert(&domain, uv, closed).map_err(|_| NumericError::NotPositiveDefinite {
-        step,
-        what: format!("parameter domain insertion on the {which} surface"),
+    let guess = parameter_domain_insert(&domain, uv, closed).map_err(|_| {
+        NumericError::NotPositiveDefinite {
+            step,
+            what: format!("parameter domain insertion on the {which} surface"),
+        }
     })?;
     let mut clamped = 0;
     let points = guess
@@ -129,7 +146,11 @@ fn contact_points<S: Surface + ?Sized>(
 /// kept [`POLE_MARGIN`] inside.
 fn clamp_into(domain: &Domain, uv: Vector2<f64>) -> Vector2<f64> {
     let clamp = |r: ParamRange, x: f64| match r {
-        ParamRange::Bounded { min, max, open: false } => x.clamp(min, max),
+        ParamRange::Bounded {
+            min,
+            max,
+            open: false,
+        } => x.clamp(min, max),
         _ => x,
     };
     let c = domain.off_open_ends(domain.canonicalize(uv), POLE_MARGIN);

@@ -12,11 +12,15 @@ mod gouging;
 mod insertion;
 mod relative_curvature;
 
-pub use common_normal::{restore_contact, Contact, ContactLost, COMMON_NORMAL_TOLERANCE, MAX_COMMON_NORMAL_ITERATIONS};
+pub use common_normal::{
+    restore_contact, Contact, ContactLost, COMMON_NORMAL_TOLERANCE, MAX_COMMON_NORMAL_ITERATIONS,
+};
 pub use constraint::{gliding_basis, rotation_basis};
 pub use contact::{contact_error, contact_pose, ContactError};
 pub use features::{surface_features, SURFACE_SAMPLES};
-pub use gouging::{gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES};
+pub use gouging::{
+    gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES,
+};
 pub use insertion::{insert_contact_poses, insert_contact_poses_within, Inserted};
 pub use relative_curvature::gap_hessian;
 
@@ -24,10 +28,12 @@ use crate::curve::CurveOptions;
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::{Line, Pose};
 use crate::motion::{
-    apply_twists, backtrack, motion_energy, optimisation_step, refined_energy, scene_features, solve_twists, FeatureSet,
-    Homologous, Step,
+    apply_twists, backtrack, motion_energy, optimisation_step, refined_energy, scene_features,
+    solve_twists, FeatureSet, Homologous, Step,
 };
-use crate::scene::{ContactParams, CurveMethod, Level, Scene, SolveResult, Stats, PAPER_CONSTRAINED_FROM_STEP};
+use crate::scene::{
+    ContactParams, CurveMethod, Level, Scene, SolveResult, Stats, PAPER_CONSTRAINED_FROM_STEP,
+};
 use crate::surface::{Preset, Surface};
 use crate::variational::interleave;
 use crate::Budget;
@@ -64,9 +70,14 @@ pub struct GlideOptions {
 }
 
 /// The common normal line at a contact, in the working frame of `body`.
-fn normal_line<F: Surface + ?Sized>(fixed: &F, body: &Homologous, c: &ContactParams) -> Option<Line> {
+fn normal_line<F: Surface + ?Sized>(
+    fixed: &F,
+    body: &Homologous,
+    c: &ContactParams,
+) -> Option<Line> {
     let jet = fixed.jet(c.fixed_uv);
-    jet.normal().map(|n| Line::through(&(jet.p - body.origin), &n))
+    jet.normal()
+        .map(|n| Line::through(&(jet.p - body.origin), &n))
 }
 
 /// One step of Alg. 3.
@@ -93,13 +104,32 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
     budget: Option<&Budget>,
 ) -> Result<GlideStep, NumericError> {
     let spent = || budget.is_some_and(Budget::exceeded);
-    let curve = CurveOptions { max_iterations: opts.max_iterations, tolerance: opts.tolerance, method: CurveMethod::Tangential };
-    let Inserted { poses: mut new, contacts: mut new_contacts, notes } =
-        insert_contact_poses_within(fixed, moving, &motion.poses, &motion.contacts, opts.closed, &curve, step, budget)?;
+    let curve = CurveOptions {
+        max_iterations: opts.max_iterations,
+        tolerance: opts.tolerance,
+        method: CurveMethod::Tangential,
+    };
+    let Inserted {
+        poses: mut new,
+        contacts: mut new_contacts,
+        notes,
+    } = insert_contact_poses_within(
+        fixed,
+        moving,
+        &motion.poses,
+        &motion.contacts,
+        opts.closed,
+        &curve,
+        step,
+        budget,
+    )?;
     let mut cut = false;
     let body = Homologous::centred(features, &motion.poses);
     let old = &motion.poses;
-    let singular = |what: &str| NumericError::NotPositiveDefinite { step, what: what.to_string() };
+    let singular = |what: &str| NumericError::NotPositiveDefinite {
+        step,
+        what: what.to_string(),
+    };
     let lines = |contacts: &[ContactParams]| -> Result<Vec<Line>, NumericError> {
         contacts
             .iter()
@@ -124,8 +154,10 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
             break;
         }
         let before = new.clone();
-        optimisation_step::<1>(&body, old, &mut new, opts.closed, Step::Newton, |i| rotation_basis(&axes[i]))
-            .map_err(|_| singular("rotations about the common normals"))?;
+        optimisation_step::<1>(&body, old, &mut new, opts.closed, Step::Newton, |i| {
+            rotation_basis(&axes[i])
+        })
+        .map_err(|_| singular("rotations about the common normals"))?;
         j1 += 1;
         if body.squared_moves(&before, &new) < opts.tolerance {
             converged1 = true;
@@ -148,9 +180,13 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
             // The contact-restoring translation -gap n is of second order in the step: its
             // curvature completes the Newton step (None where the contact is not isolated).
             let gaps: Vec<_> = (0..new.len())
-                .map(|i| gap_hessian(fixed, moving, &new[i], &new_contacts[i], &body.origin).map(|h| (axes[i].dir, h)))
+                .map(|i| {
+                    gap_hessian(fixed, moving, &new[i], &new_contacts[i], &body.origin)
+                        .map(|h| (axes[i].dir, h))
+                })
                 .collect();
-            let restore_term = |i: usize, g: &nalgebra::Vector3<f64>| gaps[i].map(|(n, h)| -g.dot(&n) * h);
+            let restore_term =
+                |i: usize, g: &nalgebra::Vector3<f64>| gaps[i].map(|(n, h)| -g.dot(&n) * h);
             let twists = solve_twists::<5>(
                 &body,
                 old,
@@ -174,7 +210,10 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
                     match restore_contact(fixed, moving, &poses[i], c.fixed_uv, c.moving_uv) {
                         Ok(r) => {
                             poses[i] = r.pose;
-                            contacts[i] = ContactParams { fixed_uv: r.fixed_uv, moving_uv: r.moving_uv };
+                            contacts[i] = ContactParams {
+                                fixed_uv: r.fixed_uv,
+                                moving_uv: r.moving_uv,
+                            };
                         }
                         Err(e) => return Err((i, e)),
                     }
@@ -189,17 +228,18 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
                     return None;
                 }
                 match trial(scale, &mut new, &mut new_contacts) {
-                Ok(()) => Some(refined_energy(&body, old, &new, opts.closed)),
-                Err(e) => {
-                    lost = Some(e);
-                    None
-                }
+                    Ok(()) => Some(refined_energy(&body, old, &new, opts.closed)),
+                    Err(e) => {
+                        lost = Some(e);
+                        None
+                    }
                 }
             });
             j2 += 1;
             match accepted {
                 Some(scale) => {
-                    trial(scale, &mut new, &mut new_contacts).expect("the accepted step was taken before");
+                    trial(scale, &mut new, &mut new_contacts)
+                        .expect("the accepted step was taken before");
                     if body.squared_moves(&base, &new) < opts.tolerance {
                         converged2 = true;
                         break;
@@ -214,7 +254,9 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
                     }
                     match lost {
                         // Every trial lost contact somewhere: say where, keep the poses in contact.
-                        Some((i, e)) => failures.push(format!("subdivision step {step}, inserted pose {i}: contact not restored: {e}")),
+                        Some((i, e)) => failures.push(format!(
+                            "subdivision step {step}, inserted pose {i}: contact not restored: {e}"
+                        )),
                         // No shorter step lowers F_2: a minimum to working precision.
                         None => converged2 = true,
                     }
@@ -224,7 +266,10 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
         }
     }
     Ok(GlideStep {
-        motion: Gliding { poses: interleave(&motion.poses, &new), contacts: interleave(&motion.contacts, &new_contacts) },
+        motion: Gliding {
+            poses: interleave(&motion.poses, &new),
+            contacts: interleave(&motion.contacts, &new_contacts),
+        },
         iterations: [j1, j2],
         converged: converged1 && converged2 && failures.is_empty() && !cut,
         failures,
@@ -234,21 +279,40 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
 }
 
 /// Largest contact gap and normal angle over a motion.
-pub fn contact_quality<F: Surface + ?Sized, M: Surface + ?Sized>(fixed: &F, moving: &M, m: &Gliding) -> (f64, f64) {
-    m.poses.iter().zip(&m.contacts).fold((0.0, 0.0), |(g, a), (p, c)| {
-        let (gap, angle) = contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv);
-        (f64::max(g, gap), f64::max(a, angle))
-    })
+pub fn contact_quality<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    m: &Gliding,
+) -> (f64, f64) {
+    m.poses
+        .iter()
+        .zip(&m.contacts)
+        .fold((0.0, 0.0), |(g, a), (p, c)| {
+            let (gap, angle) = contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv);
+            (f64::max(g, gap), f64::max(a, angle))
+        })
 }
 
 /// The key poses of a scene.
 pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError> {
-    let mut m = Gliding { poses: Vec::new(), contacts: Vec::new() };
+    let mut m = Gliding {
+        poses: Vec::new(),
+        contacts: Vec::new(),
+    };
     for (i, c) in scene.contacts.iter().enumerate() {
-        let pose = contact_pose(&scene.fixed.surface, moving, c.fixed_uv, c.moving_uv, c.angle)
-            .map_err(|e| crate::InputError::new(format!("contacts[{i}]"), e.to_string()))?;
+        let pose = contact_pose(
+            &scene.fixed.surface,
+            moving,
+            c.fixed_uv,
+            c.moving_uv,
+            c.angle,
+        )
+        .map_err(|e| crate::InputError::new(format!("contacts[{i}]"), e.to_string()))?;
         m.poses.push(pose);
-        m.contacts.push(ContactParams { fixed_uv: c.fixed_uv, moving_uv: c.moving_uv });
+        m.contacts.push(ContactParams {
+            fixed_uv: c.fixed_uv,
+            moving_uv: c.moving_uv,
+        });
     }
     Ok(m)
 }
@@ -264,7 +328,11 @@ pub fn glide_features(scene: &Scene, moving: &Preset) -> FeatureSet {
 /// Mode `glide`.
 pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
     let fixed = &scene.fixed.surface;
-    let moving = &scene.moving.as_ref().expect("validated glide scenes have a moving surface").surface;
+    let moving = &scene
+        .moving
+        .as_ref()
+        .expect("validated glide scenes have a moving surface")
+        .surface;
     let features = glide_features(scene, moving);
     let closed = scene.closed;
     let level = |m: Gliding, iterations: Vec<usize>, converged: bool| Level {
@@ -277,7 +345,10 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     };
     let mut current = key_motion(scene, moving)?;
     let mut levels = vec![level(current.clone(), Vec::new(), true)];
-    let mut stats = Stats { converged: true, ..Stats::default() };
+    let mut stats = Stats {
+        converged: true,
+        ..Stats::default()
+    };
     for step in 1..=scene.steps {
         if budget.exceeded() {
             stats.budget_exceeded = true;
@@ -290,19 +361,50 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
             tolerance: scene.tolerance,
             constrained: step >= scene.options.constrained_from_step,
         };
-        let mut out = subdivide_glide_within(fixed, moving, &current, &features, &opts, step, Some(budget))?;
-        if opts.constrained && !out.converged && !out.budget_exceeded && step < PAPER_CONSTRAINED_FROM_STEP {
+        let mut out = subdivide_glide_within(
+            fixed,
+            moving,
+            &current,
+            &features,
+            &opts,
+            step,
+            Some(budget),
+        )?;
+        if opts.constrained
+            && !out.converged
+            && !out.budget_exceeded
+            && step < PAPER_CONSTRAINED_FROM_STEP
+        {
             // Before the paper's schedule would constrain, fall back to its rotation phase alone.
-            let why = out.failures.first().cloned().unwrap_or_else(|| "it did not converge".into());
-            let rotation_only = GlideOptions { constrained: false, ..opts };
-            out = subdivide_glide_within(fixed, moving, &current, &features, &rotation_only, step, Some(budget))?;
+            let why = out
+                .failures
+                .first()
+                .cloned()
+                .unwrap_or_else(|| "it did not converge".into());
+            let rotation_only = GlideOptions {
+                constrained: false,
+                ..opts
+            };
+            out = subdivide_glide_within(
+                fixed,
+                moving,
+                &current,
+                &features,
+                &rotation_only,
+                step,
+                Some(budget),
+            )?;
             stats.notes.push(format!("subdivision step {step}: constrained optimisation dropped ({why}); rotation phase only"));
         }
         stats.notes.extend(out.notes);
         if out.budget_exceeded {
             stats.converged = false;
             stats.budget_exceeded = true;
-            stats.notes.push(budget.note_during(step, scene.steps, out.iterations[0] + out.iterations[1]));
+            stats.notes.push(budget.note_during(
+                step,
+                scene.steps,
+                out.iterations[0] + out.iterations[1],
+            ));
         } else if !out.converged {
             stats.converged = false;
             if out.failures.is_empty() {
@@ -314,7 +416,10 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         }
         stats.notes.extend(out.failures);
         current = out.motion;
-        levels.push(level(current.clone(), out.iterations.to_vec(), out.converged));
+        levels.push(Level {
+            time_ms: budget.elapsed_ms(),
+            ..level(current.clone(), out.iterations.to_vec(), out.converged)
+        });
         if out.budget_exceeded {
             break;
         }
@@ -324,5 +429,10 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     stats.max_normal_angle = Some(angle);
     stats.notes.extend(gouging_notes(fixed, moving, &current));
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
-    Ok(SolveResult { mode: scene.mode, closed, levels, stats })
+    Ok(SolveResult {
+        mode: scene.mode,
+        closed,
+        levels,
+        stats,
+    })
 }

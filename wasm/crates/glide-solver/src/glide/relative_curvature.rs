@@ -11,10 +11,20 @@ use nalgebra::{Matrix2, Matrix3x2, SMatrix, Vector3};
 
 /// Second fundamental form at a jet with respect to the unit normal `n`, in the orthonormal
 /// tangent frame `f` (columns `t1, t2`); `rot` maps the jet's derivatives to world space.
-fn second_form(jet: &Jet, rot: &nalgebra::UnitQuaternion<f64>, n: &Vector3<f64>, f: &Matrix3x2<f64>) -> Option<Matrix2<f64>> {
+fn second_form(
+    jet: &Jet,
+    rot: &nalgebra::UnitQuaternion<f64>,
+    n: &Vector3<f64>,
+    f: &Matrix3x2<f64>,
+) -> Option<Matrix2<f64>> {
     let t = Matrix3x2::from_columns(&[rot * jet.su, rot * jet.sv]);
     let p = (t.transpose() * t).try_inverse()? * t.transpose() * f;
-    let ii = Matrix2::new(n.dot(&(rot * jet.suu)), n.dot(&(rot * jet.suv)), n.dot(&(rot * jet.suv)), n.dot(&(rot * jet.svv)));
+    let ii = Matrix2::new(
+        n.dot(&(rot * jet.suu)),
+        n.dot(&(rot * jet.suv)),
+        n.dot(&(rot * jet.suv)),
+        n.dot(&(rot * jet.svv)),
+    );
     Some(p.transpose() * ii * p)
 }
 
@@ -43,11 +53,22 @@ pub fn gap_hessian<F: Surface + ?Sized, M: Surface + ?Sized>(
     for (row, t) in [frame.e1, frame.e2].iter().enumerate() {
         z.fixed_view_mut::<1, 3>(row, 0).copy_from(&t.transpose());
         // v_p = cbar + c x p, so v_p . t = cbar . t + c . (p x t)
-        z.fixed_view_mut::<1, 3>(row + 2, 0).copy_from(&p.cross(t).transpose());
-        z.fixed_view_mut::<1, 3>(row + 2, 3).copy_from(&t.transpose());
+        z.fixed_view_mut::<1, 3>(row + 2, 0)
+            .copy_from(&p.cross(t).transpose());
+        z.fixed_view_mut::<1, 3>(row + 2, 3)
+            .copy_from(&t.transpose());
     }
     // gap = -1/2 b^T M^-1 b + 1/2 v^T C v - 1/2 (w1 v2 - w2 v1), with b = C v - (-w2, w1).
-    let k = SMatrix::<f64, 2, 4>::new(0.0, 1.0, c[(0, 0)], c[(0, 1)], -1.0, 0.0, c[(1, 0)], c[(1, 1)]);
+    let k = SMatrix::<f64, 2, 4>::new(
+        0.0,
+        1.0,
+        c[(0, 0)],
+        c[(0, 1)],
+        -1.0,
+        0.0,
+        c[(1, 0)],
+        c[(1, 1)],
+    );
     let mut hq = -(k.transpose() * m_inv * k);
     let mut vv = hq.fixed_view_mut::<2, 2>(2, 2);
     vv += c;
@@ -68,15 +89,27 @@ mod tests {
 
     /// The predicted gap after a small constrained twist matches the translation that
     /// restoring contact actually needs, to third order.
-    fn check<F: Surface, M: Surface>(fixed: &F, moving: &M, a: Vector2<f64>, b: Vector2<f64>, angle: f64) {
+    fn check<F: Surface, M: Surface>(
+        fixed: &F,
+        moving: &M,
+        a: Vector2<f64>,
+        b: Vector2<f64>,
+        angle: f64,
+    ) {
         let pose = contact_pose(fixed, moving, a, b, angle).unwrap();
-        let c = ContactParams { fixed_uv: a, moving_uv: b };
+        let c = ContactParams {
+            fixed_uv: a,
+            moving_uv: b,
+        };
         let origin = Vector3::new(0.3, -0.2, 0.1);
         let h = gap_hessian(fixed, moving, &pose, &c, &origin).unwrap();
         let pj = fixed.jet(a);
         let n = pj.normal().unwrap();
         let basis = gliding_basis(&Line::through(&(pj.p - origin), &n));
-        for dir in [Vector5::new(1.0, 0.3, -0.5, 0.2, 0.7), Vector5::new(-0.2, 1.0, 0.4, -0.8, 0.1)] {
+        for dir in [
+            Vector5::new(1.0, 0.3, -0.5, 0.2, 0.7),
+            Vector5::new(-0.2, 1.0, 0.4, -0.8, 0.1),
+        ] {
             let x: Vector6<f64> = basis * dir.normalize();
             let mut errs = Vec::new();
             for s in [2e-3, 1e-3] {
@@ -84,7 +117,10 @@ mod tests {
                 // exp(t): the helical displacement with rotation |c| (not arctan |c|).
                 let w = t.fixed_rows::<3>(0).norm();
                 let k = if w > 0.0 { w / w.atan() } else { 1.0 };
-                let tw = Twist { c: t.fixed_rows::<3>(0) * k, cbar: t.fixed_rows::<3>(3) * k };
+                let tw = Twist {
+                    c: t.fixed_rows::<3>(0) * k,
+                    cbar: t.fixed_rows::<3>(3) * k,
+                };
                 let shift = nalgebra::Translation3::from(origin);
                 let moved = shift * helical_displacement(&tw) * shift.inverse() * pose;
                 let r = restore_contact(fixed, moving, &moved, a, b).unwrap();
@@ -100,8 +136,20 @@ mod tests {
     #[test]
     fn predicts_the_gap_after_a_constrained_twist() {
         let cutter = Torus::preset_cutter();
-        check(&Wave::default(), &cutter, Vector2::new(0.4, -1.1), Vector2::new(1.0, -1.0), 0.3);
-        check(&Ellipsoid::default(), &cutter, Vector2::new(1.0, 0.5), Vector2::new(2.0, -0.8), 1.2);
+        check(
+            &Wave::default(),
+            &cutter,
+            Vector2::new(0.4, -1.1),
+            Vector2::new(1.0, -1.0),
+            0.3,
+        );
+        check(
+            &Ellipsoid::default(),
+            &cutter,
+            Vector2::new(1.0, 0.5),
+            Vector2::new(2.0, -0.8),
+            1.2,
+        );
     }
 
     /// The cutter's flat bottom circle against the concave inner equator of a torus: the
@@ -110,13 +158,22 @@ mod tests {
     fn gouging_contact_is_detected() {
         let torus = Torus::preset_torus();
         let cutter = Torus::preset_cutter();
-        let (a, b) = (Vector2::new(0.0, std::f64::consts::PI), Vector2::new(0.0, -std::f64::consts::FRAC_PI_2));
-        let c = ContactParams { fixed_uv: a, moving_uv: b };
+        let (a, b) = (
+            Vector2::new(0.0, std::f64::consts::PI),
+            Vector2::new(0.0, -std::f64::consts::FRAC_PI_2),
+        );
+        let c = ContactParams {
+            fixed_uv: a,
+            moving_uv: b,
+        };
         let along = contact_pose(&torus, &cutter, a, b, 0.0).unwrap();
         assert!(gap_hessian(&torus, &cutter, &along, &c, &Vector3::zeros()).is_none());
         // The same cutter on the outer equator, convex there: isolated.
         let a = Vector2::new(0.0, 0.0);
-        let c = ContactParams { fixed_uv: a, moving_uv: b };
+        let c = ContactParams {
+            fixed_uv: a,
+            moving_uv: b,
+        };
         let outer = contact_pose(&torus, &cutter, a, b, 0.0).unwrap();
         assert!(gap_hessian(&torus, &cutter, &outer, &c, &Vector3::zeros()).is_some());
     }

@@ -48,9 +48,15 @@ mod tests {
 
     #[test]
     fn small_twists_match_their_velocity_field() {
-        let tw = Twist { c: Vector3::new(0.3, -0.2, 0.5), cbar: Vector3::new(1.0, 0.4, -0.7) };
+        let tw = Twist {
+            c: Vector3::new(0.3, -0.2, 0.5),
+            cbar: Vector3::new(1.0, 0.4, -0.7),
+        };
         for s in [1e-3, 1e-4] {
-            let small = Twist { c: tw.c * s, cbar: tw.cbar * s };
+            let small = Twist {
+                c: tw.c * s,
+                cbar: tw.cbar * s,
+            };
             let m = helical_displacement(&small);
             let x = Vector3::new(0.7, -1.2, 2.0);
             let moved = (m * Point3::from(x)).coords;
@@ -63,7 +69,10 @@ mod tests {
     fn pure_rotation_keeps_its_axis_fixed() {
         let p = Vector3::new(1.0, 2.0, 0.0);
         let n = Vector3::z();
-        let tw = Twist { c: 0.4 * n, cbar: 0.4 * p.cross(&n) };
+        let tw = Twist {
+            c: 0.4 * n,
+            cbar: 0.4 * p.cross(&n),
+        };
         let m = helical_displacement(&tw);
         let on_axis = Point3::from(p + 3.0 * n);
         assert!((m * on_axis - on_axis).norm() < 1e-14);
@@ -73,7 +82,10 @@ mod tests {
     /// The axis-point form, exact for moderate twists, agrees with the stable form.
     #[test]
     fn agrees_with_the_axis_point_form() {
-        let tw = Twist { c: Vector3::new(0.3, -0.2, 0.5), cbar: Vector3::new(1.0, 0.4, -0.7) };
+        let tw = Twist {
+            c: Vector3::new(0.3, -0.2, 0.5),
+            cbar: Vector3::new(1.0, 0.4, -0.7),
+        };
         let w = tw.c.norm();
         let axis = tw.c / w;
         let pitch = tw.c.dot(&tw.cbar) / (w * w);
@@ -107,7 +119,10 @@ mod tests {
     #[test]
     fn matches_the_screw_flow_down_to_tiny_rotations() {
         for scale in [1.0, 1e-4, 1e-9, 1e-13] {
-            let tw = Twist { c: Vector3::new(0.1, -0.2, 0.05) * scale, cbar: Vector3::new(0.3, 0.1, -0.2) };
+            let tw = Twist {
+                c: Vector3::new(0.1, -0.2, 0.05) * scale,
+                cbar: Vector3::new(0.3, 0.1, -0.2),
+            };
             let x = Vector3::new(5.0, -3.0, 1.0);
             let moved = (helical_displacement(&tw) * Point3::from(x)).coords;
             assert!((moved - flow(&tw, x)).norm() < 1e-13, "scale {scale}");
@@ -116,7 +131,10 @@ mod tests {
 
     #[test]
     fn pure_translation() {
-        let tw = Twist { c: Vector3::zeros(), cbar: Vector3::new(1.0, 2.0, 3.0) };
+        let tw = Twist {
+            c: Vector3::zeros(),
+            cbar: Vector3::new(1.0, 2.0, 3.0),
+        };
         let m = helical_displacement(&tw);
         assert!((m * Point3::origin()).coords == tw.cbar);
     }

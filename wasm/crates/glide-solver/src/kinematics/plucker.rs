@@ -15,7 +15,10 @@ pub struct Line {
 impl Line {
     /// The line through `point` with unit direction `dir`.
     pub fn through(point: &Vector3<f64>, dir: &Vector3<f64>) -> Line {
-        Line { dir: *dir, moment: point.cross(dir) }
+        Line {
+            dir: *dir,
+            moment: point.cross(dir),
+        }
     }
 
     /// The point of the line closest to the origin, `l × lbar`.

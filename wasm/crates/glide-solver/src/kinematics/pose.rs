@@ -28,7 +28,12 @@ mod tests {
         let from = Matrix3::identity();
         let r = Rotation3::from_euler_angles(0.3, -0.4, 1.1);
         let to = *r.matrix();
-        let p = pose_from_frames(&from, &Vector3::new(1.0, 2.0, 3.0), &to, &Vector3::new(-1.0, 0.0, 0.5));
+        let p = pose_from_frames(
+            &from,
+            &Vector3::new(1.0, 2.0, 3.0),
+            &to,
+            &Vector3::new(-1.0, 0.0, 0.5),
+        );
         assert!((p.rotation.to_rotation_matrix().matrix() - to).norm() < 1e-12);
         let image = p * nalgebra::Point3::new(1.0, 2.0, 3.0);
         assert!((image.coords - Vector3::new(-1.0, 0.0, 0.5)).norm() < 1e-12);

@@ -45,7 +45,11 @@ impl<const D: usize> BlockTridiagonal<D> {
     /// damping): steps along directions the objective does not see (e.g. spinning a surface of
     /// revolution about its axis) stay zero instead of being set by rounding noise.
     pub fn damp(&mut self, eps: f64) {
-        let scale = self.diag.iter().flat_map(|b| (0..D).map(move |i| b[(i, i)].abs())).fold(0.0, f64::max);
+        let scale = self
+            .diag
+            .iter()
+            .flat_map(|b| (0..D).map(move |i| b[(i, i)].abs()))
+            .fold(0.0, f64::max);
         let mu = eps * scale;
         for b in &mut self.diag {
             for i in 0..D {
@@ -79,8 +83,12 @@ impl<const D: usize> BlockTridiagonal<D> {
         let mut sub: Vec<SMatrix<f64, D, D>> = Vec::with_capacity(n.saturating_sub(1));
         let mut last: Vec<SMatrix<f64, D, D>> = Vec::new();
         // X L^{-T} for lower-triangular L.
-        let right_solve = |l: &SMatrix<f64, D, D>, x: &SMatrix<f64, D, D>| -> Result<SMatrix<f64, D, D>, NotPositiveDefinite> {
-            l.solve_lower_triangular(&x.transpose()).map(|y| y.transpose()).ok_or(NotPositiveDefinite)
+        let right_solve = |l: &SMatrix<f64, D, D>,
+                           x: &SMatrix<f64, D, D>|
+         -> Result<SMatrix<f64, D, D>, NotPositiveDefinite> {
+            l.solve_lower_triangular(&x.transpose())
+                .map(|y| y.transpose())
+                .ok_or(NotPositiveDefinite)
         };
         let mut last_sq = SMatrix::<f64, D, D>::zeros();
         for i in 0..n {
@@ -100,7 +108,11 @@ impl<const D: usize> BlockTridiagonal<D> {
                 }
                 sub.push(right_solve(&l, &h)?);
                 if cyclic && i + 2 < n {
-                    let mut h = if i == 0 { self.upper[n - 1] } else { SMatrix::zeros() };
+                    let mut h = if i == 0 {
+                        self.upper[n - 1]
+                    } else {
+                        SMatrix::zeros()
+                    };
                     if i >= 1 {
                         h -= last[i - 1] * sub[i - 1].transpose();
                     }
@@ -123,7 +135,11 @@ impl<const D: usize> BlockTridiagonal<D> {
                     b -= lj * y[j];
                 }
             }
-            y.push(diag[i].solve_lower_triangular(&b).ok_or(NotPositiveDefinite)?);
+            y.push(
+                diag[i]
+                    .solve_lower_triangular(&b)
+                    .ok_or(NotPositiveDefinite)?,
+            );
         }
         // Backward: L^T x = y.
         let mut x = vec![SVector::<f64, D>::zeros(); n];
@@ -135,7 +151,10 @@ impl<const D: usize> BlockTridiagonal<D> {
             if cyclic && i + 2 < n {
                 b -= last[i].transpose() * x[n - 1];
             }
-            x[i] = diag[i].transpose().solve_upper_triangular(&b).ok_or(NotPositiveDefinite)?;
+            x[i] = diag[i]
+                .transpose()
+                .solve_upper_triangular(&b)
+                .ok_or(NotPositiveDefinite)?;
         }
         if x.iter().any(|v| v.iter().any(|c| !c.is_finite())) {
             return Err(NotPositiveDefinite);
@@ -177,7 +196,15 @@ mod tests {
 
     #[test]
     fn matches_a_dense_solve_open_and_cyclic() {
-        for (n, cyclic) in [(1, false), (2, false), (3, false), (7, false), (3, true), (4, true), (9, true)] {
+        for (n, cyclic) in [
+            (1, false),
+            (2, false),
+            (3, false),
+            (7, false),
+            (3, true),
+            (4, true),
+            (9, true),
+        ] {
             let s = spd_system(n, cyclic);
             let x = s.solve().unwrap();
             let h = dense(&s);

@@ -17,7 +17,10 @@ const COLLINEAR: f64 = 1e-10;
 impl FeatureSet {
     /// Unit masses at `points`.
     pub fn uniform(points: &[Point3<f64>]) -> Self {
-        FeatureSet { points: points.to_vec(), weights: vec![1.0; points.len()] }
+        FeatureSet {
+            points: points.to_vec(),
+            weights: vec![1.0; points.len()],
+        }
     }
 
     pub fn len(&self) -> usize {
@@ -33,7 +36,12 @@ impl FeatureSet {
     }
 
     pub fn barycentre(&self) -> Point3<f64> {
-        let s: Vector3<f64> = self.points.iter().zip(&self.weights).map(|(p, w)| p.coords * *w).sum();
+        let s: Vector3<f64> = self
+            .points
+            .iter()
+            .zip(&self.weights)
+            .map(|(p, w)| p.coords * *w)
+            .sum();
         Point3::from(s / self.mass())
     }
 
@@ -55,7 +63,11 @@ impl FeatureSet {
         if self.points.len() < 3 {
             return false;
         }
-        let mut ev: Vec<f64> = SymmetricEigen::new(self.central_moment()).eigenvalues.iter().copied().collect();
+        let mut ev: Vec<f64> = SymmetricEigen::new(self.central_moment())
+            .eigenvalues
+            .iter()
+            .copied()
+            .collect();
         ev.sort_by(|a, b| b.total_cmp(a));
         ev[0] > 0.0 && ev[1] > COLLINEAR * ev[0]
     }
@@ -73,7 +85,10 @@ impl FeatureSet {
             points.push(s + a * e);
             points.push(s - a * e);
         }
-        FeatureSet { points, weights: vec![m / 6.0; 6] }
+        FeatureSet {
+            points,
+            weights: vec![m / 6.0; 6],
+        }
     }
 }
 
@@ -102,7 +117,9 @@ mod tests {
 
     #[test]
     fn collinear_points_do_not_determine_a_rotation() {
-        let line: Vec<_> = (0..5).map(|i| Point3::new(i as f64, 2.0 * i as f64, 0.0)).collect();
+        let line: Vec<_> = (0..5)
+            .map(|i| Point3::new(i as f64, 2.0 * i as f64, 0.0))
+            .collect();
         assert!(!FeatureSet::uniform(&line).determines_rotation());
         assert!(cloud().determines_rotation());
     }

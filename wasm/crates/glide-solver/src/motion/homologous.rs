@@ -19,7 +19,8 @@ impl<'a> Homologous<'a> {
     /// Centres the working frame at the mean position of the body's barycentre over `poses`.
     pub fn centred(features: &'a FeatureSet, poses: &[Pose]) -> Self {
         let s = features.barycentre();
-        let origin = poses.iter().map(|p| (p * s).coords).sum::<Vector3<f64>>() / poses.len().max(1) as f64;
+        let origin =
+            poses.iter().map(|p| (p * s).coords).sum::<Vector3<f64>>() / poses.len().max(1) as f64;
         Homologous { features, origin }
     }
 
@@ -31,7 +32,12 @@ impl<'a> Homologous<'a> {
     pub fn points(&self, poses: &[Pose]) -> Vec<Vector3<f64>> {
         let mut out = Vec::with_capacity(poses.len() * self.k());
         for p in poses {
-            out.extend(self.features.points.iter().map(|x| (p * x).coords - self.origin));
+            out.extend(
+                self.features
+                    .points
+                    .iter()
+                    .map(|x| (p * x).coords - self.origin),
+            );
         }
         out
     }

@@ -19,17 +19,32 @@ pub fn half_rotation(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> UnitQu
 
 /// One variational subdivision step (second differences) of a polygon in space: the inserted
 /// points, `n - 1` open or `n` closed.
-pub fn subdivide_points(points: &[Vector3<f64>], closed: bool) -> Result<Vec<Vector3<f64>>, NotPositiveDefinite> {
+pub fn subdivide_points(
+    points: &[Vector3<f64>],
+    closed: bool,
+) -> Result<Vec<Vector3<f64>>, NotPositiveDefinite> {
     let n = points.len();
     let m = if closed { n } else { n - 1 };
-    let mid: Vec<_> = (0..m).map(|i| (points[i] + points[(i + 1) % n]) / 2.0).collect();
-    let seq = Sequences { k: 1, weights: &[1.0], old: points, new: &mid, closed };
+    let mid: Vec<_> = (0..m)
+        .map(|i| (points[i] + points[(i + 1) % n]) / 2.0)
+        .collect();
+    let seq = Sequences {
+        k: 1,
+        weights: &[1.0],
+        old: points,
+        new: &mid,
+        closed,
+    };
     let d = seq.minimise::<3>(|_, _| Matrix3::identity())?;
     Ok(mid.iter().zip(&d).map(|(q, d)| q + d).collect())
 }
 
 /// Initial inserted poses between neighbours of `poses` (eq. 13).
-pub fn insert_poses(poses: &[Pose], features: &FeatureSet, closed: bool) -> Result<Vec<Pose>, NotPositiveDefinite> {
+pub fn insert_poses(
+    poses: &[Pose],
+    features: &FeatureSet,
+    closed: bool,
+) -> Result<Vec<Pose>, NotPositiveDefinite> {
     let s = features.barycentre();
     let centres: Vec<_> = poses.iter().map(|p| (p * s).coords).collect();
     let inserted = subdivide_points(&centres, closed)?;
@@ -61,7 +76,11 @@ mod tests {
 
     #[test]
     fn inserted_barycentre_is_the_subdivided_one() {
-        let f = FeatureSet::uniform(&[Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 2.0, 0.0), Point3::new(0.0, 0.0, 3.0)]);
+        let f = FeatureSet::uniform(&[
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(0.0, 2.0, 0.0),
+            Point3::new(0.0, 0.0, 3.0),
+        ]);
         let poses: Vec<Pose> = (0..4)
             .map(|i| {
                 let t = i as f64;

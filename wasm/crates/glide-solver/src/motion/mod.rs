@@ -10,7 +10,10 @@ mod optimization;
 pub use features::FeatureSet;
 pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses, subdivide_points};
-pub use optimization::{apply_twists, backtrack, optimisation_step, refined_energy, solve_twists, ExtraCurvature, Step, TwistVector};
+pub use optimization::{
+    apply_twists, backtrack, optimisation_step, refined_energy, solve_twists, ExtraCurvature, Step,
+    TwistVector,
+};
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
@@ -60,7 +63,15 @@ pub fn subdivide_motion(
     tolerance: f64,
     step: usize,
 ) -> Result<MotionStep, NumericError> {
-    subdivide_motion_within(poses, features, closed, max_iterations, tolerance, step, None)
+    subdivide_motion_within(
+        poses,
+        features,
+        closed,
+        max_iterations,
+        tolerance,
+        step,
+        None,
+    )
 }
 
 /// [`subdivide_motion`], whose optimisation also stops (not converged, with the poses so far)
@@ -74,19 +85,29 @@ pub fn subdivide_motion_within(
     step: usize,
     budget: Option<&Budget>,
 ) -> Result<MotionStep, NumericError> {
-    let singular = |what: &str| NumericError::NotPositiveDefinite { step, what: what.to_string() };
-    let mut new = insert_poses(poses, features, closed).map_err(|_| singular("barycentre subdivision"))?;
+    let singular = |what: &str| NumericError::NotPositiveDefinite {
+        step,
+        what: what.to_string(),
+    };
+    let mut new =
+        insert_poses(poses, features, closed).map_err(|_| singular("barycentre subdivision"))?;
     let body = Homologous::centred(features, poses);
     let mut iterations = 0;
     let mut converged = false;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
         let before = new.clone();
-        optimisation_step::<6>(&body, poses, &mut new, closed, Step::Newton, |_| SMatrix::<f64, 6, 6>::identity())
-            .map_err(|_| singular("velocity fields of the inserted poses"))?;
+        optimisation_step::<6>(&body, poses, &mut new, closed, Step::Newton, |_| {
+            SMatrix::<f64, 6, 6>::identity()
+        })
+        .map_err(|_| singular("velocity fields of the inserted poses"))?;
         iterations += 1;
         let val = body.squared_moves(&before, &new);
         if !val.is_finite() {
-            return Err(NumericError::Pose { step, index: 0, reason: "the optimisation produced non-finite poses".into() });
+            return Err(NumericError::Pose {
+                step,
+                index: 0,
+                reason: "the optimisation produced non-finite poses".into(),
+            });
         }
         if val < tolerance {
             converged = true;
@@ -96,7 +117,11 @@ pub fn subdivide_motion_within(
     if max_iterations == 0 {
         converged = true;
     }
-    Ok(MotionStep { poses: interleave(poses, &new), iterations, converged })
+    Ok(MotionStep {
+        poses: interleave(poses, &new),
+        iterations,
+        converged,
+    })
 }
 
 /// Mode `motion`.
@@ -112,7 +137,10 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         ..Level::default()
     };
     let mut levels = vec![level(scene.poses.clone(), Vec::new(), true)];
-    let mut stats = Stats { converged: true, ..Stats::default() };
+    let mut stats = Stats {
+        converged: true,
+        ..Stats::default()
+    };
     for step in 1..=scene.steps {
         if budget.exceeded() {
             stats.budget_exceeded = true;
@@ -120,14 +148,23 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
             break;
         }
         let prev = &levels.last().expect("level 0 exists").poses;
-        let out =
-            subdivide_motion_within(prev, &features, closed, scene.max_iterations, scene.tolerance, step, Some(budget))?;
+        let out = subdivide_motion_within(
+            prev,
+            &features,
+            closed,
+            scene.max_iterations,
+            scene.tolerance,
+            step,
+            Some(budget),
+        )?;
         // The optimisation stops short of M unconverged only when the budget ran out.
         let cut = !out.converged && out.iterations < scene.max_iterations;
         if cut {
             stats.converged = false;
             stats.budget_exceeded = true;
-            stats.notes.push(budget.note_during(step, scene.steps, out.iterations));
+            stats
+                .notes
+                .push(budget.note_during(step, scene.steps, out.iterations));
         } else if !out.converged {
             stats.converged = false;
             stats.notes.push(format!(
@@ -135,11 +172,19 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
                 scene.max_iterations
             ));
         }
-        levels.push(level(out.poses, vec![out.iterations], out.converged));
+        levels.push(Level {
+            time_ms: budget.elapsed_ms(),
+            ..level(out.poses, vec![out.iterations], out.converged)
+        });
         if cut {
             break;
         }
     }
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
-    Ok(SolveResult { mode: scene.mode, closed, levels, stats })
+    Ok(SolveResult {
+        mode: scene.mode,
+        closed,
+        levels,
+        stats,
+    })
 }

@@ -21,8 +21,10 @@ pub type TwistVector = Vector6<f64>;
 /// The 3 x 6 Jacobian of `v(q) = cbar + c x q` with respect to `(c, cbar)`.
 fn velocity_jacobian(q: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
     let mut j = SMatrix::<f64, 3, 6>::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-q.cross_matrix()));
-    j.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(-q.cross_matrix()));
+    j.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&Matrix3::identity());
     j
 }
 
@@ -74,7 +76,13 @@ pub fn solve_twists<const D: usize>(
     let old_pts = body.points(old);
     let new_pts = body.points(new);
     let bases: Vec<_> = (0..new.len()).map(basis).collect();
-    let seq = Sequences { k, weights: &body.features.weights, old: &old_pts, new: &new_pts, closed };
+    let seq = Sequences {
+        k,
+        weights: &body.features.weights,
+        old: &old_pts,
+        new: &new_pts,
+        closed,
+    };
     let jac = |i: usize, j: usize| velocity_jacobian(&new_pts[i * k + j]) * bases[i];
     let newton = match step {
         Step::Newton => {
@@ -107,7 +115,10 @@ pub fn apply_twists(body: &Homologous, poses: &mut [Pose], twists: &[TwistVector
     let to_world = Translation3::from(body.origin);
     for (pose, t) in poses.iter_mut().zip(twists) {
         let t = t * scale;
-        let local = Twist { c: t.fixed_rows::<3>(0).into(), cbar: t.fixed_rows::<3>(3).into() };
+        let local = Twist {
+            c: t.fixed_rows::<3>(0).into(),
+            cbar: t.fixed_rows::<3>(3).into(),
+        };
         *pose = to_world * helical_displacement(&local) * to_world.inverse() * *pose;
     }
 }
@@ -115,7 +126,14 @@ pub fn apply_twists(body: &Homologous, poses: &mut [Pose], twists: &[TwistVector
 /// F_2 of the refined sequence (old poses and inserted ones) on the feature points.
 pub fn refined_energy(body: &Homologous, old: &[Pose], new: &[Pose], closed: bool) -> f64 {
     let (o, n) = (body.points(old), body.points(new));
-    Sequences { k: body.k(), weights: &body.features.weights, old: &o, new: &n, closed }.energy()
+    Sequences {
+        k: body.k(),
+        weights: &body.features.weights,
+        old: &o,
+        new: &n,
+        closed,
+    }
+    .energy()
 }
 
 /// Halvings of the step tried before giving up on decreasing F_2.
@@ -181,22 +199,33 @@ mod tests {
         let q = Vector3::new(0.4, -0.8, 1.3);
         let g = Vector3::new(0.7, 0.2, -0.5);
         let phi = |x: &TwistVector| {
-            let tw = Twist { c: x.fixed_rows::<3>(0).into(), cbar: x.fixed_rows::<3>(3).into() };
+            let tw = Twist {
+                c: x.fixed_rows::<3>(0).into(),
+                cbar: x.fixed_rows::<3>(3).into(),
+            };
             // exp(xi) q through the screw flow: alpha = |c| (not arctan), so scale the twist.
             let w = tw.c.norm();
             let s = if w > 0.0 { w / w.atan() } else { 1.0 };
-            let scaled = Twist { c: tw.c * s, cbar: tw.cbar * s };
+            let scaled = Twist {
+                c: tw.c * s,
+                cbar: tw.cbar * s,
+            };
             g.dot(&(helical_displacement(&scaled) * nalgebra::Point3::from(q)).coords)
         };
         let h = 1e-4;
         let hess = curvature(&q, &g);
         for a in 0..6 {
             for b in 0..6 {
-                let e = |i: usize, s: f64| TwistVector::from_fn(|r, _| if r == i { s } else { 0.0 });
+                let e =
+                    |i: usize, s: f64| TwistVector::from_fn(|r, _| if r == i { s } else { 0.0 });
                 let x = e(a, h) + e(b, h);
                 let y = e(a, h) - e(b, h);
                 let fd = (phi(&x) - phi(&y) - phi(&(-y)) + phi(&(-x))) / (4.0 * h * h);
-                assert!((fd - hess[(a, b)]).abs() < 1e-5, "({a}, {b}): {fd} vs {}", hess[(a, b)]);
+                assert!(
+                    (fd - hess[(a, b)]).abs() < 1e-5,
+                    "({a}, {b}): {fd} vs {}",
+                    hess[(a, b)]
+                );
             }
         }
     }
@@ -205,7 +234,10 @@ mod tests {
     fn jacobian_is_the_velocity_field() {
         let q = Vector3::new(0.3, -1.0, 2.0);
         let t = TwistVector::new(0.1, 0.2, -0.3, 1.0, 0.5, -0.2);
-        let tw = Twist { c: t.fixed_rows::<3>(0).into(), cbar: t.fixed_rows::<3>(3).into() };
+        let tw = Twist {
+            c: t.fixed_rows::<3>(0).into(),
+            cbar: t.fixed_rows::<3>(3).into(),
+        };
         assert!((velocity_jacobian(&q) * t - tw.velocity(&q)).norm() < 1e-15);
     }
 
@@ -219,17 +251,30 @@ mod tests {
             Point3::new(0.0, 0.0, 1.0),
             Point3::new(0.5, 0.5, 0.5),
         ]);
-        let at = |t: f64| Isometry3::from_parts(Translation3::new(t, t * t, (2.0 * t).sin()), UnitQuaternion::identity());
+        let at = |t: f64| {
+            Isometry3::from_parts(
+                Translation3::new(t, t * t, (2.0 * t).sin()),
+                UnitQuaternion::identity(),
+            )
+        };
         let old: Vec<_> = (0..5).map(|i| at(i as f64)).collect();
         let mut new: Vec<_> = (0..4).map(|i| at(i as f64 + 0.3)).collect();
         let body = Homologous::centred(&f, &old);
-        optimisation_step::<6>(&body, &old, &mut new, false, Step::GaussNewton, |_| SMatrix::<f64, 6, 6>::identity()).unwrap();
+        optimisation_step::<6>(&body, &old, &mut new, false, Step::GaussNewton, |_| {
+            SMatrix::<f64, 6, 6>::identity()
+        })
+        .unwrap();
         let s = f.barycentre();
         let centres: Vec<_> = old.iter().map(|p| (p * s).coords).collect();
         let expected = crate::motion::subdivide_points(&centres, false).unwrap();
         for (p, e) in new.iter().zip(&expected) {
             assert!(p.rotation.angle() < 1e-8, "angle {}", p.rotation.angle());
-            assert!(((p * s).coords - e).norm() < 1e-8, "{} vs {}", (p * s).coords, e);
+            assert!(
+                ((p * s).coords - e).norm() < 1e-8,
+                "{} vs {}",
+                (p * s).coords,
+                e
+            );
         }
     }
 }

@@ -9,9 +9,23 @@ use serde_json::{Map, Value};
 type R<T> = Result<T, InputError>;
 
 const TOP_FIELDS: [&str; 17] = [
-    "format", "mode", "closed", "steps", "max_iterations", "tolerance", "fixed", "moving",
-    "points", "poses", "features", "contacts", "method", "feature_points",
-    "constrained_from_step", "time_budget_ms", "name",
+    "format",
+    "mode",
+    "closed",
+    "steps",
+    "max_iterations",
+    "tolerance",
+    "fixed",
+    "moving",
+    "points",
+    "poses",
+    "features",
+    "contacts",
+    "method",
+    "feature_points",
+    "constrained_from_step",
+    "time_budget_ms",
+    "name",
 ];
 
 /// Tolerance on `|q| = 1` for input quaternions (they are normalised after the check).
@@ -28,8 +42,15 @@ pub fn parse_scene(text: &str) -> R<Scene> {
 fn json_error(text: &str, root: &str, e: serde_json::Error) -> InputError {
     if e.to_string().starts_with("number out of range") {
         if let Some((path, literal)) = out_of_range_number(text) {
-            let path = if path.is_empty() { root.to_string() } else { path };
-            return InputError::new(path, format!("must be a finite number, got {literal} (beyond the range of a double)"));
+            let path = if path.is_empty() {
+                root.to_string()
+            } else {
+                path
+            };
+            return InputError::new(
+                path,
+                format!("must be a finite number, got {literal} (beyond the range of a double)"),
+            );
         }
     }
     InputError::new(root, format!("malformed JSON: {e}"))
@@ -82,7 +103,9 @@ fn out_of_range_number(text: &str) -> Option<(String, String)> {
             }
             b'-' | b'0'..=b'9' => {
                 let start = i;
-                while i + 1 < b.len() && matches!(b[i + 1], b'0'..=b'9' | b'-' | b'+' | b'.' | b'e' | b'E') {
+                while i + 1 < b.len()
+                    && matches!(b[i + 1], b'0'..=b'9' | b'-' | b'+' | b'.' | b'e' | b'E')
+                {
                     i += 1;
                 }
                 let literal = text.get(start..i + 1)?;
@@ -112,7 +135,10 @@ fn number(v: &Value, path: &str) -> R<f64> {
     match v.as_f64() {
         Some(x) if x.is_finite() => Ok(x),
         Some(_) => Err(InputError::new(path, "must be a finite number")),
-        None => Err(InputError::new(path, format!("must be a number, got {}", describe(v)))),
+        None => Err(InputError::new(
+            path,
+            format!("must be a number, got {}", describe(v)),
+        )),
     }
 }
 
@@ -129,7 +155,13 @@ fn shown(x: f64) -> String {
 fn coordinate(v: &Value, path: &str) -> R<f64> {
     let x = number(v, path)?;
     if x.abs() > MAX_MAGNITUDE {
-        return Err(InputError::new(path, format!("must be at most {MAX_MAGNITUDE:e} in magnitude, got {}", shown(x))));
+        return Err(InputError::new(
+            path,
+            format!(
+                "must be at most {MAX_MAGNITUDE:e} in magnitude, got {}",
+                shown(x)
+            ),
+        ));
     }
     Ok(x)
 }
@@ -147,7 +179,10 @@ fn object<'a>(v: &'a Value, path: &str) -> R<&'a Map<String, Value>> {
 fn vector<const N: usize>(v: &Value, path: &str) -> R<[f64; N]> {
     let a = array(v, path)?;
     if a.len() != N {
-        return Err(InputError::new(path, format!("must have {N} numbers, got {}", a.len())));
+        return Err(InputError::new(
+            path,
+            format!("must have {N} numbers, got {}", a.len()),
+        ));
     }
     let mut out = [0.0; N];
     for (i, x) in a.iter().enumerate() {
@@ -159,16 +194,23 @@ fn vector<const N: usize>(v: &Value, path: &str) -> R<[f64; N]> {
 fn integer(v: &Value, path: &str, max: usize) -> R<usize> {
     let x = number(v, path)?;
     if x < 0.0 || x.fract() != 0.0 {
-        return Err(InputError::new(path, format!("must be a non-negative integer, got {}", shown(x))));
+        return Err(InputError::new(
+            path,
+            format!("must be a non-negative integer, got {}", shown(x)),
+        ));
     }
     if x > max as f64 {
-        return Err(InputError::new(path, format!("must be at most {max}, got {}", shown(x))));
+        return Err(InputError::new(
+            path,
+            format!("must be at most {max}, got {}", shown(x)),
+        ));
     }
     Ok(x as usize)
 }
 
 fn required<'a>(m: &'a Map<String, Value>, key: &str, why: &str) -> R<&'a Value> {
-    m.get(key).ok_or_else(|| InputError::new(key, format!("missing field ({why})")))
+    m.get(key)
+        .ok_or_else(|| InputError::new(key, format!("missing field ({why})")))
 }
 
 /// Parses and validates one surface (`{"preset": ..., "params": {...}}`) given alone; errors
@@ -182,14 +224,20 @@ fn surface(v: &Value, path: &str) -> R<SurfaceSpec> {
     let m = object(v, path)?;
     for k in m.keys() {
         if k != "preset" && k != "params" {
-            return Err(InputError::new(format!("{path}.{k}"), "unknown field (expected `preset` and `params`)"));
+            return Err(InputError::new(
+                format!("{path}.{k}"),
+                "unknown field (expected `preset` and `params`)",
+            ));
         }
     }
     let name = m
         .get("preset")
         .ok_or_else(|| InputError::new(format!("{path}.preset"), "missing field"))?;
     let name = name.as_str().ok_or_else(|| {
-        InputError::new(format!("{path}.preset"), format!("must be a string, got {}", describe(name)))
+        InputError::new(
+            format!("{path}.preset"),
+            format!("must be a string, got {}", describe(name)),
+        )
     })?;
     let mut params = BTreeMap::new();
     if let Some(p) = m.get("params") {
@@ -206,7 +254,11 @@ fn surface(v: &Value, path: &str) -> R<SurfaceSpec> {
         };
         InputError::new(at, e.to_string())
     })?;
-    Ok(SurfaceSpec { preset: name.to_string(), params, surface })
+    Ok(SurfaceSpec {
+        preset: name.to_string(),
+        params,
+        surface,
+    })
 }
 
 /// A parameter pair on `s`, checked against its domain and canonicalised.
@@ -230,14 +282,21 @@ fn surface_uv(v: &Value, path: &str, s: &SurfaceSpec) -> R<Vector2<f64>> {
 
 fn pose(v: &Value, path: &str) -> R<Pose> {
     let m = object(v, path)?;
-    let q = m.get("q").ok_or_else(|| InputError::new(format!("{path}.q"), "missing field"))?;
-    let t = m.get("t").ok_or_else(|| InputError::new(format!("{path}.t"), "missing field"))?;
+    let q = m
+        .get("q")
+        .ok_or_else(|| InputError::new(format!("{path}.q"), "missing field"))?;
+    let t = m
+        .get("t")
+        .ok_or_else(|| InputError::new(format!("{path}.t"), "missing field"))?;
     let [w, x, y, z] = vector::<4>(q, &format!("{path}.q"))?;
     let [tx, ty, tz] = vector::<3>(t, &format!("{path}.t"))?;
     let q = Quaternion::new(w, x, y, z);
     let norm = q.norm();
     if norm == 0.0 {
-        return Err(InputError::new(format!("{path}.q"), "is the zero quaternion (a rotation needs a unit quaternion)"));
+        return Err(InputError::new(
+            format!("{path}.q"),
+            "is the zero quaternion (a rotation needs a unit quaternion)",
+        ));
     }
     if (norm - 1.0).abs() > UNIT_QUATERNION_TOLERANCE {
         return Err(InputError::new(
@@ -245,17 +304,26 @@ fn pose(v: &Value, path: &str) -> R<Pose> {
             format!("must be a unit quaternion, its norm is {norm}"),
         ));
     }
-    Ok(Pose::from_parts(Translation3::new(tx, ty, tz), UnitQuaternion::from_quaternion(q)))
+    Ok(Pose::from_parts(
+        Translation3::new(tx, ty, tz),
+        UnitQuaternion::from_quaternion(q),
+    ))
 }
 
 fn count_check(n: usize, closed: bool, path: &str, what: &str) -> R<()> {
     let min = if closed { 3 } else { 2 };
     if n < min {
         let kind = if closed { "a closed" } else { "an open" };
-        return Err(InputError::new(path, format!("{kind} {what} needs at least {min} entries, got {n}")));
+        return Err(InputError::new(
+            path,
+            format!("{kind} {what} needs at least {min} entries, got {n}"),
+        ));
     }
     if n > MAX_INPUT_ENTRIES {
-        return Err(InputError::new(path, format!("at most {MAX_INPUT_ENTRIES} entries are accepted, got {n}")));
+        return Err(InputError::new(
+            path,
+            format!("at most {MAX_INPUT_ENTRIES} entries are accepted, got {n}"),
+        ));
     }
     Ok(())
 }
@@ -263,15 +331,26 @@ fn count_check(n: usize, closed: bool, path: &str, what: &str) -> R<()> {
 fn features(v: &Value) -> R<Vec<Point3<f64>>> {
     let a = array(v, "features")?;
     if a.is_empty() {
-        return Err(InputError::new("features", "needs at least 3 feature points, got 0"));
+        return Err(InputError::new(
+            "features",
+            "needs at least 3 feature points, got 0",
+        ));
     }
     if a.len() > MAX_FEATURES {
-        return Err(InputError::new("features", format!("at most {MAX_FEATURES} feature points are accepted, got {}", a.len())));
+        return Err(InputError::new(
+            "features",
+            format!(
+                "at most {MAX_FEATURES} feature points are accepted, got {}",
+                a.len()
+            ),
+        ));
     }
     let pts = a
         .iter()
         .enumerate()
-        .map(|(i, p)| vector::<3>(p, &format!("features[{i}]")).map(|[x, y, z]| Point3::new(x, y, z)))
+        .map(|(i, p)| {
+            vector::<3>(p, &format!("features[{i}]")).map(|[x, y, z]| Point3::new(x, y, z))
+        })
         .collect::<R<Vec<_>>>()?;
     if !crate::motion::FeatureSet::uniform(&pts).determines_rotation() {
         return Err(InputError::new(
@@ -286,22 +365,38 @@ fn contact(v: &Value, path: &str, fixed: &SurfaceSpec, moving: &SurfaceSpec) -> 
     let m = object(v, path)?;
     for k in m.keys() {
         if !["fixed_uv", "moving_uv", "angle"].contains(&k.as_str()) {
-            return Err(InputError::new(format!("{path}.{k}"), "unknown field (expected `fixed_uv`, `moving_uv`, `angle`)"));
-        }
-    }
-    let get = |k: &str| m.get(k).ok_or_else(|| InputError::new(format!("{path}.{k}"), "missing field"));
-    let fixed_uv = surface_uv(get("fixed_uv")?, &format!("{path}.fixed_uv"), fixed)?;
-    let moving_uv = surface_uv(get("moving_uv")?, &format!("{path}.moving_uv"), moving)?;
-    let angle = coordinate(get("angle")?, &format!("{path}.angle"))?;
-    for (uv, s, k) in [(fixed_uv, fixed, "fixed_uv"), (moving_uv, moving, "moving_uv")] {
-        if s.surface.jet(uv).frame().is_none() {
             return Err(InputError::new(
                 format!("{path}.{k}"),
-                format!("`{}` has no normal at ({}, {}): the parametrisation is singular there", s.preset, uv.x, uv.y),
+                "unknown field (expected `fixed_uv`, `moving_uv`, `angle`)",
             ));
         }
     }
-    Ok(ContactPose { fixed_uv, moving_uv, angle })
+    let get = |k: &str| {
+        m.get(k)
+            .ok_or_else(|| InputError::new(format!("{path}.{k}"), "missing field"))
+    };
+    let fixed_uv = surface_uv(get("fixed_uv")?, &format!("{path}.fixed_uv"), fixed)?;
+    let moving_uv = surface_uv(get("moving_uv")?, &format!("{path}.moving_uv"), moving)?;
+    let angle = coordinate(get("angle")?, &format!("{path}.angle"))?;
+    for (uv, s, k) in [
+        (fixed_uv, fixed, "fixed_uv"),
+        (moving_uv, moving, "moving_uv"),
+    ] {
+        if s.surface.jet(uv).frame().is_none() {
+            return Err(InputError::new(
+                format!("{path}.{k}"),
+                format!(
+                    "`{}` has no normal at ({}, {}): the parametrisation is singular there",
+                    s.preset, uv.x, uv.y
+                ),
+            ));
+        }
+    }
+    Ok(ContactPose {
+        fixed_uv,
+        moving_uv,
+        angle,
+    })
 }
 
 fn options(m: &Map<String, Value>) -> R<Options> {
@@ -310,14 +405,24 @@ fn options(m: &Map<String, Value>) -> R<Options> {
         o.curve_method = match v.as_str() {
             Some("tangential") => CurveMethod::Tangential,
             Some("parameter_domain") => CurveMethod::ParameterDomain,
-            _ => return Err(InputError::new("method", "must be \"tangential\" or \"parameter_domain\"")),
+            _ => {
+                return Err(InputError::new(
+                    "method",
+                    "must be \"tangential\" or \"parameter_domain\"",
+                ))
+            }
         };
     }
     if let Some(v) = m.get("feature_points") {
         o.feature_points = match v.as_str() {
             Some("given") => FeatureChoice::Given,
             Some("inertia") => FeatureChoice::Inertia,
-            _ => return Err(InputError::new("feature_points", "must be \"given\" or \"inertia\"")),
+            _ => {
+                return Err(InputError::new(
+                    "feature_points",
+                    "must be \"given\" or \"inertia\"",
+                ))
+            }
         };
     }
     if let Some(v) = m.get("constrained_from_step") {
@@ -326,7 +431,10 @@ fn options(m: &Map<String, Value>) -> R<Options> {
     if let Some(v) = m.get("time_budget_ms") {
         let t = number(v, "time_budget_ms")?;
         if t <= 0.0 {
-            return Err(InputError::new("time_budget_ms", format!("must be > 0, got {t}")));
+            return Err(InputError::new(
+                "time_budget_ms",
+                format!("must be > 0, got {t}"),
+            ));
         }
         o.time_budget_ms = t;
     }
@@ -344,7 +452,10 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
     }
     if let Some(f) = m.get("format") {
         if f.as_str() != Some("glide-scene/1") {
-            return Err(InputError::new("format", format!("must be \"glide-scene/1\", got {f}")));
+            return Err(InputError::new(
+                "format",
+                format!("must be \"glide-scene/1\", got {f}"),
+            ));
         }
     }
     let mode_v = required(m, "mode", "one of \"curve\", \"motion\", \"glide\"")?;
@@ -352,14 +463,28 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
         Some("curve") => Mode::Curve,
         Some("motion") => Mode::Motion,
         Some("glide") => Mode::Glide,
-        _ => return Err(InputError::new("mode", format!("must be \"curve\", \"motion\" or \"glide\", got {mode_v}"))),
+        _ => {
+            return Err(InputError::new(
+                "mode",
+                format!("must be \"curve\", \"motion\" or \"glide\", got {mode_v}"),
+            ))
+        }
     };
     let closed = match m.get("closed") {
         None => false,
         Some(Value::Bool(b)) => *b,
-        Some(other) => return Err(InputError::new("closed", format!("must be true or false, got {}", describe(other)))),
+        Some(other) => {
+            return Err(InputError::new(
+                "closed",
+                format!("must be true or false, got {}", describe(other)),
+            ))
+        }
     };
-    let steps = m.get("steps").map(|s| integer(s, "steps", MAX_STEPS)).transpose()?.unwrap_or(DEFAULT_STEPS);
+    let steps = m
+        .get("steps")
+        .map(|s| integer(s, "steps", MAX_STEPS))
+        .transpose()?
+        .unwrap_or(DEFAULT_STEPS);
     let max_iterations = m
         .get("max_iterations")
         .map(|s| integer(s, "max_iterations", MAX_ITERATIONS))
@@ -370,7 +495,10 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
         Some(t) => {
             let t = number(t, "tolerance")?;
             if t < 0.0 {
-                return Err(InputError::new("tolerance", format!("must be >= 0, got {t}")));
+                return Err(InputError::new(
+                    "tolerance",
+                    format!("must be >= 0, got {t}"),
+                ));
             }
             t
         }
@@ -394,7 +522,10 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
     };
     match mode {
         Mode::Curve => {
-            let a = array(required(m, "points", "curve mode needs its input points")?, "points")?;
+            let a = array(
+                required(m, "points", "curve mode needs its input points")?,
+                "points",
+            )?;
             count_check(a.len(), closed, "points", "curve")?;
             scene.points = a
                 .iter()
@@ -403,14 +534,31 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
                 .collect::<R<_>>()?;
         }
         Mode::Motion => {
-            let a = array(required(m, "poses", "motion mode needs its input poses")?, "poses")?;
+            let a = array(
+                required(m, "poses", "motion mode needs its input poses")?,
+                "poses",
+            )?;
             count_check(a.len(), closed, "poses", "motion")?;
-            scene.poses = a.iter().enumerate().map(|(i, p)| pose(p, &format!("poses[{i}]"))).collect::<R<_>>()?;
-            scene.features = Some(features(required(m, "features", "motion mode needs the body's feature points")?)?);
+            scene.poses = a
+                .iter()
+                .enumerate()
+                .map(|(i, p)| pose(p, &format!("poses[{i}]")))
+                .collect::<R<_>>()?;
+            scene.features = Some(features(required(
+                m,
+                "features",
+                "motion mode needs the body's feature points",
+            )?)?);
         }
         Mode::Glide => {
-            let moving = surface(required(m, "moving", "glide mode needs the moving surface")?, "moving")?;
-            let a = array(required(m, "contacts", "glide mode needs its key contact poses")?, "contacts")?;
+            let moving = surface(
+                required(m, "moving", "glide mode needs the moving surface")?,
+                "moving",
+            )?;
+            let a = array(
+                required(m, "contacts", "glide mode needs its key contact poses")?,
+                "contacts",
+            )?;
             count_check(a.len(), closed, "contacts", "gliding motion")?;
             scene.contacts = a
                 .iter()

@@ -29,6 +29,8 @@ pub struct Level {
     pub converged: bool,
     /// The fairness energy (sum of squared second differences) at this level.
     pub energy: f64,
+    /// Solver time from the start of the solve to the end of this level, in milliseconds.
+    pub time_ms: f64,
 }
 
 /// Statistics of a solve.
@@ -103,6 +105,7 @@ impl Serialize for Level {
         m.serialize_entry("iterations", &self.iterations)?;
         m.serialize_entry("converged", &self.converged)?;
         m.serialize_entry("energy", &self.energy)?;
+        m.serialize_entry("time_ms", &self.time_ms)?;
         m.end()
     }
 }

@@ -31,7 +31,11 @@ impl Surface for Cylinder {
     fn domain(&self) -> Domain {
         Domain {
             u: ParamRange::Periodic { period: TAU },
-            v: ParamRange::Bounded { min: -2.0, max: 2.0, open: false },
+            v: ParamRange::Bounded {
+                min: -2.0,
+                max: 2.0,
+                open: false,
+            },
             seam: Seam::None,
         }
     }

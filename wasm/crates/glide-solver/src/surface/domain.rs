@@ -43,10 +43,16 @@ pub const DOMAIN_SLACK: f64 = 1e-9;
 impl ParamRange {
     fn contains(&self, x: f64) -> bool {
         match *self {
-            ParamRange::Bounded { min, max, open: false } => {
-                x >= min - DOMAIN_SLACK && x <= max + DOMAIN_SLACK
-            }
-            ParamRange::Bounded { min, max, open: true } => x > min && x < max,
+            ParamRange::Bounded {
+                min,
+                max,
+                open: false,
+            } => x >= min - DOMAIN_SLACK && x <= max + DOMAIN_SLACK,
+            ParamRange::Bounded {
+                min,
+                max,
+                open: true,
+            } => x > min && x < max,
             ParamRange::Periodic { .. } => x.is_finite(),
         }
     }
@@ -54,8 +60,16 @@ impl ParamRange {
     /// A human-readable description of the range for error messages.
     pub fn describe(&self) -> String {
         match *self {
-            ParamRange::Bounded { min, max, open: false } => format!("[{min}, {max}]"),
-            ParamRange::Bounded { min, max, open: true } => format!("({min}, {max})"),
+            ParamRange::Bounded {
+                min,
+                max,
+                open: false,
+            } => format!("[{min}, {max}]"),
+            ParamRange::Bounded {
+                min,
+                max,
+                open: true,
+            } => format!("({min}, {max})"),
             ParamRange::Periodic { period } => format!("periodic with period {period}"),
         }
     }
@@ -75,8 +89,16 @@ fn wrap(x: f64, period: f64) -> (f64, i64) {
 impl Domain {
     /// A rectangle `[min, max]^2`, no identifications.
     pub const fn square(half: f64) -> Domain {
-        let r = ParamRange::Bounded { min: -half, max: half, open: false };
-        Domain { u: r, v: r, seam: Seam::None }
+        let r = ParamRange::Bounded {
+            min: -half,
+            max: half,
+            open: false,
+        };
+        Domain {
+            u: r,
+            v: r,
+            seam: Seam::None,
+        }
     }
 
     /// Maps `uv` to its canonical representative: periodic parameters into `[0, period)`,
@@ -113,9 +135,11 @@ impl Domain {
     /// where the parametrisation is singular); closed and periodic ranges are left alone.
     pub fn off_open_ends(&self, uv: Vector2<f64>, margin: f64) -> Vector2<f64> {
         let keep = |r: ParamRange, x: f64| match r {
-            ParamRange::Bounded { min, max, open: true } if max - min > 2.0 * margin => {
-                x.clamp(min + margin, max - margin)
-            }
+            ParamRange::Bounded {
+                min,
+                max,
+                open: true,
+            } if max - min > 2.0 * margin => x.clamp(min + margin, max - margin),
             _ => x,
         };
         Vector2::new(keep(self.u, uv.x), keep(self.v, uv.y))
@@ -149,7 +173,9 @@ impl Domain {
             match range {
                 ParamRange::Periodic { period } => {
                     let k0 = ((r - x) / period).round() as i64;
-                    (k0 - 1..=k0 + 1).map(|k| (x + k as f64 * period, k)).collect()
+                    (k0 - 1..=k0 + 1)
+                        .map(|k| (x + k as f64 * period, k))
+                        .collect()
                 }
                 ParamRange::Bounded { .. } => vec![(x, 0)],
             }
@@ -183,7 +209,11 @@ mod tests {
     fn moebius() -> Domain {
         Domain {
             u: ParamRange::Periodic { period: TAU },
-            v: ParamRange::Bounded { min: -1.0, max: 1.0, open: false },
+            v: ParamRange::Bounded {
+                min: -1.0,
+                max: 1.0,
+                open: false,
+            },
             seam: Seam::MoebiusFlip,
         }
     }
@@ -210,7 +240,11 @@ mod tests {
     fn pole_reflection_brings_v_back() {
         let d = Domain {
             u: ParamRange::Periodic { period: TAU },
-            v: ParamRange::Bounded { min: -PI / 2.0, max: PI / 2.0, open: true },
+            v: ParamRange::Bounded {
+                min: -PI / 2.0,
+                max: PI / 2.0,
+                open: true,
+            },
             seam: Seam::PoleReflection,
         };
         let c = d.canonicalize(Vector2::new(0.2, PI / 2.0 + 0.1));
@@ -220,13 +254,19 @@ mod tests {
         let off = d.off_open_ends(Vector2::new(0.3, PI / 2.0), POLE_MARGIN);
         assert_eq!(off, Vector2::new(0.3, PI / 2.0 - POLE_MARGIN));
         assert!(d.contains(off));
-        assert_eq!(d.off_open_ends(Vector2::new(0.3, 0.2), POLE_MARGIN), Vector2::new(0.3, 0.2));
+        assert_eq!(
+            d.off_open_ends(Vector2::new(0.3, 0.2), POLE_MARGIN),
+            Vector2::new(0.3, 0.2)
+        );
     }
 
     #[test]
     fn bounded_ranges_are_not_wrapped() {
         let d = Domain::square(2.0);
-        assert_eq!(d.canonicalize(Vector2::new(3.0, -5.0)), Vector2::new(3.0, -5.0));
+        assert_eq!(
+            d.canonicalize(Vector2::new(3.0, -5.0)),
+            Vector2::new(3.0, -5.0)
+        );
         assert!(!d.contains(Vector2::new(3.0, 0.0)));
         assert!(d.contains(Vector2::new(2.0, -2.0)));
     }

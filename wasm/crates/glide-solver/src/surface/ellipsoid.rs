@@ -14,7 +14,11 @@ pub struct Ellipsoid {
 
 impl Default for Ellipsoid {
     fn default() -> Self {
-        Ellipsoid { a: 2.0, b: 1.5, c: 1.0 }
+        Ellipsoid {
+            a: 2.0,
+            b: 1.5,
+            c: 1.0,
+        }
     }
 }
 
@@ -41,14 +45,20 @@ impl Surface for Ellipsoid {
     fn domain(&self) -> Domain {
         Domain {
             u: ParamRange::Periodic { period: TAU },
-            v: ParamRange::Bounded { min: -FRAC_PI_2, max: FRAC_PI_2, open: true },
+            v: ParamRange::Bounded {
+                min: -FRAC_PI_2,
+                max: FRAC_PI_2,
+                open: true,
+            },
             seam: Seam::PoleReflection,
         }
     }
     fn seed(&self, x: &Vector3<f64>) -> Vector2<f64> {
         let (px, py, pz) = (x.x / self.a, x.y / self.b, x.z / self.c);
         let u = py.atan2(px).rem_euclid(TAU);
-        let v = pz.atan2((px * px + py * py).sqrt()).clamp(-FRAC_PI_2 + 1e-6, FRAC_PI_2 - 1e-6);
+        let v = pz
+            .atan2((px * px + py * py).sqrt())
+            .clamp(-FRAC_PI_2 + 1e-6, FRAC_PI_2 - 1e-6);
         Vector2::new(u, v)
     }
     fn curvature_bound(&self) -> f64 {

@@ -72,7 +72,11 @@ impl Jet {
     pub fn frame(&self) -> Option<Frame> {
         let n = self.normal()?;
         let e1 = self.su.normalize();
-        Some(Frame { e1, e2: n.cross(&e1), n })
+        Some(Frame {
+            e1,
+            e2: n.cross(&e1),
+            n,
+        })
     }
 
     /// Derivatives of `S_u x S_v` with respect to u and v.
@@ -142,7 +146,10 @@ pub(crate) mod testing {
             let (pv, mv) = (s.jet(uv + dv), s.jet(uv - dv));
             let tol = 1e-7 * (1.0 + j.p.norm());
             let close = |a: Vector3<f64>, b: Vector3<f64>, what: &str| {
-                assert!((a - b).norm() < tol, "{what} at {uv:?}: analytic {a:?} vs numeric {b:?}");
+                assert!(
+                    (a - b).norm() < tol,
+                    "{what} at {uv:?}: analytic {a:?} vs numeric {b:?}"
+                );
             };
             close(j.su, (pu.p - mu.p) / (2.0 * h), "S_u");
             close(j.sv, (pv.p - mv.p) / (2.0 * h), "S_v");

@@ -35,7 +35,11 @@ impl Surface for Moebius {
     fn domain(&self) -> Domain {
         Domain {
             u: ParamRange::Periodic { period: TAU },
-            v: ParamRange::Bounded { min: -1.0, max: 1.0, open: false },
+            v: ParamRange::Bounded {
+                min: -1.0,
+                max: 1.0,
+                open: false,
+            },
             seam: Seam::MoebiusFlip,
         }
     }

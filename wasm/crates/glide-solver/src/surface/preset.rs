@@ -5,8 +5,17 @@ use nalgebra::{Vector2, Vector3};
 use std::collections::BTreeMap;
 
 /// Names of the presets, in the order the scene format lists them.
-pub const PRESET_NAMES: [&str; 9] =
-    ["plane", "wave", "hypar", "ellipsoid", "sphere", "cylinder", "torus", "cutter", "moebius"];
+pub const PRESET_NAMES: [&str; 9] = [
+    "plane",
+    "wave",
+    "hypar",
+    "ellipsoid",
+    "sphere",
+    "cylinder",
+    "torus",
+    "cutter",
+    "moebius",
+];
 
 /// A preset surface with its parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,7 +35,11 @@ pub enum PresetError {
     #[error("unknown preset `{0}` (expected one of: {list})", list = PRESET_NAMES.join(", "))]
     UnknownPreset(String),
     #[error("unknown parameter `{name}` for preset `{preset}` (expected: {expected})")]
-    UnknownParam { preset: String, name: String, expected: String },
+    UnknownParam {
+        preset: String,
+        name: String,
+        expected: String,
+    },
     #[error("{reason}")]
     Degenerate { param: String, reason: String },
 }
@@ -47,7 +60,11 @@ impl Preset {
             return Err(PresetError::UnknownParam {
                 preset: name.to_string(),
                 name: bad.clone(),
-                expected: if allowed.is_empty() { "none".into() } else { allowed.join(", ") },
+                expected: if allowed.is_empty() {
+                    "none".into()
+                } else {
+                    allowed.join(", ")
+                },
             });
         }
         let get = |k: &str, default: f64| params.get(k).copied().unwrap_or(default);
@@ -65,7 +82,10 @@ impl Preset {
         Ok(match name {
             "plane" => Preset::Plane(Plane),
             "moebius" => Preset::Moebius(Moebius),
-            "wave" => Preset::Wave(Wave { a: get("a", 0.3), k: get("k", 1.2) }),
+            "wave" => Preset::Wave(Wave {
+                a: get("a", 0.3),
+                k: get("k", 1.2),
+            }),
             "hypar" => Preset::Hypar(Hypar { c: get("c", 0.25) }),
             "ellipsoid" => Preset::Ellipsoid(Ellipsoid {
                 a: positive("a", 2.0)?,
@@ -73,9 +93,15 @@ impl Preset {
                 c: positive("c", 1.0)?,
             }),
             "sphere" => Preset::Ellipsoid(Ellipsoid::sphere(positive("r", 1.0)?)),
-            "cylinder" => Preset::Cylinder(Cylinder { r: positive("r", 1.0)? }),
+            "cylinder" => Preset::Cylinder(Cylinder {
+                r: positive("r", 1.0)?,
+            }),
             _ => {
-                let d = if name == "torus" { Torus::preset_torus() } else { Torus::preset_cutter() };
+                let d = if name == "torus" {
+                    Torus::preset_torus()
+                } else {
+                    Torus::preset_cutter()
+                };
                 let big_r = positive("R", d.big_r)?;
                 let r = positive("r", d.r)?;
                 if r >= big_r {
@@ -128,14 +154,21 @@ mod tests {
     #[test]
     fn defaults_match_the_scene_format() {
         let none = BTreeMap::new();
-        assert_eq!(Preset::new("wave", &none).unwrap(), Preset::Wave(Wave { a: 0.3, k: 1.2 }));
+        assert_eq!(
+            Preset::new("wave", &none).unwrap(),
+            Preset::Wave(Wave { a: 0.3, k: 1.2 })
+        );
         assert_eq!(
             Preset::new("cutter", &none).unwrap(),
             Preset::Torus(Torus { big_r: 0.3, r: 0.1 })
         );
         assert_eq!(
             Preset::new("sphere", &params(&[("r", 2.0)])).unwrap(),
-            Preset::Ellipsoid(Ellipsoid { a: 2.0, b: 2.0, c: 2.0 })
+            Preset::Ellipsoid(Ellipsoid {
+                a: 2.0,
+                b: 2.0,
+                c: 2.0
+            })
         );
     }
 
@@ -152,7 +185,9 @@ mod tests {
             check_derivatives(&s, &grid);
             for &uv in &grid {
                 let j = s.jet(uv);
-                let n = j.normal().unwrap_or_else(|| panic!("{name}: no normal at {uv:?}"));
+                let n = j
+                    .normal()
+                    .unwrap_or_else(|| panic!("{name}: no normal at {uv:?}"));
                 let outward = match name {
                     "plane" | "wave" | "hypar" => n.z > 0.0,
                     "ellipsoid" | "sphere" => n.dot(&j.p) > 0.0,
@@ -165,15 +200,25 @@ mod tests {
                     // Non-orientable: the normal flips across the seam (tested in moebius.rs).
                     _ => true,
                 };
-                assert!(outward, "{name}: normal {n:?} at {uv:?} points the wrong way");
+                assert!(
+                    outward,
+                    "{name}: normal {n:?} at {uv:?} points the wrong way"
+                );
                 for (k, range) in [d.u, d.v].into_iter().enumerate() {
                     if let ParamRange::Periodic { period } = range {
                         let mut shifted = uv;
                         shifted[k] += period;
                         let q = s.point(shifted);
                         // The Moebius strip closes up with the seam's flip of v.
-                        let expected = if name == "moebius" { s.point(Vector2::new(uv.x, -uv.y)) } else { j.p };
-                        assert!((q - expected).norm() < 1e-12, "{name}: not periodic in parameter {k}");
+                        let expected = if name == "moebius" {
+                            s.point(Vector2::new(uv.x, -uv.y))
+                        } else {
+                            j.p
+                        };
+                        assert!(
+                            (q - expected).norm() < 1e-12,
+                            "{name}: not periodic in parameter {k}"
+                        );
                     }
                 }
             }
@@ -190,7 +235,10 @@ mod tests {
             Preset::new("sphere", &params(&[("r", 0.0)])),
             Err(PresetError::Degenerate { .. })
         ));
-        assert!(matches!(Preset::new("klein", &BTreeMap::new()), Err(PresetError::UnknownPreset(_))));
+        assert!(matches!(
+            Preset::new("klein", &BTreeMap::new()),
+            Err(PresetError::UnknownPreset(_))
+        ));
         assert!(matches!(
             Preset::new("plane", &params(&[("a", 1.0)])),
             Err(PresetError::UnknownParam { .. })

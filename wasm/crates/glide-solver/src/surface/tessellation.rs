@@ -17,8 +17,16 @@ const POLE_INSET: f64 = 1e-4;
 
 fn range(r: ParamRange) -> (f64, f64) {
     match r {
-        ParamRange::Bounded { min, max, open: false } => (min, max),
-        ParamRange::Bounded { min, max, open: true } => (min + POLE_INSET, max - POLE_INSET),
+        ParamRange::Bounded {
+            min,
+            max,
+            open: false,
+        } => (min, max),
+        ParamRange::Bounded {
+            min,
+            max,
+            open: true,
+        } => (min + POLE_INSET, max - POLE_INSET),
         ParamRange::Periodic { period } => (0.0, period),
     }
 }
