@@ -19,6 +19,9 @@ describe('the scene in the URL', () => {
     expect(parseHash('')).toEqual({ kind: 'none' });
     expect(parseHash('#other=1')).toEqual({ kind: 'none' });
     expect(parseHash('#scene=%%%')).toMatchObject({ kind: 'bad' });
+    // Regression: URLSearchParams turned the `+` of `1e+5` into a space.
+    expect(parseHash('#scene={"tolerance":1e+5}')).toEqual({ kind: 'scene', text: '{"tolerance":1e+5}' });
+    expect(parseHash(`#scene=${encodeURIComponent('{"tolerance":1e+5}')}`)).toEqual({ kind: 'scene', text: '{"tolerance":1e+5}' });
     expect(parseHash('#scene=/w')).toMatchObject({ kind: 'bad' }); // not UTF-8
   });
 

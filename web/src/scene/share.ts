@@ -32,15 +32,33 @@ export type HashRequest =
   | { kind: 'example'; name: string }
   | { kind: 'bad'; error: string };
 
+/** `key=value&...` with percent-decoding only: unlike URLSearchParams, `+` stays `+` (as in `1e+5`). */
+function hashParams(body: string): Map<string, string> {
+  const out = new Map<string, string>();
+  for (const part of body.split('&')) {
+    const eq = part.indexOf('=');
+    const key = eq < 0 ? part : part.slice(0, eq);
+    const raw = eq < 0 ? '' : part.slice(eq + 1);
+    let value = raw;
+    try {
+      value = decodeURIComponent(raw);
+    } catch {
+      // Not percent-encoded text: the readers below say why it is unusable.
+    }
+    if (!out.has(key)) out.set(key, value);
+  }
+  return out;
+}
+
 /** Reads a location hash (`#scene=...` or `#example=NAME`); the scene text is not validated here. */
 export function parseHash(hash: string): HashRequest {
   const body = hash.startsWith('#') ? hash.slice(1) : hash;
   if (!body) return { kind: 'none' };
-  const params = new URLSearchParams(body);
+  const params = hashParams(body);
   const example = params.get(EXAMPLE_KEY);
   if (example) return { kind: 'example', name: example };
   const value = params.get(HASH_KEY);
-  if (value === null) return { kind: 'none' };
+  if (value === undefined) return { kind: 'none' };
   const trimmed = value.trim();
   if (trimmed.startsWith('{')) return { kind: 'scene', text: trimmed };
   try {
