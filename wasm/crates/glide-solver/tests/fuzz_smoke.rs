@@ -416,27 +416,13 @@ fn mutated_scenes_get_a_result_or_a_clean_error() {
 /// Each corpus file of a bad input gets its exact error: the field path and the reason.
 #[test]
 fn every_bad_corpus_input_gets_its_exact_error() {
-    let expected = [
-        ("bad-collinear-features.json", "features", "the feature points lie on one line (or coincide), so they do not determine the body's rotation"),
-        ("bad-contact-without-normal.json", "contacts[0].fixed_uv", "`ellipsoid` has no normal at (0.5, 1.5707962999999996): the parametrisation is singular there"),
-        ("bad-degenerate-surface.json", "fixed.params.r", "must be smaller than R (r = 1.5, R = 1): the torus would self-intersect"),
-        ("bad-huge-coordinate.json", "points[1][1]", "must be at most 1e6 in magnitude, got 2000000"),
-        ("bad-malformed-json.json", "(document)", "malformed JSON: EOF while parsing an object at line 1 column 73"),
-        ("bad-missing-field.json", "moving", "missing field (glide mode needs the moving surface)"),
-        ("bad-missing-nested-field.json", "contacts[1].angle", "missing field"),
-        ("bad-non-finite-number.json", "poses[1].t[2]", "must be a finite number, got 1e999 (beyond the range of a double)"),
-        ("bad-non-unit-quaternion.json", "poses[0].q", "must be a unit quaternion, its norm is 1.004987562112089"),
-        ("bad-output-too-large.json", "steps", "12 steps would give 1048577 entries at the final level, more than the limit of 1048576"),
-        ("bad-point-outside-domain.json", "contacts[2].fixed_uv", "(3.5, 0) is outside the domain of `wave` (u [-3, 3], v [-3, 3])"),
-        ("bad-too-many-steps.json", "steps", "must be at most 12, got 13"),
-        ("bad-unknown-format.json", "format", "must be \"glide-scene/1\", got \"glide-scene/2\""),
-        ("bad-unknown-mode.json", "mode", "must be \"curve\", \"motion\" or \"glide\", got \"spline\""),
-        ("bad-unknown-preset.json", "fixed.preset", "unknown preset `klein` (expected one of: plane, wave, hypar, ellipsoid, sphere, cylinder, torus, cutter, moebius)"),
-        ("bad-wrong-count.json", "points", "a closed curve needs at least 3 entries, got 2"),
-        ("bad-wrong-type.json", "steps", "must be a number, got a string"),
-        ("bad-wrong-vector-length.json", "points[1]", "must have 2 numbers, got 3"),
-        ("bad-zero-quaternion.json", "poses[1].q", "is the zero quaternion (a rotation needs a unit quaternion)"),
-    ];
+    // The expectations live beside the corpus, so the wasm API and the app tests check the same.
+    let table: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(corpus_dir().join("expected-errors.json")).unwrap()).unwrap();
+    let expected: Vec<(String, String, String)> = table
+        .iter()
+        .map(|e| (e["file"].as_str().unwrap().into(), e["path"].as_str().unwrap().into(), e["reason"].as_str().unwrap().into()))
+        .collect();
     let files = corpus();
     let bad: Vec<_> = files
         .iter()
@@ -450,13 +436,13 @@ fn every_bad_corpus_input_gets_its_exact_error() {
     for (name, path, reason) in expected {
         let text = &files
             .iter()
-            .find(|(n, _)| n == name)
+            .find(|(n, _)| *n == name)
             .unwrap_or_else(|| panic!("{name} missing"))
             .1;
-        let e = parse_scene(text).expect_err(name);
+        let e = parse_scene(text).expect_err(&name);
         assert_eq!(
             (e.path.as_str(), e.reason.as_str()),
-            (path, reason),
+            (path.as_str(), reason.as_str()),
             "{name}"
         );
     }
