@@ -775,3 +775,47 @@ fn regression_huge_parameters_gave_a_non_finite_energy() {
     big["steps"] = json!(3);
     solved(&big);
 }
+
+// ---------------------------------------------------------------------------------------------
+// The shared edge-case file (also run through the wasm API and the app)
+
+/// `tests/corpus/edge-cases.json`: each scene's documented behaviour (an error, or a result
+/// with the given convergence and notes, finite and, for glides, in contact).
+#[test]
+fn the_shared_edge_cases_behave_as_documented() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus/edge-cases.json");
+    let cases: Vec<Value> = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    assert!(cases.len() >= 8);
+    for case in &cases {
+        let name = case["name"].as_str().unwrap();
+        let text = case["scene"].to_string();
+        if let Some(error) = case["error"].as_str() {
+            let e = glide_solver::scene::parse_scene(&text).expect_err(name);
+            assert!(e.to_string().starts_with(error), "{name}: {e}");
+            continue;
+        }
+        let json = glide_solver::solve_json(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(!json.contains("null"), "{name}: a non-finite number");
+        let r: Value = serde_json::from_str(&json).unwrap();
+        if let Some(c) = case["converged"].as_bool() {
+            assert_eq!(r["stats"]["converged"].as_bool(), Some(c), "{name}");
+        }
+        let notes: Vec<&str> = r["stats"]["notes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_str().unwrap())
+            .collect();
+        for want in case["notes_contain"].as_array().unwrap() {
+            let want = want.as_str().unwrap();
+            assert!(
+                notes.iter().any(|n| n.contains(want)),
+                "{name}: no note with {want:?} in {notes:?}"
+            );
+        }
+        if let Some(gap) = r["stats"]["max_contact_gap"].as_f64() {
+            assert!(gap < 1e-9, "{name}: gap {gap}");
+        }
+    }
+}

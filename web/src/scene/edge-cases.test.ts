@@ -1,0 +1,35 @@
+// The wasm API on the solver's shared edge cases (tests/corpus/edge-cases.json): each scene's
+// documented behaviour, an error or a result with the given convergence and notes.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { loadWasm } from '../testing/load-wasm';
+
+interface EdgeCase {
+  name: string;
+  scene: unknown;
+  error?: string;
+  converged?: boolean;
+  notes_contain?: string[];
+}
+
+const file = new URL('../../../wasm/crates/glide-solver/tests/corpus/edge-cases.json', import.meta.url);
+const cases: EdgeCase[] = JSON.parse(readFileSync(file, 'utf8'));
+
+describe('the wasm API on the edge cases', () => {
+  const wasm = loadWasm();
+  it.each(cases)('$name', (c) => {
+    const text = JSON.stringify(c.scene);
+    if (c.error) {
+      expect(wasm.validate(text)).toMatch(new RegExp(`^${c.error.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`));
+      return;
+    }
+    const json = wasm.solve(text);
+    expect(json).not.toContain('null');
+    const r = JSON.parse(json);
+    if (c.converged !== undefined) expect(r.stats.converged).toBe(c.converged);
+    for (const want of c.notes_contain ?? []) {
+      expect(r.stats.notes.some((n: string) => n.includes(want)), want).toBe(true);
+    }
+    if (r.stats.max_contact_gap !== undefined) expect(r.stats.max_contact_gap).toBeLessThan(1e-9);
+  });
+});
