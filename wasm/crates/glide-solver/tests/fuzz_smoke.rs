@@ -417,11 +417,19 @@ fn mutated_scenes_get_a_result_or_a_clean_error() {
 #[test]
 fn every_bad_corpus_input_gets_its_exact_error() {
     // The expectations live beside the corpus, so the wasm API and the app tests check the same.
-    let table: Vec<serde_json::Value> =
-        serde_json::from_str(&std::fs::read_to_string(corpus_dir().join("expected-errors.json")).unwrap()).unwrap();
+    let table: Vec<serde_json::Value> = serde_json::from_str(
+        &std::fs::read_to_string(corpus_dir().join("expected-errors.json")).unwrap(),
+    )
+    .unwrap();
     let expected: Vec<(String, String, String)> = table
         .iter()
-        .map(|e| (e["file"].as_str().unwrap().into(), e["path"].as_str().unwrap().into(), e["reason"].as_str().unwrap().into()))
+        .map(|e| {
+            (
+                e["file"].as_str().unwrap().into(),
+                e["path"].as_str().unwrap().into(),
+                e["reason"].as_str().unwrap().into(),
+            )
+        })
         .collect();
     let files = corpus();
     let bad: Vec<_> = files
