@@ -12,7 +12,9 @@ use std::process::{Command, Output, Stdio};
 const GLIDE: &str = env!("CARGO_BIN_EXE_glide");
 
 fn corpus(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../glide-solver/tests/corpus").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../glide-solver/tests/corpus")
+        .join(name)
 }
 
 fn glide(args: &[&str]) -> Output {
@@ -27,7 +29,12 @@ fn glide_stdin(args: &[&str], input: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("glide runs");
-    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
     child.wait_with_output().unwrap()
 }
 
@@ -47,15 +54,42 @@ fn temp_file(name: &str, content: &str) -> PathBuf {
 const SPEC_BAD_INPUTS: [(&str, &str); 11] = [
     ("bad-malformed-json.json", "(document): malformed JSON"),
     ("bad-missing-field.json", "moving: missing field"),
-    ("bad-missing-nested-field.json", "contacts[1].angle: missing field"),
-    ("bad-wrong-count.json", "points: a closed curve needs at least 3 entries, got 2"),
-    ("bad-wrong-vector-length.json", "points[1]: must have 2 numbers, got 3"),
-    ("bad-non-finite-number.json", "poses[1].t[2]: must be a finite number, got 1e999"),
-    ("bad-unknown-preset.json", "fixed.preset: unknown preset `klein`"),
-    ("bad-point-outside-domain.json", "contacts[2].fixed_uv: (3.5, 0) is outside the domain of `wave` (u [-3, 3], v [-3, 3])"),
-    ("bad-non-unit-quaternion.json", "poses[0].q: must be a unit quaternion"),
-    ("bad-zero-quaternion.json", "poses[1].q: is the zero quaternion"),
-    ("bad-contact-without-normal.json", "contacts[0].fixed_uv: `ellipsoid` has no normal at"),
+    (
+        "bad-missing-nested-field.json",
+        "contacts[1].angle: missing field",
+    ),
+    (
+        "bad-wrong-count.json",
+        "points: a closed curve needs at least 3 entries, got 2",
+    ),
+    (
+        "bad-wrong-vector-length.json",
+        "points[1]: must have 2 numbers, got 3",
+    ),
+    (
+        "bad-non-finite-number.json",
+        "poses[1].t[2]: must be a finite number, got 1e999",
+    ),
+    (
+        "bad-unknown-preset.json",
+        "fixed.preset: unknown preset `klein`",
+    ),
+    (
+        "bad-point-outside-domain.json",
+        "contacts[2].fixed_uv: (3.5, 0) is outside the domain of `wave` (u [-3, 3], v [-3, 3])",
+    ),
+    (
+        "bad-non-unit-quaternion.json",
+        "poses[0].q: must be a unit quaternion",
+    ),
+    (
+        "bad-zero-quaternion.json",
+        "poses[1].q: is the zero quaternion",
+    ),
+    (
+        "bad-contact-without-normal.json",
+        "contacts[0].fixed_uv: `ellipsoid` has no normal at",
+    ),
 ];
 
 #[test]
@@ -66,7 +100,10 @@ fn every_bad_input_of_the_spec_exits_2_naming_the_field() {
             let out = glide(&[command, path.to_str().unwrap()]);
             let err = text(&out.stderr);
             assert_eq!(out.status.code(), Some(2), "{command} {file}: {err}");
-            assert!(err.starts_with(&format!("glide: invalid scene: {message}")), "{command} {file}: {err}");
+            assert!(
+                err.starts_with(&format!("glide: invalid scene: {message}")),
+                "{command} {file}: {err}"
+            );
             assert!(out.stdout.is_empty(), "{command} {file}");
             assert!(!err.contains("panicked"));
         }
@@ -87,7 +124,11 @@ fn every_bad_corpus_file_exits_2_with_its_error() {
         let want = parse_scene(&std::fs::read_to_string(&path).unwrap()).expect_err(&name);
         let out = glide(&["solve", path.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(2), "{name}");
-        assert_eq!(text(&out.stderr), format!("glide: invalid scene: {want}\n"), "{name}");
+        assert_eq!(
+            text(&out.stderr),
+            format!("glide: invalid scene: {want}\n"),
+            "{name}"
+        );
         n += 1;
     }
     assert!(n >= SPEC_BAD_INPUTS.len());
@@ -103,7 +144,11 @@ fn check_result(stdout: &[u8], mode: &str, levels: usize) -> Value {
 
 #[test]
 fn a_good_scene_exits_0_with_a_result() {
-    for (file, mode) in [("good-glide-wave.json", "glide"), ("good-motion.json", "motion"), ("good-curve-moebius.json", "curve")] {
+    for (file, mode) in [
+        ("good-glide-wave.json", "glide"),
+        ("good-motion.json", "motion"),
+        ("good-curve-moebius.json", "curve"),
+    ] {
         let out = glide(&["solve", corpus(file).to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(0), "{file}: {}", text(&out.stderr));
         let doc = check_result(&out.stdout, mode, 4);
@@ -111,7 +156,13 @@ fn a_good_scene_exits_0_with_a_result() {
     }
     // Pretty and to a file: the same document.
     let file = std::env::temp_dir().join(format!("glide-cli-out-{}.json", std::process::id()));
-    let out = glide(&["solve", corpus("good-glide-wave.json").to_str().unwrap(), "--pretty", "-o", file.to_str().unwrap()]);
+    let out = glide(&[
+        "solve",
+        corpus("good-glide-wave.json").to_str().unwrap(),
+        "--pretty",
+        "-o",
+        file.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0));
     assert!(out.stdout.is_empty());
     let written = std::fs::read(&file).unwrap();
@@ -127,10 +178,14 @@ fn standard_input_with_a_dash() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     check_result(&out.stdout, "glide", 4);
     let out = glide_stdin(&["validate", "-"], &scene);
-    assert_eq!((out.status.code(), text(&out.stdout)), (Some(0), "ok\n".into()));
+    assert_eq!(
+        (out.status.code(), text(&out.stdout)),
+        (Some(0), "ok\n".into())
+    );
     let out = glide_stdin(&["solve", "-"], "{\"mode\": ");
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).starts_with("glide: invalid scene: (document): malformed JSON: EOF while parsing"));
+    assert!(text(&out.stderr)
+        .starts_with("glide: invalid scene: (document): malformed JSON: EOF while parsing"));
     let out = glide_stdin(&["solve", "-"], "");
     assert_eq!(out.status.code(), Some(2));
     // Not text at all: malformed JSON too.
@@ -162,7 +217,12 @@ fn io_errors_exit_1() {
     let out = glide(&["solve", "/nonexistent/scene.json"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).starts_with("glide: cannot read /nonexistent/scene.json: "));
-    let out = glide(&["solve", corpus("good-motion.json").to_str().unwrap(), "-o", "/nonexistent/dir/out.json"]);
+    let out = glide(&[
+        "solve",
+        corpus("good-motion.json").to_str().unwrap(),
+        "-o",
+        "/nonexistent/dir/out.json",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).starts_with("glide: cannot write /nonexistent/dir/out.json: "));
 }
@@ -184,14 +244,19 @@ fn a_closed_standard_output_is_no_panic() {
     let err = text(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
     assert_eq!(out.status.code(), Some(1), "{err}");
-    assert!(err.starts_with("glide: cannot write standard output: "), "{err}");
+    assert!(
+        err.starts_with("glide: cannot write standard output: "),
+        "{err}"
+    );
 }
 
 /// A scene that would run long (tolerance 0, M = 10000, 12 steps): `--time-budget-ms` cuts it
 /// short with the levels so far, `stats.budget_exceeded` and a note.
 #[test]
 fn the_time_budget_flag_cuts_a_long_solve_short() {
-    let points: Vec<_> = (0..64).map(|i| [0.04 * i as f64 - 1.5, 0.5 * (i as f64 * 0.3).sin()]).collect();
+    let points: Vec<_> = (0..64)
+        .map(|i| [0.04 * i as f64 - 1.5, 0.5 * (i as f64 * 0.3).sin()])
+        .collect();
     let scene = serde_json::json!({"mode": "curve", "steps": 12, "max_iterations": 10000, "tolerance": 0,
                                    "fixed": {"preset": "wave"}, "points": points});
     let path = temp_file("long.json", &scene.to_string());
@@ -203,11 +268,21 @@ fn the_time_budget_flag_cuts_a_long_solve_short() {
     assert_eq!(doc["stats"]["budget_exceeded"], true);
     assert!(doc["levels"].as_array().unwrap().len() < 13);
     let err = text(&out.stderr);
-    assert!(err.contains("glide: note: the time budget of 100 ms ran out during level "), "{err}");
+    assert!(
+        err.contains("glide: note: the time budget of 100 ms ran out during level "),
+        "{err}"
+    );
     for bad in ["0", "-1", "abc", "inf", "NaN"] {
-        let out = glide(&["solve", path.to_str().unwrap(), &format!("--time-budget-ms={bad}")]);
+        let out = glide(&[
+            "solve",
+            path.to_str().unwrap(),
+            &format!("--time-budget-ms={bad}"),
+        ]);
         assert_eq!(out.status.code(), Some(2), "{bad}");
-        assert!(text(&out.stderr).contains("must be a finite number of milliseconds > 0"), "{bad}");
+        assert!(
+            text(&out.stderr).contains("must be a finite number of milliseconds > 0"),
+            "{bad}"
+        );
     }
 }
 
@@ -223,4 +298,39 @@ fn examples_are_listed_and_solve() {
     check_result(&solved.stdout, "glide", 5);
     let out = glide(&["example", "nope"]);
     assert_eq!(out.status.code(), Some(2));
+}
+
+/// The shared edge cases (`tests/corpus/edge-cases.json`) through the binary: a refused scene
+/// exits 2 with its message; the others exit 0 with a finite result whose convergence and
+/// notes are as documented, the notes also on standard error.
+#[test]
+fn the_shared_edge_cases_behave_as_documented() {
+    let cases: Vec<Value> =
+        serde_json::from_str(&std::fs::read_to_string(corpus("edge-cases.json")).unwrap()).unwrap();
+    for case in &cases {
+        let name = case["name"].as_str().unwrap();
+        let out = glide_stdin(&["solve", "-"], &case["scene"].to_string());
+        if let Some(error) = case["error"].as_str() {
+            assert_eq!(out.status.code(), Some(2), "{name}");
+            assert!(
+                text(&out.stderr).contains(error),
+                "{name}: {}",
+                text(&out.stderr)
+            );
+            continue;
+        }
+        assert_eq!(out.status.code(), Some(0), "{name}: {}", text(&out.stderr));
+        let stdout = text(&out.stdout);
+        assert!(!stdout.contains("null"), "{name}: a non-finite number");
+        let r: Value = serde_json::from_str(&stdout).unwrap();
+        if let Some(c) = case["converged"].as_bool() {
+            assert_eq!(r["stats"]["converged"].as_bool(), Some(c), "{name}");
+        }
+        for want in case["notes_contain"].as_array().unwrap() {
+            assert!(
+                text(&out.stderr).contains(want.as_str().unwrap()),
+                "{name}: {want} not on stderr"
+            );
+        }
+    }
 }
