@@ -156,7 +156,7 @@ test.describe('results', () => {
     const cells = rows.nth(3).locator('td');
     await expect(cells.nth(2)).toHaveText(String(r.levels[3].iterations[0]));
     await expect(cells.nth(3)).toHaveText(String(r.levels[3].iterations[1]));
-    // The time to each level comes once the edits pause.
+    // The solver's time to the end of each level, from the result.
     await expect(cells.nth(4)).toHaveText(/^\d+\.\d+$/);
     await expect(page.getByTestId('stat-gap')).toHaveText(r.stats.max_contact_gap!.toExponential(2));
     await expect(page.getByTestId('stat-angle')).toContainText('rad');

@@ -7,8 +7,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { App } from '../app';
 import { distance, entryParameter, rotationAngle } from '../motion/poses';
-import type { ResultJson, SceneJson } from '../scene/types';
-import { Superseded } from '../worker/client';
+import type { ResultJson } from '../scene/types';
 import type { ContactCurves } from '../worker/protocol';
 
 type Series = 'speed' | 'turning' | 'gap';
@@ -61,9 +60,6 @@ export class Diagnostics {
   private plot: uPlot | null = null;
   private plotKind: Series | null = null;
   private marker: HTMLElement | null = null;
-  private times: { key: string; times: number[] } | null = null;
-  private timesTimer = 0;
-  private pending = false;
   private queued = false;
 
   constructor(
@@ -105,10 +101,6 @@ export class Diagnostics {
     return !this.folder._closed;
   }
 
-  private sceneKey(scene: SceneJson): string {
-    return JSON.stringify(scene);
-  }
-
   /** Redraws at most once a frame (a drag solves many times a frame). */
   update(): void {
     if (this.queued) return;
@@ -126,43 +118,15 @@ export class Diagnostics {
     this.renderTable(r);
     this.renderStats(r);
     this.draw();
-    this.scheduleTimes();
-  }
-
-  /** Level times come from extra solves (S = 1, 2, ...): asked for only once edits pause. */
-  private scheduleTimes(): void {
-    clearTimeout(this.timesTimer);
-    const scene = this.app.getScene();
-    const key = this.sceneKey(scene);
-    if (this.times?.key === key) return;
-    this.timesTimer = window.setTimeout(() => {
-      if (this.pending || this.app.service.inFlight > 0) {
-        this.scheduleTimes();
-        return;
-      }
-      this.pending = true;
-      this.app.service
-        .request('levelTimes', { scene }, { channel: 'diag' })
-        .then(({ times }) => {
-          this.times = { key, times };
-          if (this.sceneKey(this.app.getScene()) === key && this.app.lastResult) this.renderTable(this.app.lastResult);
-        })
-        .catch((e: unknown) => {
-          if (!(e instanceof Superseded)) this.times = { key, times: [] };
-        })
-        .finally(() => (this.pending = false));
-    }, 400);
   }
 
   private renderTable(r: ResultJson): void {
     const glide = r.mode === 'glide';
-    const key = this.sceneKey(this.app.getScene());
-    const times = this.times?.key === key ? this.times.times : null;
     const head = ['level', r.mode === 'curve' ? 'points' : 'poses', ...(glide ? ['rot.', 'constr.'] : ['steps']), 'ms', 'energy'];
     const rows = r.levels.map((l, i) => {
       const n = (l.poses ?? l.points ?? []).length;
       const it = glide ? [l.iterations[0], l.iterations[1]] : [l.iterations[0]];
-      const t = i === 0 ? '' : times?.[i] !== undefined ? fmtMs(times[i]) : '…';
+      const t = i === 0 || l.time_ms === undefined ? '' : fmtMs(l.time_ms);
       return [String(i), String(n), ...it.map((k) => (k === undefined ? '–' : String(k))), t, fmtE(l.energy)].map((x, j) =>
         j === 0 && l.converged === false ? `${x} ⚠` : x,
       );
@@ -181,7 +145,7 @@ export class Diagnostics {
     }
     this.table.replaceChildren(thead, tbody);
     this.table.title = glide
-      ? 'Optimisation steps per level: the rotation phase (eq. 36), then the constrained phase (eq. 46); the solver’s time to reach the level (ms, the scene solved with S = level); the fairness energy F2.'
+      ? 'Optimisation steps per level: the rotation phase (eq. 36), then the constrained phase (eq. 46); the solver’s time to reach the end of the level (ms); the fairness energy F2.'
       : 'Optimisation steps per level; the solver’s time to reach the level (ms); the fairness energy F2.';
   }
 

@@ -67,6 +67,8 @@ export interface LevelJson {
   iterations: number[];
   converged?: boolean;
   energy?: number;
+  /** Solver time from the start of the solve to the end of this level. */
+  time_ms?: number;
 }
 
 export interface ResultJson {

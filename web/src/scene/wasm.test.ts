@@ -162,10 +162,12 @@ describe('adapters the app added', () => {
     expect(handlers.example({ name: 'nope' }).scene).toBeNull();
   });
 
-  it('levelTimes: one time per level, increasing', () => {
-    const { times } = handlers.levelTimes({ scene: toScene(defaultScene()) });
+  it('the result has a time per level, increasing', () => {
+    const { result } = handlers.solve({ scene: toScene(defaultScene()) });
+    const times = result.levels.map((l) => l.time_ms ?? Number.NaN);
     expect(times).toHaveLength(5);
     expect(times[0]).toBe(0);
+    for (let i = 1; i < times.length; i++) expect(times[i]).toBeGreaterThanOrEqual(times[i - 1]);
     expect(times[4]).toBeGreaterThan(0);
   });
   // Last: the trap leaves this file's shared wasm instance in an unknown state.

@@ -117,14 +117,6 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
         return { uv, scene: next, entries, solve: { ok: false, error: errorMessage(e) } };
       }
     },
-    levelTimes: ({ scene }) => {
-      const times = [0];
-      for (let steps = 1; steps <= scene.steps; steps++) {
-        const r = JSON.parse(wasm.solve(json({ ...scene, steps }))) as ResultJson;
-        times.push(r.stats.time_ms);
-      }
-      return { times };
-    },
     project,
     example: ({ name }) => {
       const text = name === null ? undefined : wasm.example(name);

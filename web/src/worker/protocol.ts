@@ -60,7 +60,6 @@ export interface Requests {
   solve: { params: { scene: SceneJson }; result: { result: ResultJson; ms: number; curves: ContactCurves | null } };
   /** Time to reach each level: the scene solved with S = 1, 2, ... (level l of S steps is the
    *  result of l steps); `times[l]` is the solver's time to level l. */
-  levelTimes: { params: { scene: SceneJson }; result: { times: number[] } };
   /**
    * One step of a drag, in one round trip: key entry `index` (glide: its contact point, curve:
    * the point) goes to the projection of `point` onto the fixed surface (from `seed`), then the
