@@ -226,18 +226,7 @@ mod tests {
         }
     }
 
-    /// Every preset of the scene format (the surface module keeps its list private).
-    const PRESETS: [&str; 9] = [
-        "plane",
-        "wave",
-        "hypar",
-        "ellipsoid",
-        "sphere",
-        "cylinder",
-        "torus",
-        "cutter",
-        "moebius",
-    ];
+    use crate::surface::PRESET_NAMES as PRESETS;
 
     fn preset(name: &str) -> Preset {
         Preset::new(name, &BTreeMap::new()).unwrap()
