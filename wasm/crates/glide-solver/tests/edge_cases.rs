@@ -2,6 +2,8 @@
 //! poles and domain edges, the Moebius seam, coincident and nearly coincident key poses, contacts
 //! whose fair path leaves the fixed surface's domain, local gouging, non-convergence within M
 //! steps, the time budget inside the optimisation loops, and every limit of `scene/limits.rs`.
+// Values a hair away from pi/2 are the point of the pole tests, not approximations of it.
+#![allow(clippy::approx_constant)]
 
 use glide_solver::glide::contact_error;
 use glide_solver::scene::{
