@@ -25,6 +25,10 @@ export const MODE_LABELS: Record<Mode, string> = {
 };
 
 const EXAMPLE_LABELS: Record<string, string> = {
+  'curve-moebius': 'curve round a Moebius strip (Fig. 2a)',
+  'curve-torus': 'curve round a torus (Fig. 2b)',
+  'curve-wave': 'curve over the wave (Fig. 2c)',
+  'curve-ellipsoid': 'curve over an ellipsoid (Fig. 2d)',
   'gripper-open': 'gripper, open motion (Fig. 7)',
   'gripper-closed': 'gripper, closed motion (Fig. 7)',
   'cutter-wave': 'cutter on the wave (Figs. 10–11)',

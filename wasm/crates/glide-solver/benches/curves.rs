@@ -3,9 +3,9 @@
 //! linear scaling. Results and the paper's figures: docs/benchmarks/curves.md.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use glide_solver::examples::{example, torus_loop};
 use glide_solver::scene::{parse_scene, Scene};
 use serde_json::{json, Value};
-use std::f64::consts::TAU;
 use std::hint::black_box;
 
 /// A curve scene; `options` adds or overrides top-level fields.
@@ -20,61 +20,23 @@ fn scene(preset: &str, closed: bool, steps: usize, points: Vec<[f64; 2]>, option
     parse_scene(&v.to_string()).unwrap()
 }
 
-/// A closed curve winding once around the torus's axis and twice around its tube.
-fn torus_loop(n: usize) -> Vec<[f64; 2]> {
-    (0..n)
-        .map(|i| {
-            let t = TAU * i as f64 / n as f64;
-            [
-                (t + 0.1 * (2.0 * t).sin()) % TAU,
-                (2.0 * t + 0.4 * (3.0 * t).sin()).rem_euclid(TAU),
-            ]
-        })
-        .collect()
-}
-
-/// The inputs of tests/curve.rs, resembling the paper's Fig. 2.
+/// The Fig. 2 example scenes (`glide example curve-NAME`), the inputs of tests/curve.rs.
 fn table1(options: Value) -> Vec<(&'static str, Scene)> {
-    let moebius = [0.2, 1.1, 2.0, 3.3, 4.3, 5.4]
-        .iter()
-        .map(|&u: &f64| [u, 0.5 * (u / 2.0).cos() + 0.25 * (1.5 * u).sin()])
-        .collect();
-    let wave = (0..12)
-        .map(|i| {
-            let t = i as f64 / 11.0;
-            [
-                -2.5 + 5.0 * t,
-                2.0 * (1.5 * TAU * t).sin() * (1.0 - 0.3 * t),
-            ]
-        })
-        .collect();
-    let ellipsoid = vec![
-        [0.0, -0.6],
-        [0.8, 0.1],
-        [1.6, 0.7],
-        [2.6, 1.2],
-        [3.8, 1.0],
-        [4.6, 0.3],
-        [5.2, -0.4],
-    ];
-    vec![
-        (
-            "moebius 7/97",
-            scene("moebius", true, 4, moebius, options.clone()),
-        ),
-        (
-            "torus 20/305",
-            scene("torus", true, 4, torus_loop(19), options.clone()),
-        ),
-        (
-            "wave 12/353",
-            scene("wave", false, 5, wave, options.clone()),
-        ),
-        (
-            "ellipsoid 7/97",
-            scene("ellipsoid", false, 4, ellipsoid, options),
-        ),
+    [
+        ("moebius 7/97", "curve-moebius"),
+        ("torus 20/305", "curve-torus"),
+        ("wave 12/353", "curve-wave"),
+        ("ellipsoid 7/97", "curve-ellipsoid"),
     ]
+    .into_iter()
+    .map(|(label, name)| {
+        let mut v = example(name).unwrap();
+        if let (Some(m), Value::Object(o)) = (v.as_object_mut(), options.clone()) {
+            m.extend(o);
+        }
+        (label, parse_scene(&v.to_string()).unwrap())
+    })
+    .collect()
 }
 
 fn iterations(scene: &Scene) -> Vec<usize> {

@@ -1,11 +1,15 @@
 //! Example scenes after the paper's figures, used by the tests, the benchmarks, the command
-//! line (`glide example NAME`) and the app: the gripper of Fig. 7 and the gliding cutter of
-//! Figs. 10-13 (Table 2).
+//! line (`glide example NAME`) and the app: the surface curves of Fig. 2 (Table 1), the gripper
+//! of Fig. 7 and the gliding cutter of Figs. 10-13 (Table 2).
 
 use serde_json::{json, Value};
 
 /// Names of the example scenes.
-pub const EXAMPLE_NAMES: [&str; 6] = [
+pub const EXAMPLE_NAMES: [&str; 10] = [
+    "curve-moebius",
+    "curve-torus",
+    "curve-wave",
+    "curve-ellipsoid",
     "gripper-open",
     "gripper-closed",
     "cutter-wave",
@@ -13,6 +17,69 @@ pub const EXAMPLE_NAMES: [&str; 6] = [
     "cutter-ellipsoid",
     "cutter-torus-closed",
 ];
+
+/// A closed curve of `n` points winding once around the torus's axis and twice around its tube.
+pub fn torus_loop(n: usize) -> Vec<[f64; 2]> {
+    use std::f64::consts::TAU;
+    (0..n)
+        .map(|i| {
+            let t = TAU * i as f64 / n as f64;
+            [
+                (t + 0.1 * (2.0 * t).sin()) % TAU,
+                (2.0 * t + 0.4 * (3.0 * t).sin()).rem_euclid(TAU),
+            ]
+        })
+        .collect()
+}
+
+/// The input points of the Fig. 2 curves (Table 1): preset, closed, steps, points.
+fn fig2(name: &str) -> Option<(&'static str, bool, usize, Vec<[f64; 2]>)> {
+    use std::f64::consts::TAU;
+    Some(match name {
+        // A loop once around the Moebius strip: v(u + 2 pi) = -v(u), so it closes across the seam.
+        "curve-moebius" => (
+            "moebius",
+            true,
+            4,
+            [0.2, 1.1, 2.0, 3.3, 4.3, 5.4]
+                .iter()
+                .map(|&u: &f64| [u, 0.5 * (u / 2.0).cos() + 0.25 * (1.5 * u).sin()])
+                .collect(),
+        ),
+        "curve-torus" => ("torus", true, 4, torus_loop(19)),
+        // An open snake over the wave patch.
+        "curve-wave" => (
+            "wave",
+            false,
+            5,
+            (0..12)
+                .map(|i| {
+                    let t = i as f64 / 11.0;
+                    [
+                        -2.5 + 5.0 * t,
+                        2.0 * (1.5 * TAU * t).sin() * (1.0 - 0.3 * t),
+                    ]
+                })
+                .collect(),
+        ),
+        // An open curve rising over the ellipsoid, close to its north pole, and down again.
+        "curve-ellipsoid" => (
+            "ellipsoid",
+            false,
+            4,
+            vec![
+                [0.0, -0.6],
+                [0.8, 0.1],
+                [1.6, 0.7],
+                [2.6, 1.2],
+                [3.8, 1.0],
+                [4.6, 0.3],
+                [5.2, -0.4],
+            ],
+        ),
+        _ => return None,
+    })
+}
 
 /// The 24 vertices of a simplified robot gripper (Fig. 3): a palm and two fingers, 8 each.
 pub fn gripper_vertices() -> Vec<[f64; 3]> {
@@ -92,6 +159,18 @@ fn glide(fixed: Value, closed: bool, contacts: Vec<Value>) -> Value {
 
 /// An example scene by name.
 pub fn example(name: &str) -> Option<Value> {
+    if let Some((preset, closed, steps, points)) = fig2(name) {
+        return Some(json!({
+            "format": "glide-scene/1",
+            "mode": "curve",
+            "closed": closed,
+            "steps": steps,
+            "max_iterations": 50,
+            "tolerance": 1e-14,
+            "fixed": { "preset": preset },
+            "points": points,
+        }));
+    }
     Some(match name {
         "gripper-open" => gripper(false),
         "gripper-closed" => gripper(true),

@@ -10,7 +10,7 @@ use glide_solver::{solve_json, solve_with_clock, Clock, SolveError};
 use nalgebra::{Matrix3x2, Vector2, Vector3};
 use serde_json::{json, Value};
 use std::cell::Cell;
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// One of the paper's Table 1 examples, with input points resembling its Fig. 2.
 struct Case {
@@ -26,49 +26,20 @@ struct Case {
     paper_iterations: &'static [usize],
 }
 
+/// The Fig. 2 example scenes' input points (`glide example curve-NAME`).
+fn fig2_points(name: &str) -> Vec<[f64; 2]> {
+    let v = glide_solver::examples::example(&format!("curve-{name}")).unwrap();
+    serde_json::from_value(v["points"].clone()).unwrap()
+}
+
 fn table1() -> Vec<Case> {
-    // (a) A loop once around the Moebius strip: v(u + 2 pi) = -v(u), so it closes across the seam.
-    let moebius = [0.2, 1.1, 2.0, 3.3, 4.3, 5.4]
-        .iter()
-        .map(|&u: &f64| [u, 0.5 * (u / 2.0).cos() + 0.25 * (1.5 * u).sin()])
-        .collect();
-    // (b) A closed curve winding once around the torus's axis and twice around its tube.
-    let torus = (0..19)
-        .map(|i| {
-            let t = TAU * i as f64 / 19.0;
-            [
-                (t + 0.1 * (2.0 * t).sin()) % TAU,
-                (2.0 * t + 0.4 * (3.0 * t).sin()).rem_euclid(TAU),
-            ]
-        })
-        .collect();
-    // (c) An open snake over the wave patch.
-    let wave = (0..12)
-        .map(|i| {
-            let t = i as f64 / 11.0;
-            [
-                -2.5 + 5.0 * t,
-                2.0 * (1.5 * TAU * t).sin() * (1.0 - 0.3 * t),
-            ]
-        })
-        .collect();
-    // (d) An open curve rising over the ellipsoid, close to its north pole, and down again.
-    let ellipsoid = vec![
-        [0.0, -0.6],
-        [0.8, 0.1],
-        [1.6, 0.7],
-        [2.6, 1.2],
-        [3.8, 1.0],
-        [4.6, 0.3],
-        [5.2, -0.4],
-    ];
     vec![
         Case {
             name: "moebius",
             preset: "moebius",
             closed: true,
             steps: 4,
-            points: moebius,
+            points: fig2_points("moebius"),
             paper_counts: (7, 97),
             paper_iterations: &[4, 3, 2, 2],
         },
@@ -77,7 +48,7 @@ fn table1() -> Vec<Case> {
             preset: "torus",
             closed: true,
             steps: 4,
-            points: torus,
+            points: fig2_points("torus"),
             paper_counts: (20, 305),
             paper_iterations: &[8, 4, 3, 2],
         },
@@ -86,7 +57,7 @@ fn table1() -> Vec<Case> {
             preset: "wave",
             closed: false,
             steps: 5,
-            points: wave,
+            points: fig2_points("wave"),
             paper_counts: (12, 353),
             paper_iterations: &[13, 13, 3, 2, 2],
         },
@@ -95,7 +66,7 @@ fn table1() -> Vec<Case> {
             preset: "ellipsoid",
             closed: false,
             steps: 4,
-            points: ellipsoid,
+            points: fig2_points("ellipsoid"),
             paper_counts: (7, 97),
             paper_iterations: &[6, 6, 5, 4],
         },
