@@ -13,6 +13,7 @@
 
 use glide_solver::examples::{example, EXAMPLE_NAMES};
 use glide_solver::scene::parse_scene;
+use glide_solver::surface::PRESET_NAMES;
 use glide_solver::{solve, SolveError};
 use serde_json::{json, Value};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -88,19 +89,8 @@ const EXTREMES: [&str; 22] = [
     "6.283185307179586",
     "1e-9",
 ];
-const PRESETS: [&str; 11] = [
-    "plane",
-    "wave",
-    "hypar",
-    "ellipsoid",
-    "sphere",
-    "cylinder",
-    "torus",
-    "cutter",
-    "moebius",
-    "klein",
-    "",
-];
+/// Names that are not presets, beside the real ones.
+const NOT_PRESETS: [&str; 2] = ["klein", ""];
 const SPECIAL_BYTES: &[u8] = b"{}[]:,\"-+0123456789.eE \\nu";
 
 /// Byte-level mutations (the result need not be UTF-8: it is then skipped, as the parser only
@@ -263,7 +253,8 @@ fn mutate_value(rng: &mut Rng, doc: &mut Value) {
         }
         // Another preset name.
         (4, Value::Object(m), _) if m.contains_key("preset") => {
-            m.insert("preset".into(), json!(*rng.pick(&PRESETS)));
+            let names: Vec<&str> = PRESET_NAMES.iter().chain(&NOT_PRESETS).copied().collect();
+            m.insert("preset".into(), json!(*rng.pick(&names)));
         }
         // An unknown field.
         (5, Value::Object(m), _) => {
