@@ -50,6 +50,10 @@ export interface GlideApi {
     keyScreenBoxes(): ScreenBox[];
     keyScreenPoints(): { x: number; y: number }[];
     ringScreen(): { x: number; y: number; r: number } | null;
+    /** Canvas points of the key contact points drawn in the inset (glide), with their key index. */
+    insetKeyPoints(): { index: number; x: number; y: number }[];
+    /** How many key labels a surface hides (drawn faded). */
+    occludedLabels(): number;
     /** The fixed surface's mesh parameters under a canvas point, or null. */
     surfaceAt(x: number, y: number): [number, number] | null;
     /** A canvas point on the motion-mode gizmo's handle for an axis ('X', 'Y', 'Z', ...). */
@@ -93,6 +97,8 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
       keyScreenBoxes: () => app.view.keyScreenBoxes(),
       keyScreenPoints: () => app.view.keyScreenPoints(),
       ringScreen: () => app.view.ringScreen(),
+      insetKeyPoints: () => app.view.insetKeyScreenPoints(),
+      occludedLabels: () => app.view.occludedLabels(),
       surfaceAt: (x, y) => {
         const r = app.view.canvas.getBoundingClientRect();
         return app.view.raycastFixed(r.left + x, r.top + y)?.uv ?? null;

@@ -28,7 +28,7 @@ import {
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
 import { SolverError, Superseded } from './worker/client';
-import type { ContactCurves, Result, SurfaceInfo } from './worker/protocol';
+import type { ContactCurves, DragSurface, Result, SurfaceInfo } from './worker/protocol';
 import type { ServiceEvent, SolverService } from './worker/service';
 
 export type AppEvent =
@@ -316,17 +316,23 @@ export class App {
   /**
    * Glide or curve: key `i` to the fixed surface's point nearest to `point` (a ray's hit on
    * the drawn mesh, whose parameters there are `seed`), found by projection in the worker.
+   * `on: 'moving'` (glide): `point` is in the moving surface's frame (a hit in the inset) and
+   * the key's contact point on the moving surface goes there instead.
    * Latest wins: a newer drag position overtakes one still waiting.
    */
-  dragKeyTo(i: number, point: Vec3, seed: Vec2, opts: CommitOptions = {}): Promise<void> {
+  dragKeyTo(i: number, point: Vec3, seed: Vec2, opts: CommitOptions = {}, on: DragSurface = 'fixed'): Promise<void> {
     const scene = toScene(this.state);
+    const surfaceOf = (s: { fixed: SurfaceJson; moving?: SurfaceJson }) => (on === 'moving' ? s.moving : s.fixed);
+    const dragged = surfaceOf(scene);
+    if (!dragged) return Promise.resolve();
     // Projection, key poses and solve in one round trip; on the solve channel, so that a newer
     // drag step (or any newer solve) overtakes it.
     const p = this.service
-      .request('drag', { scene, index: i, point, seed }, { channel: 'solve' })
+      .request('drag', { scene, index: i, point, seed, on }, { channel: 'solve' })
       .then((answer) => {
-        if (surfaceKey(this.state.fixed) !== surfaceKey(scene.fixed) || i >= keysOf(this.state).length) return;
-        const next = moveOnFixed(this.state, i, answer.uv);
+        const now = surfaceOf(this.state);
+        if (!now || surfaceKey(now) !== surfaceKey(dragged) || i >= keysOf(this.state).length) return;
+        const next = on === 'moving' ? setMovingUv(this.state, i, answer.uv) : moveOnFixed(this.state, i, answer.uv);
         // The worker's answers hold for the state only if nothing else changed meanwhile.
         const fits = JSON.stringify(toScene(next)) === JSON.stringify(answer.scene);
         this.commit(next, { ...opts, persist: false, ...(fits ? { answered: answer } : {}) });

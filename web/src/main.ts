@@ -178,7 +178,7 @@ function placeInset(): void {
 new ResizeObserver(placeInset).observe(insetEl);
 window.addEventListener('resize', placeInset);
 const HINTS: Record<string, string> = {
-  glide: 'drag a contact point · its ring or shift-drag turns it · double-click adds · drag empty space to orbit',
+  glide: 'drag a contact point, here or in the inset · its ring turns it · double-click adds · drag empty space to orbit',
   motion: 'click a key pose, then move it with the gizmo (R: turn) · drag empty space to orbit',
   curve: 'drag a point over the surface · double-click adds · drag empty space to orbit',
 };

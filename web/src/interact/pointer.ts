@@ -3,6 +3,7 @@
 // - drag a key's contact point over the fixed surface (glide) or a curve point (curve): the
 //   pointer ray meets the drawn surface, the worker projects that point for exact parameters;
 // - turn a glide key about the common normal: drag its ring, shift-drag it, or the wheel over it;
+// - glide: drag a key's point in the inset over the moving surface (where that key touches);
 // - double-click the fixed surface to add a key there;
 // - motion mode: the selected key pose gets a gizmo (move / turn), orbiting pauses while it drags.
 // Orbiting (OrbitControls) gets every pointer gesture these do not take. In an embedded page
@@ -14,7 +15,8 @@ import type { Viewport } from '../render/viewport';
 type Drag =
   | { kind: 'move'; index: number; pointerId: number; dx: number; dy: number; moved: boolean }
   | { kind: 'ring'; index: number; pointerId: number; angle: number; last: { x: number; y: number; z: number } | null }
-  | { kind: 'shift'; index: number; pointerId: number; x0: number; angle0: number };
+  | { kind: 'shift'; index: number; pointerId: number; x0: number; angle0: number }
+  | { kind: 'inset'; index: number; pointerId: number; dx: number; dy: number };
 
 /** Radians per pixel of a shift-drag, and per wheel notch. */
 const SHIFT_TURN = Math.PI / 240;
@@ -66,6 +68,10 @@ export class PointerInput {
     if (e.target !== this.view.canvas || e.button !== 0 || this.drag) return;
     const mode = this.app.state.mode;
     if (mode === 'motion' && this.view.overGizmo(e.clientX, e.clientY)) return; // the gizmo takes it
+    if (mode === 'glide' && this.view.inInset(e.clientX, e.clientY)) {
+      this.onInsetDown(e);
+      return;
+    }
     const hit = this.view.pickKey(e.clientX, e.clientY);
     this.down = { x: e.clientX, y: e.clientY, onKey: hit !== null };
     if (!hit) return;
@@ -90,6 +96,31 @@ export class PointerInput {
     this.view.canvas.style.cursor = 'grabbing';
   }
 
+  /** A press on a key's point in the inset: that point is dragged over the moving surface. */
+  private onInsetDown(e: PointerEvent): void {
+    const index = this.view.pickInsetKey(e.clientX, e.clientY);
+    this.down = { x: e.clientX, y: e.clientY, onKey: index !== null };
+    if (index === null) return;
+    e.stopPropagation();
+    e.preventDefault();
+    this.app.select(index);
+    this.view.canvas.setPointerCapture(e.pointerId);
+    // Grabbed off-centre, the point keeps its offset from the pointer.
+    const at = this.view.insetKeyScreenPoints().find((k) => k.index === index);
+    const r = this.view.canvas.getBoundingClientRect();
+    const dx = at ? e.clientX - (r.left + at.x) : 0;
+    const dy = at ? e.clientY - (r.top + at.y) : 0;
+    this.drag = { kind: 'inset', index, pointerId: e.pointerId, dx, dy };
+    this.view.holdInset(true);
+    this.view.canvas.style.cursor = 'grabbing';
+  }
+
+  private dragInset(d: Extract<Drag, { kind: 'inset' }>, e: PointerEvent): void {
+    const hit = this.view.raycastInset(e.clientX - d.dx, e.clientY - d.dy);
+    if (!hit) return; // off the moving surface: the point stays at its last place
+    void this.app.dragKeyTo(d.index, hit.point, hit.uv, { stamp: { time: e.timeStamp, frame: this.view.frames } }, 'moving');
+  }
+
   private onMove(e: PointerEvent): void {
     const d = this.drag;
     if (!d) {
@@ -103,6 +134,8 @@ export class PointerInput {
       if (!hit) return; // off the surface: the key stays at its last place
       d.moved = true;
       void this.app.dragKeyTo(d.index, hit.point, hit.uv, { stamp });
+    } else if (d.kind === 'inset') {
+      this.dragInset(d, e);
     } else if (d.kind === 'ring') {
       const p = this.view.tangentPlaneHit(e.clientX, e.clientY, d.index);
       const k = this.view.key(d.index);
@@ -129,6 +162,7 @@ export class PointerInput {
     const d = this.drag;
     if (d && e.pointerId === d.pointerId) {
       this.drag = null;
+      if (d.kind === 'inset') this.view.holdInset(false);
       if (this.view.canvas.hasPointerCapture(e.pointerId)) this.view.canvas.releasePointerCapture(e.pointerId);
       this.view.canvas.style.cursor = '';
       this.app.dragEnd();
@@ -143,7 +177,7 @@ export class PointerInput {
   }
 
   private onDoubleClick(e: MouseEvent): void {
-    if (this.view.pickKey(e.clientX, e.clientY)) return;
+    if (this.view.inInset(e.clientX, e.clientY) || this.view.pickKey(e.clientX, e.clientY)) return;
     const mode = this.app.state.mode;
     if (mode === 'motion') {
       void this.app.addKeyAfter();
@@ -187,6 +221,11 @@ export class PointerInput {
       this.hoverQueued = false;
       const ev = this.lastHover;
       if (!ev || this.drag) return;
+      if (this.app.state.mode === 'glide' && this.view.inInset(ev.clientX, ev.clientY)) {
+        this.view.setRingHover(false);
+        this.view.canvas.style.cursor = this.view.pickInsetKey(ev.clientX, ev.clientY) !== null ? 'grab' : '';
+        return;
+      }
       const hit = this.view.pickKey(ev.clientX, ev.clientY);
       this.view.setRingHover(hit?.part === 'ring');
       this.view.canvas.style.cursor = hit ? (hit.part === 'ring' ? 'ew-resize' : this.app.state.mode === 'motion' ? 'pointer' : 'grab') : '';

@@ -1,12 +1,20 @@
 // The inset: the moving surface in its own frame with the contact curve it traces (paper
 // Fig. 11, right), its key contact points and where the gliding copy touches now. Drawn into a
-// corner of the main canvas (scissor), from the side where the contacts are.
+// corner of the main canvas (scissor), from the side where the contacts are. Its key points can
+// be picked and dragged over the surface (ray casts in the inset's own camera).
 import * as THREE from 'three';
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import type { Vec3 } from '../scene/types';
 import { PALETTE } from './palette';
+import { accelerate } from './raycast';
+
+/** A key's contact point on the moving surface (its own frame). */
+export interface InsetKey {
+  index: number;
+  point: Vec3;
+}
 
 export interface InsetRect {
   /** CSS pixels from the canvas' left and bottom edges. */
@@ -29,6 +37,10 @@ export class Inset {
   );
   private radius = 1;
   private readonly center = new THREE.Vector3();
+  /** While a key point is dragged the camera holds still (it would chase the pointer). */
+  private held = false;
+  private aimPoints: Vec3[] = [];
+  private readonly raycaster = new THREE.Raycaster();
   private readonly material = new THREE.MeshStandardMaterial({
     color: PALETTE.body,
     roughness: 0.45,
@@ -57,7 +69,7 @@ export class Inset {
     if (this.surface) this.scene.remove(this.surface);
     this.surface = null;
     if (!g) return;
-    this.surface = new THREE.Mesh(g, this.material);
+    this.surface = accelerate(new THREE.Mesh(g, this.material));
     this.scene.add(this.surface);
     g.computeBoundingSphere();
     this.radius = g.boundingSphere!.radius;
@@ -70,6 +82,8 @@ export class Inset {
    * from below): the contact points and some of the surface around them fill the inset.
    */
   private aim(points: Vec3[]): void {
+    this.aimPoints = points;
+    if (this.held) return;
     const box = new THREE.Box3();
     for (const p of points) box.expandByPoint(new THREE.Vector3(...p));
     const target = this.center.clone();
@@ -97,7 +111,7 @@ export class Inset {
   }
 
   /** The contact curve on the moving surface and its key contact points. */
-  setCurve(points: Vec3[] | null, keys: Vec3[], selected: number | null, closed: boolean): void {
+  setCurve(points: Vec3[] | null, keys: InsetKey[], selected: number | null, closed: boolean): void {
     if (this.curve) {
       this.scene.remove(this.curve);
       this.curve.geometry.dispose();
@@ -113,13 +127,38 @@ export class Inset {
       this.scene.add(this.curve);
     }
     const r = this.radius * 0.035;
-    keys.forEach((p, i) => {
-      const m = new THREE.Mesh(this.marker.geometry, i === selected ? this.selectedMaterial : this.keyMaterial);
-      m.scale.setScalar(i === selected ? r * 1.5 : r);
-      m.position.set(...p);
+    for (const { index, point } of keys) {
+      const m = new THREE.Mesh(this.marker.geometry, index === selected ? this.selectedMaterial : this.keyMaterial);
+      m.scale.setScalar(index === selected ? r * 1.5 : r);
+      m.position.set(...point);
+      m.userData.key = index;
       this.keyGroup.add(m);
+    }
+    this.aim([...(points ?? []), ...keys.map((k) => k.point)]);
+  }
+
+  /** Holds the camera still (during a drag in the inset); released, it aims at the contacts again. */
+  hold(on: boolean): void {
+    if (on === this.held) return;
+    this.held = on;
+    if (!on) this.aim(this.aimPoints);
+  }
+
+  /** Where a ray through `ndc` (the inset's normalised coordinates) meets the surface, with its mesh parameters. */
+  raycast(ndc: THREE.Vector2): { point: Vec3; uv: [number, number] } | null {
+    if (!this.surface) return null;
+    this.raycaster.setFromCamera(ndc, this.camera);
+    const hit = this.raycaster.intersectObject(this.surface, false)[0];
+    if (!hit?.uv) return null;
+    return { point: [hit.point.x, hit.point.y, hit.point.z], uv: [hit.uv.x, hit.uv.y] };
+  }
+
+  /** The key points as the inset shows them: their index and normalised coordinates. */
+  keyPoints(): { index: number; ndc: THREE.Vector2 }[] {
+    return this.keyGroup.children.map((m) => {
+      const s = m.position.clone().project(this.camera);
+      return { index: m.userData.key as number, ndc: new THREE.Vector2(s.x, s.y) };
     });
-    this.aim([...(points ?? []), ...keys]);
   }
 
   /** Where the gliding copy touches now (its own frame); null hides it. */

@@ -17,7 +17,9 @@ import { type BodyGeometries, type BodyShape, bodyGeometries, disposeBody } from
 import { isSoftwareRenderer, rendererName } from './capabilities';
 import { gridLines, surfaceGeometry } from './geometry';
 import { Inset, type InsetRect } from './inset';
+import { LabelOcclusion } from './occlusion';
 import { PALETTE } from './palette';
+import { accelerate } from './raycast';
 
 export type { BodyShape } from './body';
 
@@ -100,6 +102,10 @@ export class Viewport {
   options: ViewOptions = { faint: true, contactCurve: true, trajectories: true, inset: true };
 
   private readonly labels: CSS2DRenderer;
+  private labelObjects: CSS2DObject[] = [];
+  /** What can hide a key's label: the fixed surface and the bodies at the key poses. */
+  private occluders: THREE.Mesh[] = [];
+  private readonly occlusion = new LabelOcclusion();
   private readonly fixedGroup = new THREE.Group();
   private readonly keyGroup = new THREE.Group();
   private readonly markerGroup = new THREE.Group();
@@ -189,6 +195,8 @@ export class Viewport {
     this.renderer.toneMappingExposure = 1.05;
     this.scene.background = new THREE.Color(PALETTE.background);
     this.labels = new CSS2DRenderer({ element: labelLayer });
+    // Picks want the nearest hit only (the hierarchy then stops at it).
+    (this.raycaster as THREE.Raycaster & { firstHitOnly?: boolean }).firstHitOnly = true;
 
     this.scene.add(new THREE.HemisphereLight(PALETTE.hemisphereSky, PALETTE.hemisphereGround, 0.8));
     // A low key light brings out the relief of gentle surfaces such as the wave.
@@ -260,11 +268,12 @@ export class Viewport {
     surface.name = 'fixed';
     const grid = new THREE.LineSegments(gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines), this.materials.fixedLines);
     this.fixedGroup.add(surface, grid);
-    this.pickMesh = pick ? new THREE.Mesh(surfaceGeometry(pick), this.materials.fixed) : surface;
+    this.pickMesh = accelerate(pick ? new THREE.Mesh(surfaceGeometry(pick), this.materials.fixed) : surface);
     if (pick) {
       this.pickMesh.visible = false;
       this.fixedGroup.add(this.pickMesh);
     }
+    this.updateOccluders();
     this.sceneRadius = g.boundingSphere!.radius;
     // Framed once the key poses are in place too (see setKeys).
     if (frame) this.frameWanted = true;
@@ -327,6 +336,7 @@ export class Viewport {
     this.keys = entries;
     this.keyMode = mode;
     for (const g of [this.keyGroup, this.markerGroup]) clear(g, this.shared);
+    this.labelObjects = [];
     for (const [i, e] of entries.entries()) {
       const selected = i === this.selected;
       if (e.pose && this.geo.solid) {
@@ -356,12 +366,23 @@ export class Viewport {
         const label = new CSS2DObject(el);
         label.position.copy(anchor);
         this.markerGroup.add(label);
+        this.labelObjects.push(label);
       }
     }
+    this.updateOccluders();
     this.updateHandles();
     this.updateInsetKeys();
     if (this.frameWanted) this.frameAll();
     this.requestRender();
+  }
+
+  private updateOccluders(): void {
+    const bodies: THREE.Mesh[] = [];
+    this.keyGroup.traverse((o) => {
+      if (o instanceof THREE.Mesh) bodies.push(accelerate(o));
+    });
+    this.occluders = this.pickMesh ? [this.pickMesh, ...bodies] : bodies;
+    this.occlusion.invalidate();
   }
 
   private labelAnchor(e: KeyView): THREE.Vector3 | null {
@@ -499,7 +520,7 @@ export class Viewport {
   }
 
   private updateInsetKeys(): void {
-    const moving = this.keys.flatMap((k) => (k.movingPoint ? [k.movingPoint] : []));
+    const moving = this.keys.flatMap((k, index) => (k.movingPoint ? [{ index, point: k.movingPoint }] : []));
     this.inset.setCurve(this.final?.curves?.moving ?? null, moving, this.selected, this.final?.closed ?? false);
   }
 
@@ -616,12 +637,60 @@ export class Viewport {
 
   /** Whether the client point lies in the inset (which is not part of the 3D scene). */
   inInset(clientX: number, clientY: number): boolean {
+    return this.insetNdc(clientX, clientY) !== null;
+  }
+
+  /** The inset's normalised coordinates of a client point, or null outside the shown inset. */
+  private insetNdc(clientX: number, clientY: number): THREE.Vector2 | null {
     const rect = this.insetRect;
-    if (!rect || !this.insetShown()) return false;
+    if (!rect || !this.insetShown()) return null;
     const r = this.canvas.getBoundingClientRect();
-    const x = clientX - r.left;
-    const y = r.bottom - clientY;
-    return x >= rect.left && x <= rect.left + rect.width && y >= rect.bottom && y <= rect.bottom + rect.height;
+    const x = (clientX - r.left - rect.left) / rect.width;
+    const y = (r.bottom - clientY - rect.bottom) / rect.height;
+    return x >= 0 && x <= 1 && y >= 0 && y <= 1 ? new THREE.Vector2(2 * x - 1, 2 * y - 1) : null;
+  }
+
+  /** Inset: where the pointer meets the moving surface (its own frame), with the mesh's parameters there. */
+  raycastInset(clientX: number, clientY: number): { point: Vec3; uv: Vec2 } | null {
+    const ndc = this.insetNdc(clientX, clientY);
+    return ndc && this.inset.raycast(ndc);
+  }
+
+  /** Inset: the key whose contact point on the moving surface is within a few pixels of the pointer. */
+  pickInsetKey(clientX: number, clientY: number): number | null {
+    const ndc = this.insetNdc(clientX, clientY);
+    const rect = this.insetRect;
+    if (!ndc || !rect) return null;
+    let best: { index: number; d: number } | null = null;
+    for (const k of this.inset.keyPoints()) {
+      // Keys often touch at the same point of the tool: the selected one wins a tie.
+      const d = Math.hypot(((k.ndc.x - ndc.x) / 2) * rect.width, ((k.ndc.y - ndc.y) / 2) * rect.height) - (k.index === this.selected ? 0.5 : 0);
+      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: k.index, d };
+    }
+    return best?.index ?? null;
+  }
+
+  /** Screen points (CSS pixels, relative to the canvas) of the key points in the inset. For tests. */
+  insetKeyScreenPoints(): { index: number; x: number; y: number }[] {
+    const rect = this.insetRect;
+    if (!rect || !this.insetShown()) return [];
+    const h = this.canvas.getBoundingClientRect().height;
+    return this.inset.keyPoints().map(({ index, ndc }) => ({
+      index,
+      x: rect.left + ((ndc.x + 1) / 2) * rect.width,
+      y: h - rect.bottom - ((ndc.y + 1) / 2) * rect.height,
+    }));
+  }
+
+  /** How many key labels are drawn faded, hidden by a surface (as of the last frame). */
+  occludedLabels(): number {
+    return this.labelObjects.filter((l) => l.element.classList.contains('occluded')).length;
+  }
+
+  /** Holds the inset's camera still while one of its points is dragged. */
+  holdInset(on: boolean): void {
+    this.inset.hold(on);
+    this.requestRender();
   }
 
   /** Where the pointer meets the fixed surface (the drawn or pick mesh), with the mesh's parameters there. */
@@ -790,6 +859,7 @@ export class Viewport {
     this.renderer.setViewport(0, 0, w, h);
     this.renderer.render(this.scene, this.camera);
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
+    this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.sceneRadius);
     this.labels.render(this.scene, this.camera);
     this.frames++;
     const now = performance.now();

@@ -141,6 +141,33 @@ describe('adapters the app added', () => {
     expect(past.uv[0]).toBe(3);
   });
 
+  it('a drag step moves a contact point on the fixed or, on: moving, on the moving surface, and solves', () => {
+    const scene = toScene(defaultScene());
+    const cutter = JSON.stringify(scene.moving);
+    // A point near the cutter's point (0.3, -0.9), in its own frame.
+    const s = wasm.surface_point(cutter, 0.3, -0.9);
+    const near: Vec3 = [s[0] + 0.01 * s[3], s[1] + 0.01 * s[4], s[2] + 0.01 * s[5]];
+    const moved = handlers.drag({ scene, index: 1, point: near, seed: [0.28, -0.92], on: 'moving' });
+    // The same point of the cutter (its parameters canonical: v′ in [0, 2π)).
+    const foot = wasm.surface_point(cutter, ...moved.uv);
+    for (const k of [0, 1, 2]) expect(foot[k]).toBeCloseTo(s[k], 9);
+    expect(moved.uv[0]).toBeCloseTo(0.3, 9);
+    expect(moved.scene.contacts![1]).toEqual({ ...scene.contacts![1], moving_uv: moved.uv });
+    for (const i of [0, 2, 3]) expect(moved.scene.contacts![i]).toEqual(scene.contacts![i]);
+    if (!moved.solve.ok) throw new Error(moved.solve.error);
+    const final = moved.solve.result.levels[moved.solve.result.levels.length - 1];
+    expect(final.contacts![16].moving_uv).toEqual(moved.uv);
+    expect(moved.solve.result.stats.max_contact_gap!).toBeLessThan(1e-9);
+
+    const wave = wasm.surface_point(JSON.stringify(scene.fixed), -0.5, 0.6);
+    const onFixed = handlers.drag({ scene, index: 1, point: [wave[0], wave[1], wave[2]], seed: [-0.45, 0.62] });
+    expect(onFixed.uv[0]).toBeCloseTo(-0.5, 9);
+    expect(onFixed.scene.contacts![1].moving_uv).toEqual(scene.contacts![1].moving_uv);
+    // Nothing to move on a moving surface outside glide mode.
+    const curve = toScene(withMode(defaultScene(), 'curve', domain('wave')));
+    expect(() => handlers.drag({ scene: curve, index: 0, point: near, seed: [0, 0], on: 'moving' })).toThrow(/moving surface/);
+  });
+
   it('the solve answer carries the contact curves; their gaps are the result’s', () => {
     const scene = toScene(defaultScene());
     const { result, curves } = handlers.solve({ scene });

@@ -103,12 +103,20 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     validate: ({ scene }) => ({ error: wasm.validate(json(scene)) ?? null }),
     validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
     solve: ({ scene }) => solve(scene),
-    drag: ({ scene, index, point, seed }) => {
-      const { uv } = project({ surface: scene.fixed, point, seed });
+    drag: ({ scene, index, point, seed, on = 'fixed' }) => {
       const next: SceneJson = structuredClone(scene);
-      if (next.mode === 'glide' && next.contacts?.[index]) next.contacts[index].fixed_uv = uv;
-      else if (next.mode === 'curve' && next.points?.[index]) next.points[index] = uv;
-      else throw new Error(`no key entry ${index + 1} to drag`);
+      const contact = next.mode === 'glide' ? next.contacts?.[index] : undefined;
+      let uv: Vec2;
+      if (on === 'moving') {
+        if (!contact || !next.moving) throw new Error(`no contact ${index + 1} to move on the moving surface`);
+        uv = project({ surface: next.moving, point, seed }).uv;
+        contact.moving_uv = uv;
+      } else {
+        uv = project({ surface: next.fixed, point, seed }).uv;
+        if (contact) contact.fixed_uv = uv;
+        else if (next.mode === 'curve' && next.points?.[index]) next.points[index] = uv;
+        else throw new Error(`no key entry ${index + 1} to drag`);
+      }
       const entries = keys(next);
       try {
         return { uv, scene: next, entries, solve: { ok: true, ...solve(next) } };

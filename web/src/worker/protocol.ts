@@ -64,9 +64,11 @@ export interface Requests {
    * One step of a drag, in one round trip: key entry `index` (glide: its contact point, curve:
    * the point) goes to the projection of `point` onto the fixed surface (from `seed`), then the
    * key poses and the solve of the scene so changed. `scene` is the scene with that change.
+   * `on: 'moving'` (glide): `point` is in the moving surface's own frame and moves the key's
+   * contact point on the moving surface instead.
    */
   drag: {
-    params: { scene: SceneJson; index: number; point: Vec3; seed: Vec2 };
+    params: { scene: SceneJson; index: number; point: Vec3; seed: Vec2; on?: DragSurface };
     result: {
       uv: Vec2;
       scene: SceneJson;
@@ -84,6 +86,8 @@ export interface Requests {
   /** Makes the wasm panic (tests of the crash recovery). Never answers: the worker stops. */
   crash: { params: { message: string }; result: never };
 }
+/** Which surface a drag moves a key's contact point on. */
+export type DragSurface = 'fixed' | 'moving';
 export type RequestKind = keyof Requests;
 export type Params<K extends RequestKind> = Requests[K]['params'];
 export type Result<K extends RequestKind> = Requests[K]['result'];
