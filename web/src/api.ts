@@ -54,6 +54,9 @@ export interface GlideApi {
     insetKeyPoints(): { index: number; x: number; y: number }[];
     /** How many key labels a surface hides (drawn faded). */
     occludedLabels(): number;
+    /** Whether WebGL runs in software, and the resolution of the last frame relative to the canvas'. */
+    software(): boolean;
+    resolutionScale(): number;
     /** The fixed surface's mesh parameters under a canvas point, or null. */
     surfaceAt(x: number, y: number): [number, number] | null;
     /** A canvas point on the motion-mode gizmo's handle for an axis ('X', 'Y', 'Z', ...). */
@@ -99,6 +102,8 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
       ringScreen: () => app.view.ringScreen(),
       insetKeyPoints: () => app.view.insetKeyScreenPoints(),
       occludedLabels: () => app.view.occludedLabels(),
+      software: () => app.view.software,
+      resolutionScale: () => app.view.resolutionScale,
       surfaceAt: (x, y) => {
         const r = app.view.canvas.getBoundingClientRect();
         return app.view.raycastFixed(r.left + x, r.top + y)?.uv ?? null;

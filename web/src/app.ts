@@ -341,12 +341,18 @@ export class App {
         // Overtaken, or no foot point here (the key stays where it was).
         if (!(e instanceof Superseded) && !isFatal(e)) this.emit('edit-error', e instanceof Error ? e.message : String(e));
       });
+    this.dragSteps.add(p);
+    void p.finally(() => this.dragSteps.delete(p));
     return this.track(p);
   }
 
-  /** The end of a drag: the scene goes to the URL and local storage. */
+  /**
+   * The end of a drag: the scene goes to the URL and local storage, once the drag's last steps
+   * are back from the worker (the pointer is often released before they are).
+   */
   dragEnd(): void {
-    this.persist(toScene(this.state), true);
+    const steps = [...this.dragSteps];
+    void this.track(Promise.allSettled(steps).then(() => this.persist(toScene(this.state), true)));
   }
 
   /** Glide: key `i` turned to `angle` (radians) about the common normal. */
@@ -486,6 +492,9 @@ export class App {
     return r !== null && r.mode === this.state.mode && r.closed === this.state.closed && r.levels[0] !== undefined &&
       ((this.state.mode === 'curve' ? r.levels[0].points?.length : r.levels[0].poses?.length) ?? -1) === keysOf(this.state).length;
   }
+
+  /** Drag steps still in the worker. */
+  private readonly dragSteps = new Set<Promise<void>>();
 
   private track<T>(p: Promise<T>): Promise<T> {
     this.work.add(p);

@@ -94,6 +94,7 @@ export class PointerInput {
       this.drag = { kind: 'move', index: hit.index, pointerId: e.pointerId, dx, dy, moved: false };
     }
     this.view.canvas.style.cursor = 'grabbing';
+    this.view.gesture('drag', true);
   }
 
   /** A press on a key's point in the inset: that point is dragged over the moving surface. */
@@ -113,6 +114,7 @@ export class PointerInput {
     this.drag = { kind: 'inset', index, pointerId: e.pointerId, dx, dy };
     this.view.holdInset(true);
     this.view.canvas.style.cursor = 'grabbing';
+    this.view.gesture('drag', true);
   }
 
   private dragInset(d: Extract<Drag, { kind: 'inset' }>, e: PointerEvent): void {
@@ -162,6 +164,7 @@ export class PointerInput {
     const d = this.drag;
     if (d && e.pointerId === d.pointerId) {
       this.drag = null;
+      this.view.gesture('drag', false);
       if (d.kind === 'inset') this.view.holdInset(false);
       if (this.view.canvas.hasPointerCapture(e.pointerId)) this.view.canvas.releasePointerCapture(e.pointerId);
       this.view.canvas.style.cursor = '';

@@ -20,6 +20,7 @@ import { Inset, type InsetRect } from './inset';
 import { LabelOcclusion } from './occlusion';
 import { PALETTE } from './palette';
 import { accelerate } from './raycast';
+import { ReducedResolution } from './reduced-resolution';
 
 export type { BodyShape } from './body';
 
@@ -63,10 +64,19 @@ export interface ViewOptions {
 
 export type KeyPart = 'ring' | 'body' | 'marker';
 
+/** What can be dragging the view: the camera's orbit, a drag of the app's, the motion gizmo. */
+export type Gesture = 'orbit' | 'drag' | 'gizmo';
+
 const Z_UP = new THREE.Vector3(0, 0, 1);
 const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
 /** How close (CSS pixels) the pointer must be to a key's marker to pick it. */
 const PICK_PIXELS = 16;
+/**
+ * The resolution (per axis) frames are drawn at while a drag or an orbit runs, when WebGL runs
+ * in software: there every frame costs in proportion to its pixels, and a third of them keeps
+ * the view following the pointer; it is drawn sharp again when the gesture ends.
+ */
+export const SOFTWARE_INTERACTION_SCALE = 0.6;
 
 function applyPose(o: THREE.Object3D, p: PoseJson): void {
   o.quaternion.set(p.q[1], p.q[2], p.q[3], p.q[0]).normalize();
@@ -181,6 +191,11 @@ export class Viewport {
   };
   private readonly markerGeometry = new THREE.SphereGeometry(1, 20, 14);
 
+  /** Gestures running now (a drag of the app's, an orbit, a gizmo drag), and frames drawn since one began. */
+  private readonly gestures = new Set<Gesture>();
+  private gestureFrames = 0;
+  private reduced = false;
+  private readonly reducedResolution = new ReducedResolution();
   private frameRequested = false;
   private readonly waiters: (() => void)[] = [];
 
@@ -228,12 +243,16 @@ export class Viewport {
     this.controls.enableDamping = true;
     this.controls.dampingFactor = 0.12;
     this.controls.addEventListener('change', () => this.requestRender());
+    this.controls.addEventListener('start', () => this.gesture('orbit', true));
+    this.controls.addEventListener('end', () => this.gesture('orbit', false));
 
     // Motion mode: key poses are moved and turned with a gizmo; orbiting pauses while it drags.
     this.gizmo = new TransformControls(this.camera, canvas);
     this.gizmo.setSize(0.9);
     this.gizmo.addEventListener('dragging-changed', (e) => {
-      this.controls.enabled = !(e as unknown as { value: boolean }).value;
+      const dragging = (e as unknown as { value: boolean }).value;
+      this.controls.enabled = !dragging;
+      this.gesture('gizmo', dragging);
     });
     this.gizmo.addEventListener('change', () => this.requestRender());
     this.scene.add(this.gizmo.getHelper());
@@ -256,6 +275,32 @@ export class Viewport {
     this.camera.updateProjectionMatrix();
     for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) m.resolution.set(w, h);
     this.requestRender();
+  }
+
+  /**
+   * A gesture starts or ends: while any runs, software rendering draws at
+   * SOFTWARE_INTERACTION_SCALE of the resolution.
+   */
+  gesture(source: Gesture, on: boolean): void {
+    if (on) this.gestures.add(source);
+    else this.gestures.delete(source);
+    if (this.gestures.size > 0) return;
+    this.gestureFrames = 0;
+    if (this.reduced) this.requestRender();
+  }
+
+  /**
+   * Whether this frame is drawn at a reduced resolution: in software rendering, while a gesture
+   * runs, after its first frames (a click draws one at most).
+   */
+  private reduceThisFrame(): boolean {
+    this.reduced = this.software && this.gestures.size > 0 && ++this.gestureFrames > 2;
+    return this.reduced;
+  }
+
+  /** The resolution of the last frame drawn, relative to the canvas' (lower during a gesture in software rendering). */
+  get resolutionScale(): number {
+    return this.reduced ? SOFTWARE_INTERACTION_SCALE : 1;
   }
 
   // ---- the scene's content ----
@@ -857,7 +902,12 @@ export class Viewport {
     const moving = this.controls.update();
     const { w, h } = this.size;
     this.renderer.setViewport(0, 0, w, h);
-    this.renderer.render(this.scene, this.camera);
+    // In software rendering the first frame also draws the reduced path once, overdrawn at once,
+    // so that its shaders are ready before the first gesture needs them.
+    if (this.reduceThisFrame() || (this.software && this.frames === 0)) {
+      this.reducedResolution.render(this.renderer, this.scene, this.camera, SOFTWARE_INTERACTION_SCALE);
+    }
+    if (!this.reduced) this.renderer.render(this.scene, this.camera);
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
     this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.sceneRadius);
     this.labels.render(this.scene, this.camera);

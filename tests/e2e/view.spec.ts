@@ -1,5 +1,6 @@
-// Key labels behind a surface are drawn faded; the inset's key points are dragged over the
-// moving surface with the mouse (where each key pose touches with the tool).
+// Details of the view: key labels behind a surface are drawn faded; the inset's key points are
+// dragged over the moving surface with the mouse (where each key pose touches with the tool);
+// software rendering draws at a reduced resolution while a drag runs, sharp again after it.
 import { drag, expect, keyPoint, onCanvas, openApp, result, test } from './helpers';
 
 test('key labels hidden by the surface are faded, and come back when seen from above', async ({ page }) => {
@@ -78,4 +79,36 @@ test('a press in the inset away from its key points neither moves a key nor adds
   await page.mouse.dblclick(corner.x, corner.y);
   await page.evaluate(() => window.glide.idle());
   expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
+});
+
+test('software rendering draws a drag at a reduced resolution and the view sharp again after it', async ({ page }) => {
+  await openApp(page);
+  expect(await page.evaluate(() => window.glide.debug.software())).toBe(true); // SwiftShader here
+  const from = await keyPoint(page, 1);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  // A click draws at full resolution; a drag past its first frames at the reduced one.
+  for (let k = 1; k <= 12; k++) {
+    await page.mouse.move(from.x + 4 * k, from.y + 2 * k);
+    await page.waitForTimeout(30);
+  }
+  await page.evaluate(() => window.glide.idle());
+  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBeLessThan(1);
+  await page.mouse.up();
+  await page.evaluate(() => window.glide.idle());
+  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
+  // The same for an orbit.
+  const box = (await page.locator('#view').boundingBox())!;
+  const at = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.22 };
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.down();
+  for (let k = 1; k <= 12; k++) {
+    await page.mouse.move(at.x + 6 * k, at.y);
+    await page.waitForTimeout(30);
+  }
+  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBeLessThan(1);
+  await page.mouse.up();
+  await page.waitForTimeout(400);
+  await page.evaluate(() => window.glide.idle());
+  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
 });
