@@ -7,7 +7,7 @@ const DIST = '../node_modules/.cache/glide-bench/dist';
 
 export default defineConfig({
   testDir: '.',
-  testMatch: '*.bench.ts',
+  testMatch: process.env.GLIDE_BENCH_MATCH ?? '*.bench.ts',
   workers: 1,
   timeout: 300_000,
   reporter: [['list']],

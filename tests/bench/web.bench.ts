@@ -2,12 +2,15 @@
 // - the worker's solve time of the default scene in WebAssembly, against the native CLI;
 // - the time from a pointer move to its motion on screen during a scripted drag (and in frames);
 // - frames per second during the drag, with the viewport size;
-// - the main thread's long tasks (> 50 ms, Long Tasks API) and its longest task during the drag.
-// Writes docs/benchmarks/web.md. Run with `npm run bench:web`; not part of `npm test`.
+// - the main thread's long tasks (> 50 ms, Long Tasks API) and a ping probe's longest gap during the drag;
+// - the main thread's tasks during a second, traced drag (Chromium trace, wall times; see trace.ts).
+// Writes docs/benchmarks/web.md (and the traces to node_modules/.cache/glide-bench/). Run with
+// `npm run bench:web`; not part of `npm test`.
 import { execFileSync } from 'node:child_process';
 import { cpus, loadavg } from 'node:os';
-import { writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { test, type Page } from '@playwright/test';
+import { analyseDrag, parseTrace, TRACE_CATEGORIES, type DragTrace } from './trace';
 
 const ROOT = new URL('../../', import.meta.url).pathname;
 const SOLVES = 40;
@@ -24,10 +27,13 @@ const quantile = (xs: number[], q: number) => {
   return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))] : NaN;
 };
 const f = (x: number, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : '–');
+const TRACE_DIR = `${ROOT}node_modules/.cache/glide-bench`;
+const DRAG_START_MARK = 'glide-bench-drag-start';
+const DRAG_END_MARK = 'glide-bench-drag-end';
 
 declare global {
   interface Window {
-    __bench: { longTasks: { start: number; duration: number }[]; taskGaps: number[] };
+    __bench: { longTasks: { start: number; duration: number }[]; taskGaps: number[]; stopProbe: () => void };
   }
 }
 
@@ -36,7 +42,8 @@ async function instrument(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const longTasks: { start: number; duration: number }[] = [];
     const taskGaps: number[] = [];
-    window.__bench = { longTasks, taskGaps };
+    let probing = true;
+    window.__bench = { longTasks, taskGaps, stopProbe: () => void (probing = false) };
     try {
       new PerformanceObserver((list) => {
         for (const e of list.getEntries()) longTasks.push({ start: e.startTime, duration: e.duration });
@@ -50,12 +57,14 @@ async function instrument(page: Page): Promise<void> {
     const ch = new MessageChannel();
     let sent = performance.now();
     ch.port1.onmessage = () => {
+      if (!probing) return;
       const now = performance.now();
       taskGaps.push(now - sent);
       if (taskGaps.length > 200_000) taskGaps.splice(0, 100_000);
       sent = now;
       const scheduled = now;
       setTimeout(() => {
+        if (!probing) return;
         // A timer that fires late waited behind a task too.
         sent = performance.now();
         taskGaps.push(sent - scheduled);
@@ -140,11 +149,12 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
   await page.mouse.move(cx, cy);
   await page.mouse.down();
   await page.evaluate(() => window.glide.idle());
-  const t0 = await page.evaluate(() => {
+  const t0 = await page.evaluate((mark) => {
+    performance.mark(mark); // for the trace, when one is recorded
     window.__bench.longTasks.length = 0;
     window.__bench.taskGaps.length = 0;
     return { frames: window.glide.debug.frames(), time: performance.now(), lat: window.glide.debug.latencies().length };
-  });
+  }, DRAG_START_MARK);
   for (let i = 1; i <= DRAG_MOVES; i++) {
     const a = (i / DRAG_MOVES) * 2 * Math.PI;
     await page.mouse.move(cx + 70 * Math.sin(a), cy + 35 * (1 - Math.cos(a)));
@@ -152,7 +162,10 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
   }
   await page.mouse.up();
   await page.evaluate(() => window.glide.idle());
-  const stopped = await page.evaluate(() => ({ frames: window.glide.debug.frames(), time: performance.now() }));
+  const stopped = await page.evaluate((mark) => {
+    performance.mark(mark);
+    return { frames: window.glide.debug.frames(), time: performance.now() };
+  }, DRAG_END_MARK);
   await page.waitForTimeout(200); // long-task entries arrive asynchronously
   const end = await page.evaluate((since) => ({
     frames: window.glide.debug.frames(),
@@ -176,13 +189,35 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
   };
 }
 
+/**
+ * The same drag again, with Chromium tracing on; the trace is saved to `tracePath` and analysed.
+ * The ping probe is stopped first: its own tasks, thousands a second, would swamp the trace (and the
+ * main thread) and are not the app's.
+ */
+async function tracedDrag(page: Page, tracePath: string): Promise<{ drag: DragStats; trace: DragTrace }> {
+  const browser = page.context().browser()!;
+  await page.evaluate(() => window.__bench.stopProbe());
+  await page.waitForTimeout(100);
+  await browser.startTracing(page, { categories: TRACE_CATEGORIES });
+  let drag: DragStats;
+  let buffer: Buffer;
+  try {
+    drag = await scriptedDrag(page);
+  } finally {
+    buffer = await browser.stopTracing();
+  }
+  mkdirSync(TRACE_DIR, { recursive: true });
+  writeFileSync(tracePath, buffer);
+  return { drag, trace: analyseDrag(parseTrace(buffer), DRAG_START_MARK, DRAG_END_MARK) };
+}
+
 test('web benchmark', async ({ browser }) => {
   const loadBefore = loadavg()[0];
   const sizes = [
     { width: 800, height: 500 },
     { width: 1280, height: 720 },
   ];
-  const runs: { size: { width: number; height: number }; drag: DragStats }[] = [];
+  const runs: { size: { width: number; height: number }; drag: DragStats; traced: DragStats; trace: DragTrace }[] = [];
   let solves: { solver: number[]; roundTrip: number[] } | null = null;
   let scene: unknown = null;
   let renderer = '';
@@ -202,7 +237,12 @@ test('web benchmark', async ({ browser }) => {
       initMs = (await page.evaluate(() => window.glide.status().initMs)) ?? 0;
       solves = await solveTimes(page);
     }
-    runs.push({ size, drag: await scriptedDrag(page) });
+    const drag = await scriptedDrag(page);
+    // Kept next to the build, not in test-results/ (the e2e suite empties that when it starts).
+    const tracePath = `${TRACE_DIR}/trace-${size.width}x${size.height}.json`;
+    const { drag: traced, trace } = await tracedDrag(page, tracePath);
+    console.log(`traced drag at ${size.width} x ${size.height} (${tracePath}): tasks per thread`, trace.threads.slice(0, 8));
+    runs.push({ size, drag, traced, trace });
     await context.close();
   }
   const native = nativeSolves(scene);
@@ -237,7 +277,7 @@ test('web benchmark', async ({ browser }) => {
   lines.push('Latency: from the pointer event to the end of the frame that shows the solved motion of that move (or of a');
   lines.push('later one that overtook it); frames: how many frames the view drew in between (1 = the next frame).');
   lines.push('');
-  lines.push('| viewport | frames per second | latency median / 90 % / max | frames median / max | moves shown | long tasks (> 50 ms) | longest main-thread task | tasks > 16 ms |');
+  lines.push('| viewport | frames per second | latency median / 90 % / max | frames median / max | moves shown | long tasks (> 50 ms) | ping probe: longest gap (upper bound) | ping gaps > 16 ms |');
   lines.push('|---|---|---|---|---|---|---|---|');
   for (const { size, drag } of runs) {
     const ms = drag.latencies.map((l) => l.ms);
@@ -247,14 +287,90 @@ test('web benchmark', async ({ browser }) => {
     );
   }
   lines.push('');
-  lines.push('"Longest main-thread task" is the longest delay a message-channel ping and its timer saw (an');
-  lines.push('upper bound: it includes the task the ping waited behind, and time the thread got no CPU at all;');
-  lines.push('the Long Tasks API column counts tasks over 50 ms). Goals: a pointer move shows its motion within');
-  lines.push('two frames, no main-thread task over 16 ms. Software rendering (SwiftShader on the same two cores');
-  lines.push('as the worker, the page and the browser) makes frames slow; on a GPU a frame takes a few');
-  lines.push('milliseconds. Each drag step is one worker round trip (projection, key poses and solve together),');
-  lines.push('drawn in the next frame; the main thread\'s own work per step is about a millisecond.');
+  lines.push('Goals: a pointer move shows its motion within two frames, no main-thread task over 16 ms.');
+  lines.push('The ping probe is the longest delay a message-channel ping and its timer saw on the main thread.');
+  lines.push('It is an upper bound, not the length of a task: it includes the task the ping waited behind, the');
+  lines.push('timer\'s own minimum delay (1-4 ms), and time the thread got no CPU at all, which on two shared cores');
+  lines.push('is often tens of milliseconds. The trace below measures the tasks themselves. The Long Tasks API');
+  lines.push('column counts tasks over 50 ms. Software rendering (SwiftShader on the same two cores as the worker,');
+  lines.push('the page and the browser) makes frames slow; on a GPU a frame takes a few milliseconds. Each drag');
+  lines.push('step is one worker round trip (projection, key poses and solve together), drawn in the next frame.');
   lines.push('');
+  lines.push('## Main-thread tasks during the drag, from a Chromium trace');
+  lines.push('');
+  lines.push('The same drag once more at each size, with Chromium tracing on, between two `performance.mark`s at');
+  lines.push('its start and end. A task is one `ThreadControllerImpl::RunTask` event on the page\'s renderer main');
+  lines.push('thread (`CrRendererMain`); all times are wall-clock, from the task\'s start to its end. The ping');
+  lines.push('probe is off during the traced drag (its own tasks, thousands a second, would swamp the trace and cost');
+  lines.push('CPU), and tracing costs time itself, so the two drags\' frame rates differ (the traced one\'s is in');
+  lines.push('the second column); the frame rate and latency above come from the untraced drag. The last column');
+  lines.push('is the longest task of the page\'s worker (`DedicatedWorker thread`: a drag step\'s projection, key');
+  lines.push('poses and solve, with its messages).');
+  lines.push('');
+  lines.push('| viewport | traced drag: seconds, frames per second | main-thread tasks | wall median / 99 % / max | > 16 ms | > 50 ms | main thread busy | longest task: its biggest parts | worker\'s longest task |');
+  lines.push('|---|---|---|---|---|---|---|---|---|');
+  const partName = (n: string) => n.replace(/^(LayerTreeHost|ProxyMain)::/, '');
+  for (const { size, traced, trace } of runs) {
+    const m = trace.main;
+    const parts = [
+      ...trace.mainParts.map((p) => `${partName(p.name)}${p.count > 1 ? ` (${p.count}x)` : ''} ${f(p.ms, 1)} ms`),
+      ...(trace.mainRestMs >= 0.05 ? [`other ${f(trace.mainRestMs, 1)} ms`] : []),
+    ].join(', ');
+    lines.push(
+      m
+        ? `| ${size.width} x ${size.height} | ${f(traced.seconds, 1)} s, ${f(traced.fps, 1)} | ${m.count} | ${f(m.median, 2)} / ${f(m.p99, 1)} / ${f(m.max, 1)} ms | ${m.over16} | ${m.over50} | ${f((100 * m.busyMs) / (trace.windowMs || NaN), 0)} % | ${trace.mainKind ? `\`${trace.mainKind}\`` : 'a task'}: ${parts || '–'} | ${trace.worker ? `${f(trace.worker.max, 1)} ms (${trace.worker.count} tasks)` : '–'} |`
+        : `| ${size.width} x ${size.height} | ${f(traced.seconds, 1)} s, ${f(traced.fps, 1)} | no CrRendererMain thread in the trace | | | | | | |`,
+    );
+  }
+  lines.push('');
+  const mains = runs.flatMap((r) => (r.trace.main ? [{ size: r.size, m: r.trace.main }] : []));
+  if (mains.length) {
+    const over = mains.reduce((n, x) => n + x.m.over16, 0);
+    const total = mains.reduce((n, x) => n + x.m.count, 0);
+    const worst = mains.reduce((a, b) => (b.m.max > a.m.max ? b : a));
+    const p99 = Math.max(...mains.map((x) => x.m.p99));
+    lines.push(
+      over === 0
+        ? `So in the traced drags the goal, no main-thread task over 16 ms, was met: the longest of ${total} tasks took ${f(worst.m.max, 1)} ms (at ${worst.size.width} x ${worst.size.height}).`
+        : `So in the traced drags the goal, no main-thread task over 16 ms, was not met: ${over} of ${total} tasks took longer (the longest ${f(worst.m.max, 1)} ms, at ${worst.size.width} x ${worst.size.height}), while 99 % took at most ${f(p99, 1)} ms.`,
+    );
+    const longTasks = runs.flatMap((r) => r.drag.longTasks);
+    if (longTasks.length) {
+      lines.push(
+        `But the Long Tasks API saw ${longTasks.length} task${longTasks.length > 1 ? 's' : ''} over 50 ms in the untraced drags (the longest ${f(Math.max(...longTasks), 0)} ms): wall time as well, so possibly time without CPU, but a trace of another drag cannot tell.`,
+      );
+    }
+    const gap = Math.max(...runs.map((r) => r.drag.maxGap));
+    if (gap > worst.m.max) {
+      lines.push(
+        `The ping probe's longest gap in the untraced drags (${f(gap, 1)} ms) is longer than any task here: it also counts the timer's minimum delay and time the main thread had no CPU at all.`,
+      );
+    }
+    lines.push('These are wall times, so they are upper bounds on the main thread\'s own work too. They include');
+    lines.push('waiting: in `BeginMainFrame::commit` (`ProxyMain::BeginMainFrame::commit`) the main thread blocks');
+    lines.push('until the compositor thread has taken the frame\'s commit (`WaitForCommitCompletion`), and the');
+    lines.push('compositor is itself short of CPU here. And they include time the thread was descheduled while the');
+    lines.push('two shared cores ran SwiftShader\'s raster threads, the worker and the browser. The longest task\'s');
+    lines.push('parts are its time in requestAnimationFrame callbacks (`FireAnimationFrame`: the app\'s frame, with');
+    lines.push('three.js\'s draw calls), style, layout, paint and that commit; "other" is the rest of it. "Main');
+    lines.push('thread busy" is the tasks\' summed wall time over the traced drag.');
+    const cpuSane = mains.every((x) => x.m.cpuMs !== undefined && x.m.cpuOverWall === 0 && x.m.cpuMs <= x.m.busyMs);
+    if (cpuSane) {
+      lines.push(
+        `The tasks' thread CPU time (the trace's \`tdur\`, a rough figure on this VM) sums to ${mains.map((x) => `${f(x.m.cpuMs!, 0)} ms of ${f(x.m.busyMs, 0)} ms wall at ${x.size.width} x ${x.size.height}`).join(', ')}.`,
+      );
+    } else {
+      const bad = mains.reduce((n, x) => n + x.m.cpuOverWall, 0);
+      const why = [
+        ...(mains.some((x) => x.m.cpuMs === undefined) ? ['not every task has one'] : []),
+        ...(bad ? [`${bad} tasks report more CPU time than wall time`] : []),
+      ];
+      lines.push(`The trace's thread CPU times (\`tdur\`) are not used: on this VM they are unreliable${why.length ? ` (${why.join('; ')})` : ''}.`);
+    }
+    lines.push('The worker\'s tasks do not block the main thread; its longest one is a bound on a drag step\'s solve.');
+    if (runs.some((r) => !r.trace.marked)) lines.push('(The marks were missing from a trace: that row covers the whole trace.)');
+    lines.push('');
+  }
   lines.push('## Build options of the WebAssembly (measured by hand, 2026-12-12)');
   lines.push('');
   lines.push('250 solves of the default scene in Node 20 (the same V8 as the worker), medians after 50 warm-ups:');
@@ -265,8 +381,9 @@ test('web benchmark', async ({ browser }) => {
   lines.push('| `opt-level = "s"` (CARGO_PROFILE_WASM_OPT_LEVEL=s) | 3.10 ms | 378 KB |');
   lines.push('| `-C target-feature=+simd128` (and wasm-opt --enable-simd) | 1.09 ms | 418 KB |');
   lines.push('');
-  lines.push('So the profile keeps `opt-level = 3` ("s" is 2.6 times slower for no smaller file); SIMD would');
-  lines.push('gain another 10 % (all current browsers have it; it needs rustflags for the wasm32 target).');
+  lines.push('So the profile keeps `opt-level = 3` ("s" is 2.6 times slower for no smaller file), and SIMD is');
+  lines.push('on (`wasm/.cargo/config.toml`, wasm-opt `--enable-simd` in the bootstrap): 10 % faster, and every');
+  lines.push('current browser has it. The solve times in the tables above were measured with it.');
   lines.push('');
   const text = lines.join('\n');
   writeFileSync(`${ROOT}docs/benchmarks/web.md`, text);
