@@ -2,7 +2,7 @@
 // - the worker's solve time of the default scene in WebAssembly, against the native CLI;
 // - the time from a pointer move to its motion on screen during a scripted drag (and in frames);
 // - frames per second during the drag, with the viewport size;
-// - the main thread's long tasks (> 50 ms, Long Tasks API) and a ping probe's longest gap during the drag;
+// - the main thread's long tasks and long animation frames (> 50 ms, with what ran in them) during the drag;
 // - the main thread's tasks during a second, traced drag (Chromium trace, wall times; see trace.ts).
 // Writes docs/benchmarks/web.md (and the traces to node_modules/.cache/glide-bench/). Run with
 // `npm run bench:web`; not part of `npm test`.
@@ -31,19 +31,43 @@ const TRACE_DIR = `${ROOT}node_modules/.cache/glide-bench`;
 const DRAG_START_MARK = 'glide-bench-drag-start';
 const DRAG_END_MARK = 'glide-bench-drag-end';
 
+/** The longest of a drag's long animation frames, with its blocking time and what ran in it. */
+function longFrame(frames: LongFrame[]): string {
+  if (frames.length === 0) return 'none';
+  // The one that blocked the page longest, or else the longest.
+  const x = frames.reduce((a, b) => (b.blocking > a.blocking || (b.blocking === a.blocking && b.duration > a.duration) ? b : a));
+  const scripts = [...x.scripts].sort((a, b) => b.ms - a.ms).slice(0, 3).map((s) => `${s.invoker} ${f(s.ms, 0)} ms`);
+  const parts = [...scripts, ...(x.render >= 1 ? [`style, layout, paint ${f(x.render, 0)} ms`] : [])].join(', ');
+  return `${frames.length}: ${f(x.duration, 0)} ms (${f(x.blocking, 0)} ms blocking)${parts ? `; ${parts}` : ''}`;
+}
+
+/** A long animation frame (> 50 ms) and what ran in it. */
+interface LongFrame {
+  start: number;
+  duration: number;
+  /** Of that, time the page could not answer input (the frame's tasks beyond 50 ms each). */
+  blocking: number;
+  /** Style, layout and paint at the frame's end. */
+  render: number;
+  /** Scripts that ran in it: where they were called from, and for how long. */
+  scripts: { invoker: string; ms: number }[];
+}
+
 declare global {
   interface Window {
-    __bench: { longTasks: { start: number; duration: number }[]; taskGaps: number[]; stopProbe: () => void };
+    __bench: { longTasks: { start: number; duration: number }[]; longFrames: LongFrame[] };
   }
 }
 
-/** Long tasks and, as a finer probe, the longest stretch the main thread could not run a posted task. */
+/**
+ * Long tasks (Long Tasks API) and long animation frames with their scripts (Long Animation
+ * Frames API): passive observers, so that they cost the page nothing while it is measured.
+ */
 async function instrument(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const longTasks: { start: number; duration: number }[] = [];
-    const taskGaps: number[] = [];
-    let probing = true;
-    window.__bench = { longTasks, taskGaps, stopProbe: () => void (probing = false) };
+    const longFrames: LongFrame[] = [];
+    window.__bench = { longTasks, longFrames };
     try {
       new PerformanceObserver((list) => {
         for (const e of list.getEntries()) longTasks.push({ start: e.startTime, duration: e.duration });
@@ -51,27 +75,26 @@ async function instrument(page: Page): Promise<void> {
     } catch {
       // no Long Tasks API
     }
-    // A message-channel ping-pong with a timer in between: the delay of the message and the
-    // lateness of the timer measure how long the main thread was busy (each sample covers
-    // whatever task ran in between; the timer's own minimum delay, 1-4 ms, is included).
-    const ch = new MessageChannel();
-    let sent = performance.now();
-    ch.port1.onmessage = () => {
-      if (!probing) return;
-      const now = performance.now();
-      taskGaps.push(now - sent);
-      if (taskGaps.length > 200_000) taskGaps.splice(0, 100_000);
-      sent = now;
-      const scheduled = now;
-      setTimeout(() => {
-        if (!probing) return;
-        // A timer that fires late waited behind a task too.
-        sent = performance.now();
-        taskGaps.push(sent - scheduled);
-        ch.port2.postMessage(0);
-      }, 0);
-    };
-    ch.port2.postMessage(0);
+    try {
+      new PerformanceObserver((list) => {
+        for (const entry of list.getEntries()) {
+          const e = entry as PerformanceEntry & {
+            blockingDuration: number;
+            renderStart: number;
+            scripts: { invoker: string; sourceFunctionName: string; duration: number }[];
+          };
+          longFrames.push({
+            start: e.startTime,
+            duration: e.duration,
+            blocking: e.blockingDuration,
+            render: e.renderStart > 0 ? e.startTime + e.duration - e.renderStart : 0,
+            scripts: e.scripts.map((x) => ({ invoker: x.sourceFunctionName ? `${x.invoker} (${x.sourceFunctionName})` : x.invoker, ms: x.duration })),
+          });
+        }
+      }).observe({ type: 'long-animation-frame', buffered: true });
+    } catch {
+      // no Long Animation Frames API
+    }
   });
 }
 
@@ -135,8 +158,7 @@ interface DragStats {
   frames: number;
   seconds: number;
   longTasks: number[];
-  maxGap: number;
-  gapsOver16: number;
+  longFrames: LongFrame[];
   moves: number;
 }
 
@@ -152,7 +174,7 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
   const t0 = await page.evaluate((mark) => {
     performance.mark(mark); // for the trace, when one is recorded
     window.__bench.longTasks.length = 0;
-    window.__bench.taskGaps.length = 0;
+    window.__bench.longFrames.length = 0;
     return { frames: window.glide.debug.frames(), time: performance.now(), lat: window.glide.debug.latencies().length };
   }, DRAG_START_MARK);
   for (let i = 1; i <= DRAG_MOVES; i++) {
@@ -166,15 +188,14 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
     performance.mark(mark);
     return { frames: window.glide.debug.frames(), time: performance.now() };
   }, DRAG_END_MARK);
-  await page.waitForTimeout(200); // long-task entries arrive asynchronously
+  await page.waitForTimeout(200); // long-task and long-frame entries arrive asynchronously
   const end = await page.evaluate((since) => ({
     frames: window.glide.debug.frames(),
     time: performance.now(),
     latencies: window.glide.debug.latencies(),
     // Only those of the drag (an entry may arrive late, from before it).
     longTasks: window.__bench.longTasks.filter((t) => t.start >= since).map((t) => t.duration),
-    maxGap: window.__bench.taskGaps.reduce((m, g) => Math.max(m, g), 0),
-    gapsOver16: window.__bench.taskGaps.filter((g) => g > 16).length,
+    longFrames: window.__bench.longFrames.filter((t) => t.start >= since),
   }), t0.time);
   const seconds = (stopped.time - t0.time) / 1000;
   return {
@@ -183,21 +204,14 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
     seconds,
     fps: (stopped.frames - t0.frames) / seconds,
     longTasks: end.longTasks,
-    maxGap: end.maxGap,
-    gapsOver16: end.gapsOver16,
+    longFrames: end.longFrames,
     moves: DRAG_MOVES,
   };
 }
 
-/**
- * The same drag again, with Chromium tracing on; the trace is saved to `tracePath` and analysed.
- * The ping probe is stopped first: its own tasks, thousands a second, would swamp the trace (and the
- * main thread) and are not the app's.
- */
+/** The same drag again, with Chromium tracing on; the trace is saved to `tracePath` and analysed. */
 async function tracedDrag(page: Page, tracePath: string): Promise<{ drag: DragStats; trace: DragTrace }> {
   const browser = page.context().browser()!;
-  await page.evaluate(() => window.__bench.stopProbe());
-  await page.waitForTimeout(100);
   await browser.startTracing(page, { categories: TRACE_CATEGORIES });
   let drag: DragStats;
   let buffer: Buffer;
@@ -237,6 +251,9 @@ test('web benchmark', async ({ browser }) => {
       initMs = (await page.evaluate(() => window.glide.status().initMs)) ?? 0;
       solves = await solveTimes(page);
     }
+    // The view compiles the shader programs of later frames in the background after its first
+    // one (Viewport.warmUp); the drag measures the app after that, as a person would meet it.
+    await page.waitForTimeout(1500);
     const drag = await scriptedDrag(page);
     // Kept next to the build, not in test-results/ (the e2e suite empties that when it starts).
     const tracePath = `${TRACE_DIR}/trace-${size.width}x${size.height}.json`;
@@ -277,33 +294,33 @@ test('web benchmark', async ({ browser }) => {
   lines.push('Latency: from the pointer event to the end of the frame that shows the solved motion of that move (or of a');
   lines.push('later one that overtook it); frames: how many frames the view drew in between (1 = the next frame).');
   lines.push('');
-  lines.push('| viewport | frames per second | latency median / 90 % / max | frames median / max | moves shown | long tasks (> 50 ms) | ping probe: longest gap (upper bound) | ping gaps > 16 ms |');
-  lines.push('|---|---|---|---|---|---|---|---|');
+  lines.push('| viewport | frames per second | latency median / 90 % / max | frames median / max | moves shown | long tasks (> 50 ms) | long animation frames (> 50 ms): the longest |');
+  lines.push('|---|---|---|---|---|---|---|');
   for (const { size, drag } of runs) {
     const ms = drag.latencies.map((l) => l.ms);
     const fr = drag.latencies.map((l) => l.frames);
     lines.push(
-      `| ${size.width} x ${size.height} | ${f(drag.fps, 1)} | ${f(median(ms), 0)} / ${f(quantile(ms, 0.9), 0)} / ${f(Math.max(...ms), 0)} ms | ${median(fr)} / ${Math.max(...fr)} | ${drag.latencies.length} of ${drag.moves} | ${drag.longTasks.length}${drag.longTasks.length ? ` (max ${f(Math.max(...drag.longTasks), 0)} ms)` : ''} | ${f(drag.maxGap, 1)} ms | ${drag.gapsOver16} |`,
+      `| ${size.width} x ${size.height} | ${f(drag.fps, 1)} | ${f(median(ms), 0)} / ${f(quantile(ms, 0.9), 0)} / ${f(Math.max(...ms), 0)} ms | ${median(fr)} / ${Math.max(...fr)} | ${drag.latencies.length} of ${drag.moves} | ${drag.longTasks.length}${drag.longTasks.length ? ` (max ${f(Math.max(...drag.longTasks), 0)} ms)` : ''} | ${longFrame(drag.longFrames)} |`,
     );
   }
   lines.push('');
   lines.push('Goals: a pointer move shows its motion within two frames, no main-thread task over 16 ms.');
-  lines.push('The ping probe is the longest delay a message-channel ping and its timer saw on the main thread.');
-  lines.push('It is an upper bound, not the length of a task: it includes the task the ping waited behind, the');
-  lines.push('timer\'s own minimum delay (1-4 ms), and time the thread got no CPU at all, which on two shared cores');
-  lines.push('is often tens of milliseconds. The trace below measures the tasks themselves. The Long Tasks API');
-  lines.push('column counts tasks over 50 ms. Software rendering (SwiftShader on the same two cores as the worker,');
-  lines.push('the page and the browser) makes frames slow; on a GPU a frame takes a few milliseconds. Each drag');
-  lines.push('step is one worker round trip (projection, key poses and solve together), drawn in the next frame.');
+  lines.push('A long animation frame is a frame that took over 50 ms from its first task to its paint; its');
+  lines.push('blocking time is how far its tasks went beyond 50 ms each (0: no task was long, the frame waited,');
+  lines.push('mostly for the GPU process). Both APIs report only what exceeds 50 ms; the trace below sees every');
+  lines.push('task. The drag starts 1.5 s after the page\'s first frame, when the view has compiled and first used');
+  lines.push('its shader programs (a program\'s first use mid-drag waited up to 120 ms for the GPU process). Software rendering');
+  lines.push('(SwiftShader on the same two cores as the worker, the page and the browser) makes frames slow; on a');
+  lines.push('GPU a frame takes a few milliseconds. While a drag runs, software rendering draws at 0.6 of the');
+  lines.push('resolution. Each drag step is one worker round trip (projection, key poses and solve together),');
+  lines.push('drawn in the next frame.');
   lines.push('');
   lines.push('## Main-thread tasks during the drag, from a Chromium trace');
   lines.push('');
   lines.push('The same drag once more at each size, with Chromium tracing on, between two `performance.mark`s at');
   lines.push('its start and end. A task is one `ThreadControllerImpl::RunTask` event on the page\'s renderer main');
-  lines.push('thread (`CrRendererMain`); all times are wall-clock, from the task\'s start to its end. The ping');
-  lines.push('probe is off during the traced drag (its own tasks, thousands a second, would swamp the trace and cost');
-  lines.push('CPU), and tracing costs time itself, so the two drags\' frame rates differ (the traced one\'s is in');
-  lines.push('the second column); the frame rate and latency above come from the untraced drag. The last column');
+  lines.push('thread (`CrRendererMain`); all times are wall-clock, from the task\'s start to its end. Tracing costs');
+  lines.push('time itself: the frame rate and latency above come from the untraced drag. The last column');
   lines.push('is the longest task of the page\'s worker (`DedicatedWorker thread`: a drag step\'s projection, key');
   lines.push('poses and solve, with its messages).');
   lines.push('');
@@ -337,13 +354,7 @@ test('web benchmark', async ({ browser }) => {
     const longTasks = runs.flatMap((r) => r.drag.longTasks);
     if (longTasks.length) {
       lines.push(
-        `But the Long Tasks API saw ${longTasks.length} task${longTasks.length > 1 ? 's' : ''} over 50 ms in the untraced drags (the longest ${f(Math.max(...longTasks), 0)} ms): wall time as well, so possibly time without CPU, but a trace of another drag cannot tell.`,
-      );
-    }
-    const gap = Math.max(...runs.map((r) => r.drag.maxGap));
-    if (gap > worst.m.max) {
-      lines.push(
-        `The ping probe's longest gap in the untraced drags (${f(gap, 1)} ms) is longer than any task here: it also counts the timer's minimum delay and time the main thread had no CPU at all.`,
+        `But the Long Tasks API saw ${longTasks.length} task${longTasks.length > 1 ? 's' : ''} over 50 ms in the untraced drags (the longest ${f(Math.max(...longTasks), 0)} ms; what ran in it: the long animation frames column).`,
       );
     }
     lines.push('These are wall times, so they are upper bounds on the main thread\'s own work too. They include');

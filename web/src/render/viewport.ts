@@ -197,6 +197,8 @@ export class Viewport {
   private reduced = false;
   private readonly reducedResolution = new ReducedResolution();
   private frameRequested = false;
+  /** Objects the next frame draws once with the scene (their programs' first use; see warmUp). */
+  private firstUse: THREE.Object3D | null = null;
   private readonly waiters: (() => void)[] = [];
 
   constructor(
@@ -270,6 +272,7 @@ export class Viewport {
   private resize(): void {
     const { w, h } = this.size;
     this.renderer.setSize(w, h, false);
+    if (this.software && this.frames > 0) this.reducedResolution.prepare(this.renderer, SOFTWARE_INTERACTION_SCALE);
     this.labels.setSize(w, h);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
@@ -627,7 +630,8 @@ export class Viewport {
 
   /**
    * Compiles the shader programs of every material the view may use (selected key, ring, the
-   * gliding copy, the faint copies, curves, the inset), so that the first drag or selection
+   * gliding copy, the faint copies, curves, the inset; in software rendering also those of the
+   * reduced-resolution frames), so that the first drag or selection
    * does not stall a frame for it (tens of milliseconds in software rendering).
    */
   warmUp(): Promise<void> {
@@ -660,12 +664,21 @@ export class Viewport {
     const done = Promise.all([
       this.renderer.compileAsync(this.scene, this.camera),
       this.renderer.compileAsync(this.inset.scene, this.inset.camera),
+      ...(this.software ? [this.reducedResolution.compile(this.renderer, this.scene, this.camera, SOFTWARE_INTERACTION_SCALE)] : []),
     ]).then(() => {});
     this.scene.remove(group);
-    return done.finally(() => {
-      box.dispose();
-      lineGeometry.dispose();
-    });
+    // Then one frame draws them (too small to see): a program's first use asks the GPU process
+    // for its link status and uniforms and waits for the answer, which costs little now and up
+    // to 100 ms in the middle of a drag, when the GPU process is busy with frames.
+    return done
+      .then(() => {
+        this.firstUse = group;
+        return this.rendered();
+      })
+      .finally(() => {
+        box.dispose();
+        lineGeometry.dispose();
+      });
   }
 
   // ---- picking ----
@@ -902,12 +915,15 @@ export class Viewport {
     const moving = this.controls.update();
     const { w, h } = this.size;
     this.renderer.setViewport(0, 0, w, h);
-    // In software rendering the first frame also draws the reduced path once, overdrawn at once,
-    // so that its shaders are ready before the first gesture needs them.
-    if (this.reduceThisFrame() || (this.software && this.frames === 0)) {
+    const firstUse = this.firstUse;
+    this.firstUse = null;
+    if (firstUse) this.scene.add(firstUse);
+    // The warm-up frame also draws the reduced path once (overdrawn at once), for its programs.
+    if (this.reduceThisFrame() || (this.software && firstUse)) {
       this.reducedResolution.render(this.renderer, this.scene, this.camera, SOFTWARE_INTERACTION_SCALE);
     }
     if (!this.reduced) this.renderer.render(this.scene, this.camera);
+    if (firstUse) this.scene.remove(firstUse);
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
     this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.sceneRadius);
     this.labels.render(this.scene, this.camera);
