@@ -1,5 +1,6 @@
 // Embedded on a touch device: one finger on empty canvas leaves the view alone (the page
-// scrolls), two fingers orbit; one finger on a key pose drags it.
+// scrolls), two fingers orbit; one finger on a key pose drags it. Not embedded, a finger drags a
+// key point in the inset.
 import { capture, changedFraction, expect, test } from './helpers';
 
 test.use({ hasTouch: true, viewport: { width: 800, height: 500 } });
@@ -41,5 +42,29 @@ test('embedded: one finger does not orbit, two fingers do, one finger on a key p
   await swipe([k], { x: 40, y: 30 });
   const dragged = await page.evaluate(() => window.glide.getScene());
   expect(dragged.contacts![1].fixed_uv).not.toEqual(scene.contacts![1].fixed_uv);
+  expect((await page.evaluate(() => window.glide.solved())).stats.max_contact_gap!).toBeLessThan(1e-9);
+});
+
+test('a finger on a key point in the inset drags where that key pose touches the moving surface', async ({ page }) => {
+  await page.setViewportSize({ width: 960, height: 600 }); // wide enough for the inset
+  await page.goto('./');
+  await page.waitForFunction(() => window.glide !== undefined);
+  await page.evaluate(() => window.glide.ready());
+  await page.evaluate(() => window.glide.pause());
+  await page.evaluate(() => window.glide.idle());
+  const cdp = await page.context().newCDPSession(page);
+  const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: { x: number; y: number }[]) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p, id) => ({ ...p, id })) });
+  const scene = await page.evaluate(() => window.glide.getScene());
+  const p = (await page.evaluate(() => window.glide.debug.insetKeyPoints()))[0];
+  const box = (await page.locator('#view').boundingBox())!;
+  const from = { x: box.x + p.x, y: box.y + p.y };
+  await touch('touchStart', [from]);
+  for (let k = 1; k <= 8; k++) await touch('touchMove', [{ x: from.x + (12 * k) / 8, y: from.y - (16 * k) / 8 }]);
+  await touch('touchEnd', []);
+  await page.evaluate(() => window.glide.idle());
+  const after = await page.evaluate(() => window.glide.getScene());
+  expect(after.contacts![p.index].moving_uv).not.toEqual(scene.contacts![p.index].moving_uv);
+  expect(after.contacts![p.index].fixed_uv).toEqual(scene.contacts![p.index].fixed_uv);
   expect((await page.evaluate(() => window.glide.solved())).stats.max_contact_gap!).toBeLessThan(1e-9);
 });

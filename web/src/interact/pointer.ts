@@ -205,14 +205,16 @@ export class PointerInput {
 
   private onTouchStart(e: TouchEvent): void {
     if (!this.touchScrolls) return;
-    // Two fingers orbit (not the page's pinch or scroll); one finger on a key pose drags it;
-    // one finger elsewhere scrolls the page.
+    // Two fingers orbit (not the page's pinch or scroll); one finger on a key pose (or on its
+    // point in the inset) drags it; one finger elsewhere scrolls the page.
     if (e.touches.length >= 2) {
       e.preventDefault();
       return;
     }
     const t = e.touches[0];
-    if (t && this.view.pickKey(t.clientX, t.clientY)) e.preventDefault();
+    if (!t) return;
+    const onInsetKey = this.app.state.mode === 'glide' && this.view.pickInsetKey(t.clientX, t.clientY) !== null;
+    if (onInsetKey || this.view.pickKey(t.clientX, t.clientY)) e.preventDefault();
   }
 
   /** Hover feedback (cursor, ring highlight), at most once a frame. */
