@@ -112,3 +112,30 @@ test('software rendering draws a drag at a reduced resolution and the view sharp
   await page.evaluate(() => window.glide.idle());
   expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
 });
+
+test('the scene is framed in the part of the view the panel leaves free', async ({ page }) => {
+  await page.setViewportSize({ width: 1200, height: 720 });
+  await page.goto('./#example=cutter-ellipsoid');
+  await page.waitForFunction(() => window.glide !== undefined);
+  await page.evaluate(() => window.glide.ready());
+  await page.evaluate(() => window.glide.pause());
+  await page.evaluate(() => window.glide.idle());
+  const canvas = (await page.locator('#view').boundingBox())!;
+  const panel = (await page.locator('#panel .lil-gui.lil-root').boundingBox())!;
+  const boxes = await page.evaluate(() => window.glide.debug.keyScreenBoxes());
+  expect(boxes).toHaveLength(4);
+  // No key pose under the panel, and the scene's middle in the middle of the free part.
+  for (const b of boxes) expect(canvas.x + b.x1).toBeLessThan(panel.x);
+  const x0 = Math.min(...boxes.map((b) => b.x0));
+  const x1 = Math.max(...boxes.map((b) => b.x1));
+  const free = panel.x - canvas.x;
+  expect(Math.abs((x0 + x1) / 2 - free / 2)).toBeLessThan(free * 0.15);
+
+  // Closing the panel gives the scene the whole width again: it moves right.
+  await page.locator('#panel .lil-gui.lil-root > .lil-title').click();
+  await page.waitForTimeout(800); // the panel folds up with a transition
+  await page.evaluate(() => window.glide.idle());
+  const after = await page.evaluate(() => window.glide.debug.keyScreenBoxes());
+  const mid = (bs: typeof boxes) => (Math.min(...bs.map((b) => b.x0)) + Math.max(...bs.map((b) => b.x1))) / 2;
+  expect(mid(after) - mid(boxes)).toBeGreaterThan(60);
+});

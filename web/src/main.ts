@@ -155,6 +155,16 @@ if (!embed) {
   diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
   new SharePanel(panel.gui.addFolder('share & export').close(), app, base);
   if (narrow) panel.gui.close();
+  // The open panel covers the view's right side: the scene is centred in the rest.
+  const guiRoot = panel.gui.domElement;
+  const coverView = () => {
+    const c = canvas.getBoundingClientRect();
+    const r = guiRoot.getBoundingClientRect();
+    const covers = r.width > 0 && r.height > c.height * 0.5 && r.left > c.left + c.width * 0.4;
+    view.setCoveredRight(covers ? c.right - r.left + 12 : 0);
+  };
+  new ResizeObserver(coverView).observe(guiRoot);
+  window.addEventListener('resize', coverView);
 } else {
   view.setOptions({ inset: false });
 }

@@ -193,6 +193,7 @@ export class Viewport {
 
   /** Gestures running now (a drag of the app's, an orbit, a gizmo drag), and frames drawn since one began. */
   private readonly gestures = new Set<Gesture>();
+  private coveredRight = 0;
   private gestureFrames = 0;
   private reduced = false;
   private readonly reducedResolution = new ReducedResolution();
@@ -269,13 +270,42 @@ export class Viewport {
     return { w: Math.max(1, el.clientWidth), h: Math.max(1, el.clientHeight) };
   }
 
+  /**
+   * How much of the canvas' right side (CSS pixels) a panel covers: the view then centres the
+   * scene in the rest (the camera's principal point moves left; picking and labels follow).
+   */
+  setCoveredRight(px: number): void {
+    const p = Math.max(0, Math.round(px));
+    if (p === this.coveredRight) return;
+    this.coveredRight = p;
+    this.resize();
+  }
+
+  private applyViewOffset(w: number, h: number): void {
+    const p = this.coveredRight < w * 0.6 ? this.coveredRight : 0;
+    if (p > 0) {
+      // The canvas shows the right part of a wider image whose centre is the free part's centre.
+      this.camera.aspect = (w + p) / h;
+      this.camera.setViewOffset(w + p, h, p, 0, w, h);
+    } else {
+      this.camera.aspect = w / h;
+      this.camera.clearViewOffset();
+    }
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** The width over the height of the canvas' part that no panel covers. */
+  private get freeAspect(): number {
+    const { w, h } = this.size;
+    return Math.max(1, w - (this.coveredRight < w * 0.6 ? this.coveredRight : 0)) / h;
+  }
+
   private resize(): void {
     const { w, h } = this.size;
     this.renderer.setSize(w, h, false);
     if (this.software && this.frames > 0) this.reducedResolution.prepare(this.renderer, SOFTWARE_INTERACTION_SCALE);
     this.labels.setSize(w, h);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    this.applyViewOffset(w, h);
     for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) m.resolution.set(w, h);
     this.requestRender();
   }
@@ -339,7 +369,7 @@ export class Viewport {
 
   private frameSphere(s: THREE.Sphere): void {
     const fov = THREE.MathUtils.degToRad(this.camera.fov);
-    const fit = Math.min(fov, 2 * Math.atan(Math.tan(fov / 2) * this.camera.aspect));
+    const fit = Math.min(fov, 2 * Math.atan(Math.tan(fov / 2) * this.freeAspect));
     const distance = (s.radius / Math.sin(fit / 2)) * 0.86;
     this.controls.target.copy(s.center);
     this.camera.position.copy(s.center).addScaledVector(VIEW_DIRECTION, distance);
