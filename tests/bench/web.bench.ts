@@ -394,7 +394,9 @@ test('web benchmark', async ({ browser }) => {
   lines.push('');
   lines.push('So the profile keeps `opt-level = 3` ("s" is 2.6 times slower for no smaller file), and SIMD is');
   lines.push('on (`wasm/.cargo/config.toml`, wasm-opt `--enable-simd` in the bootstrap): 10 % faster, and every');
-  lines.push('current browser has it. The solve times in the tables above were measured with it.');
+  lines.push('current browser has it. The solve times in the tables above were measured with it. Since');
+  lines.push('2026-12-13 the solver reads numbers correctly rounded (serde_json\'s `float_roundtrip`: key poses come');
+  lines.push('back bit for bit), which makes the file 448 KB; the solve time did not change.');
   lines.push('');
   const text = lines.join('\n');
   writeFileSync(`${ROOT}docs/benchmarks/web.md`, text);
