@@ -1,20 +1,28 @@
 // Embedded on a touch device: one finger on empty canvas leaves the view alone (the page
 // scrolls), two fingers orbit; one finger on a key pose drags it. Not embedded, a finger drags a
 // key point in the inset.
+import type { Page } from '@playwright/test';
 import { capture, changedFraction, expect, test } from './helpers';
 
 test.use({ hasTouch: true, viewport: { width: 800, height: 500 } });
 
-test('embedded: one finger does not orbit, two fingers do, one finger on a key pose drags it', async ({ page }) => {
-  await page.goto('./?embed=1');
+type TouchPoint = { x: number; y: number };
+
+/** Opens `url` with the gliding copy paused; returns a function that sends raw touch events. */
+async function openForTouch(page: Page, url: string) {
+  await page.goto(url);
   await page.waitForFunction(() => window.glide !== undefined);
   await page.evaluate(() => window.glide.ready());
   await page.evaluate(() => window.glide.pause());
   await page.evaluate(() => window.glide.idle());
   const cdp = await page.context().newCDPSession(page);
-  const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: { x: number; y: number }[]) =>
+  return async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: TouchPoint[]) =>
     cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p, id) => ({ ...p, id })) });
-  const swipe = async (from: { x: number; y: number }[], by: { x: number; y: number }) => {
+}
+
+test('embedded: one finger does not orbit, two fingers do, one finger on a key pose drags it', async ({ page }) => {
+  const touch = await openForTouch(page, './?embed=1');
+  const swipe = async (from: TouchPoint[], by: TouchPoint) => {
     await touch('touchStart', from);
     for (let k = 1; k <= 8; k++) await touch('touchMove', from.map((p) => ({ x: p.x + (by.x * k) / 8, y: p.y + (by.y * k) / 8 })));
     await touch('touchEnd', []);
@@ -47,14 +55,7 @@ test('embedded: one finger does not orbit, two fingers do, one finger on a key p
 
 test('a finger on a key point in the inset drags where that key pose touches the moving surface', async ({ page }) => {
   await page.setViewportSize({ width: 960, height: 600 }); // wide enough for the inset
-  await page.goto('./');
-  await page.waitForFunction(() => window.glide !== undefined);
-  await page.evaluate(() => window.glide.ready());
-  await page.evaluate(() => window.glide.pause());
-  await page.evaluate(() => window.glide.idle());
-  const cdp = await page.context().newCDPSession(page);
-  const touch = async (type: 'touchStart' | 'touchMove' | 'touchEnd', points: { x: number; y: number }[]) =>
-    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p, id) => ({ ...p, id })) });
+  const touch = await openForTouch(page, './');
   const scene = await page.evaluate(() => window.glide.getScene());
   const p = (await page.evaluate(() => window.glide.debug.insetKeyPoints()))[0];
   const box = (await page.locator('#view').boundingBox())!;
