@@ -193,10 +193,11 @@ export class Viewport {
 
   /** Gestures running now (a drag of the app's, an orbit, a gizmo drag), and frames drawn since one began. */
   private readonly gestures = new Set<Gesture>();
-  private coveredRight = 0;
   private gestureFrames = 0;
   private reduced = false;
   private readonly reducedResolution = new ReducedResolution();
+  /** CSS pixels of the canvas' right side under the panel. */
+  private coveredRight = 0;
   private frameRequested = false;
   /** Objects the next frame draws once with the scene (their programs' first use; see warmUp). */
   private firstUse: THREE.Object3D | null = null;
@@ -281,8 +282,13 @@ export class Viewport {
     this.resize();
   }
 
+  /** The covered width that the framing avoids: none when a panel would leave too little free. */
+  private covered(w: number): number {
+    return this.coveredRight < w * 0.6 ? this.coveredRight : 0;
+  }
+
   private applyViewOffset(w: number, h: number): void {
-    const p = this.coveredRight < w * 0.6 ? this.coveredRight : 0;
+    const p = this.covered(w);
     if (p > 0) {
       // The canvas shows the right part of a wider image whose centre is the free part's centre.
       this.camera.aspect = (w + p) / h;
@@ -297,7 +303,7 @@ export class Viewport {
   /** The width over the height of the canvas' part that no panel covers. */
   private get freeAspect(): number {
     const { w, h } = this.size;
-    return Math.max(1, w - (this.coveredRight < w * 0.6 ? this.coveredRight : 0)) / h;
+    return Math.max(1, w - this.covered(w)) / h;
   }
 
   private resize(): void {
