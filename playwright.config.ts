@@ -1,4 +1,5 @@
 import { defineConfig, devices } from '@playwright/test';
+import { CHROMIUM, CHROMIUM_ARGS } from './tests/chromium';
 
 // End-to-end tests in headless Chromium (Debian's package: Playwright's own browser download
 // does not work here). Two projects run every spec: one against the Vite dev server, one
@@ -8,18 +9,6 @@ const PREVIEW_PORT = Number(process.env.GLIDE_E2E_PREVIEW_PORT ?? 4174);
 const PREVIEW_BASE = '/gliding/demo/';
 // The tests' own production build, apart from the user's dist/ (and ignored by git).
 const E2E_DIST = '../node_modules/.cache/glide-e2e/dist';
-
-const chromiumArgs = [
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--disable-quic',
-  // WebGL2 through SwiftShader (software), explicitly.
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--ignore-gpu-blocklist',
-];
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -38,7 +27,7 @@ export default defineConfig({
     deviceScaleFactor: 1,
     // The gliding copy stays still unless a test plays it (stable pixels, less CPU).
     reducedMotion: 'reduce',
-    launchOptions: { executablePath: '/usr/bin/chromium', args: chromiumArgs },
+    launchOptions: { executablePath: CHROMIUM, args: CHROMIUM_ARGS },
     trace: 'retain-on-failure',
     screenshot: 'only-on-failure',
   },

@@ -1,4 +1,5 @@
 import { defineConfig } from '@playwright/test';
+import { CHROMIUM, CHROMIUM_ARGS } from '../chromium';
 
 // The browser benchmark (`npm run bench:web`), apart from the test suite: it measures, it does
 // not assert, and it writes docs/benchmarks/web.md. Production build, headless Chromium.
@@ -16,17 +17,8 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${PORT}/`,
     deviceScaleFactor: 1,
     launchOptions: {
-      executablePath: '/usr/bin/chromium',
-      args: [
-        '--no-first-run',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--disable-quic',
-        '--use-angle=swiftshader',
-        '--enable-unsafe-swiftshader',
-        '--ignore-gpu-blocklist',
-      ],
+      executablePath: CHROMIUM,
+      args: CHROMIUM_ARGS,
     },
   },
   webServer: {

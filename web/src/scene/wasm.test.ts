@@ -2,10 +2,11 @@
 // panel can produce is one the solver accepts, and the worker's handlers answer correctly.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadWasm } from '../testing/load-wasm';
+import { rotate } from '../motion/poses';
 import { makeHandlers } from '../worker/handlers';
 import { DEFAULT_FEATURES, DEFAULT_POSES, MOTION_OFFSET, defaultScene, toScene, withFixed, withMode, withMoving } from './state';
 import { PRESETS } from './presets';
-import { PRESET_NAMES, type DomainJson, type PresetName, type Quat, type ResultJson, type Vec3 } from './types';
+import { PRESET_NAMES, type DomainJson, type PresetName, type ResultJson, type Vec3 } from './types';
 
 let wasm: ReturnType<typeof loadWasm>;
 let handlers: ReturnType<typeof makeHandlers>;
@@ -15,18 +16,6 @@ beforeAll(() => {
 });
 
 const domain = (p: PresetName): DomainJson => JSON.parse(wasm.surface_domain(JSON.stringify({ preset: p })));
-
-function rotate(q: Quat, v: Vec3): Vec3 {
-  const [w, x, y, z] = q;
-  const [a, b, c] = v;
-  // v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
-  const t = [2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)];
-  return [
-    a + w * t[0] + (y * t[2] - z * t[1]),
-    b + w * t[1] + (z * t[0] - x * t[2]),
-    c + w * t[2] + (x * t[1] - y * t[0]),
-  ];
-}
 
 describe('presets', () => {
   it('the app offers exactly the presets the solver knows', () => {

@@ -1,7 +1,7 @@
 //! The solver's entry point: a validated scene in, a result (every level) out.
 
 use crate::error::SolveError;
-use crate::scene::{Mode, Scene, SolveResult};
+use crate::scene::{Mode, Scene, SolveResult, Stats};
 
 /// Milliseconds since an arbitrary origin; the solver measures its time and budget with it.
 pub trait Clock {
@@ -48,27 +48,34 @@ impl<'a> Budget<'a> {
         self.limit_ms
     }
 
-    /// The note of a solve whose budget ran out before subdivision step `step` of `steps`.
-    pub fn note_before(&self, step: usize, steps: usize) -> String {
-        format!(
+    /// Whether the budget is spent before subdivision step `step` of `steps`; if so `stats` says
+    /// so (flag and note) and the mode stops refining.
+    pub fn spent_before(&self, step: usize, steps: usize, stats: &mut Stats) -> bool {
+        if !self.exceeded() {
+            return false;
+        }
+        stats.budget_exceeded = true;
+        stats.notes.push(format!(
             "the time budget of {} ms ran out before level {step}: levels {step} to {steps} were not computed",
             self.limit_ms
-        )
+        ));
+        true
     }
 
-    /// The note of a solve whose budget ran out during subdivision step `step` of `steps`,
+    /// Records in `stats` that the budget ran out during subdivision step `step` of `steps`,
     /// after `iterations` optimisation steps there (that level is kept, not fully optimised).
-    pub fn note_during(&self, step: usize, steps: usize, iterations: usize) -> String {
+    pub fn spent_during(&self, step: usize, steps: usize, iterations: usize, stats: &mut Stats) {
         let rest = if step < steps {
             format!("; levels {} to {steps} were not computed", step + 1)
         } else {
             String::new()
         };
-        format!(
+        stats.budget_exceeded = true;
+        stats.notes.push(format!(
             "the time budget of {} ms ran out during level {step}, after {iterations} optimisation steps there: \
              its entries are not fully optimised{rest}",
             self.limit_ms
-        )
+        ));
     }
 }
 

@@ -131,9 +131,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     let mut stats = Stats::default();
     let mut levels = vec![level(scene.points.clone(), Vec::new(), true)];
     for step in 1..=scene.steps {
-        if budget.exceeded() {
-            stats.budget_exceeded = true;
-            stats.notes.push(budget.note_before(step, scene.steps));
+        if budget.spent_before(step, scene.steps, &mut stats) {
             break;
         }
         let uv = &levels[step - 1].uv;
@@ -141,10 +139,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         // The optimisation stops short of M unconverged only when the budget ran out.
         let cut = !out.converged && out.iterations < opts.max_iterations;
         if cut {
-            stats.budget_exceeded = true;
-            stats
-                .notes
-                .push(budget.note_during(step, scene.steps, out.iterations));
+            budget.spent_during(step, scene.steps, out.iterations, &mut stats);
         } else if !out.converged {
             stats.notes.push(format!(
                 "level {step}: F_2 still changed by more than the tolerance {} after {} optimisation steps",

@@ -350,9 +350,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         ..Stats::default()
     };
     for step in 1..=scene.steps {
-        if budget.exceeded() {
-            stats.budget_exceeded = true;
-            stats.notes.push(budget.note_before(step, scene.steps));
+        if budget.spent_before(step, scene.steps, &mut stats) {
             break;
         }
         let opts = GlideOptions {
@@ -399,12 +397,8 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         stats.notes.extend(out.notes);
         if out.budget_exceeded {
             stats.converged = false;
-            stats.budget_exceeded = true;
-            stats.notes.push(budget.note_during(
-                step,
-                scene.steps,
-                out.iterations[0] + out.iterations[1],
-            ));
+            let iterations = out.iterations[0] + out.iterations[1];
+            budget.spent_during(step, scene.steps, iterations, &mut stats);
         } else if !out.converged {
             stats.converged = false;
             if out.failures.is_empty() {

@@ -142,9 +142,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         ..Stats::default()
     };
     for step in 1..=scene.steps {
-        if budget.exceeded() {
-            stats.budget_exceeded = true;
-            stats.notes.push(budget.note_before(step, scene.steps));
+        if budget.spent_before(step, scene.steps, &mut stats) {
             break;
         }
         let prev = &levels.last().expect("level 0 exists").poses;
@@ -161,10 +159,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         let cut = !out.converged && out.iterations < scene.max_iterations;
         if cut {
             stats.converged = false;
-            stats.budget_exceeded = true;
-            stats
-                .notes
-                .push(budget.note_during(step, scene.steps, out.iterations));
+            budget.spent_during(step, scene.steps, out.iterations, &mut stats);
         } else if !out.converged {
             stats.converged = false;
             stats.notes.push(format!(
