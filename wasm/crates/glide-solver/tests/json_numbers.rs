@@ -32,12 +32,21 @@ fn key_pose_translation_2_3620075254584814_comes_back_exactly() {
     let literal = "2.3620075254584814";
     let text = with_numbers("gripper-open", &[("/poses/1/t/2", literal)]);
     let out = solve_json(&text).unwrap();
-    assert!(out.contains(literal), "the result writes the key pose's number as given");
+    assert!(
+        out.contains(literal),
+        "the result writes the key pose's number as given"
+    );
     let result: Value = serde_json::from_str(&out).unwrap();
     let want: f64 = literal.parse().unwrap();
-    assert_eq!(number(&result, "/levels/0/poses/1/t/2").to_bits(), want.to_bits());
+    assert_eq!(
+        number(&result, "/levels/0/poses/1/t/2").to_bits(),
+        want.to_bits()
+    );
     // And at the final level, where key pose 1 is pose 8 (3 steps).
-    assert_eq!(number(&result, "/levels/3/poses/8/t/2").to_bits(), want.to_bits());
+    assert_eq!(
+        number(&result, "/levels/3/poses/8/t/2").to_bits(),
+        want.to_bits()
+    );
 }
 
 /// The same for key contacts of a gliding motion (parameters that a drag's projection gives
@@ -45,15 +54,28 @@ fn key_pose_translation_2_3620075254584814_comes_back_exactly() {
 #[test]
 fn key_contact_parameters_come_back_exactly() {
     let (u, v) = ("-1.2541874450000001", "0.10970890399999991");
-    let text = with_numbers("cutter-wave", &[("/contacts/1/fixed_uv/0", u), ("/contacts/1/fixed_uv/1", v)]);
+    let text = with_numbers(
+        "cutter-wave",
+        &[("/contacts/1/fixed_uv/0", u), ("/contacts/1/fixed_uv/1", v)],
+    );
     let result: Value = serde_json::from_str(&solve_json(&text).unwrap()).unwrap();
     let levels = result["levels"].as_array().unwrap();
     let last = levels.len() - 1;
     let stride = 1 << last;
-    for (path, literal) in [("/levels/0/contacts/1/fixed_uv/0", u), ("/levels/0/contacts/1/fixed_uv/1", v)] {
+    for (path, literal) in [
+        ("/levels/0/contacts/1/fixed_uv/0", u),
+        ("/levels/0/contacts/1/fixed_uv/1", v),
+    ] {
         let want: f64 = literal.parse().unwrap();
         assert_eq!(number(&result, path).to_bits(), want.to_bits(), "{path}");
-        let at_last = path.replace("/levels/0/contacts/1", &format!("/levels/{last}/contacts/{stride}"));
-        assert_eq!(number(&result, &at_last).to_bits(), want.to_bits(), "{at_last}");
+        let at_last = path.replace(
+            "/levels/0/contacts/1",
+            &format!("/levels/{last}/contacts/{stride}"),
+        );
+        assert_eq!(
+            number(&result, &at_last).to_bits(),
+            want.to_bits(),
+            "{at_last}"
+        );
     }
 }
