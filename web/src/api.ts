@@ -1,6 +1,6 @@
 // `window.glide`: the automation interface for course pages, headless scripts and the tests
 // (documented in the README, "The automation interface").
-import type { App, AppEvent, Latency } from './app';
+import type { App, AppEvent, AppEvents, Latency } from './app';
 import type { PointerInput } from './interact/pointer';
 import type { Timeline } from './panels/timeline';
 import type { ScreenBox } from './render/viewport';
@@ -24,9 +24,15 @@ export interface GlideApi {
   /**
    * Subscribes to an event; returns the unsubscribe function. Events: `solved` (the result),
    * `solve-error` (the message), `change` (the scene), `select` (the key index or null),
-   * `crash` ({message, restarts}), `recovered`, `drawn`, `level`, `edit-error` (the message).
+   * `crash` ({message, restarts}), `recovered`, `drawn`, `level`, `edit-error` (the message),
+   * `history` ({canUndo, canRedo}, after every change of the edit history).
    */
-  on(event: AppEvent, fn: (detail: unknown) => void): () => void;
+  on<K extends AppEvent>(event: K, fn: (detail: AppEvents[K]) => void): () => void;
+  /** One step back / forward in the edit history (a drag is one step); false if there was none. */
+  undo(): boolean;
+  redo(): boolean;
+  canUndo(): boolean;
+  canRedo(): boolean;
   /** Opens one of the solver's example scenes by name (see `examples()`). */
   loadExample(name: string): Promise<void>;
   examples(): Promise<string[]>;
@@ -85,6 +91,10 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
     setScene: (scene) => app.setScene(scene),
     solved: () => app.solved(),
     on: (event, fn) => app.on(event, fn),
+    undo: () => app.undo(),
+    redo: () => app.redo(),
+    canUndo: () => app.history.canUndo,
+    canRedo: () => app.history.canRedo,
     loadExample: (name) => app.loadExample(name),
     examples: () => app.exampleNames(),
     select: (i) => app.select(i),

@@ -1,50 +1,55 @@
-// The app controller: owns the scene state and the selection, asks the worker for what to draw
-// and for the solve, and hands the answers to the view. Every change goes through `commit`;
-// the panels listen to the app's events. The worker is replaced when it crashes, and the
-// current scene solved again.
+// The app controller: owns the scene state, the selection and the edit history, asks the worker
+// for what to draw and for the solve, and hands the answers to the view. Every edit is a
+// command (scene/commands.ts) run by `edit`, which records it in the History and commits the
+// new state; the panels listen to the app's typed events. The worker is replaced when it
+// crashes, and the current scene solved again.
 import { samplePose } from './motion/poses';
 import type { Viewport, KeyView } from './render/viewport';
-import {
-  deleteKey as deleteKeyOf,
-  entryAfter,
-  insertKey,
-  insertionIndex,
-  keys as keysOf,
-  moveOnFixed,
-  setAngle,
-  setMovingUv,
-  setPose,
-} from './scene/edits';
+import { Emitter } from './events';
+import * as commands from './scene/commands';
+import type { Command } from './scene/commands';
+import { entryAfter, insertionIndex, keys as keysOf } from './scene/edits';
+import { History, type Merge, RUN_WINDOW_MS } from './scene/history';
 import { PRESETS, surfaceKey } from './scene/presets';
-import {
-  type SceneState,
-  defaultScene,
-  toScene,
-  withDefaults,
-  withFixed,
-  withMode,
-  withMoving,
-} from './scene/state';
+import { type SceneState, defaultScene, toScene } from './scene/state';
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
 import { SolverError, Superseded } from './worker/client';
 import type { ContactCurves, DragSurface, Result, SurfaceInfo } from './worker/protocol';
 import type { ServiceEvent, SolverService } from './worker/service';
 
-export type AppEvent =
-  | 'solved'
-  | 'solve-error'
-  | 'change'
-  | 'drawn'
-  | 'select'
-  | 'level'
-  | 'crash'
-  | 'recovered'
-  | 'edit-error';
-type Listener = (detail: unknown) => void;
+/** The app's events and what each one carries. */
+export interface AppEvents {
+  /** The result of the current scene. */
+  solved: ResultJson;
+  /** The solver's message for the current scene. */
+  'solve-error': string;
+  /** The scene after any change. */
+  change: SceneJson;
+  /** The key poses of the current scene are drawn. */
+  drawn: null;
+  /** The selected key index, or null. */
+  select: number | null;
+  /** The level drawn faint. */
+  level: number;
+  crash: { message: string; restarts: number; giveUp: boolean };
+  /** A new worker is ready; `poisoned`: the scene crashed it twice and is not solved again. */
+  recovered: { poisoned: boolean };
+  /** An edit that was refused, with the reason. */
+  'edit-error': string;
+  /** After every change of the edit history. */
+  history: { canUndo: boolean; canRedo: boolean };
+}
+export type AppEvent = keyof AppEvents;
 
 /** Where a change came from: `drag` changes come many per second and end with `dragEnd`. */
 export interface CommitOptions {
+  /**
+   * How the edit joins the history: `gesture` edits until the next `dragEnd` are one step (a
+   * pointer drag, a slider), a `run` of the same edit (wheel turns or key presses on one pose)
+   * within 500 ms is one step; without it each edit is a step of its own.
+   */
+  group?: 'gesture' | 'run';
   /** The input event's time (performance.now() timebase) and frame, for the latency record. */
   stamp?: { time: number; frame: number };
   /** Leave the URL and local storage alone (e.g. re-solving after a restart). */
@@ -93,7 +98,11 @@ export class App {
 
   private readonly surfaces = new Map<string, Promise<SurfaceInfo>>();
   private readonly work = new Set<Promise<unknown>>();
-  private readonly listeners = new Map<AppEvent, Set<Listener>>();
+  private readonly events = new Emitter<AppEvents>();
+  /** The edit history (undo, redo). */
+  readonly history = new History();
+  /** Counts gestures: edits of one gesture share its number in their merge key. */
+  private gestureSerial = 0;
   private generation = 0;
   private drawn: string | null = null;
   private drawnFixed: string | null = null;
@@ -182,21 +191,57 @@ export class App {
     }
   }
 
-  on(event: AppEvent, fn: Listener): () => void {
-    const set = this.listeners.get(event) ?? new Set();
-    this.listeners.set(event, set);
-    set.add(fn);
-    return () => set.delete(fn);
+  on<K extends AppEvent>(event: K, fn: (detail: AppEvents[K]) => void): () => void {
+    return this.events.on(event, fn);
   }
 
-  private emit(event: AppEvent, detail: unknown): void {
-    for (const fn of this.listeners.get(event) ?? []) {
-      try {
-        fn(detail);
-      } catch (e) {
-        console.warn(`a '${event}' listener failed`, e);
-      }
-    }
+  private emit<K extends AppEvent>(event: K, detail: AppEvents[K]): void {
+    this.events.emit(event, detail);
+  }
+
+  // ---- the edit history ----
+
+  /** Runs an edit: the new state is committed and the edit recorded as a history step. */
+  private edit(command: Command, opts: CommitOptions = {}, merge: Merge | null = this.mergeFor(command, opts)): void {
+    const before = this.state;
+    const next = command.apply(before);
+    this.commit(next, opts);
+    if (this.history.record(command.label, before, next, merge, performance.now())) this.emitHistory();
+  }
+
+  private mergeFor(command: Command, opts: CommitOptions): Merge | null {
+    if (opts.group === 'gesture') return { key: `gesture ${this.gestureSerial}: ${command.label}`, windowMs: Infinity };
+    if (opts.group === 'run') return { key: `run: ${command.label}`, windowMs: RUN_WINDOW_MS };
+    return null;
+  }
+
+  private emitHistory(): void {
+    this.emit('history', { canUndo: this.history.canUndo, canRedo: this.history.canRedo });
+  }
+
+  /** Takes back the last step; false if there is none. */
+  undo(): boolean {
+    const step = this.history.undo();
+    if (!step) return false;
+    this.commit(step.before);
+    this.emitHistory();
+    return true;
+  }
+
+  /** Does the last undone step again; false if there is none. */
+  redo(): boolean {
+    const step = this.history.redo();
+    if (!step) return false;
+    this.commit(step.after);
+    this.emitHistory();
+    return true;
+  }
+
+  /** Replaces the history with a saved one (a reload of the tab); false if it is not one. */
+  restoreHistory(saved: unknown): boolean {
+    const ok = this.history.restore(saved);
+    this.emitHistory();
+    return ok;
   }
 
   /**
@@ -263,7 +308,7 @@ export class App {
       (async () => {
         const fixed = await this.surfaceInfo(this.state.fixed);
         this.select(null);
-        this.commit(withMode(this.state, mode, fixed.domain));
+        this.edit(commands.setMode(mode, fixed.domain));
       })(),
     );
   }
@@ -276,7 +321,7 @@ export class App {
           const [from, to] = await Promise.all([this.surfaceInfo(current), this.surfaceInfo({ preset })]);
           // Another edit may have changed the fixed surface meanwhile: remap from that one.
           if (surfaceKey(this.state.fixed) !== surfaceKey(current)) continue;
-          this.commit(withFixed(this.state, { preset }, from.domain, to.domain));
+          this.edit(commands.setFixedPreset(preset, from.domain, to.domain));
           return;
         }
       })(),
@@ -284,11 +329,11 @@ export class App {
   }
 
   setMovingPreset(preset: PresetName): void {
-    this.commit(withMoving(this.state, { preset }));
+    this.edit(commands.setMovingPreset(preset));
   }
 
   setSteps(steps: number): void {
-    this.commit({ ...this.state, steps });
+    this.edit(commands.setSteps(steps));
   }
 
   setClosed(closed: boolean): void {
@@ -297,20 +342,20 @@ export class App {
       this.emit('change', toScene(this.state));
       return;
     }
-    this.commit({ ...this.state, closed });
+    this.edit(commands.setClosed(closed));
   }
 
   setMaxIterations(m: number): void {
-    this.commit({ ...this.state, max_iterations: Math.max(0, Math.round(m)) });
+    this.edit(commands.setMaxIterations(m));
   }
 
   setTolerance(t: number): void {
-    this.commit({ ...this.state, tolerance: t });
+    this.edit(commands.setTolerance(t));
   }
 
   /** Glide or curve: key `i` to the fixed surface's parameters `uv`. */
   moveKey(i: number, uv: Vec2, opts: CommitOptions = {}): void {
-    this.commit(moveOnFixed(this.state, i, uv), opts);
+    this.edit(commands.moveKey(this.state.mode, i, uv), opts);
   }
 
   /**
@@ -321,7 +366,11 @@ export class App {
    * Latest wins: a newer drag position overtakes one still waiting.
    */
   dragKeyTo(i: number, point: Vec3, seed: Vec2, opts: CommitOptions = {}, on: DragSurface = 'fixed'): Promise<void> {
-    const scene = toScene(this.state);
+    const sent = this.state;
+    const scene = toScene(sent);
+    // A drag is one step: its edits share the gesture's merge key, taken now (the answer may
+    // come after the pointer is released).
+    const merge = this.mergeFor(commands.dragKey(sent.mode, i, [0, 0], on), { group: 'gesture' });
     const surfaceOf = (s: { fixed: SurfaceJson; moving?: SurfaceJson }) => (on === 'moving' ? s.moving : s.fixed);
     const dragged = surfaceOf(scene);
     if (!dragged) return Promise.resolve();
@@ -332,10 +381,11 @@ export class App {
       .then((answer) => {
         const now = surfaceOf(this.state);
         if (!now || surfaceKey(now) !== surfaceKey(dragged) || i >= keysOf(this.state).length) return;
-        const next = on === 'moving' ? setMovingUv(this.state, i, answer.uv) : moveOnFixed(this.state, i, answer.uv);
-        // The worker's answers hold for the state only if nothing else changed meanwhile.
-        const fits = JSON.stringify(toScene(next)) === JSON.stringify(answer.scene);
-        this.commit(next, { ...opts, persist: false, ...(fits ? { answered: answer } : {}) });
+        // The worker applied the same command to the state sent; its answers hold for the
+        // state only if nothing else changed meanwhile (states are immutable: the same object).
+        const command = commands.dragKey(this.state.mode, i, answer.uv, on);
+        const fits = this.state === sent;
+        this.edit(command, { ...opts, persist: false, ...(fits ? { answered: answer } : {}) }, merge);
       })
       .catch((e: unknown) => {
         // Overtaken, or no foot point here (the key stays where it was).
@@ -352,22 +402,23 @@ export class App {
    */
   dragEnd(): void {
     const steps = [...this.dragSteps];
+    this.gestureSerial++;
     void this.track(Promise.allSettled(steps).then(() => this.persist(toScene(this.state), true)));
   }
 
   /** Glide: key `i` turned to `angle` (radians) about the common normal. */
   turnKey(i: number, angle: number, opts: CommitOptions = {}): void {
-    this.commit(setAngle(this.state, i, angle), opts);
+    this.edit(commands.turnKey(i, angle), opts);
   }
 
   /** Glide: key `i` touching with the moving surface's point `uv`. */
   setMovingContact(i: number, uv: Vec2, opts: CommitOptions = {}): void {
-    this.commit(setMovingUv(this.state, i, uv), opts);
+    this.edit(commands.moveContact(i, uv), opts);
   }
 
   /** Motion: key `i` to `pose`. */
   setKeyPose(i: number, pose: PoseJson, opts: CommitOptions = {}): void {
-    this.commit(setPose(this.state, i, pose), opts);
+    this.edit(commands.setKeyPose(i, pose), opts);
   }
 
   /** A new key after key `i` (from the solved motion halfway to the next key); selects it. */
@@ -378,7 +429,7 @@ export class App {
         const at = i === null ? n - 1 : i;
         const fixed = await this.surfaceInfo(this.state.fixed);
         const entry = entryAfter(this.state, at, this.currentResultFits() ? this.lastResult : null, fixed.domain);
-        this.commit(insertKey(this.state, at + 1, entry));
+        this.edit(commands.addKey(this.state.mode, at + 1, entry));
         this.select(at + 1);
       })(),
     );
@@ -406,7 +457,7 @@ export class App {
         } else {
           return;
         }
-        this.commit(insertKey(this.state, at, entry));
+        this.edit(commands.addKey(this.state.mode, at, entry));
         this.select(at);
       })(),
     );
@@ -416,9 +467,8 @@ export class App {
   deleteKey(i: number | null = this.selected): boolean {
     if (i === null) return false;
     try {
-      const next = deleteKeyOf(this.state, i);
-      const n = keysOf(next).length;
-      this.commit(next);
+      this.edit(commands.removeKey(this.state.mode, i));
+      const n = keysOf(this.state).length;
       this.selected = null;
       this.select(Math.min(i, n - 1));
       return true;
@@ -432,7 +482,7 @@ export class App {
   async loadExample(name: string): Promise<void> {
     const { scene } = await this.track(this.service.request('example', { name }));
     if (!scene) throw new Error(`no example scene named ${JSON.stringify(name)}`);
-    await this.setScene(scene);
+    await this.setScene(scene, `open the example ${name}`);
   }
 
   /** The solver's example scene names. */
@@ -441,16 +491,15 @@ export class App {
   }
 
   /** Replaces the scene; rejects with the solver's validation message and keeps the current one. */
-  async setScene(scene: SceneJson): Promise<void> {
+  async setScene(scene: SceneJson, label = 'set the scene'): Promise<void> {
     if (typeof scene !== 'object' || scene === null || Array.isArray(scene)) throw new Error('(document): must be a JSON object');
     const { error } = await this.track(this.service.request('validateText', { text: JSON.stringify(scene) }));
     if (error) throw new Error(error);
-    const next = withDefaults(scene);
     this.selected = null;
     this.view.setSelected(null);
     this.emit('select', null);
     this.viewLevel = null;
-    this.commit(next);
+    this.edit(commands.replaceScene(scene, label));
     this.emit('level', this.shownLevel);
     await this.idle();
   }
@@ -459,7 +508,7 @@ export class App {
   async importText(text: string): Promise<void> {
     const { error } = await this.track(this.service.request('validateText', { text }));
     if (error) throw new Error(error);
-    await this.setScene(JSON.parse(text) as SceneJson);
+    await this.setScene(JSON.parse(text) as SceneJson, 'import a scene');
   }
 
   getScene(): SceneJson {
@@ -471,7 +520,7 @@ export class App {
     this.service.request('crash', { message }).catch(() => {});
   }
 
-  commit(next: SceneState, opts: CommitOptions = {}): void {
+  private commit(next: SceneState, opts: CommitOptions = {}): void {
     this.state = next;
     const n = keysOf(next).length;
     if (this.selected !== null && this.selected >= n) this.select(n > 0 ? n - 1 : null);

@@ -6,6 +6,7 @@ import { installApi } from './api';
 import { App } from './app';
 import { PointerInput } from './interact/pointer';
 import { Diagnostics } from './panels/diagnostics';
+import { HistoryButtons } from './panels/history';
 import { KeysPanel } from './panels/keys';
 import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
@@ -13,7 +14,7 @@ import { SharePanel } from './panels/share';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
-import { type SceneState, defaultScene, withDefaults } from './scene/state';
+import { type SceneState, defaultScene, toScene, withDefaults } from './scene/state';
 import { appBase, localStore, parseHash, sceneHash } from './scene/share';
 import type { SceneJson } from './scene/types';
 import { StatusLine } from './status';
@@ -144,6 +145,10 @@ if (!embed) {
     app.state,
   );
   app.on('change', () => panel.sync(app.state));
+  const historyRow = document.createElement('div');
+  historyRow.className = 'panel-history';
+  historyRow.append(new HistoryButtons(app).el);
+  panel.gui.$children.prepend(historyRow);
   void service
     .ready()
     .then(() => app.exampleNames())
@@ -172,6 +177,7 @@ document.body.classList.toggle('inset-off', embed || window.innerWidth < 720);
 
 const timeline = new Timeline($('#timeline'), app, view);
 timeline.onChange((s) => diagnostics?.setPlayhead(s));
+timeline.el.append(new HistoryButtons(app).el);
 const pointer = new PointerInput(app, view, $('#app'), embed || framed);
 
 // The inset's place on the canvas follows its frame in the page.
@@ -202,9 +208,8 @@ app.on('change', syncModeClass);
 
 // ---- what went wrong, said in words ----
 
-app.on('crash', (d) => {
-  const { giveUp } = d as { message: string; giveUp: boolean };
-  const message = (d as { message: string }).message.replace(/^the solver crashed: /, '');
+app.on('crash', ({ giveUp, message: text }) => {
+  const message = text.replace(/^the solver crashed: /, '');
   if (giveUp) {
     notice.show(
       'error',
@@ -216,21 +221,37 @@ app.on('crash', (d) => {
     notice.show('error', 'The solver crashed and was restarted; your scene is kept and is being solved again.', message);
   }
 });
-app.on('recovered', (d) => {
-  if ((d as { poisoned: boolean }).poisoned) {
+app.on('recovered', ({ poisoned }) => {
+  if (poisoned) {
     notice.show('warning', 'This scene crashed the solver twice, so it is not solved again until you change it.');
   }
 });
 
 // ---- keyboard ----
 
+/** Ctrl/Cmd+Z undoes, Ctrl/Cmd+Shift+Z and Ctrl+Y redo; a text field keeps its own. */
+function historyKey(e: KeyboardEvent): boolean {
+  if (!(e.ctrlKey || e.metaKey) || e.altKey) return false;
+  const key = e.key.toLowerCase();
+  const redo = key === 'z' ? e.shiftKey : key === 'y' && e.ctrlKey && !e.shiftKey ? true : null;
+  if (redo === null) return false;
+  if (redo) app.redo();
+  else app.undo();
+  return true;
+}
+
 document.addEventListener('keydown', (e) => {
   const t = e.target as HTMLElement | null;
-  if (t?.closest('input, textarea, select, [contenteditable="true"], .key-list')) return;
+  if (t?.closest('input, textarea, select, [contenteditable="true"]')) return;
+  if (!pointer.dragging && historyKey(e)) {
+    e.preventDefault();
+    return;
+  }
+  if (t?.closest('.key-list')) return;
   if (e.ctrlKey || e.metaKey) return;
   const i = app.selected;
   const contact = i === null ? undefined : app.state.contacts?.[i];
-  const turn = (d: number) => contact && app.turnKey(i!, contact.angle + d);
+  const turn = (d: number) => contact && app.turnKey(i!, contact.angle + d, { group: 'run' });
   switch (e.key) {
     case 'Delete':
     case 'Backspace':
@@ -282,7 +303,55 @@ window.addEventListener('hashchange', () => {
 
 installApi(app, { timeline, pointer, base });
 
-void initialScene().then(async ({ scene, write }) => {
+// ---- the edit history in session storage: a reload of the tab keeps it ----
+
+const HISTORY_KEY = 'glide:history';
+let historyTimer = 0;
+
+function saveHistory(): void {
+  clearTimeout(historyTimer);
+  historyTimer = 0;
+  try {
+    sessionStorage.setItem(HISTORY_KEY, JSON.stringify({ state: app.state, history: app.history }));
+  } catch {
+    // Storage full or refused: the history lives on in this page only.
+  }
+}
+app.on('history', () => {
+  if (!historyTimer) historyTimer = window.setTimeout(saveHistory, 300);
+});
+window.addEventListener('pagehide', () => {
+  if (historyTimer) saveHistory();
+});
+
+/**
+ * The history saved before a reload of this tab, with its full state (which keeps the inputs
+ * of the other modes), if it ends at the scene the page opens with; a link opened fresh (any
+ * other navigation) starts a new history.
+ */
+function savedHistory(opened: SceneState): { state: SceneState; history: unknown } | null {
+  const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming | undefined;
+  let text: string | null = null;
+  try {
+    text = sessionStorage.getItem(HISTORY_KEY);
+    if (nav?.type !== 'reload') sessionStorage.removeItem(HISTORY_KEY);
+  } catch {
+    return null;
+  }
+  if (nav?.type !== 'reload' || !text) return null;
+  try {
+    const saved = JSON.parse(text) as { state?: SceneState; history?: unknown };
+    if (!saved.state || JSON.stringify(toScene(saved.state)) !== JSON.stringify(toScene(opened))) return null;
+    return { state: saved.state, history: saved.history };
+  } catch {
+    return null;
+  }
+}
+
+void initialScene().then(async ({ scene: opened, write }) => {
+  const saved = savedHistory(opened);
+  const scene = saved?.state ?? opened;
+  if (saved) app.restoreHistory(saved.history);
   await app.start(scene);
   // Shader programs for what the first interactions draw, compiled right after the first frame.
   setTimeout(() => void view.warmUp().catch(() => {}), 0);

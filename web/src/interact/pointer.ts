@@ -54,7 +54,7 @@ export class PointerInput {
     view.gizmo.addEventListener('objectChange', () => {
       const i = app.selected;
       if (i === null || app.state.mode !== 'motion') return;
-      app.setKeyPose(i, view.gizmoPose(), { stamp: { time: performance.now(), frame: view.frames }, persist: false });
+      app.setKeyPose(i, view.gizmoPose(), { stamp: { time: performance.now(), frame: view.frames }, persist: false, group: 'gesture' });
     });
     view.gizmo.addEventListener('mouseUp', () => app.dragEnd());
   }
@@ -152,11 +152,11 @@ export class PointerInput {
         const cos = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
         // The angle turns counter-clockwise about the fixed surface's normal (e2 = n x e1).
         d.angle += Math.atan2(sin, cos);
-        this.app.turnKey(d.index, d.angle, { stamp, persist: false });
+        this.app.turnKey(d.index, d.angle, { stamp, persist: false, group: 'gesture' });
       }
       d.last = { x: p.x, y: p.y, z: p.z };
     } else {
-      this.app.turnKey(d.index, d.angle0 + (e.clientX - d.x0) * SHIFT_TURN, { stamp, persist: false });
+      this.app.turnKey(d.index, d.angle0 + (e.clientX - d.x0) * SHIFT_TURN, { stamp, persist: false, group: 'gesture' });
     }
   }
 
@@ -200,7 +200,7 @@ export class PointerInput {
     e.preventDefault();
     e.stopPropagation();
     const notches = Math.sign(e.deltaY) * Math.max(1, Math.min(4, Math.round(Math.abs(e.deltaY) / 100)));
-    this.app.turnKey(i!, contact.angle - notches * WHEEL_TURN, { stamp: { time: e.timeStamp, frame: this.view.frames } });
+    this.app.turnKey(i!, contact.angle - notches * WHEEL_TURN, { stamp: { time: e.timeStamp, frame: this.view.frames }, group: 'run' });
   }
 
   private onTouchStart(e: TouchEvent): void {

@@ -205,7 +205,7 @@ export class KeysPanel {
     ed.domElement.dataset.testid = 'key-editor';
     this.editor = ed;
     const v = this.values;
-    const live = { persist: false } as const;
+    const live = { persist: false, group: 'gesture' } as const;
     const done = () => this.app.dragEnd();
     const add = (c: Controller, id: string, fn: () => void, decimals = 3) => {
       testId(c, id).onChange(fn).onFinishChange(done);

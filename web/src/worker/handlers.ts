@@ -2,6 +2,7 @@
 // the same package loaded in Node by the unit tests). Routing only: all geometry is wasm's.
 import type * as Wasm from '../../pkg/glide_wasm.js';
 import { apply, distance } from '../motion/poses';
+import { dragKey } from '../scene/commands';
 import type { ResultJson, SceneJson, Vec2, Vec3 } from '../scene/types';
 import type { ContactCurves, KeyEntry, Params, RequestKind, Result } from './protocol';
 
@@ -104,19 +105,11 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
     solve: ({ scene }) => solve(scene),
     drag: ({ scene, index, point, seed, on = 'fixed' }) => {
-      const next: SceneJson = structuredClone(scene);
-      const contact = next.mode === 'glide' ? next.contacts?.[index] : undefined;
-      let uv: Vec2;
-      if (on === 'moving') {
-        if (!contact || !next.moving) throw new Error(`no contact ${index + 1} to move on the moving surface`);
-        uv = project({ surface: next.moving, point, seed }).uv;
-        contact.moving_uv = uv;
-      } else {
-        uv = project({ surface: next.fixed, point, seed }).uv;
-        if (contact) contact.fixed_uv = uv;
-        else if (next.mode === 'curve' && next.points?.[index]) next.points[index] = uv;
-        else throw new Error(`no key entry ${index + 1} to drag`);
-      }
+      const surface = on === 'moving' ? (scene.mode === 'glide' ? scene.moving : undefined) : scene.fixed;
+      if (!surface) throw new Error(`no contact ${index + 1} to move on the moving surface`);
+      const { uv } = project({ surface, point, seed });
+      // The app's own edit, so that the scene solved here is the one the app commits.
+      const next = dragKey(scene.mode, index, uv, on).apply(scene);
       const entries = keys(next);
       try {
         return { uv, scene: next, entries, solve: { ok: true, ...solve(next) } };

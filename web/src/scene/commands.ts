@@ -1,0 +1,93 @@
+// Every edit of the scene as a named command: a label for the history ("move key pose 2") and
+// a pure function from the state before to the state after. The app runs them and keeps them
+// in its History; the worker runs a drag step's command on its copy of the scene, so both
+// apply the same edit. States are immutable: a command never changes the state it is given.
+import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
+import { PRESETS } from './presets';
+import { type SceneState, withDefaults, withFixed, withMode, withMoving } from './state';
+import type { DomainJson, Mode, PoseJson, PresetName, SceneJson, Vec2 } from './types';
+
+export interface Command {
+  /** What the step does, in words (the undo button's tooltip says "Undo: <label>"). */
+  readonly label: string;
+  apply(s: SceneState): SceneState;
+}
+
+const MODE_NAMES: Record<Mode, string> = { glide: 'gliding motion', motion: 'rigid-body motion', curve: 'curve on surface' };
+
+/** "key pose 2" or, on a curve, "point 2" (1-based, as the key list shows them). */
+export function keyName(mode: Mode, i: number): string {
+  return `${mode === 'curve' ? 'point' : 'key pose'} ${i + 1}`;
+}
+
+/** Glide: key `i`'s contact point on the fixed surface to `uv`; curve: point `i` to `uv`. */
+export function moveKey(mode: Mode, i: number, uv: Vec2): Command {
+  return { label: `move ${keyName(mode, i)}`, apply: (s) => moveOnFixed(s, i, uv) };
+}
+
+/** Glide: key `i` touches with the moving surface's point `uv`. */
+export function moveContact(i: number, uv: Vec2): Command {
+  return { label: `move the moving contact of key pose ${i + 1}`, apply: (s) => setMovingUv(s, i, uv) };
+}
+
+/** A drag step: key `i` to `uv` on the fixed surface, or on the moving one. */
+export function dragKey(mode: Mode, i: number, uv: Vec2, on: 'fixed' | 'moving'): Command {
+  return on === 'moving' ? moveContact(i, uv) : moveKey(mode, i, uv);
+}
+
+/** Glide: key `i` turned to `angle` (radians) about the common normal. */
+export function turnKey(i: number, angle: number): Command {
+  return { label: `turn key pose ${i + 1}`, apply: (s) => setAngle(s, i, angle) };
+}
+
+/** Motion: key `i` to `pose`. */
+export function setKeyPose(i: number, pose: PoseJson): Command {
+  return { label: `move key pose ${i + 1}`, apply: (s) => setPose(s, i, pose) };
+}
+
+/** A new key entry at index `at`. */
+export function addKey(mode: Mode, at: number, entry: KeyEntryJson): Command {
+  return { label: `add ${keyName(mode, at)}`, apply: (s) => insertKey(s, at, entry) };
+}
+
+/** Key entry `i` removed (throws below the format's minimum). */
+export function removeKey(mode: Mode, i: number): Command {
+  return { label: `delete ${keyName(mode, i)}`, apply: (s) => deleteKey(s, i) };
+}
+
+/** Another mode; its inputs kept from before or made up on the fixed surface (domain `fixed`). */
+export function setMode(mode: Mode, fixed: DomainJson): Command {
+  return { label: `switch to ${MODE_NAMES[mode]}`, apply: (s) => withMode(s, mode, fixed) };
+}
+
+/** Another fixed surface (domains before and after, for remapping the key parameters). */
+export function setFixedPreset(preset: PresetName, from: DomainJson, to: DomainJson): Command {
+  return { label: `fixed surface: ${PRESETS[preset].label}`, apply: (s) => withFixed(s, { preset }, from, to) };
+}
+
+export function setMovingPreset(preset: PresetName): Command {
+  return { label: `moving surface: ${PRESETS[preset].label}`, apply: (s) => withMoving(s, { preset }) };
+}
+
+export function setSteps(steps: number): Command {
+  return { label: `steps S = ${steps}`, apply: (s) => ({ ...s, steps }) };
+}
+
+export function setMaxIterations(m: number): Command {
+  const max_iterations = Math.max(0, Math.round(m));
+  return { label: `max. iterations M = ${max_iterations}`, apply: (s) => ({ ...s, max_iterations }) };
+}
+
+export function setTolerance(tolerance: number): Command {
+  return { label: `tolerance T = ${tolerance.toExponential(0)}`, apply: (s) => ({ ...s, tolerance }) };
+}
+
+export function setClosed(closed: boolean): Command {
+  return { label: closed ? 'close the motion' : 'open the motion', apply: (s) => ({ ...s, closed }) };
+}
+
+/** The whole scene replaced (`setScene`, an example, an import), with the format's defaults. */
+export function replaceScene(scene: SceneJson, label: string): Command {
+  const next = withDefaults(scene);
+  return { label, apply: () => next };
+}
