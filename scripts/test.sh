@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every test: the Rust workspace, the TypeScript type check, the web unit tests and the
+# Runs every test: the Rust workspace, the TypeScript lint gate and type check, the web unit tests and the
 # Playwright end-to-end tests (dev server and production build) in headless Chromium, then
 # prints one summary line with the counts of all suites.
 set -euo pipefail
@@ -10,6 +10,9 @@ step() { printf '\n\033[1m[test] %s\033[0m\n' "$*"; }
 run() { "$@" 2>&1 | tee -a "$log"; }
 step "cargo test (Rust workspace)"
 run cargo test --manifest-path wasm/Cargo.toml --workspace --release
+# ---- lint gate (TypeScript): Biome's linter and formatter check over web/ and tests/ (biome.json) ----
+step "TypeScript lint and format check (Biome)"
+run npx biome ci --reporter=summary
 step "TypeScript type check"
 run npx tsc --noEmit
 step "web unit tests (vitest)"

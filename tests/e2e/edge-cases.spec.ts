@@ -1,20 +1,10 @@
 // The solver's shared edge cases (tests/corpus/edge-cases.json) through the app's automation
 // interface: a refused scene is refused with the solver's message and the scene stays; an
 // accepted one is solved with its documented convergence and notes, in contact.
-import { readFileSync } from 'node:fs';
+import { loadEdgeCases } from '../../web/src/testing/edge-cases';
 import { expect, openApp, test } from './helpers';
 
-interface EdgeCase {
-  name: string;
-  scene: unknown;
-  error?: string;
-  converged?: boolean;
-  notes_contain?: string[];
-}
-
-const cases: EdgeCase[] = JSON.parse(
-  readFileSync(new URL('../../wasm/crates/glide-solver/tests/corpus/edge-cases.json', import.meta.url), 'utf8'),
-);
+const cases = loadEdgeCases();
 
 test('every edge case gives its documented answer in the app', async ({ page }) => {
   await openApp(page);

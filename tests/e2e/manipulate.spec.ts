@@ -206,7 +206,7 @@ test.describe('other modes', () => {
     const after = await page.evaluate(() => window.glide.getScene());
     expect(after.poses![1].t[2] - before.poses![1].t[2], 'moved up').toBeGreaterThan(0.2);
     expect(after.poses![1].t[0]).toBeCloseTo(before.poses![1].t[0], 6);
-    after.poses![1].q.forEach((x, k) => expect(x).toBeCloseTo(before.poses![1].q[k], 12));
+    for (const [k, x] of after.poses![1].q.entries()) expect(x).toBeCloseTo(before.poses![1].q[k], 12);
     const r = await result(page);
     expect(r.levels[0].poses![1].t).toEqual(after.poses![1].t);
   });

@@ -8,7 +8,7 @@ import type { Viewport, KeyView } from './render/viewport';
 import { Emitter } from './events';
 import * as commands from './scene/commands';
 import type { Command } from './scene/commands';
-import { entryAfter, insertionIndex, keys as keysOf } from './scene/edits';
+import { entryAfter, insertionIndex, type KeyEntryJson, keys as keysOf } from './scene/edits';
 import { History, type Merge, RUN_WINDOW_MS } from './scene/history';
 import { PRESETS, surfaceKey } from './scene/presets';
 import { type SceneState, defaultScene, toScene } from './scene/state';
@@ -447,7 +447,7 @@ export class App {
         const final = result?.levels[result.levels.length - 1];
         const along = this.state.mode === 'glide' ? (this.lastCurves?.fixed ?? []) : (final?.points ?? []);
         const at = insertionIndex(result ? along : [], list.length, this.state.closed, foot);
-        let entry;
+        let entry: KeyEntryJson;
         if (this.state.mode === 'glide') {
           const near = this.state.contacts![Math.min(list.length - 1, Math.max(0, at - 1))];
           const next = this.state.contacts![Math.min(list.length - 1, at)];
@@ -526,7 +526,8 @@ export class App {
     if (this.selected !== null && this.selected >= n) this.select(n > 0 ? n - 1 : null);
     const scene = toScene(next);
     this.emit('change', scene);
-    if (opts.persist !== false) this.persist(scene, false);
+    // One edit goes to the URL at once; the many of a gesture or a run at most every 300 ms.
+    if (opts.persist !== false) this.persist(scene, opts.group === undefined);
     void this.track(this.refresh(next, opts));
   }
 

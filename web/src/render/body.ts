@@ -74,14 +74,14 @@ export function bodyGeometries(body: BodyShape): BodyGeometries {
       });
       const solid = mergeGeometries(parts);
       const edges = mergeGeometries(parts.map((p) => new THREE.EdgesGeometry(p)));
-      parts.forEach((p) => p.dispose());
+      for (const p of parts) p.dispose();
       solid.computeBoundingSphere();
       return { solid, faint: solid, edges, radius, style: 'boxes' };
     }
     const r = 0.06 * radius;
     const parts = body.points.map((p) => new THREE.SphereGeometry(r, 12, 8).translate(...p));
     const solid = mergeGeometries(parts);
-    parts.forEach((p) => p.dispose());
+    for (const p of parts) p.dispose();
     solid.computeBoundingSphere();
     const c = body.points[0];
     const star = body.points.slice(1).flatMap((p) => [...c, ...p]);

@@ -791,7 +791,7 @@ export class Viewport {
   raycastFixed(clientX: number, clientY: number): { point: Vec3; uv: Vec2 } | null {
     if (!this.pickMesh) return null;
     const hit = this.ray(clientX, clientY).intersectObject(this.pickMesh, false)[0];
-    if (!hit || !hit.uv) return null;
+    if (!hit?.uv) return null;
     return { point: [hit.point.x, hit.point.y, hit.point.z], uv: [hit.uv.x, hit.uv.y] };
   }
 

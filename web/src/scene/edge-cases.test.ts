@@ -1,19 +1,10 @@
 // The wasm API on the solver's shared edge cases (tests/corpus/edge-cases.json): each scene's
 // documented behaviour, an error or a result with the given convergence and notes.
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { loadEdgeCases } from '../testing/edge-cases';
 import { loadWasm } from '../testing/load-wasm';
 
-interface EdgeCase {
-  name: string;
-  scene: unknown;
-  error?: string;
-  converged?: boolean;
-  notes_contain?: string[];
-}
-
-const file = new URL('../../../wasm/crates/glide-solver/tests/corpus/edge-cases.json', import.meta.url);
-const cases: EdgeCase[] = JSON.parse(readFileSync(file, 'utf8'));
+const cases = loadEdgeCases();
 
 describe('the wasm API on the edge cases', () => {
   const wasm = loadWasm();

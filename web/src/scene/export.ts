@@ -20,7 +20,7 @@ export function resultCsv(scene: SceneJson, result: ResultJson): string {
       const uv = level.uv?.[i] ?? [NaN, NaN];
       rows.push([i, entryParameter(i, pts.length, result.closed), ...uv, ...p].map(num).join(','));
     });
-    return rows.join('\n') + '\n';
+    return `${rows.join('\n')}\n`;
   }
   const poses = level?.poses ?? [];
   const glide = result.mode === 'glide';
@@ -39,12 +39,12 @@ export function resultCsv(scene: SceneJson, result: ResultJson): string {
     if (tool) row.push(...p.t, ...rotate(p.q, [0, 0, 1]));
     rows.push(row.map(num).join(','));
   });
-  return rows.join('\n') + '\n';
+  return `${rows.join('\n')}\n`;
 }
 
 /** A pretty JSON document ending in a newline. */
 export function jsonText(doc: unknown): string {
-  return JSON.stringify(doc, null, 2) + '\n';
+  return `${JSON.stringify(doc, null, 2)}\n`;
 }
 
 /** A file name from the scene's name or its mode and surfaces. */

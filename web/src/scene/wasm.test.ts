@@ -61,9 +61,9 @@ describe('worker handlers', () => {
       const s = wasm.surface_point(moving, ...c.moving_uv);
       const q = rotate(e.pose!.q, [s[0], s[1], s[2]]);
       const image = q.map((x, k) => x + e.pose!.t[k]);
-      image.forEach((x, k) => expect(x).toBeCloseTo(e.point![k], 10));
+      for (const [k, x] of image.entries()) expect(x).toBeCloseTo(e.point![k], 10);
       const m = rotate(e.pose!.q, [s[3], s[4], s[5]]);
-      m.forEach((x, k) => expect(x).toBeCloseTo(-e.normal![k], 10));
+      for (const [k, x] of m.entries()) expect(x).toBeCloseTo(-e.normal![k], 10);
       expect(Math.hypot(...e.pose!.q)).toBeCloseTo(1, 12);
     });
     // Distinct key poses are drawn at distinct places.
@@ -172,8 +172,8 @@ describe('adapters the app added', () => {
     expect(names).toContain('cutter-torus-closed');
     expect(DEFAULT_FEATURES).toEqual(scene!.features);
     scene!.poses!.forEach((p, i) => {
-      p.q.forEach((x, k) => expect(DEFAULT_POSES[i].q[k]).toBeCloseTo(x, 15));
-      p.t.forEach((x, k) => expect(DEFAULT_POSES[i].t[k]).toBeCloseTo(x + MOTION_OFFSET[k], 15));
+      for (const [k, x] of p.q.entries()) expect(DEFAULT_POSES[i].q[k]).toBeCloseTo(x, 15);
+      for (const [k, x] of p.t.entries()) expect(DEFAULT_POSES[i].t[k]).toBeCloseTo(x + MOTION_OFFSET[k], 15);
     });
     expect(handlers.example({ name: 'nope' }).scene).toBeNull();
   });

@@ -51,7 +51,10 @@ export class SolverClient {
     this.worker = factory();
     let markReady!: () => void;
     let markFailed!: (e: Error) => void;
-    this.ready = new Promise<void>((res, rej) => ((markReady = res), (markFailed = rej)));
+    this.ready = new Promise<void>((res, rej) => {
+      markReady = res;
+      markFailed = rej;
+    });
     this.ready.catch(() => {}); // observed through `state`; avoid an unhandled rejection
     this.worker.addEventListener('message', (e: MessageEvent) => {
       const msg = e.data as FromWorker;
