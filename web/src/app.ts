@@ -8,7 +8,7 @@ import type { Viewport, KeyView } from './render/viewport';
 import { Emitter } from './events';
 import * as commands from './scene/commands';
 import type { Command } from './scene/commands';
-import { entryAfter, insertionIndex, type KeyEntryJson, keys as keysOf } from './scene/edits';
+import { entryAfter, entryAt, insertionIndex, keys as keysOf } from './scene/edits';
 import { History, type Merge, RUN_WINDOW_MS } from './scene/history';
 import { PRESETS, surfaceKey } from './scene/presets';
 import { type SceneState, defaultScene, toScene } from './scene/state';
@@ -111,9 +111,6 @@ export class App {
   private firstDraw: Promise<void> | null = null;
   private markStarted!: () => void;
   private readonly started = new Promise<void>((resolve) => (this.markStarted = resolve));
-  private recovery: Promise<void> | null = null;
-  private endRecovery: (() => void) | null = null;
-  private readonly crashes = new Map<string, number>();
   private keyViews: KeyView[] = [];
 
   constructor(
@@ -128,26 +125,15 @@ export class App {
   private onService(e: ServiceEvent): void {
     this.status.setWorker(e.state, e.text);
     if (e.crash !== undefined) {
-      if (!this.recovery) {
-        this.recovery = new Promise((resolve) => (this.endRecovery = resolve));
-        this.track(this.recovery);
-      }
+      const recovery = this.service.recovery;
+      if (recovery) void this.track(recovery);
       this.emit('crash', { message: e.crash, restarts: e.restarts, giveUp: e.state === 'failed' });
-      if (e.state === 'failed') this.finishRecovery();
-    } else if (e.state === 'ready' && this.recovery) {
+    } else if (e.recovered) {
       // A fresh worker: solve the current scene again, unless it is the one that crashed twice.
-      const key = JSON.stringify(toScene(this.state));
-      const poisoned = (this.crashes.get(key) ?? 0) >= 2;
+      const poisoned = this.service.poisoned(toScene(this.state));
       if (!poisoned) void this.track(this.refresh(this.state));
-      this.finishRecovery();
       this.emit('recovered', { poisoned });
     }
-  }
-
-  private finishRecovery(): void {
-    this.endRecovery?.();
-    this.recovery = null;
-    this.endRecovery = null;
   }
 
   /** Draws the initial scene; resolves once it is on screen. */
@@ -180,9 +166,9 @@ export class App {
         const r = await p;
         if (p === this.currentSolve) return r;
       } catch (e) {
-        if (isFatal(e) && (this.recovery || this.service.state === 'restarting')) {
+        if (isFatal(e) && (this.service.recovery || this.service.state === 'restarting')) {
           // The worker crashed: wait for the new one to solve the scene again.
-          await (this.recovery ?? this.service.ready());
+          await (this.service.recovery ?? this.service.ready());
           continue;
         }
         // Overtaken by a newer scene: wait for that one instead.
@@ -447,16 +433,8 @@ export class App {
         const final = result?.levels[result.levels.length - 1];
         const along = this.state.mode === 'glide' ? (this.lastCurves?.fixed ?? []) : (final?.points ?? []);
         const at = insertionIndex(result ? along : [], list.length, this.state.closed, foot);
-        let entry: KeyEntryJson;
-        if (this.state.mode === 'glide') {
-          const near = this.state.contacts![Math.min(list.length - 1, Math.max(0, at - 1))];
-          const next = this.state.contacts![Math.min(list.length - 1, at)];
-          entry = { fixed_uv: uv, moving_uv: [...near.moving_uv] as Vec2, angle: (near.angle + next.angle) / 2 };
-        } else if (this.state.mode === 'curve') {
-          entry = uv;
-        } else {
-          return;
-        }
+        const entry = entryAt(this.state, at, uv);
+        if (!entry) return;
         this.edit(commands.addKey(this.state.mode, at, entry));
         this.select(at);
       })(),
@@ -571,7 +549,6 @@ export class App {
     const gen = ++this.generation;
     const stale = () => gen !== this.generation;
     const scene = toScene(s);
-    const sceneKey = JSON.stringify(scene);
     const sent = performance.now();
     // The solve is sent at once (latest wins in the worker); drawing does not wait for it.
     const answered = opts.answered;
@@ -622,7 +599,6 @@ export class App {
       try {
         const { result, ms, curves } = await solve;
         if (stale()) return;
-        this.crashes.delete(sceneKey);
         this.lastResult = result;
         this.lastCurves = curves;
         this.lastTiming = { solverMs: ms, roundTripMs: performance.now() - sent };
@@ -638,10 +614,7 @@ export class App {
         }
       } catch (e) {
         if (e instanceof Superseded || stale()) return;
-        if (isFatal(e)) {
-          this.crashes.set(sceneKey, (this.crashes.get(sceneKey) ?? 0) + 1);
-          return;
-        }
+        if (isFatal(e)) return; // the service counts the crash; the new worker solves again
         // Bad input: say so, keep drawing the scene and the last motion.
         const msg = e instanceof Error ? e.message : String(e);
         this.status.setSolve('error', keyError ?? msg);

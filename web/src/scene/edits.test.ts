@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { deleteKey, entryAfter, insertKey, insertionIndex, keys, levelLen, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
+import { deleteKey, entryAfter, entryAt, insertKey, insertionIndex, keys, levelLen, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
 import { defaultScene, withMode } from './state';
 import type { DomainJson, ResultJson, Vec3 } from './types';
 
@@ -83,5 +83,14 @@ describe('key edits', () => {
     expect(insertionIndex(pts, 4, false, [-3, 0, 0])).toBe(0);
     expect(insertionIndex(pts, 4, false, [20, 0, 0])).toBe(4);
     expect(insertionIndex([], 4, false, [0, 0, 0])).toBe(4);
+  });
+
+  it('a key added on the surface: glide takes the moving contact before and the mean angle; curve the point', () => {
+    const s = defaultScene();
+    const c = s.contacts!;
+    expect(entryAt(s, 2, [0.1, 0.2])).toEqual({ fixed_uv: [0.1, 0.2], moving_uv: c[1].moving_uv, angle: (c[1].angle + c[2].angle) / 2 });
+    expect(entryAt(s, 0, [0, 0])).toMatchObject({ angle: c[0].angle });
+    expect(entryAt(withMode(s, 'curve', WAVE), 1, [0.3, 0.4])).toEqual([0.3, 0.4]);
+    expect(entryAt(withMode(s, 'motion', WAVE), 1, [0.3, 0.4])).toBeNull();
   });
 });

@@ -153,6 +153,20 @@ export function entryAfter(s: SceneState, i: number, result: ResultJson | null, 
   return { q: [...p[i].q], t: p[i].t.map((x, k) => lerp(x, p[next].t[k], 0.5)) as Vec3 };
 }
 
+/**
+ * Glide or curve: the key entry for a new key at index `at` whose point on the fixed surface is
+ * `uv`. Glide: it touches with the moving contact of the key before it, turned halfway between
+ * its neighbours' angles. Null in motion mode (no point on a surface).
+ */
+export function entryAt(s: SceneState, at: number, uv: Vec2): KeyEntryJson | null {
+  if (s.mode === 'curve') return [uv[0], uv[1]];
+  if (s.mode !== 'glide' || !s.contacts?.length) return null;
+  const c = s.contacts;
+  const near = c[Math.min(c.length - 1, Math.max(0, at - 1))];
+  const next = c[Math.min(c.length - 1, at)];
+  return { fixed_uv: [uv[0], uv[1]], moving_uv: [...near.moving_uv], angle: (near.angle + next.angle) / 2 };
+}
+
 /** Entries of level `level` for `n` inputs (scene format, "Result"). */
 export function levelLen(n: number, level: number, closed: boolean): number {
   return closed ? n * 2 ** level : (n - 1) * 2 ** level + 1;

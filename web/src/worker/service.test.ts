@@ -84,4 +84,24 @@ describe('SolverService', () => {
     expect(workers).toHaveLength(3);
     expect(service.state).toBe('restarting');
   });
+
+  it('holds a recovery until the new worker is ready, and poisons a scene whose solve crashed it twice', async () => {
+    const { service, workers, events } = setup();
+    const scene = { mode: 'curve' } as never;
+    workers[0].emit({ type: 'ready', initMs: 1 });
+    for (const [k, w] of [0, 1].entries()) {
+      const solve = service.request('solve', { scene });
+      workers[w].emit({ type: 'fatal', error: `crash ${k + 1}`, crashed: true });
+      await expect(solve).rejects.toThrow(`crash ${k + 1}`);
+      const recovery = service.recovery;
+      expect(recovery).not.toBeNull();
+      expect(service.poisoned(scene)).toBe(k === 1);
+      await tick();
+      workers[w + 1].emit({ type: 'ready', initMs: 1 });
+      await recovery;
+      expect(service.recovery).toBeNull();
+      expect(events.at(-1)).toMatchObject({ state: 'ready', recovered: true });
+    }
+    expect(service.poisoned({ mode: 'glide' } as never)).toBe(false);
+  });
 });

@@ -1,7 +1,10 @@
 // The solver as the app sees it: one worker at a time, replaced by a fresh one when it crashes
 // (a panic in the wasm leaves its instance unusable). Requests go to the current worker; the
-// ones the crashed worker held are rejected with its message, and the app asks again.
+// ones the crashed worker held are rejected with its message, and the app asks again. It keeps
+// the crash bookkeeping: while a new worker starts, `recovery` is pending; a scene whose solve
+// crashed the solver twice is `poisoned` (not solved again until it changes).
 import { SolverClient, SolverError, type WorkerLike } from './client';
+import type { SceneJson } from '../scene/types';
 import type { Params, RequestKind, Result } from './protocol';
 
 export type ServiceState = 'starting' | 'ready' | 'restarting' | 'failed';
@@ -14,7 +17,12 @@ export interface ServiceEvent {
   crash?: string;
   /** Crashes so far. */
   restarts: number;
+  /** Set when a worker is ready after a crash. */
+  recovered?: true;
 }
+
+/** Crashes of one scene's solve after which it is not solved again automatically. */
+export const POISON_CRASHES = 2;
 
 export interface ServiceOptions {
   /** Crashes within `windowMs` after which no new worker is started automatically. */
@@ -35,6 +43,10 @@ export class SolverService {
   private readonly listeners = new Set<(e: ServiceEvent) => void>();
   private readonly opts: ServiceOptions;
   private readyWaiters: (() => void)[] = [];
+  /** Crashed solves, by the scene's JSON text. */
+  private readonly crashedScenes = new Map<string, number>();
+  private recovering: Promise<void> | null = null;
+  private endRecovery: (() => void) | null = null;
 
   constructor(
     private readonly factory: () => WorkerLike,
@@ -57,7 +69,27 @@ export class SolverService {
   }
 
   request<K extends RequestKind>(kind: K, params: Params<K>, opts: { channel?: string } = {}): Promise<Result<K>> {
-    return this.client.request(kind, params, opts);
+    const p = this.client.request(kind, params, opts);
+    if (kind === 'solve') {
+      const key = JSON.stringify((params as Params<'solve'>).scene);
+      p.then(
+        () => this.crashedScenes.delete(key),
+        (e: unknown) => {
+          if (e instanceof SolverError && e.fatal) this.crashedScenes.set(key, (this.crashedScenes.get(key) ?? 0) + 1);
+        },
+      );
+    }
+    return p;
+  }
+
+  /** Pending from a crash until a new worker is ready (or none will start); null otherwise. */
+  get recovery(): Promise<void> | null {
+    return this.recovering;
+  }
+
+  /** Whether `scene`'s solve crashed the solver {@link POISON_CRASHES} times. */
+  poisoned(scene: SceneJson): boolean {
+    return (this.crashedScenes.get(JSON.stringify(scene)) ?? 0) >= POISON_CRASHES;
   }
 
   get inFlight(): number {
@@ -82,7 +114,9 @@ export class SolverService {
     c.onChange(() => {
       if (c !== this.client) return;
       if (c.state === 'ready') {
-        this.set('ready', `solver ready (WebAssembly in ${c.initMs?.toFixed(0)} ms)`);
+        const recovered = this.recovering !== null;
+        this.set('ready', `solver ready (WebAssembly in ${c.initMs?.toFixed(0)} ms)`, undefined, recovered);
+        this.finishRecovery();
         for (const w of this.readyWaiters.splice(0)) w();
       } else if (c.state === 'failed') {
         if (c.crashed) this.crashed(c);
@@ -95,11 +129,13 @@ export class SolverService {
   private crashed(c: SolverClient): void {
     const why = c.failure ?? 'the solver crashed';
     this.restarts++;
+    if (!this.recovering) this.recovering = new Promise((resolve) => (this.endRecovery = resolve));
     const now = this.opts.now();
     this.crashTimes.push(now);
     while (this.crashTimes.length > 0 && this.crashTimes[0] < now - this.opts.windowMs) this.crashTimes.shift();
     if (this.crashTimes.length >= this.opts.maxCrashes) {
       this.set('failed', `${why} — it crashed ${this.crashTimes.length} times in a row; reload the page to try again`, why);
+      this.finishRecovery();
       return;
     }
     this.set('restarting', `${why} — restarting the solver…`, why);
@@ -110,9 +146,15 @@ export class SolverService {
     }, this.opts.delayMs);
   }
 
-  private set(state: ServiceState, text: string, crash?: string): void {
+  private finishRecovery(): void {
+    this.endRecovery?.();
+    this.recovering = null;
+    this.endRecovery = null;
+  }
+
+  private set(state: ServiceState, text: string, crash?: string, recovered = false): void {
     this.state = state;
-    const e: ServiceEvent = { state, text, restarts: this.restarts, ...(crash ? { crash } : {}) };
+    const e: ServiceEvent = { state, text, restarts: this.restarts, ...(crash ? { crash } : {}), ...(recovered ? { recovered } : {}) };
     for (const fn of this.listeners) fn(e);
   }
 }
