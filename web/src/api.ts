@@ -1,9 +1,9 @@
 // `window.glide`: the automation interface for course pages, headless scripts and the tests
 // (documented in the README, "The automation interface").
-import type { App, AppEvent, AppEvents, Latency } from './app';
+import type { App, AppEvent, AppEvents } from './app';
+import { debugProbes, type GlideDebug } from './debug';
 import type { PointerInput } from './interact/pointer';
 import type { Timeline } from './panels/timeline';
-import type { ScreenBox } from './render/viewport';
 import { resultCsv } from './scene/export';
 import { shareLink } from './scene/share';
 import type { ResultJson, SceneJson } from './scene/types';
@@ -52,28 +52,7 @@ export interface GlideApi {
   /** Worker and solve state as the status line shows it. */
   status(): { worker: string; workerText: string; solve: string; solveText: string; initMs: number | null };
   /** For tests and benchmarks; not a stable interface. */
-  debug: {
-    keyScreenBoxes(): ScreenBox[];
-    keyScreenPoints(): { x: number; y: number }[];
-    ringScreen(): { x: number; y: number; r: number } | null;
-    /** Canvas points of the key contact points drawn in the inset (glide), with their key index. */
-    insetKeyPoints(): { index: number; x: number; y: number }[];
-    /** How many key labels a surface hides (drawn faded). */
-    occludedLabels(): number;
-    /** Whether WebGL runs in software, and the resolution of the last frame relative to the canvas'. */
-    software(): boolean;
-    resolutionScale(): number;
-    /** The fixed surface's mesh parameters under a canvas point, or null. */
-    surfaceAt(x: number, y: number): [number, number] | null;
-    /** A canvas point on the motion-mode gizmo's handle for an axis ('X', 'Y', 'Z', ...). */
-    gizmoHandle(axis: string): { x: number; y: number } | null;
-    frames(): number;
-    latencies(): Latency[];
-    dragging(): boolean;
-    /** Makes the solver's WebAssembly panic (the worker is then replaced). */
-    crashWorker(message?: string): void;
-    restarts(): number;
-  };
+  debug: GlideDebug;
 }
 
 declare global {
@@ -106,25 +85,7 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
     link: () => shareLink(parts.base, app.getScene()),
     csv: async () => resultCsv(app.getScene(), await app.solved()),
     status: () => ({ ...app.status.snapshot, initMs: app.service.initMs }),
-    debug: {
-      keyScreenBoxes: () => app.view.keyScreenBoxes(),
-      keyScreenPoints: () => app.view.keyScreenPoints(),
-      ringScreen: () => app.view.ringScreen(),
-      insetKeyPoints: () => app.view.insetKeyScreenPoints(),
-      occludedLabels: () => app.view.occludedLabels(),
-      software: () => app.view.software,
-      resolutionScale: () => app.view.resolutionScale,
-      surfaceAt: (x, y) => {
-        const r = app.view.canvas.getBoundingClientRect();
-        return app.view.raycastFixed(r.left + x, r.top + y)?.uv ?? null;
-      },
-      gizmoHandle: (axis) => app.view.gizmoHandle(axis),
-      frames: () => app.view.frames,
-      latencies: () => app.latencies.slice(),
-      dragging: () => parts.pointer.dragging,
-      crashWorker: (message) => app.crashWorker(message),
-      restarts: () => app.service.restarts,
-    },
+    debug: debugProbes(app, parts.pointer),
   };
   window.glide = api;
   return api;

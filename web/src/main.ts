@@ -185,11 +185,9 @@ const insetEl = $('#inset');
 function placeInset(): void {
   const c = canvas.getBoundingClientRect();
   const r = insetEl.getBoundingClientRect();
-  view.insetRect =
-    r.width > 0 && r.height > 0
-      ? { left: r.left - c.left, bottom: c.bottom - r.bottom, width: r.width, height: r.height }
-      : null;
-  view.requestRender();
+  view.setInsetRect(
+    r.width > 0 && r.height > 0 ? { left: r.left - c.left, bottom: c.bottom - r.bottom, width: r.width, height: r.height } : null,
+  );
 }
 new ResizeObserver(placeInset).observe(insetEl);
 window.addEventListener('resize', placeInset);
@@ -276,10 +274,10 @@ document.addEventListener('keydown', (e) => {
       timeline.toggle();
       break;
     case 't':
-      view.gizmo.setMode('translate');
+      view.setGizmoMode('translate');
       break;
     case 'r':
-      view.gizmo.setMode('rotate');
+      view.setGizmoMode('rotate');
       break;
     case 'f':
       view.frameAll();

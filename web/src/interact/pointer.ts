@@ -8,7 +8,6 @@
 // - motion mode: the selected key pose gets a gizmo (move / turn), orbiting pauses while it drags.
 // Orbiting (OrbitControls) gets every pointer gesture these do not take. In an embedded page
 // on a touch device one finger scrolls the page and two fingers orbit (see `touchScrolls`).
-import { TOUCH } from 'three';
 import type { App } from '../app';
 import type { Viewport } from '../render/viewport';
 
@@ -48,15 +47,17 @@ export class PointerInput {
     canvas.addEventListener('touchstart', (e) => this.onTouchStart(e), { passive: false });
     canvas.addEventListener('contextmenu', (e) => e.preventDefault());
 
-    if (touchScrolls) view.controls.touches = { ONE: null as never, TWO: TOUCH.DOLLY_ROTATE };
+    if (touchScrolls) view.setTwoFingerOrbit();
     canvas.style.touchAction = touchScrolls ? 'pan-x pan-y' : 'none';
 
-    view.gizmo.addEventListener('objectChange', () => {
-      const i = app.selected;
-      if (i === null || app.state.mode !== 'motion') return;
-      app.setKeyPose(i, view.gizmoPose(), { stamp: { time: performance.now(), frame: view.frames }, persist: false, group: 'gesture' });
-    });
-    view.gizmo.addEventListener('mouseUp', () => app.dragEnd());
+    view.onGizmo(
+      () => {
+        const i = app.selected;
+        if (i === null || app.state.mode !== 'motion') return;
+        app.setKeyPose(i, view.gizmoPose(), { stamp: { time: performance.now(), frame: view.frames }, persist: false, group: 'gesture' });
+      },
+      () => app.dragEnd(),
+    );
   }
 
   /** Whether a drag of the app's is running (the benchmark and tests read it). */
@@ -107,7 +108,7 @@ export class PointerInput {
     this.app.select(index);
     this.view.canvas.setPointerCapture(e.pointerId);
     // Grabbed off-centre, the point keeps its offset from the pointer.
-    const at = this.view.insetKeyScreenPoints().find((k) => k.index === index);
+    const at = this.view.insetKeyPoints().find((k) => k.index === index);
     const r = this.view.canvas.getBoundingClientRect();
     const dx = at ? e.clientX - (r.left + at.x) : 0;
     const dy = at ? e.clientY - (r.top + at.y) : 0;
@@ -175,7 +176,7 @@ export class PointerInput {
     this.down = null;
     if (down && !down.onKey && e.type === 'pointerup' && Math.hypot(e.clientX - down.x, e.clientY - down.y) < CLICK_SLOP) {
       // A click on empty space (not an orbit): nothing selected.
-      if (!(this.app.state.mode === 'motion' && this.view.gizmo.dragging)) this.app.select(null);
+      if (!(this.app.state.mode === 'motion' && this.view.gizmoDragging)) this.app.select(null);
     }
   }
 

@@ -5,7 +5,6 @@
 // contact curve on the moving surface. Renders on demand: nothing is drawn while nothing changes.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
@@ -16,6 +15,7 @@ import type { ContactCurves, MeshData } from '../worker/protocol';
 import { type BodyGeometries, type BodyShape, bodyGeometries, disposeBody } from './body';
 import { isSoftwareRenderer, rendererName } from './capabilities';
 import { gridLines, surfaceGeometry } from './geometry';
+import { type GizmoMode, Handles, type RingShape } from './handles';
 import { Inset, type InsetRect } from './inset';
 import { LabelOcclusion } from './occlusion';
 import { PALETTE } from './palette';
@@ -64,6 +64,13 @@ export interface ViewOptions {
 
 export type KeyPart = 'ring' | 'body' | 'marker';
 
+/** A key's contact point drawn in the inset: canvas point (CSS pixels) and key index. */
+export interface InsetKeyPoint {
+  index: number;
+  x: number;
+  y: number;
+}
+
 /** What can be dragging the view: the camera's orbit, a drag of the app's, the motion gizmo. */
 export type Gesture = 'orbit' | 'drag' | 'gizmo';
 
@@ -99,8 +106,8 @@ function clear(group: THREE.Group, keep: Set<THREE.BufferGeometry | null>): void
 export class Viewport {
   readonly renderer: THREE.WebGLRenderer;
   readonly camera = new THREE.PerspectiveCamera(38, 1, 0.01, 500);
-  readonly controls: OrbitControls;
-  readonly gizmo: TransformControls;
+  private readonly controls: OrbitControls;
+  private readonly handles: Handles;
   readonly scene = new THREE.Scene();
   readonly inset = new Inset();
   /** Frames drawn so far. */
@@ -108,7 +115,7 @@ export class Viewport {
   /** Whether WebGL runs in software (then without multisampling). */
   readonly software: boolean;
   /** Where the inset is drawn (CSS pixels from the canvas' bottom left), or null for none. */
-  insetRect: InsetRect | null = null;
+  private insetRect: InsetRect | null = null;
   options: ViewOptions = { faint: true, contactCurve: true, trajectories: true, inset: true };
 
   private readonly labels: CSS2DRenderer;
@@ -121,9 +128,7 @@ export class Viewport {
   private readonly markerGroup = new THREE.Group();
   private readonly levelGroup = new THREE.Group();
   private readonly finalGroup = new THREE.Group();
-  private readonly handleGroup = new THREE.Group();
   private readonly glider = new THREE.Group();
-  private readonly gizmoProxy = new THREE.Object3D();
   private pickMesh: THREE.Mesh | null = null;
   private body: BodyShape = { kind: 'none' };
   private geo: BodyGeometries = { solid: null, faint: null, edges: null, radius: 0, style: 'none' };
@@ -135,8 +140,6 @@ export class Viewport {
   private selected: number | null = null;
   private final: FinalView | null = null;
   private playhead: number | null = null;
-  private ring: THREE.Mesh | null = null;
-  private ringHover = false;
   private readonly raycaster = new THREE.Raycaster();
   private readonly frameListeners = new Set<(frame: number, time: number) => void>();
 
@@ -186,8 +189,6 @@ export class Viewport {
     trajectory: new THREE.LineBasicMaterial({ color: PALETTE.trajectory, transparent: true, opacity: 0.5 }),
     edges: new THREE.LineBasicMaterial({ color: 0x3a2606 }),
     glyphLines: new THREE.LineBasicMaterial({ color: PALETTE.body }),
-    ring: new THREE.MeshBasicMaterial({ color: PALETTE.ring, transparent: true, opacity: 0.75, depthTest: false }),
-    ringHover: new THREE.MeshBasicMaterial({ color: PALETTE.ringHover, transparent: true, opacity: 0.95, depthTest: false }),
   };
   private readonly markerGeometry = new THREE.SphereGeometry(1, 20, 14);
 
@@ -236,8 +237,6 @@ export class Viewport {
       this.keyGroup,
       this.markerGroup,
       this.glider,
-      this.handleGroup,
-      this.gizmoProxy,
     );
 
     // The solver's z axis is up.
@@ -250,17 +249,11 @@ export class Viewport {
     this.controls.addEventListener('start', () => this.gesture('orbit', true));
     this.controls.addEventListener('end', () => this.gesture('orbit', false));
 
-    // Motion mode: key poses are moved and turned with a gizmo; orbiting pauses while it drags.
-    this.gizmo = new TransformControls(this.camera, canvas);
-    this.gizmo.setSize(0.9);
-    this.gizmo.addEventListener('dragging-changed', (e) => {
-      const dragging = (e as unknown as { value: boolean }).value;
-      this.controls.enabled = !dragging;
-      this.gesture('gizmo', dragging);
+    // The ring of a selected glide key; motion mode's gizmo that moves and turns a key pose.
+    this.handles = new Handles(this.camera, canvas, this.scene, this.controls, this.markerGeometry, {
+      requestRender: () => this.requestRender(),
+      gesture: (on) => this.gesture('gizmo', on),
     });
-    this.gizmo.addEventListener('change', () => this.requestRender());
-    this.scene.add(this.gizmo.getHelper());
-    canvas.style.touchAction = ''; // TransformControls sets 'none'; the stylesheet decides
 
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement ?? canvas);
     this.resize();
@@ -610,58 +603,44 @@ export class Viewport {
 
   /** The ring of the selected glide key pose (turn about the common normal), or the gizmo. */
   private updateHandles(): void {
-    clear(this.handleGroup, this.shared);
-    this.ring = null;
     const i = this.selected;
-    const k = i === null ? undefined : this.keys[i];
-    if (k?.pose && k.point && k.normal && this.keyMode === 'contact') {
-      const radius = Math.max(this.geo.radius * 1.35, 0.04 * this.sceneRadius);
-      const ring = new THREE.Mesh(new THREE.TorusGeometry(radius, radius * 0.045, 8, 72), this.ringHover ? this.materials.ringHover : this.materials.ring);
-      ring.position.set(...k.point);
-      ring.quaternion.setFromUnitVectors(Z_UP, new THREE.Vector3(...k.normal));
-      ring.renderOrder = 10;
-      ring.name = 'ring';
-      // A knob where the body's own x axis points (turns with the key pose).
-      const n = new THREE.Vector3(...k.normal);
-      const x = new THREE.Vector3(1, 0, 0).applyQuaternion(new THREE.Quaternion(k.pose.q[1], k.pose.q[2], k.pose.q[3], k.pose.q[0]));
-      x.addScaledVector(n, -x.dot(n));
-      if (x.lengthSq() > 1e-12) {
-        const knob = new THREE.Mesh(this.markerGeometry, ring.material);
-        knob.scale.setScalar(radius * 0.12);
-        knob.position.copy(x.normalize().multiplyScalar(radius)).applyQuaternion(ring.quaternion.clone().invert());
-        knob.renderOrder = 10;
-        ring.add(knob);
-      }
-      this.handleGroup.add(ring);
-      this.ring = ring;
-    }
-    const gizmoOn = this.keyMode === 'pose' && k?.pose !== undefined;
-    // Off while nothing is attached (it would capture every pointer otherwise).
-    this.gizmo.enabled = gizmoOn;
-    if (gizmoOn) {
-      if (!this.gizmo.dragging) applyPose(this.gizmoProxy, k!.pose!);
-      if (this.gizmo.object !== this.gizmoProxy) this.gizmo.attach(this.gizmoProxy);
-    } else if (this.gizmo.object) {
-      this.gizmo.detach();
-    }
+    const radius = Math.max(this.geo.radius * 1.35, 0.04 * this.sceneRadius);
+    this.handles.update(i === null ? undefined : this.keys[i], this.keyMode, radius);
   }
 
   /** The pose the gizmo is at (motion mode, while it drags). */
   gizmoPose(): PoseJson {
-    const q = this.gizmoProxy.quaternion;
-    const p = this.gizmoProxy.position;
-    return { q: [q.w, q.x, q.y, q.z], t: [p.x, p.y, p.z] };
+    return this.handles.gizmoPose();
+  }
+
+  /** Listens to the motion-mode gizmo: `change` while it moves the key pose, `end` when it lets go. */
+  onGizmo(change: () => void, end: () => void): void {
+    this.handles.onGizmo(change, end);
+  }
+
+  /** Whether the motion-mode gizmo is dragging. */
+  get gizmoDragging(): boolean {
+    return this.handles.gizmoDragging;
+  }
+
+  /** The gizmo moves (`translate`) or turns (`rotate`) the key pose. */
+  setGizmoMode(mode: GizmoMode): void {
+    this.handles.setGizmoMode(mode);
   }
 
   setRingHover(on: boolean): void {
-    if (on === this.ringHover) return;
-    this.ringHover = on;
-    if (this.ring) {
-      const m = on ? this.materials.ringHover : this.materials.ring;
-      this.ring.material = m;
-      for (const c of this.ring.children) (c as THREE.Mesh).material = m;
-      this.requestRender();
-    }
+    if (this.handles.setRingHover(on)) this.requestRender();
+  }
+
+  /** Embedded on a touch device: one finger scrolls the page, so only two fingers orbit and zoom. */
+  setTwoFingerOrbit(): void {
+    this.controls.touches = { ONE: null as never, TWO: THREE.TOUCH.DOLLY_ROTATE };
+  }
+
+  /** Where the inset is drawn on the canvas (its frame in the page), or null for none. */
+  setInsetRect(rect: InsetRect | null): void {
+    this.insetRect = rect;
+    this.requestRender();
   }
 
   /**
@@ -682,8 +661,8 @@ export class Viewport {
       this.materials.markerSelected,
       this.materials.curvePoint,
       this.materials.levelPoint,
-      this.materials.ring,
-      this.materials.ringHover,
+      this.handles.materials.ring,
+      this.handles.materials.ringHover,
     ];
     for (const m of meshes) group.add(new THREE.Mesh(box, m));
     group.add(new THREE.InstancedMesh(box, this.materials.bodyFaint, 1));
@@ -764,8 +743,8 @@ export class Viewport {
     return best?.index ?? null;
   }
 
-  /** Screen points (CSS pixels, relative to the canvas) of the key points in the inset. For tests. */
-  insetKeyScreenPoints(): { index: number; x: number; y: number }[] {
+  /** Canvas points (CSS pixels) of the key points drawn in the inset, with their key index; none while it is hidden. */
+  insetKeyPoints(): InsetKeyPoint[] {
     const rect = this.insetRect;
     if (!rect || !this.insetShown()) return [];
     const h = this.canvas.getBoundingClientRect().height;
@@ -799,7 +778,7 @@ export class Viewport {
   pickKey(clientX: number, clientY: number): { index: number; part: KeyPart } | null {
     if (this.inInset(clientX, clientY)) return null;
     const ray = this.ray(clientX, clientY);
-    if (this.ring && ray.intersectObject(this.ring, true).length > 0) return { index: this.selected!, part: 'ring' };
+    if (this.handles.hitsRing(ray)) return { index: this.selected!, part: 'ring' };
     const r = this.canvas.getBoundingClientRect();
     let best: { index: number; d: number } | null = null;
     for (const m of this.markerGroup.children) {
@@ -820,36 +799,25 @@ export class Viewport {
 
   /** Whether the pointer is over the motion-mode gizmo (so that it, not the app, takes the drag). */
   overGizmo(clientX: number, clientY: number): boolean {
-    if (!this.gizmo.object) return false;
-    const p = this.ndc(clientX, clientY);
-    this.gizmo.pointerHover({ x: p.x, y: p.y, button: 0 } as never);
-    return this.gizmo.axis !== null;
+    return this.gizmoAxisAt(clientX, clientY) !== null;
   }
 
-  /**
-   * A screen point (relative to the canvas) on the gizmo's handle for `axis` ('X', 'Y', 'Z':
-   * move along; 'XY', ...: move in a plane), found by probing along the handle's direction;
-   * null without a gizmo. For tests.
-   */
-  gizmoHandle(axis: string): { x: number; y: number } | null {
-    if (!this.gizmo.object) return null;
-    const r = this.canvas.getBoundingClientRect();
+  /** The gizmo's axis under a client point ('X', 'XY', ...: see TransformControls), or null. */
+  gizmoAxisAt(clientX: number, clientY: number): string | null {
+    const axis = this.handles.gizmoAxisAt(this.ndc(clientX, clientY));
+    this.handles.clearGizmoHover();
+    return axis;
+  }
+
+  /** Where the gizmo is (its key pose's origin), or null without one; brings the scene's matrices up to date for probing it. */
+  gizmoCentre(): Vec3 | null {
     this.scene.updateMatrixWorld();
-    const o = this.gizmoProxy.position.clone();
-    const c = this.toClient(o.toArray() as Vec3);
-    for (let radius = 4; radius < 260; radius += 3) {
-      for (let k = 0; k < 48; k++) {
-        const a = (k / 48) * Math.PI * 2;
-        const x = c.x + radius * Math.cos(a);
-        const y = c.y + radius * Math.sin(a);
-        if (this.overGizmo(x, y) && this.gizmo.axis === axis) {
-          this.gizmo.axis = null;
-          return { x: x - r.left, y: y - r.top };
-        }
-      }
-    }
-    this.gizmo.axis = null;
-    return null;
+    return this.handles.gizmoCentre;
+  }
+
+  /** The selected key's ring as drawn, or null. */
+  get ring(): RingShape | null {
+    return this.selected === null ? null : this.handles.ringGeometry;
   }
 
   /** Where the pointer ray meets the tangent plane of key `i`'s contact point. */
@@ -872,27 +840,22 @@ export class Viewport {
     return { x: r.left + ((s.x + 1) / 2) * r.width, y: r.top + ((1 - s.y) / 2) * r.height };
   }
 
-  /** Screen rectangles (CSS pixels, relative to the canvas) of the bodies at the key poses. */
-  keyScreenBoxes(): ScreenBox[] {
+  /** Bounding boxes (scene coordinates) of the bodies drawn at the key poses. */
+  keyBounds(): THREE.Box3[] {
     this.scene.updateMatrixWorld();
-    return this.keyGroup.children.map((o) => this.screenBox(new THREE.Box3().setFromObject(o)));
+    return this.keyGroup.children.map((o) => new THREE.Box3().setFromObject(o));
   }
 
-  private screenBox(box: THREE.Box3): ScreenBox {
-    const out: ScreenBox = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
-    const w = this.canvas.clientWidth;
-    const h = this.canvas.clientHeight;
-    for (let c = 0; c < 8; c++) {
-      const v = new THREE.Vector3(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
-      v.project(this.camera);
-      const x = ((v.x + 1) / 2) * w;
-      const y = ((1 - v.y) / 2) * h;
-      out.x0 = Math.min(out.x0, x);
-      out.y0 = Math.min(out.y0, y);
-      out.x1 = Math.max(out.x1, x);
-      out.y1 = Math.max(out.y1, y);
-    }
-    return out;
+  /** Screen point (CSS pixels, relative to the canvas) of a point in the scene. */
+  toCanvas(p: Vec3): { x: number; y: number } {
+    const r = this.canvas.getBoundingClientRect();
+    const c = this.toClient(p);
+    return { x: c.x - r.left, y: c.y - r.top };
+  }
+
+  /** The camera's right direction (unit, scene coordinates). */
+  screenRight(): Vec3 {
+    return new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion).toArray() as Vec3;
   }
 
   /** Screen points (CSS pixels, relative to the canvas) of each key's handle: its contact point, or its pose's origin. */
@@ -903,21 +866,6 @@ export class Viewport {
       const c = this.toClient(p);
       return { x: c.x - r.left, y: c.y - r.top };
     });
-  }
-
-  /** Screen points (relative to the canvas) on the selected key's ring: its centre and radius along the screen's x. */
-  ringScreen(): { x: number; y: number; r: number } | null {
-    if (!this.ring || this.selected === null) return null;
-    const r = this.canvas.getBoundingClientRect();
-    const k = this.keys[this.selected];
-    const c = this.toClient(k.point!);
-    const radius = (this.ring.geometry as THREE.TorusGeometry).parameters.radius;
-    const n = new THREE.Vector3(...k.normal!);
-    // A point on the ring on the side facing the camera's right.
-    const right = new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion);
-    right.addScaledVector(n, -right.dot(n)).normalize();
-    const e = this.toClient(new THREE.Vector3(...k.point!).addScaledVector(right, radius).toArray() as Vec3);
-    return { x: c.x - r.left, y: c.y - r.top, r: Math.hypot(e.x - c.x, e.y - c.y) };
   }
 
   private insetShown(): boolean {

@@ -1,0 +1,103 @@
+// `window.glide.debug`: probes of what the view draws, for the tests and the benchmark (not a
+// stable interface). They read the view through its public methods; nothing here is used by the
+// app itself.
+import type { App, Latency } from './app';
+import type { PointerInput } from './interact/pointer';
+import type { InsetKeyPoint, ScreenBox, Viewport } from './render/viewport';
+import type { Vec3 } from './scene/types';
+
+export interface GlideDebug {
+  keyScreenBoxes(): ScreenBox[];
+  keyScreenPoints(): { x: number; y: number }[];
+  ringScreen(): { x: number; y: number; r: number } | null;
+  /** Canvas points of the key contact points drawn in the inset (glide), with their key index. */
+  insetKeyPoints(): InsetKeyPoint[];
+  /** How many key labels a surface hides (drawn faded). */
+  occludedLabels(): number;
+  /** Whether WebGL runs in software, and the resolution of the last frame relative to the canvas'. */
+  software(): boolean;
+  resolutionScale(): number;
+  /** The fixed surface's mesh parameters under a canvas point, or null. */
+  surfaceAt(x: number, y: number): [number, number] | null;
+  /** A canvas point on the motion-mode gizmo's handle for an axis ('X', 'Y', 'Z', ...). */
+  gizmoHandle(axis: string): { x: number; y: number } | null;
+  frames(): number;
+  latencies(): Latency[];
+  dragging(): boolean;
+  /** Makes the solver's WebAssembly panic (the worker is then replaced). */
+  crashWorker(message?: string): void;
+  restarts(): number;
+}
+
+/** Screen rectangles (CSS pixels, relative to the canvas) of the bodies at the key poses. */
+function keyScreenBoxes(view: Viewport): ScreenBox[] {
+  return view.keyBounds().map((box) => {
+    const out: ScreenBox = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
+    for (let c = 0; c < 8; c++) {
+      const p = view.toCanvas([c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z]);
+      out.x0 = Math.min(out.x0, p.x);
+      out.y0 = Math.min(out.y0, p.y);
+      out.x1 = Math.max(out.x1, p.x);
+      out.y1 = Math.max(out.y1, p.y);
+    }
+    return out;
+  });
+}
+
+/** The selected key's ring on screen: its centre and its radius along the screen's x. */
+function ringScreen(view: Viewport): { x: number; y: number; r: number } | null {
+  const ring = view.ring;
+  if (!ring) return null;
+  const c = view.toCanvas(ring.centre);
+  const n = ring.normal;
+  // A point on the ring on the side facing the camera's right.
+  const right = view.screenRight();
+  const d = right[0] * n[0] + right[1] * n[1] + right[2] * n[2];
+  const t = right.map((x, k) => x - d * n[k]);
+  const len = Math.hypot(...t);
+  const e = view.toCanvas(ring.centre.map((x, k) => x + (t[k] / len) * ring.radius) as Vec3);
+  return { x: c.x, y: c.y, r: Math.hypot(e.x - c.x, e.y - c.y) };
+}
+
+/**
+ * A canvas point on the gizmo's handle for `axis` ('X', 'Y', 'Z': move along; 'XY', ...: move
+ * in a plane), found by probing circles round the gizmo's centre; null without a gizmo.
+ */
+function gizmoHandle(view: Viewport, axis: string): { x: number; y: number } | null {
+  const centre = view.gizmoCentre();
+  if (!centre) return null;
+  const r = view.canvas.getBoundingClientRect();
+  const c = view.toCanvas(centre);
+  for (let radius = 4; radius < 260; radius += 3) {
+    for (let k = 0; k < 48; k++) {
+      const a = (k / 48) * Math.PI * 2;
+      const x = c.x + radius * Math.cos(a);
+      const y = c.y + radius * Math.sin(a);
+      if (view.gizmoAxisAt(r.left + x, r.top + y) === axis) return { x, y };
+    }
+  }
+  return null;
+}
+
+export function debugProbes(app: App, pointer: PointerInput): GlideDebug {
+  const view = app.view;
+  return {
+    keyScreenBoxes: () => keyScreenBoxes(view),
+    keyScreenPoints: () => view.keyScreenPoints(),
+    ringScreen: () => ringScreen(view),
+    insetKeyPoints: () => view.insetKeyPoints(),
+    occludedLabels: () => view.occludedLabels(),
+    software: () => view.software,
+    resolutionScale: () => view.resolutionScale,
+    surfaceAt: (x, y) => {
+      const r = view.canvas.getBoundingClientRect();
+      return view.raycastFixed(r.left + x, r.top + y)?.uv ?? null;
+    },
+    gizmoHandle: (axis) => gizmoHandle(view, axis),
+    frames: () => view.frames,
+    latencies: () => app.latencies.slice(),
+    dragging: () => pointer.dragging,
+    crashWorker: (message) => app.crashWorker(message),
+    restarts: () => app.service.restarts,
+  };
+}
