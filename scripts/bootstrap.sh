@@ -55,4 +55,8 @@ if [ ! -f "$OUT/glide_wasm_bg.wasm" ] || [ "$WASM" -nt "$OUT/glide_wasm_bg.wasm"
     --enable-reference-types --enable-sign-ext --enable-mutable-globals --enable-simd \
     "$OUT/glide_wasm_bg.wasm" -o "$OUT/glide_wasm_bg.wasm" || die "wasm-opt"
 fi
+# The solver's defaults, limits and the gripper example, for the app to import (one source).
+if [ ! -f "$OUT/solver-facts.json" ] || [ "$OUT/glide_wasm_bg.wasm" -nt "$OUT/solver-facts.json" ]; then
+  node scripts/solver-facts.mjs || die "writing $OUT/solver-facts.json from the wasm"
+fi
 step "ready ($(du -k "$OUT/glide_wasm_bg.wasm" | cut -f1) KB of WebAssembly)"

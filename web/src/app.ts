@@ -11,6 +11,7 @@ import type { Command } from './scene/commands';
 import { entryAfter, entryAt, insertionIndex, keys as keysOf } from './scene/edits';
 import { History, type Merge, RUN_WINDOW_MS } from './scene/history';
 import { PRESETS, surfaceKey } from './scene/presets';
+import { SOLVER } from './scene/solver';
 import { type SceneState, defaultScene, toScene } from './scene/state';
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
@@ -323,8 +324,9 @@ export class App {
   }
 
   setClosed(closed: boolean): void {
-    if (closed && keysOf(this.state).length < 3) {
-      this.emit('edit-error', 'a closed motion needs at least 3 key poses: add one first');
+    const min = SOLVER.min_closed_entries;
+    if (closed && keysOf(this.state).length < min) {
+      this.emit('edit-error', `a closed motion needs at least ${min} key poses: add one first`);
       this.emit('change', toScene(this.state));
       return;
     }

@@ -7,6 +7,7 @@ import type { Controller } from 'lil-gui';
 import * as THREE from 'three';
 import type { App } from '../app';
 import { keys as keysOf, minKeys } from '../scene/edits';
+import { SOLVER } from '../scene/solver';
 import type { SceneState } from '../scene/state';
 import type { ContactPoseJson, DomainJson, ParamRangeJson, PoseJson, Vec2 } from '../scene/types';
 import { testId } from './panel';
@@ -43,7 +44,8 @@ function describe(s: SceneState, i: number): string {
 
 function range(r: ParamRangeJson, centred = false): [number, number] {
   if (r.kind === 'periodic') return centred ? [-r.period / 2, r.period / 2] : [0, r.period];
-  const inset = r.open ? (r.max - r.min) * 0.01 : 0;
+  // Everything the solver accepts: up to its pole margin from an open end.
+  const inset = r.open ? SOLVER.pole_margin : 0;
   return [r.min + inset, r.max - inset];
 }
 

@@ -1,7 +1,8 @@
 // Edits of a scene's key entries (glide: contact poses, motion: poses, curve: points) that the
 // direct manipulation, the key list and the automation interface make. Pure functions on the
 // scene document; positions on surfaces come from the worker (projection, solved motion).
-import type { SceneState } from './state';
+import { SOLVER } from './solver';
+import { OPEN_INSET, type SceneState } from './state';
 import type { ContactPoseJson, DomainJson, LevelJson, ParamRangeJson, PoseJson, ResultJson, Vec2, Vec3 } from './types';
 
 /** One key entry of any mode. */
@@ -12,9 +13,9 @@ export function keys(s: SceneState): KeyEntryJson[] {
   return (s.mode === 'glide' ? s.contacts : s.mode === 'curve' ? s.points : s.poses) ?? [];
 }
 
-/** The fewest key entries the scene format allows: 2 open, 3 closed. */
+/** The fewest key entries the scene format allows (the solver's: 2 open, 3 closed). */
 export function minKeys(s: SceneState): number {
-  return s.closed ? 3 : 2;
+  return s.closed ? SOLVER.min_closed_entries : SOLVER.min_open_entries;
 }
 
 function withKeys(s: SceneState, list: KeyEntryJson[]): SceneState {
@@ -85,7 +86,7 @@ export function levelIndex(i: number, level: number): number {
 
 function clampTo(r: ParamRangeJson, x: number): number {
   if (r.kind === 'periodic') return x;
-  const inset = r.open ? (r.max - r.min) * 0.02 : 0;
+  const inset = r.open ? (r.max - r.min) * OPEN_INSET : 0;
   return Math.min(r.max - inset, Math.max(r.min + inset, x));
 }
 

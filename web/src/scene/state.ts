@@ -3,6 +3,7 @@
 // from the worker); only the bookkeeping of which inputs a mode uses and where they go when
 // a surface's parameter domain changes.
 import { PRESETS } from './presets';
+import { GRIPPER, SOLVER } from './solver';
 import type {
   ContactPoseJson,
   DomainJson,
@@ -24,10 +25,10 @@ export type SceneState = SceneJson;
 
 export const SCENE_FORMAT = 'glide-scene/1' as const;
 
-/** Scene format defaults. */
-export const DEFAULT_STEPS = 4;
-export const DEFAULT_MAX_ITERATIONS = 50;
-export const DEFAULT_TOLERANCE = 1e-14;
+/** Scene format defaults (the solver's). */
+export const DEFAULT_STEPS = SOLVER.default_steps;
+export const DEFAULT_MAX_ITERATIONS = SOLVER.default_max_iterations;
+export const DEFAULT_TOLERANCE = SOLVER.default_tolerance;
 
 /** The default key poses' contact points on the fixed surface, as fractions of its domain. */
 export const DEFAULT_KEY_POSITIONS: Vec2[] = [
@@ -40,24 +41,9 @@ export const DEFAULT_KEY_ANGLES = [0, 1 / 3, 2 / 3, 1];
 
 /**
  * Motion mode's default body: the simplified robot gripper of the paper's Fig. 3 (a palm and two
- * fingers, 8 vertices each; the solver's `gripper_vertices`), as its 24 feature points.
+ * fingers), as the feature points of the solver's example `gripper-open`.
  */
-export const DEFAULT_FEATURES: Vec3[] = (() => {
-  const boxes: [Vec3, Vec3][] = [
-    [[-0.5, -0.3, 0.0], [0.5, 0.3, 0.4]],
-    [[-0.5, -0.12, 0.4], [-0.32, 0.12, 1.1]],
-    [[0.32, -0.12, 0.4], [0.5, 0.12, 1.1]],
-  ];
-  return boxes.flatMap(([lo, hi]) =>
-    Array.from({ length: 8 }, (_, i): Vec3 => [i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]]),
-  );
-})();
-
-function axisAngle(axis: Vec3, angle: number): PoseJson['q'] {
-  const n = Math.hypot(...axis);
-  const s = Math.sin(angle / 2);
-  return [Math.cos(angle / 2), (s * axis[0]) / n, (s * axis[1]) / n, (s * axis[2]) / n];
-}
+export const DEFAULT_FEATURES: Vec3[] = GRIPPER.features;
 
 /** Where motion mode's default poses are moved to: over the middle of the fixed surface. */
 export const MOTION_OFFSET: Vec3 = [-2.5, 0.75, 0.5];
@@ -66,15 +52,10 @@ export const MOTION_OFFSET: Vec3 = [-2.5, 0.75, 0.5];
  * Motion mode's default key poses: the five of the paper's Fig. 7 (the solver's example
  * `gripper-open`), moved by {@link MOTION_OFFSET} so that they hover over the fixed surface.
  */
-export const DEFAULT_POSES: PoseJson[] = (
-  [
-    [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], 0.0],
-    [[2.5, 1.5, 0.8], [1.0, 0.3, 0.2], 0.9],
-    [[5.0, 0.5, 1.6], [0.2, 1.0, 0.5], 1.7],
-    [[4.5, -2.5, 0.9], [-0.4, 0.3, 1.0], 2.6],
-    [[1.5, -3.0, 0.2], [0.6, -0.8, 0.3], 1.2],
-  ] as [Vec3, Vec3, number][]
-).map(([t, axis, angle]) => ({ q: axisAngle(axis, angle), t: t.map((x, k) => x + MOTION_OFFSET[k]) as Vec3 }));
+export const DEFAULT_POSES: PoseJson[] = GRIPPER.poses.map((p) => ({
+  q: [...p.q],
+  t: p.t.map((x, k) => x + MOTION_OFFSET[k]) as Vec3,
+}));
 
 function rangeBounds(r: ParamRangeJson): [number, number] {
   return r.kind === 'periodic' ? [0, r.period] : [r.min, r.max];
@@ -86,7 +67,11 @@ export function toFraction(x: number, r: ParamRangeJson): number {
   return (x - a) / (b - a);
 }
 
-/** Inset of a fraction from an open range's singular ends (the ellipsoid's poles). */
+/**
+ * How far (a fraction of the range) a key the editor places itself (remapped to another
+ * surface, extrapolated past the last one) keeps off an open range's singular ends, the
+ * ellipsoid's poles: an editing choice, well inside the solver's own pole margin.
+ */
 export const OPEN_INSET = 0.02;
 
 /** The parameter at fraction `f` of a range: bounded ranges clamp (open ones stay inside). */

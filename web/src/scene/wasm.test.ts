@@ -4,6 +4,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadWasm } from '../testing/load-wasm';
 import { rotate } from '../motion/poses';
 import { makeHandlers } from '../worker/handlers';
+import { GRIPPER, SOLVER } from './solver';
 import { DEFAULT_FEATURES, DEFAULT_POSES, MOTION_OFFSET, defaultScene, toScene, withFixed, withMode, withMoving } from './state';
 import { PRESETS } from './presets';
 import { PRESET_NAMES, type DomainJson, type PresetName, type ResultJson, type Vec3 } from './types';
@@ -59,10 +60,10 @@ describe('worker handlers', () => {
       if (!e.ok) throw new Error(e.error);
       const c = scene.contacts![i];
       const s = wasm.surface_point(moving, ...c.moving_uv);
-      const q = rotate(e.pose!.q, [s[0], s[1], s[2]]);
+      const q = rotate(e.pose!.q, s.point);
       const image = q.map((x, k) => x + e.pose!.t[k]);
       for (const [k, x] of image.entries()) expect(x).toBeCloseTo(e.point![k], 10);
-      const m = rotate(e.pose!.q, [s[3], s[4], s[5]]);
+      const m = rotate(e.pose!.q, s.normal);
       for (const [k, x] of m.entries()) expect(x).toBeCloseTo(-e.normal![k], 10);
       expect(Math.hypot(...e.pose!.q)).toBeCloseTo(1, 12);
     });
@@ -118,12 +119,12 @@ describe('adapters the app added', () => {
   it('project finds the foot point from a nearby seed and stops at the edge of a bounded domain', () => {
     const wave = JSON.stringify({ preset: 'wave' });
     const p = wasm.surface_point(wave, 0.6, -0.4);
-    const above: Vec3 = [p[0] + 0.2 * p[3], p[1] + 0.2 * p[4], p[2] + 0.2 * p[5]];
+    const above = p.point.map((x, k) => x + 0.2 * p.normal[k]) as Vec3;
     const { uv, point, distance, clamped } = handlers.project({ surface: { preset: 'wave' }, point: above, seed: [0.55, -0.35] });
     expect(uv[0]).toBeCloseTo(0.6, 10);
     expect(uv[1]).toBeCloseTo(-0.4, 10);
     expect(distance).toBeCloseTo(0.2, 10);
-    expect(point[0]).toBeCloseTo(p[0], 10);
+    expect(point[0]).toBeCloseTo(p.point[0], 10);
     expect(clamped).toBe(false);
     const past = handlers.project({ surface: { preset: 'wave' }, point: [3.5, 0.5, 0], seed: [2.9, 0.5] });
     expect(past.clamped).toBe(true);
@@ -135,11 +136,11 @@ describe('adapters the app added', () => {
     const cutter = JSON.stringify(scene.moving);
     // A point near the cutter's point (0.3, -0.9), in its own frame.
     const s = wasm.surface_point(cutter, 0.3, -0.9);
-    const near: Vec3 = [s[0] + 0.01 * s[3], s[1] + 0.01 * s[4], s[2] + 0.01 * s[5]];
+    const near = s.point.map((x, k) => x + 0.01 * s.normal[k]) as Vec3;
     const moved = handlers.drag({ scene, index: 1, point: near, seed: [0.28, -0.92], on: 'moving' });
     // The same point of the cutter (its parameters canonical: v′ in [0, 2π)).
     const foot = wasm.surface_point(cutter, ...moved.uv);
-    for (const k of [0, 1, 2]) expect(foot[k]).toBeCloseTo(s[k], 9);
+    for (const k of [0, 1, 2]) expect(foot.point[k]).toBeCloseTo(s.point[k], 9);
     expect(moved.uv[0]).toBeCloseTo(0.3, 9);
     expect(moved.scene.contacts![1]).toEqual({ ...scene.contacts![1], moving_uv: moved.uv });
     for (const i of [0, 2, 3]) expect(moved.scene.contacts![i]).toEqual(scene.contacts![i]);
@@ -149,7 +150,7 @@ describe('adapters the app added', () => {
     expect(moved.solve.result.stats.max_contact_gap!).toBeLessThan(1e-9);
 
     const wave = wasm.surface_point(JSON.stringify(scene.fixed), -0.5, 0.6);
-    const onFixed = handlers.drag({ scene, index: 1, point: [wave[0], wave[1], wave[2]], seed: [-0.45, 0.62] });
+    const onFixed = handlers.drag({ scene, index: 1, point: wave.point, seed: [-0.45, 0.62] });
     expect(onFixed.uv[0]).toBeCloseTo(-0.5, 9);
     expect(onFixed.scene.contacts![1].moving_uv).toEqual(scene.contacts![1].moving_uv);
     // Nothing to move on a moving surface outside glide mode.
@@ -199,4 +200,9 @@ describe('adapters the app added', () => {
     expect(reported[0]).toMatch(/^panicked at .*glide-wasm.*\nunit-test panic$/);
   });
 
+
+  it('the solver facts the app was built with are the wasm’s (regenerated with each wasm build)', () => {
+    expect(SOLVER).toEqual(wasm.facts());
+    expect(GRIPPER).toEqual(JSON.parse(wasm.example('gripper-open')!));
+  });
 });

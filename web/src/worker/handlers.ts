@@ -57,17 +57,14 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
         return { ok: false, error: errorMessage(e) };
       }
     };
-    const onFixed = (u: number, v: number) => {
-      const s = wasm.surface_point(fixed, u, v);
-      return { point: vec3(s, 0), normal: vec3(s, 3) };
-    };
+    const onFixed = (u: number, v: number) => wasm.surface_point(fixed, u, v);
     if (scene.mode === 'glide') {
       const moving = json(scene.moving);
       return (scene.contacts ?? []).map((c) =>
         entry(() => {
-          const p = wasm.contact_pose(fixed, moving, ...c.fixed_uv, ...c.moving_uv, c.angle);
-          const movingPoint = vec3(wasm.surface_point(moving, ...c.moving_uv), 0);
-          return { ok: true, pose: { q: [p[0], p[1], p[2], p[3]], t: vec3(p, 4) }, ...onFixed(...c.fixed_uv), movingPoint };
+          const pose = wasm.contact_pose(fixed, moving, ...c.fixed_uv, ...c.moving_uv, c.angle);
+          const movingPoint = wasm.surface_point(moving, ...c.moving_uv).point;
+          return { ok: true, pose, ...onFixed(...c.fixed_uv), movingPoint };
         }),
       );
     }
@@ -78,8 +75,7 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
   }
 
   function project({ surface, point, seed }: Params<'project'>): Result<'project'> {
-    const r = wasm.project(json(surface), ...point, ...seed);
-    return { uv: [r[0], r[1]], point: vec3(r, 2), distance: r[5], clamped: r[6] === 1 };
+    return wasm.project(json(surface), ...point, ...seed);
   }
 
   function solve(scene: SceneJson): Result<'solve'> {

@@ -1,5 +1,7 @@
 //! WebAssembly bindings of the glide solver, called from the app's module Web Worker.
-//! Thin adapter: JSON scenes in, JSON results out; meshes and poses as typed arrays.
+//! Thin adapter: JSON scenes in, JSON results out; meshes as typed arrays; poses, points,
+//! projections and the solver's defaults and limits as objects whose TypeScript types are
+//! generated from the Rust types here (tsify), so the app neither indexes arrays nor copies them.
 //! No geometry is computed here: every function forwards to `glide_solver`.
 //!
 //! A panic (the profile aborts: the instance traps and is unusable afterwards) is reported
@@ -10,10 +12,17 @@
 use glide_solver::examples::{example as solver_example, EXAMPLE_NAMES};
 use glide_solver::glide::contact_pose as solver_contact_pose;
 use glide_solver::projection::{project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE};
-use glide_solver::scene::{parse_scene, surface_from_json};
-use glide_solver::surface::{tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface};
+use glide_solver::scene::{
+    parse_scene, surface_from_json, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE, MAX_ITERATIONS, MAX_STEPS,
+    MIN_CLOSED_ENTRIES, MIN_OPEN_ENTRIES,
+};
+use glide_solver::surface::{
+    tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface, POLE_MARGIN,
+};
 use glide_solver::{solve_with_clock, Clock};
 use nalgebra::{Vector2, Vector3};
+use serde::Serialize;
+use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -132,7 +141,6 @@ pub fn tessellate(surface_json: &str, nu: usize, nv: usize) -> Result<Mesh, JsEr
 
 /// The contact pose (scene format "Contact poses") of the moving surface touching the fixed
 /// surface at `(fu, fv)` with its point `(mu, mv)`, turned by `angle` about the common normal.
-/// Returns `[w, x, y, z, tx, ty, tz]`: the unit quaternion and the translation.
 #[wasm_bindgen]
 pub fn contact_pose(
     fixed_json: &str,
@@ -142,7 +150,7 @@ pub fn contact_pose(
     mu: f64,
     mv: f64,
     angle: f64,
-) -> Result<Vec<f64>, JsError> {
+) -> Result<Ts<PoseOut>, JsError> {
     let fixed = surface_from_json(fixed_json).map_err(to_js)?;
     let moving = surface_from_json(moving_json).map_err(to_js)?;
     let pose = solver_contact_pose(
@@ -155,17 +163,31 @@ pub fn contact_pose(
     .map_err(to_js)?;
     let q = pose.rotation.quaternion();
     let t = pose.translation.vector;
-    Ok(vec![q.w, q.i, q.j, q.k, t.x, t.y, t.z])
+    Ok(PoseOut { q: [q.w, q.i, q.j, q.k], t: [t.x, t.y, t.z] }.into_ts()?)
 }
 
-/// The point and unit normal of a surface at `(u, v)`: `[x, y, z, nx, ny, nz]`; the normal is
-/// `[0, 0, 0]` where the parametrisation is singular.
+/// A rigid pose: unit quaternion `q = [w, x, y, z]` and translation `t` (scene format "Pose").
+#[derive(Serialize, Tsify)]
+pub struct PoseOut {
+    pub q: [f64; 4],
+    pub t: [f64; 3],
+}
+
+/// A point of a surface and its unit normal there (`[0, 0, 0]` where the parametrisation is
+/// singular).
+#[derive(Serialize, Tsify)]
+pub struct SurfacePoint {
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+}
+
+/// The point and unit normal of a surface at `(u, v)`.
 #[wasm_bindgen]
-pub fn surface_point(surface_json: &str, u: f64, v: f64) -> Result<Vec<f64>, JsError> {
+pub fn surface_point(surface_json: &str, u: f64, v: f64) -> Result<Ts<SurfacePoint>, JsError> {
     let spec = surface_from_json(surface_json).map_err(to_js)?;
     let jet = spec.surface.jet(Vector2::new(u, v));
     let n = jet.normal().unwrap_or_default();
-    Ok(vec![jet.p.x, jet.p.y, jet.p.z, n.x, n.y, n.z])
+    Ok(SurfacePoint { point: [jet.p.x, jet.p.y, jet.p.z], normal: [n.x, n.y, n.z] }.into_ts()?)
 }
 
 fn range_json(r: ParamRange) -> serde_json::Value {
@@ -206,23 +228,28 @@ pub fn surface_points(surface_json: &str, uvs: &[f64]) -> Result<Vec<f64>, JsErr
 
 fn clamp_range(r: ParamRange, x: f64) -> f64 {
     match r {
-        ParamRange::Bounded { min, max, open: false } => x.clamp(min, max),
-        ParamRange::Bounded { min, max, open: true } => {
-            let inset = (max - min) * 1e-6;
-            x.clamp(min + inset, max - inset)
-        }
+        ParamRange::Bounded { min, max, .. } => x.clamp(min, max),
         ParamRange::Periodic { .. } => x,
     }
 }
 
+/// A foot point: its canonical parameters `uv` and position, its distance to the projected
+/// point, and `clamped` when the foot point lay outside a bounded domain and the nearest
+/// parameters inside it were taken instead (a drag past the edge of the wave stops at its
+/// edge; at an open end, a pole, the solver's pole margin inside).
+#[derive(Serialize, Tsify)]
+pub struct Projection {
+    pub uv: [f64; 2],
+    pub point: [f64; 3],
+    pub distance: f64,
+    pub clamped: bool,
+}
+
 /// The orthogonal projection (paper eq. 7) of the point `(x, y, z)` onto a surface, by Newton's
-/// method from the parameters `(seed_u, seed_v)` (e.g. where a ray hit the drawn mesh).
-/// Returns `[u, v, px, py, pz, distance, clamped]`: the foot point's canonical parameters and
-/// position, its distance to the point, and `clamped = 1` when the foot point lay outside a
-/// bounded domain and the nearest parameters inside it were taken instead (a drag past the
-/// edge of the wave stops at its edge). Throws where no foot point is found.
+/// method from the parameters `(seed_u, seed_v)` (e.g. where a ray hit the drawn mesh). Throws
+/// where no foot point is found.
 #[wasm_bindgen]
-pub fn project(surface_json: &str, x: f64, y: f64, z: f64, seed_u: f64, seed_v: f64) -> Result<Vec<f64>, JsError> {
+pub fn project(surface_json: &str, x: f64, y: f64, z: f64, seed_u: f64, seed_v: f64) -> Result<Ts<Projection>, JsError> {
     let spec = surface_from_json(surface_json).map_err(to_js)?;
     let target = Vector3::new(x, y, z);
     let (uv, clamped) =
@@ -230,12 +257,44 @@ pub fn project(surface_json: &str, x: f64, y: f64, z: f64, seed_u: f64, seed_v: 
             Ok(p) => (p.uv, false),
             Err(ProjectionError::LeftDomain { uv }) => {
                 let d = spec.surface.domain();
-                (Vector2::new(clamp_range(d.u, uv.x), clamp_range(d.v, uv.y)), true)
+                let inside = Vector2::new(clamp_range(d.u, uv.x), clamp_range(d.v, uv.y));
+                (d.off_open_ends(inside, POLE_MARGIN), true)
             }
             Err(e) => return Err(to_js(e)),
         };
     let p = spec.surface.point(uv);
-    Ok(vec![uv.x, uv.y, p.x, p.y, p.z, (p - target).norm(), if clamped { 1.0 } else { 0.0 }])
+    Ok(Projection { uv: [uv.x, uv.y], point: [p.x, p.y, p.z], distance: (p - target).norm(), clamped }.into_ts()?)
+}
+
+/// What the app takes from the solver instead of keeping copies: the scene format's defaults,
+/// its limits, and how far computed parameters stay off an open end of a domain (a pole).
+#[derive(Serialize, Tsify)]
+pub struct SolverFacts {
+    pub default_steps: usize,
+    pub default_max_iterations: usize,
+    pub default_tolerance: f64,
+    pub max_steps: usize,
+    pub max_iterations: usize,
+    /// Fewest key entries of an open motion or curve, and of a closed one.
+    pub min_open_entries: usize,
+    pub min_closed_entries: usize,
+    pub pole_margin: f64,
+}
+
+/// The solver's defaults and limits.
+#[wasm_bindgen]
+pub fn facts() -> Result<Ts<SolverFacts>, JsError> {
+    Ok(SolverFacts {
+        default_steps: DEFAULT_STEPS,
+        default_max_iterations: DEFAULT_MAX_ITERATIONS,
+        default_tolerance: DEFAULT_TOLERANCE,
+        max_steps: MAX_STEPS,
+        max_iterations: MAX_ITERATIONS,
+        min_open_entries: MIN_OPEN_ENTRIES,
+        min_closed_entries: MIN_CLOSED_ENTRIES,
+        pole_margin: POLE_MARGIN,
+    }
+    .into_ts()?)
 }
 
 /// Names of the solver's example scenes, as a JSON array.

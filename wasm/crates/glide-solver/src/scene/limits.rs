@@ -1,6 +1,10 @@
 //! Limits that keep a hostile scene from exhausting memory or time; past them a scene is
 //! refused with a clear error, and the time budget cuts a solve short with a note.
 
+/// Fewest input entries (points, poses or contacts) of an open motion or curve.
+pub const MIN_OPEN_ENTRIES: usize = 2;
+/// Fewest input entries of a closed motion or curve.
+pub const MIN_CLOSED_ENTRIES: usize = 3;
 /// Most subdivision steps a scene may ask for.
 pub const MAX_STEPS: usize = 12;
 /// Most input entries (points, poses or contacts).
