@@ -2,7 +2,8 @@
 // fixed surface, the moving body at each key pose (solid; the selected one highlighted, with a
 // ring to turn it), the computed poses at a chosen level (faint), the contact curve, the tool
 // path or feature-point trajectories, a copy gliding along the motion, and the inset with the
-// contact curve on the moving surface. Renders on demand: nothing is drawn while nothing changes.
+// contact curve on the moving surface. Renders on demand (frame-loop.ts); the handles are in
+// handles.ts, the picking geometry in picking.ts.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { Line2 } from 'three/addons/lines/Line2.js';
@@ -14,10 +15,12 @@ import type { PoseJson, Vec2, Vec3 } from '../scene/types';
 import type { ContactCurves, MeshData } from '../worker/protocol';
 import { type BodyGeometries, type BodyShape, bodyGeometries, disposeBody } from './body';
 import { isSoftwareRenderer, rendererName } from './capabilities';
+import { FrameLoop } from './frame-loop';
 import { gridLines, surfaceGeometry } from './geometry';
 import { type GizmoMode, Handles, type RingShape } from './handles';
 import { Inset, type InsetRect } from './inset';
 import { LabelOcclusion } from './occlusion';
+import { canvasNdc, insetNdc, keyHit, nearestInsetKey, nearestMarker } from './picking';
 import { PALETTE } from './palette';
 import { accelerate } from './raycast';
 import { ReducedResolution } from './reduced-resolution';
@@ -76,8 +79,6 @@ export type Gesture = 'orbit' | 'drag' | 'gizmo';
 
 const Z_UP = new THREE.Vector3(0, 0, 1);
 const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
-/** How close (CSS pixels) the pointer must be to a key's marker to pick it. */
-const PICK_PIXELS = 16;
 /**
  * The resolution (per axis) frames are drawn at while a drag or an orbit runs, when WebGL runs
  * in software: there every frame costs in proportion to its pixels, and a third of them keeps
@@ -111,7 +112,6 @@ export class Viewport {
   readonly scene = new THREE.Scene();
   readonly inset = new Inset();
   /** Frames drawn so far. */
-  frames = 0;
   /** Whether WebGL runs in software (then without multisampling). */
   readonly software: boolean;
   /** Where the inset is drawn (CSS pixels from the canvas' bottom left), or null for none. */
@@ -141,7 +141,7 @@ export class Viewport {
   private final: FinalView | null = null;
   private playhead: number | null = null;
   private readonly raycaster = new THREE.Raycaster();
-  private readonly frameListeners = new Set<(frame: number, time: number) => void>();
+  private readonly loop = new FrameLoop(() => this.draw());
 
   private readonly materials = {
     fixed: new THREE.MeshStandardMaterial({
@@ -199,10 +199,8 @@ export class Viewport {
   private readonly reducedResolution = new ReducedResolution();
   /** CSS pixels of the canvas' right side under the panel. */
   private coveredRight = 0;
-  private frameRequested = false;
   /** Objects the next frame draws once with the scene (their programs' first use; see warmUp). */
   private firstUse: THREE.Object3D | null = null;
-  private readonly waiters: (() => void)[] = [];
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -699,8 +697,7 @@ export class Viewport {
   // ---- picking ----
 
   private ndc(clientX: number, clientY: number): THREE.Vector2 {
-    const r = this.canvas.getBoundingClientRect();
-    return new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    return canvasNdc(this.canvas, clientX, clientY);
   }
 
   private ray(clientX: number, clientY: number): THREE.Raycaster {
@@ -716,11 +713,7 @@ export class Viewport {
   /** The inset's normalised coordinates of a client point, or null outside the shown inset. */
   private insetNdc(clientX: number, clientY: number): THREE.Vector2 | null {
     const rect = this.insetRect;
-    if (!rect || !this.insetShown()) return null;
-    const r = this.canvas.getBoundingClientRect();
-    const x = (clientX - r.left - rect.left) / rect.width;
-    const y = (r.bottom - clientY - rect.bottom) / rect.height;
-    return x >= 0 && x <= 1 && y >= 0 && y <= 1 ? new THREE.Vector2(2 * x - 1, 2 * y - 1) : null;
+    return rect && this.insetShown() ? insetNdc(this.canvas, rect, clientX, clientY) : null;
   }
 
   /** Inset: where the pointer meets the moving surface (its own frame), with the mesh's parameters there. */
@@ -733,14 +726,7 @@ export class Viewport {
   pickInsetKey(clientX: number, clientY: number): number | null {
     const ndc = this.insetNdc(clientX, clientY);
     const rect = this.insetRect;
-    if (!ndc || !rect) return null;
-    let best: { index: number; d: number } | null = null;
-    for (const k of this.inset.keyPoints()) {
-      // Keys often touch at the same point of the tool: the selected one wins a tie.
-      const d = Math.hypot(((k.ndc.x - ndc.x) / 2) * rect.width, ((k.ndc.y - ndc.y) / 2) * rect.height) - (k.index === this.selected ? 0.5 : 0);
-      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: k.index, d };
-    }
-    return best?.index ?? null;
+    return ndc && rect ? nearestInsetKey(this.inset.keyPoints(), ndc, rect, this.selected) : null;
   }
 
   /** Canvas points (CSS pixels) of the key points drawn in the inset, with their key index; none while it is hidden. */
@@ -779,22 +765,10 @@ export class Viewport {
     if (this.inInset(clientX, clientY)) return null;
     const ray = this.ray(clientX, clientY);
     if (this.handles.hitsRing(ray)) return { index: this.selected!, part: 'ring' };
-    const r = this.canvas.getBoundingClientRect();
-    let best: { index: number; d: number } | null = null;
-    for (const m of this.markerGroup.children) {
-      if (!(m instanceof THREE.Mesh)) continue;
-      const s = m.position.clone().project(this.camera);
-      const d = Math.hypot(((s.x + 1) / 2) * r.width - (clientX - r.left), ((1 - s.y) / 2) * r.height - (clientY - r.top));
-      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: m.userData.key as number, d };
-    }
-    if (best) return { index: best.index, part: 'marker' };
-    const hit = ray.intersectObjects(this.keyGroup.children, true)[0];
-    if (hit) {
-      let o: THREE.Object3D | null = hit.object;
-      while (o && o.userData.key === undefined) o = o.parent;
-      if (o) return { index: o.userData.key as number, part: 'body' };
-    }
-    return null;
+    const marker = nearestMarker(this.markerGroup.children, this.camera, this.canvas, clientX, clientY);
+    if (marker !== null) return { index: marker, part: 'marker' };
+    const body = keyHit(ray, this.keyGroup.children);
+    return body === null ? null : { index: body, part: 'body' };
   }
 
   /** Whether the pointer is over the motion-mode gizmo (so that it, not the app, takes the drag). */
@@ -872,30 +846,29 @@ export class Viewport {
     return this.options.inset && this.insetRect !== null && !this.inset.empty && this.keyMode === 'contact';
   }
 
-  // ---- frames ----
+  // ---- frames (drawn on demand by the frame loop) ----
+
+  /** Frames drawn so far. */
+  get frames(): number {
+    return this.loop.frames;
+  }
 
   requestRender(): void {
-    if (this.frameRequested) return;
-    this.frameRequested = true;
-    requestAnimationFrame(() => this.frame());
+    this.loop.request();
   }
 
   /** Resolves once a frame with everything set so far has been drawn. */
   rendered(): Promise<void> {
-    return new Promise((resolve) => {
-      this.waiters.push(resolve);
-      this.requestRender();
-    });
+    return this.loop.rendered();
   }
 
   /** Called after each drawn frame with its number and time. */
   onFrame(fn: (frame: number, time: number) => void): () => void {
-    this.frameListeners.add(fn);
-    return () => this.frameListeners.delete(fn);
+    return this.loop.onFrame(fn);
   }
 
-  private frame(): void {
-    this.frameRequested = false;
+  /** Draws one frame; true while the camera still moves (damping), so that another follows. */
+  private draw(): boolean {
     const moving = this.controls.update();
     const { w, h } = this.size;
     this.renderer.setViewport(0, 0, w, h);
@@ -911,10 +884,6 @@ export class Viewport {
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
     this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.sceneRadius);
     this.labels.render(this.scene, this.camera);
-    this.frames++;
-    const now = performance.now();
-    for (const fn of this.frameListeners) fn(this.frames, now);
-    if (moving) this.requestRender();
-    for (const wtr of this.waiters.splice(0)) wtr();
+    return moving;
   }
 }
