@@ -96,7 +96,7 @@ test.describe('panel', () => {
     const before = await capture(page);
     await choose(page, 'fixed-preset', 'ellipsoid');
     const scene = await page.evaluate(() => window.glide.getScene());
-    expect(scene.fixed.preset).toBe('ellipsoid');
+    expect(scene.fixed?.preset).toBe('ellipsoid');
     for (const c of scene.contacts!) expect(Math.abs(c.fixed_uv[1])).toBeLessThan(Math.PI / 2);
 
     const after = await capture(page);

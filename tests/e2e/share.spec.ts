@@ -49,7 +49,7 @@ test('without a link the scene saved in this browser opens', async ({ page }) =>
   const from = await keyPoint(page, 1);
   await drag(page, from, { x: from.x - 30, y: from.y + 20 });
   const scene = await page.evaluate(() => window.glide.getScene());
-  expect(scene.fixed.preset).toBe('hypar');
+  expect(scene.fixed?.preset).toBe('hypar');
   await page.goto(new URL(page.url()).pathname); // same app, no hash
   await page.waitForFunction(() => window.glide !== undefined);
   await page.evaluate(() => window.glide.ready());
@@ -131,7 +131,7 @@ test('importing a scene file opens it; an example opens from the panel', async (
     ],
   };
   await page.getByTestId('import-file').setInputFiles({ name: 'torus.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
-  await expect.poll(() => page.evaluate(() => window.glide.getScene().fixed.preset)).toBe('torus');
+  await expect.poll(() => page.evaluate(() => window.glide.getScene().fixed?.preset)).toBe('torus');
   await page.evaluate(() => window.glide.idle());
   const got = await page.evaluate(() => window.glide.getScene());
   expect(got).toMatchObject(scene);

@@ -3,6 +3,7 @@
 // the panels listen to the app's events. The worker is replaced when it crashes, and the
 // current scene solved again.
 import { samplePose } from './motion/poses';
+import { KEY_WORDS } from './scene/words';
 import type { Viewport, KeyView } from './render/viewport';
 import {
   deleteKey as deleteKeyOf,
@@ -28,7 +29,7 @@ import {
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
 import { SolverError, Superseded } from './worker/client';
-import type { ContactCurves, DragSurface, Result, SurfaceInfo } from './worker/protocol';
+import type { ContactCurves, DragSurface, Result, SolverLimits, SurfaceInfo } from './worker/protocol';
 import type { ServiceEvent, SolverService } from './worker/service';
 
 export type AppEvent =
@@ -59,8 +60,13 @@ export interface Latency {
   frames: number;
 }
 
+/** What the view draws from tessellations: a rigid-body motion has no fixed surface. */
+function fixedKeyOf(s: SceneState): string | null {
+  return s.mode === 'motion' ? null : surfaceKey(s.fixed);
+}
+
 function drawnKey(s: SceneState): string {
-  return JSON.stringify([s.mode, surfaceKey(s.fixed), s.mode === 'glide' && s.moving ? surfaceKey(s.moving) : null]);
+  return JSON.stringify([s.mode, fixedKeyOf(s), s.mode === 'glide' && s.moving ? surfaceKey(s.moving) : null]);
 }
 
 function describeResult(r: ResultJson, ms: number): string {
@@ -293,7 +299,8 @@ export class App {
 
   setClosed(closed: boolean): void {
     if (closed && keysOf(this.state).length < 3) {
-      this.emit('edit-error', 'a closed motion needs at least 3 key poses: add one first');
+      const w = KEY_WORDS[this.state.mode];
+      this.emit('edit-error', `a closed ${this.state.mode === 'curve' ? 'curve' : 'motion'} needs at least 3 ${w.many}: add one first`);
       this.emit('change', toScene(this.state));
       return;
     }
@@ -322,7 +329,7 @@ export class App {
    */
   dragKeyTo(i: number, point: Vec3, seed: Vec2, opts: CommitOptions = {}, on: DragSurface = 'fixed'): Promise<void> {
     const scene = toScene(this.state);
-    const surfaceOf = (s: { fixed: SurfaceJson; moving?: SurfaceJson }) => (on === 'moving' ? s.moving : s.fixed);
+    const surfaceOf = (s: { fixed?: SurfaceJson; moving?: SurfaceJson }) => (on === 'moving' ? s.moving : s.fixed);
     const dragged = surfaceOf(scene);
     if (!dragged) return Promise.resolve();
     // Projection, key poses and solve in one round trip; on the solve channel, so that a newer
@@ -440,6 +447,11 @@ export class App {
     return (await this.service.request('example', { name: null })).names;
   }
 
+  /** The solver's limits on a scene (ranges of the panel's controls). */
+  limits(): Promise<SolverLimits> {
+    return this.service.request('limits', {});
+  }
+
   /** Replaces the scene; rejects with the solver's validation message and keeps the current one. */
   async setScene(scene: SceneJson): Promise<void> {
     if (typeof scene !== 'object' || scene === null || Array.isArray(scene)) throw new Error('(document): must be a JSON object');
@@ -538,17 +550,19 @@ export class App {
       const key = drawnKey(s);
       if (key !== this.drawn) {
         const glide = s.mode === 'glide' && s.moving;
+        const surfaced = s.mode !== 'motion';
         const [fixed, pick, moving, coarse] = await Promise.all([
-          this.surfaceInfo(s.fixed),
-          this.surfaceInfo(s.fixed, 'coarse'),
+          surfaced ? this.surfaceInfo(s.fixed) : Promise.resolve(null),
+          surfaced ? this.surfaceInfo(s.fixed, 'coarse') : Promise.resolve(null),
           glide ? this.surfaceInfo(s.moving!) : Promise.resolve(null),
           glide ? this.surfaceInfo(s.moving!, 'faint') : Promise.resolve(null),
         ]);
         if (stale()) return;
-        const fixedKey = surfaceKey(s.fixed);
+        const fixedKey = fixedKeyOf(s);
         // A new fixed surface or another mode: the camera frames the scene anew.
         const frame = fixedKey !== this.drawnFixed || this.drawnMode !== s.mode;
-        this.view.setFixed(fixed.mesh, this.gridLines(s.fixed.preset), frame, pick.mesh);
+        if (fixed && pick) this.view.setFixed(fixed.mesh, this.gridLines(s.fixed.preset), frame, pick.mesh);
+        else this.view.setGround(frame);
         this.view.setBody(
           moving
             ? { kind: 'mesh', mesh: moving.mesh, coarse: coarse?.mesh, closed: CLOSED_PRESETS.has(s.moving!.preset) }
@@ -567,7 +581,7 @@ export class App {
       this.keyViews = entries.map((e) => (e.ok ? e : {}));
       this.view.setKeys(this.keyViews, s.mode === 'curve' ? 'curve' : s.mode === 'motion' ? 'pose' : 'contact');
       const bad = entries.findIndex((e) => !e.ok);
-      const keyError = bad >= 0 ? `key pose ${bad + 1}: ${(entries[bad] as { error: string }).error}` : null;
+      const keyError = bad >= 0 ? `${KEY_WORDS[s.mode].one} ${bad + 1}: ${(entries[bad] as { error: string }).error}` : null;
       this.emit('drawn', null);
       try {
         const { result, ms, curves } = await solve;

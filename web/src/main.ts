@@ -15,7 +15,8 @@ import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
 import { type SceneState, defaultScene, withDefaults } from './scene/state';
 import { appBase, localStore, parseHash, sceneHash } from './scene/share';
-import type { SceneJson } from './scene/types';
+import type { ResultJson, SceneJson } from './scene/types';
+import { KEY_WORDS } from './scene/words';
 import { StatusLine } from './status';
 import { SolverService } from './worker/service';
 
@@ -144,13 +145,17 @@ if (!embed) {
     app.state,
   );
   app.on('change', () => panel.sync(app.state));
+  app.on('solved', (r) => panel.showResult(r as ResultJson, app.state.mode));
   void service
     .ready()
-    .then(() => app.exampleNames())
-    .then((names) => panel.setExamples(names))
+    .then(() => Promise.all([app.exampleNames(), app.limits()]))
+    .then(([names, limits]) => {
+      panel.setExamples(names);
+      panel.setLimits(limits);
+    })
     .catch(() => {});
   const narrow = window.innerWidth < 720;
-  new KeysPanel(panel.gui.addFolder('key poses'), app);
+  new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
   diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
   new SharePanel(panel.gui.addFolder('share & export').close(), app, base);

@@ -9,6 +9,7 @@ import type { App } from '../app';
 import { keys as keysOf, minKeys } from '../scene/edits';
 import type { SceneState } from '../scene/state';
 import type { ContactPoseJson, DomainJson, ParamRangeJson, PoseJson, Vec2 } from '../scene/types';
+import { KEY_WORDS } from '../scene/words';
 import { testId } from './panel';
 
 const DEG = 180 / Math.PI;
@@ -174,8 +175,10 @@ export class KeysPanel {
     if (sel !== null) this.list.setAttribute('aria-activedescendant', `key-item-${sel}`);
     else this.list.removeAttribute('aria-activedescendant');
     this.deleteButton.disabled = sel === null || list.length <= minKeys(s);
+    const words = KEY_WORDS[s.mode];
     this.addButton.textContent = sel === null ? '+ add at the end' : '+ add after selected';
-    this.folder.title(`key poses (${list.length})`);
+    this.list.setAttribute('aria-label', words.many);
+    this.folder.title(`${words.many} (${list.length})`);
     void this.renderEditor();
   }
 
@@ -201,7 +204,7 @@ export class KeysPanel {
   }
 
   private build(s: SceneState, i: number): void {
-    const ed = this.folder.addFolder(`key pose ${i + 1}`);
+    const ed = this.folder.addFolder(`${KEY_WORDS[s.mode].one} ${i + 1}`);
     ed.domElement.dataset.testid = 'key-editor';
     this.editor = ed;
     const v = this.values;
@@ -272,7 +275,7 @@ export class KeysPanel {
       v.ry = e.y * DEG;
       v.rz = e.z * DEG;
     }
-    this.editor.title(`key pose ${i + 1}`);
+    this.editor.title(`${KEY_WORDS[s.mode].one} ${i + 1}`);
     for (const c of this.controllers) c.updateDisplay();
   }
 }

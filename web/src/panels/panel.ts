@@ -2,10 +2,11 @@
 // and the subdivision settings (S, M, T, open/closed). The other folders (key poses, view,
 // diagnostics, sharing) are added by their own modules. It reports what the user chose; the
 // app decides what that does to the scene.
-import GUI, { type Controller } from 'lil-gui';
+import GUI, { type Controller, type NumberController } from 'lil-gui';
 import { PRESETS } from '../scene/presets';
 import type { SceneState } from '../scene/state';
-import { MODES, PRESET_NAMES, type Mode, type PresetName } from '../scene/types';
+import { MODES, PRESET_NAMES, type Mode, type PresetName, type ResultJson } from '../scene/types';
+import type { SolverLimits } from '../worker/protocol';
 
 export interface PanelHandlers {
   mode(mode: Mode): void;
@@ -38,6 +39,8 @@ const EXAMPLE_LABELS: Record<string, string> = {
 };
 
 const TOLERANCES = [1e-6, 1e-8, 1e-10, 1e-12, 1e-14];
+/** The M slider's range; M itself goes to the solver's limit (a typed value beyond is refused, not clamped). */
+const MAX_ITERATIONS_SLIDER = 200;
 
 function options<T extends string>(names: readonly T[], label: (n: T) => string): Record<string, T> {
   return Object.fromEntries(names.map((n) => [label(n), n]));
@@ -60,8 +63,17 @@ export class Panel {
     tolerance: number;
     closed: boolean;
   };
+  private readonly fixedController: Controller;
   private readonly movingController: Controller;
   private readonly exampleController: Controller;
+  private readonly stepsController: NumberController;
+  private readonly iterationsController: NumberController;
+  /** The scene's values of the guarded controls (restored when a typed value is refused). */
+  private synced = { steps: 0, maxIterations: 0 };
+  /** The final level's size and solve time, or why a typed value was not taken. */
+  private readonly output: HTMLElement;
+  private refusal: string | null = null;
+  private lastOutput = '';
 
   constructor(container: HTMLElement, handlers: PanelHandlers, initial: SceneState) {
     this.gui = new GUI({ container, title: 'controls', width: 300 });
@@ -86,7 +98,7 @@ export class Panel {
       this.params.example = '';
       this.exampleController.updateDisplay();
     });
-    testId(
+    this.fixedController = testId(
       scene.add(this.params, 'fixed', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('fixed surface'),
       'fixed-preset',
     ).onChange((p: PresetName) => handlers.fixed(p));
@@ -95,15 +107,23 @@ export class Panel {
       'moving-preset',
     ).onChange((p: PresetName) => handlers.moving(p));
     const solver = scene.addFolder('subdivision');
-    testId(solver.add(this.params, 'steps', 0, 8, 1).name('steps S'), 'steps').onFinishChange((s: number) => handlers.steps(s));
-    testId(solver.add(this.params, 'maxIterations', 0, 200, 1).name('max. iterations M'), 'max-iterations').onFinishChange(
-      (m: number) => handlers.maxIterations(m),
-    );
+    this.stepsController = testId(solver.add(this.params, 'steps', 0, Math.max(1, initial.steps), 1).name('steps S'), 'steps') as NumberController;
+    this.guardTyped(this.stepsController, 'steps', (s) => handlers.steps(s));
+    this.iterationsController = testId(
+      solver.add(this.params, 'maxIterations', 0, MAX_ITERATIONS_SLIDER, 1).name('max. iterations M'),
+      'max-iterations',
+    ) as NumberController;
+    this.guardTyped(this.iterationsController, 'maxIterations', (m) => handlers.maxIterations(m));
     testId(
       solver.add(this.params, 'tolerance', Object.fromEntries(TOLERANCES.map((t) => [t.toExponential(0), t]))).name('tolerance T'),
       'tolerance',
     ).onChange((t: number) => handlers.tolerance(t));
     testId(solver.add(this.params, 'closed').name('closed'), 'closed').onChange((c: boolean) => handlers.closed(c));
+    this.output = document.createElement('div');
+    this.output.className = 'subdivision-output';
+    this.output.dataset.testid = 'steps-output';
+    this.output.setAttribute('aria-live', 'polite');
+    solver.$children.append(this.output);
     this.sync(initial);
   }
 
@@ -122,9 +142,62 @@ export class Panel {
     if (s.moving) this.params.moving = s.moving.preset;
     this.params.steps = s.steps;
     this.params.maxIterations = s.max_iterations;
+    this.synced = { steps: s.steps, maxIterations: s.max_iterations };
     this.params.tolerance = s.tolerance;
     this.params.closed = s.closed;
+    // A rigid-body motion has no fixed surface; only a glide has a moving one.
+    this.fixedController.show(s.mode !== 'motion');
     this.movingController.show(s.mode === 'glide');
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }
+
+  /** The solver's limits: S may go up to its most steps. */
+  setLimits(limits: SolverLimits): void {
+    this.stepsController.max(limits.max_steps);
+  }
+
+  /** The final level's size and the solve time, under the subdivision controls. */
+  showResult(r: ResultJson, mode: Mode): void {
+    const final = r.levels[r.levels.length - 1];
+    const n = final.poses?.length ?? final.points?.length ?? 0;
+    const what = mode === 'curve' ? 'points' : 'poses';
+    this.lastOutput = `final level: ${n} ${what} · solved in ${r.stats.time_ms.toFixed(1)} ms`;
+    if (!this.refusal) this.setOutput(this.lastOutput, false);
+  }
+
+  private setOutput(text: string, refused: boolean): void {
+    this.output.textContent = text;
+    this.output.classList.toggle('refused', refused);
+    this.output.setAttribute('role', refused ? 'alert' : 'status');
+  }
+
+  /**
+   * Reports a finished change of a whole-number control; a typed value the control would clamp
+   * or round is not taken: the control goes back to the scene's value and says why.
+   */
+  private guardTyped(c: NumberController, key: 'steps' | 'maxIterations', done: (value: number) => void): void {
+    // lil-gui clamps and rounds while typing; the text as typed is still there at `change`
+    // (before `blur`, which reports the finished change).
+    let refused = false;
+    c.$input.addEventListener('change', () => {
+      const text = c.$input.value.trim();
+      const x = Number(text);
+      refused = !(text !== '' && Number.isInteger(x) && x >= c._min && x <= c._max);
+      if (!refused) return;
+      const limit = key === 'steps' ? " (the solver's most steps)" : '';
+      this.refusal = `${c._name} takes whole numbers from ${c._min} to ${c._max}${limit}: ${text || 'nothing'} was not taken`;
+      this.setOutput(this.refusal, true);
+      this.params[key] = this.synced[key];
+      c.updateDisplay();
+    });
+    c.onFinishChange((value: number) => {
+      if (refused) return;
+      this.refusal = null;
+      this.setOutput(this.lastOutput, false);
+      done(value);
+    });
+    c.$input.addEventListener('blur', () => (refused = false));
+  }
+
+
 }

@@ -1,9 +1,17 @@
 // The view folder: which subdivision level's computed poses are drawn faint (the paper's
-// Fig. 10 a-d), and which of the drawings are shown.
+// Fig. 10 a-d), and which of the drawings are shown (only those the mode has).
 import type GUI from 'lil-gui';
 import type { App } from '../app';
 import type { Viewport } from '../render/viewport';
+import type { Mode } from '../scene/types';
 import { testId } from './panel';
+
+/** The drawings a mode has, in its own words; null: the mode has no such drawing. */
+const DRAWINGS: Record<Mode, { faint: string; curve: string | null; paths: string | null; inset: boolean }> = {
+  glide: { faint: 'computed poses', curve: 'contact curve', paths: 'path of the tool centre', inset: true },
+  motion: { faint: 'computed poses', curve: null, paths: 'paths of the feature points', inset: false },
+  curve: { faint: 'computed points', curve: 'the curve', paths: null, inset: false },
+};
 
 export class ViewPanel {
   private readonly values = { level: 0, faint: true, contactCurve: true, trajectories: true, inset: true };
@@ -15,14 +23,16 @@ export class ViewPanel {
     view.setOptions({ inset: v.inset });
     this.levelController = testId(folder.add(v, 'level', 0, app.state.steps, 1).name('level shown'), 'level');
     this.levelController.onChange((l: number) => app.setViewLevel(l));
-    testId(folder.add(v, 'faint').name('computed poses'), 'show-faint').onChange((on: boolean) => view.setOptions({ faint: on }));
-    testId(folder.add(v, 'contactCurve').name('contact curve'), 'show-curve').onChange((on: boolean) =>
+    const faint = testId(folder.add(v, 'faint').name('computed poses'), 'show-faint').onChange((on: boolean) =>
+      view.setOptions({ faint: on }),
+    );
+    const curve = testId(folder.add(v, 'contactCurve').name('contact curve'), 'show-curve').onChange((on: boolean) =>
       view.setOptions({ contactCurve: on }),
     );
-    testId(folder.add(v, 'trajectories').name('paths (tool centre, features)'), 'show-paths').onChange((on: boolean) =>
+    const paths = testId(folder.add(v, 'trajectories').name('path of the tool centre'), 'show-paths').onChange((on: boolean) =>
       view.setOptions({ trajectories: on }),
     );
-    testId(folder.add(v, 'inset').name('moving-surface inset'), 'show-inset').onChange((on: boolean) => {
+    const inset = testId(folder.add(v, 'inset').name('moving-surface inset'), 'show-inset').onChange((on: boolean) => {
       view.setOptions({ inset: on });
       document.body.classList.toggle('inset-off', !on);
     });
@@ -32,6 +42,11 @@ export class ViewPanel {
       this.levelController.max(app.state.steps);
       v.level = app.shownLevel;
       this.levelController.updateDisplay();
+      const d = DRAWINGS[app.state.mode];
+      faint.name(d.faint);
+      curve.name(d.curve ?? '').show(d.curve !== null);
+      paths.name(d.paths ?? '').show(d.paths !== null);
+      inset.show(d.inset);
     };
     app.on('change', sync);
     app.on('level', sync);

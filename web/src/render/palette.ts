@@ -3,6 +3,8 @@ export const PALETTE = {
   background: 0x141922,
   fixed: 0x4675aa,
   fixedLines: 0xa9c8ea,
+  /** The ground grid of a rigid-body motion, which has no fixed surface. */
+  ground: 0x626c7c,
   body: 0xf0a23c,
   bodyFaint: 0xf3b562,
   /** The selected key pose. */

@@ -125,6 +125,8 @@ export class Viewport {
   private readonly glider = new THREE.Group();
   private readonly gizmoProxy = new THREE.Object3D();
   private pickMesh: THREE.Mesh | null = null;
+  /** The ground grid drawn instead of a fixed surface (motion mode), or null. */
+  private ground: THREE.GridHelper | null = null;
   private body: BodyShape = { kind: 'none' };
   private geo: BodyGeometries = { solid: null, faint: null, edges: null, radius: 0, style: 'none' };
   private shared = new Set<THREE.BufferGeometry | null>();
@@ -347,6 +349,7 @@ export class Viewport {
   /** Draws the fixed surface; `frame` also points the camera at it. `pick` is raycast for drags. */
   setFixed(mesh: MeshData, lines: [number, number], frame: boolean, pick?: MeshData): void {
     clear(this.fixedGroup, new Set());
+    this.ground = null;
     const g = surfaceGeometry(mesh);
     const surface = new THREE.Mesh(g, this.materials.fixed);
     surface.name = 'fixed';
@@ -364,8 +367,42 @@ export class Viewport {
     this.requestRender();
   }
 
-  /** Points the camera at the fixed surface and the key poses. */
+  /**
+   * No fixed surface (a rigid-body motion): a neutral ground grid instead, laid under the key
+   * poses whenever the scene is framed. Nothing to pick on.
+   */
+  setGround(frame: boolean): void {
+    clear(this.fixedGroup, new Set());
+    this.pickMesh = null;
+    this.ground = new THREE.GridHelper(1, 1, PALETTE.ground, PALETTE.ground);
+    this.ground.name = 'ground';
+    this.ground.rotation.x = Math.PI / 2;
+    const m = this.ground.material as THREE.LineBasicMaterial;
+    m.transparent = true;
+    m.opacity = 0.5;
+    this.fixedGroup.add(this.ground);
+    this.updateOccluders();
+    if (frame) this.frameWanted = true;
+    this.requestRender();
+  }
+
+  /** The ground grid under the key poses' bounding box: whole units, a margin round them. */
+  private placeGround(): void {
+    const g = this.ground;
+    if (!g) return;
+    const box = new THREE.Box3().setFromObject(this.keyGroup);
+    if (box.isEmpty()) return;
+    const size = Math.max(2, Math.ceil(Math.max(box.max.x - box.min.x, box.max.y - box.min.y) + 2));
+    g.geometry.dispose();
+    g.geometry = new THREE.GridHelper(size, size, PALETTE.ground, PALETTE.ground).geometry;
+    g.position.set(Math.round((box.min.x + box.max.x) / 2), Math.round((box.min.y + box.max.y) / 2), box.min.z - 0.05);
+    this.sceneRadius = size / 2;
+  }
+
+  /** Points the camera at the fixed surface (or the ground) and the key poses. */
   frameAll(): void {
+    this.scene.updateMatrixWorld();
+    this.placeGround();
     this.scene.updateMatrixWorld();
     const box = new THREE.Box3().setFromObject(this.fixedGroup).union(new THREE.Box3().setFromObject(this.keyGroup));
     if (!box.isEmpty()) this.frameSphere(box.getBoundingSphere(new THREE.Sphere()));

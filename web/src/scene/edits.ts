@@ -3,6 +3,7 @@
 // scene document; positions on surfaces come from the worker (projection, solved motion).
 import type { SceneState } from './state';
 import type { ContactPoseJson, DomainJson, LevelJson, ParamRangeJson, PoseJson, ResultJson, Vec2, Vec3 } from './types';
+import { KEY_WORDS } from './words';
 
 /** One key entry of any mode. */
 export type KeyEntryJson = ContactPoseJson | PoseJson | Vec2;
@@ -72,7 +73,7 @@ export function deleteKey(s: SceneState, i: number): SceneState {
   const list = keys(s).slice();
   if (i < 0 || i >= list.length) throw new RangeError(`no key pose ${i + 1}`);
   if (list.length <= minKeys(s)) {
-    throw new Error(`a${s.closed ? ' closed' : 'n open'} ${s.mode === 'curve' ? 'curve' : 'motion'} needs at least ${minKeys(s)} key ${s.mode === 'curve' ? 'points' : 'poses'}`);
+    throw new Error(`a${s.closed ? ' closed' : 'n open'} ${s.mode === 'curve' ? 'curve' : 'motion'} needs at least ${minKeys(s)} ${KEY_WORDS[s.mode].many}`);
   }
   list.splice(i, 1);
   return withKeys(s, list);

@@ -49,7 +49,7 @@ export function jsonText(doc: unknown): string {
 
 /** A file name from the scene's name or its mode and surfaces. */
 export function baseName(scene: SceneJson): string {
-  const name = scene.name ?? [scene.mode, scene.moving?.preset, scene.fixed.preset].filter(Boolean).join('-');
+  const name = scene.name ?? [scene.mode, scene.moving?.preset, scene.fixed?.preset].filter(Boolean).join('-');
   return name.replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^-+|-+$/g, '') || 'scene';
 }
 

@@ -167,3 +167,29 @@ describe('scene edits', () => {
     expect(surfacesDiffer(s, { ...s, mode: 'curve' })).toBe(true);
   });
 });
+
+describe('a rigid-body motion needs no fixed surface', () => {
+  it('its document has none, and the state keeps one to switch back to', () => {
+    const glide = defaultScene();
+    const motion = withMode(glide, 'motion', WAVE);
+    expect(toScene(motion)).not.toHaveProperty('fixed');
+    expect(motion.fixed).toEqual(glide.fixed);
+    expect(toScene(withMode(motion, 'glide', WAVE)).fixed).toEqual(glide.fixed);
+    expect(toScene(withMode(motion, 'curve', WAVE)).fixed).toEqual(glide.fixed);
+  });
+
+  it('a motion scene without `fixed` gets the default scene\'s for the other modes', () => {
+    const s = withDefaults({ mode: 'motion', poses: DEFAULT_POSES, features: DEFAULT_FEATURES });
+    expect(s.fixed).toEqual(defaultScene().fixed);
+    expect(toScene(s)).not.toHaveProperty('fixed');
+    // One that has one keeps it (for a later switch), still not in the motion's document.
+    const given = withDefaults({ mode: 'motion', fixed: { preset: 'torus' }, poses: DEFAULT_POSES, features: DEFAULT_FEATURES });
+    expect(given.fixed).toEqual({ preset: 'torus' });
+    expect(toScene(given)).not.toHaveProperty('fixed');
+  });
+
+  it('the fixed surface of a motion does not count as a change of what is drawn', () => {
+    const a = withDefaults({ mode: 'motion', fixed: { preset: 'torus' }, poses: DEFAULT_POSES, features: DEFAULT_FEATURES });
+    expect(surfacesDiffer(a, { ...a, fixed: { preset: 'wave' } })).toBe(false);
+  });
+});

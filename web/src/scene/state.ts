@@ -18,9 +18,10 @@ import type {
 
 /**
  * The app's state is a scene document that may also carry the inputs of the modes it is not
- * in (so switching modes and back keeps them); {@link toScene} gives the document proper.
+ * in (so switching modes and back keeps them); {@link toScene} gives the document proper. It
+ * always has a fixed surface: in motion mode (which needs none) the one to switch back to.
  */
-export type SceneState = SceneJson;
+export type SceneState = SceneJson & { fixed: SurfaceJson };
 
 export const SCENE_FORMAT = 'glide-scene/1' as const;
 
@@ -160,8 +161,9 @@ export function toScene(s: SceneState): SceneJson {
     steps: s.steps,
     max_iterations: s.max_iterations,
     tolerance: s.tolerance,
-    fixed: structuredClone(s.fixed),
   };
+  // A rigid-body motion needs no surface: its document has none.
+  if (s.mode !== 'motion') out.fixed = structuredClone(s.fixed);
   if (s.name !== undefined) out.name = s.name;
   if (s.time_budget_ms !== undefined) out.time_budget_ms = s.time_budget_ms;
   for (const k of MODE_FIELDS[s.mode]) {
@@ -170,10 +172,14 @@ export function toScene(s: SceneState): SceneJson {
   return out;
 }
 
-/** A scene document with the format's defaults filled in (the solver checks everything else). */
-export function withDefaults(scene: Partial<SceneJson> & Pick<SceneJson, 'mode' | 'fixed'>): SceneState {
+/**
+ * A scene document with the format's defaults filled in (the solver checks everything else); a
+ * motion without a fixed surface keeps the default scene's, for switching to another mode.
+ */
+export function withDefaults(scene: Partial<SceneJson> & Pick<SceneJson, 'mode'>): SceneState {
   return {
     ...structuredClone(scene),
+    fixed: structuredClone(scene.fixed ?? defaultScene().fixed),
     format: SCENE_FORMAT,
     closed: scene.closed ?? false,
     steps: scene.steps ?? DEFAULT_STEPS,
@@ -223,6 +229,6 @@ export function keyCount(s: SceneState): number {
 /** Whether two states differ in what is drawn from tessellations (mode or surfaces). */
 export function surfacesDiffer(a: SceneState, b: SceneState): boolean {
   const key = (s: SceneState) =>
-    JSON.stringify([s.mode, s.fixed, s.mode === 'glide' ? (s.moving ?? null) : null]);
+    JSON.stringify([s.mode, s.mode === 'motion' ? null : s.fixed, s.mode === 'glide' ? (s.moving ?? null) : null]);
   return key(a) !== key(b);
 }

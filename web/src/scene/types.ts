@@ -45,7 +45,8 @@ export interface SceneJson {
   steps: number;
   max_iterations: number;
   tolerance: number;
-  fixed: SurfaceJson;
+  /** The curve's surface, the glide's Psi; a rigid-body motion needs none. */
+  fixed?: SurfaceJson;
   moving?: SurfaceJson;
   points?: Vec2[];
   poses?: PoseJson[];

@@ -3,7 +3,7 @@
 import type * as Wasm from '../../pkg/glide_wasm.js';
 import { apply, distance } from '../motion/poses';
 import type { ResultJson, SceneJson, Vec2, Vec3 } from '../scene/types';
-import type { ContactCurves, KeyEntry, Params, RequestKind, Result } from './protocol';
+import type { ContactCurves, KeyEntry, Params, RequestKind, Result, SolverLimits } from './protocol';
 
 export type GlideWasm = Pick<
   typeof Wasm,
@@ -17,6 +17,7 @@ export type GlideWasm = Pick<
   | 'project'
   | 'example'
   | 'example_names'
+  | 'limits'
   | 'debug_panic'
 >;
 
@@ -112,6 +113,7 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
         uv = project({ surface: next.moving, point, seed }).uv;
         contact.moving_uv = uv;
       } else {
+        if (!next.fixed) throw new Error(`a ${next.mode} scene has no fixed surface to drag on`);
         uv = project({ surface: next.fixed, point, seed }).uv;
         if (contact) contact.fixed_uv = uv;
         else if (next.mode === 'curve' && next.points?.[index]) next.points[index] = uv;
@@ -130,6 +132,7 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
       const text = name === null ? undefined : wasm.example(name);
       return { names: JSON.parse(wasm.example_names()) as string[], scene: text ? (JSON.parse(text) as SceneJson) : null };
     },
+    limits: () => JSON.parse(wasm.limits()) as SolverLimits,
     crash: ({ message }) => {
       wasm.debug_panic(message);
       throw new Error('the solver did not stop');

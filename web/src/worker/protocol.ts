@@ -46,6 +46,17 @@ export interface ContactCurves {
   gaps: number[];
 }
 
+/** The limits the solver puts on a scene (the wasm `limits`). */
+export interface SolverLimits {
+  /** Most subdivision steps S. */
+  max_steps: number;
+  /** Most optimisation steps M per subdivision step. */
+  max_iterations: number;
+  max_input_entries: number;
+  /** Most entries of the final level. */
+  max_output_entries: number;
+}
+
 /** Each request kind with its parameters and its answer. */
 export interface Requests {
   /** Tessellation and parameter domain of a surface. */
@@ -83,6 +94,8 @@ export interface Requests {
   };
   /** The solver's example scenes: their names, and the one asked for (null if unknown). */
   example: { params: { name: string | null }; result: { names: string[]; scene: SceneJson | null } };
+  /** The solver's limits on a scene. */
+  limits: { params: Record<string, never>; result: SolverLimits };
   /** Makes the wasm panic (tests of the crash recovery). Never answers: the worker stops. */
   crash: { params: { message: string }; result: never };
 }

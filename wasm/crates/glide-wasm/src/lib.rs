@@ -10,7 +10,9 @@
 use glide_solver::examples::{example as solver_example, EXAMPLE_NAMES};
 use glide_solver::glide::contact_pose as solver_contact_pose;
 use glide_solver::projection::{project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE};
-use glide_solver::scene::{parse_scene, surface_from_json};
+use glide_solver::scene::{
+    parse_scene, surface_from_json, MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS,
+};
 use glide_solver::surface::{tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface};
 use glide_solver::{solve_with_clock, Clock};
 use nalgebra::{Vector2, Vector3};
@@ -248,4 +250,17 @@ pub fn example_names() -> String {
 #[wasm_bindgen]
 pub fn example(name: &str) -> Option<String> {
     solver_example(name).map(|v| v.to_string())
+}
+
+/// The limits the solver puts on a scene, as JSON: the app's controls take their ranges from
+/// here instead of keeping copies.
+#[wasm_bindgen]
+pub fn limits() -> String {
+    serde_json::json!({
+        "max_steps": MAX_STEPS,
+        "max_iterations": MAX_ITERATIONS,
+        "max_input_entries": MAX_INPUT_ENTRIES,
+        "max_output_entries": MAX_OUTPUT_ENTRIES,
+    })
+    .to_string()
 }

@@ -1,0 +1,41 @@
+// What the site serves unchanged from public/: the favicon and the web app manifest with its
+// icons, linked from the page, under the dev server and the production build's sub-path alike.
+import { PNG } from 'pngjs';
+import { expect, openApp, test } from './helpers';
+
+test('the favicon and the web app manifest are linked and served', async ({ page, request }) => {
+  await openApp(page);
+  const links = await page.evaluate(() => ({
+    icon: document.querySelector<HTMLLinkElement>('link[rel="icon"]')?.href,
+    manifest: document.querySelector<HTMLLinkElement>('link[rel="manifest"]')?.href,
+  }));
+  expect(links.icon, 'a link rel=icon').toBeTruthy();
+  expect(links.manifest, 'a link rel=manifest').toBeTruthy();
+  // Both resolve beside the page (the build lives under a sub-path).
+  const page_ = new URL(page.url());
+  for (const href of [links.icon!, links.manifest!]) expect(new URL(href).pathname.startsWith(page_.pathname)).toBe(true);
+
+  const icon = await request.get(links.icon!);
+  expect(icon.status()).toBe(200);
+  expect(icon.headers()['content-type']).toContain('image/svg+xml');
+  expect(await icon.text()).toContain('<svg');
+
+  const res = await request.get(links.manifest!);
+  expect(res.status()).toBe(200);
+  const manifest = (await res.json()) as { name: string; start_url: string; icons: { src: string; sizes: string; type: string }[] };
+  expect(manifest.name).toBe('Gliding Motion Designer');
+  expect(manifest.icons.length).toBeGreaterThanOrEqual(2);
+  for (const i of manifest.icons) {
+    const r = await request.get(new URL(i.src, links.manifest!).href);
+    expect(r.status(), i.src).toBe(200);
+    expect(r.headers()['content-type'], i.src).toContain(i.type);
+    if (i.type === 'image/png') {
+      const png = PNG.sync.read(await r.body());
+      expect(`${png.width}x${png.height}`, i.src).toBe(i.sizes);
+    }
+  }
+  // The start URL is the app itself.
+  const start = await request.get(new URL(manifest.start_url, links.manifest!).href);
+  expect(start.status()).toBe(200);
+  expect(await start.text()).toContain('Gliding Motion Designer');
+});
