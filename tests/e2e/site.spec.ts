@@ -39,3 +39,25 @@ test('the favicon and the web app manifest are linked and served', async ({ page
   expect(start.status()).toBe(200);
   expect(await start.text()).toContain('Gliding Motion Designer');
 });
+
+test('the page runs under its strict Content-Security-Policy with no violation', async ({ page }) => {
+  await page.addInitScript(() => {
+    const w = window as unknown as { cspViolations: string[] };
+    w.cspViolations = [];
+    document.addEventListener('securitypolicyviolation', (e) => w.cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  await openApp(page);
+  const policy = await page.evaluate(
+    () => document.querySelector<HTMLMetaElement>('meta[http-equiv="Content-Security-Policy"]')?.content ?? '',
+  );
+  expect(policy).toContain("script-src 'self' 'wasm-unsafe-eval'");
+  expect(policy).toContain("worker-src 'self'");
+  expect(policy).not.toMatch(/script-src[^;]*'unsafe-inline'/);
+  // The solver ran in its worker (WebAssembly compiled under the policy) and the scene is drawn.
+  const r = await page.evaluate(() => window.glide.solved());
+  expect(r.stats.max_contact_gap).toBeLessThan(1e-9);
+  // The panel's icon font and the drawing of every folder.
+  await page.getByTestId('panel').locator('.lil-title').first().click();
+  await page.evaluate(() => window.glide.idle());
+  expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
+});
