@@ -17,6 +17,7 @@ import { Viewport } from './render/viewport';
 import { type SceneState, defaultScene, toScene, withDefaults } from './scene/state';
 import { appBase, localStore, parseHash, sceneHash } from './scene/share';
 import type { SceneJson } from './scene/types';
+import { KEY_WORDS } from './scene/words';
 import { StatusLine } from './status';
 import { SolverService } from './worker/service';
 
@@ -145,6 +146,7 @@ if (!embed) {
     app.state,
   );
   app.on('change', () => panel.sync(app.state));
+  app.on('solved', (r) => panel.showResult(r, app.state.mode));
   const historyRow = document.createElement('div');
   historyRow.className = 'panel-history';
   historyRow.append(new HistoryButtons(app).el);
@@ -155,7 +157,7 @@ if (!embed) {
     .then((names) => panel.setExamples(names))
     .catch(() => {});
   const narrow = window.innerWidth < 720;
-  new KeysPanel(panel.gui.addFolder('key poses'), app);
+  new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
   diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
   new SharePanel(panel.gui.addFolder('share & export').close(), app, base);

@@ -101,11 +101,13 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
     solve: ({ scene }) => solve(scene),
     drag: ({ scene, index, point, seed, on = 'fixed' }) => {
-      const surface = on === 'moving' ? (scene.mode === 'glide' ? scene.moving : undefined) : scene.fixed;
+      const { fixed } = scene;
+      if (!fixed) throw new Error(`a ${scene.mode} scene has no fixed surface to drag on`);
+      const surface = on === 'moving' ? (scene.mode === 'glide' ? scene.moving : undefined) : fixed;
       if (!surface) throw new Error(`no contact ${index + 1} to move on the moving surface`);
       const { uv } = project({ surface, point, seed });
       // The app's own edit, so that the scene solved here is the one the app commits.
-      const next = dragKey(scene.mode, index, uv, on).apply(scene);
+      const next = dragKey(scene.mode, index, uv, on).apply({ ...scene, fixed });
       const entries = keys(next);
       try {
         return { uv, scene: next, entries, solve: { ok: true, ...solve(next) } };

@@ -13,8 +13,8 @@ use glide_solver::examples::{example as solver_example, EXAMPLE_NAMES};
 use glide_solver::glide::contact_pose as solver_contact_pose;
 use glide_solver::projection::{project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE};
 use glide_solver::scene::{
-    parse_scene, surface_from_json, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE, MAX_ITERATIONS, MAX_STEPS,
-    MIN_CLOSED_ENTRIES, MIN_OPEN_ENTRIES,
+    parse_scene, surface_from_json, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE, MAX_INPUT_ENTRIES,
+    MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS, MIN_CLOSED_ENTRIES, MIN_OPEN_ENTRIES,
 };
 use glide_solver::surface::{
     tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface, POLE_MARGIN,
@@ -267,14 +267,17 @@ pub fn project(surface_json: &str, x: f64, y: f64, z: f64, seed_u: f64, seed_v: 
 }
 
 /// What the app takes from the solver instead of keeping copies: the scene format's defaults,
-/// its limits, and how far computed parameters stay off an open end of a domain (a pole).
+/// its limits (the ranges of the panel's controls), and how far computed parameters stay off an open end of a domain (a pole).
 #[derive(Serialize, Tsify)]
 pub struct SolverFacts {
     pub default_steps: usize,
     pub default_max_iterations: usize,
     pub default_tolerance: f64,
+    /// Most subdivision steps S, optimisation steps M, input entries, entries of the final level.
     pub max_steps: usize,
     pub max_iterations: usize,
+    pub max_input_entries: usize,
+    pub max_output_entries: usize,
     /// Fewest key entries of an open motion or curve, and of a closed one.
     pub min_open_entries: usize,
     pub min_closed_entries: usize,
@@ -290,6 +293,8 @@ pub fn facts() -> Result<Ts<SolverFacts>, JsError> {
         default_tolerance: DEFAULT_TOLERANCE,
         max_steps: MAX_STEPS,
         max_iterations: MAX_ITERATIONS,
+        max_input_entries: MAX_INPUT_ENTRIES,
+        max_output_entries: MAX_OUTPUT_ENTRIES,
         min_open_entries: MIN_OPEN_ENTRIES,
         min_closed_entries: MIN_CLOSED_ENTRIES,
         pole_margin: POLE_MARGIN,
