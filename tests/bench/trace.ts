@@ -143,7 +143,10 @@ export function pageThreads(
   const mains = threads.filter((t) => t.name === 'CrRendererMain');
   const taskCount = (t: ThreadInfo) => all.reduce((n, s) => n + (s.name === TASK_EVENT && onThread(s, t) ? 1 : 0), 0);
   const byTasks = <T extends ThreadInfo>(ts: T[]) =>
-    ts.map((t) => ({ t, n: taskCount(t) })).sort((a, b) => b.n - a.n).map((x) => x.t);
+    ts
+      .map((t) => ({ t, n: taskCount(t) }))
+      .sort((a, b) => b.n - a.n)
+      .map((x) => x.t);
   let main: ThreadInfo | undefined;
   const inWorkerPid = mains.filter((m) => workers.some((w) => w.pid === m.pid));
   if (mains.length === 1) main = mains[0];
@@ -156,9 +159,7 @@ export function pageThreads(
 
 /** The tasks (ThreadControllerImpl::RunTask) of a thread that lie inside [from, to] (µs). */
 export function tasksOf(all: readonly Slice[], thread: ThreadInfo, from = -Infinity, to = Infinity): Slice[] {
-  return all
-    .filter((s) => s.name === TASK_EVENT && onThread(s, thread) && s.ts >= from && s.ts + s.dur <= to)
-    .sort((a, b) => a.ts - b.ts);
+  return all.filter((s) => s.name === TASK_EVENT && onThread(s, thread) && s.ts >= from && s.ts + s.dur <= to).sort((a, b) => a.ts - b.ts);
 }
 
 export interface Part {

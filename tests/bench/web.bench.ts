@@ -36,7 +36,10 @@ function longFrame(frames: LongFrame[]): string {
   if (frames.length === 0) return 'none';
   // The one that blocked the page longest, or else the longest.
   const x = frames.reduce((a, b) => (b.blocking > a.blocking || (b.blocking === a.blocking && b.duration > a.duration) ? b : a));
-  const scripts = [...x.scripts].sort((a, b) => b.ms - a.ms).slice(0, 3).map((s) => `${s.invoker} ${f(s.ms, 0)} ms`);
+  const scripts = [...x.scripts]
+    .sort((a, b) => b.ms - a.ms)
+    .slice(0, 3)
+    .map((s) => `${s.invoker} ${f(s.ms, 0)} ms`);
   const parts = [...scripts, ...(x.render >= 1 ? [`style, layout, paint ${f(x.render, 0)} ms`] : [])].join(', ');
   return `${frames.length}: ${f(x.duration, 0)} ms (${f(x.blocking, 0)} ms blocking)${parts ? `; ${parts}` : ''}`;
 }
@@ -88,7 +91,10 @@ async function instrument(page: Page): Promise<void> {
             duration: e.duration,
             blocking: e.blockingDuration,
             render: e.renderStart > 0 ? e.startTime + e.duration - e.renderStart : 0,
-            scripts: e.scripts.map((x) => ({ invoker: x.sourceFunctionName ? `${x.invoker} (${x.sourceFunctionName})` : x.invoker, ms: x.duration })),
+            scripts: e.scripts.map((x) => ({
+              invoker: x.sourceFunctionName ? `${x.invoker} (${x.sourceFunctionName})` : x.invoker,
+              ms: x.duration,
+            })),
           });
         }
       }).observe({ type: 'long-animation-frame', buffered: true });
@@ -101,15 +107,22 @@ async function instrument(page: Page): Promise<void> {
 function nativeSolves(scene: unknown): number[] {
   const text = JSON.stringify(scene);
   // Built once (not timed), then one process per solve.
-  execFileSync('cargo', ['build', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'glide'], { cwd: ROOT, stdio: 'inherit' });
+  execFileSync('cargo', ['build', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'glide'], {
+    cwd: ROOT,
+    stdio: 'inherit',
+  });
   const out: number[] = [];
   for (let i = 0; i < NATIVE_RUNS; i++) {
-    const r = execFileSync('cargo', ['run', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'glide', '--', 'solve', '-'], {
-      cwd: ROOT,
-      input: text,
-      encoding: 'utf8',
-      maxBuffer: 64 << 20,
-    });
+    const r = execFileSync(
+      'cargo',
+      ['run', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'glide', '--', 'solve', '-'],
+      {
+        cwd: ROOT,
+        input: text,
+        encoding: 'utf8',
+        maxBuffer: 64 << 20,
+      },
+    );
     out.push(JSON.parse(r).stats.time_ms);
   }
   return out;
@@ -119,7 +132,19 @@ function nativeSolves(scene: unknown): number[] {
 function nativeWarmSolves(scene: unknown): number[] {
   const r = execFileSync(
     'cargo',
-    ['run', '--quiet', '--release', '--manifest-path', 'wasm/Cargo.toml', '-p', 'glide-wasm', '--example', 'native_timing', '--', String(SOLVES)],
+    [
+      'run',
+      '--quiet',
+      '--release',
+      '--manifest-path',
+      'wasm/Cargo.toml',
+      '-p',
+      'glide-wasm',
+      '--example',
+      'native_timing',
+      '--',
+      String(SOLVES),
+    ],
     { cwd: ROOT, input: JSON.stringify(scene), encoding: 'utf8' },
   );
   return r.trim().split('\n').map(Number);
@@ -189,14 +214,17 @@ async function scriptedDrag(page: Page): Promise<DragStats> {
     return { frames: window.glide.debug.frames(), time: performance.now() };
   }, DRAG_END_MARK);
   await page.waitForTimeout(200); // long-task and long-frame entries arrive asynchronously
-  const end = await page.evaluate((since) => ({
-    frames: window.glide.debug.frames(),
-    time: performance.now(),
-    latencies: window.glide.debug.latencies(),
-    // Only those of the drag (an entry may arrive late, from before it).
-    longTasks: window.__bench.longTasks.filter((t) => t.start >= since).map((t) => t.duration),
-    longFrames: window.__bench.longFrames.filter((t) => t.start >= since),
-  }), t0.time);
+  const end = await page.evaluate(
+    (since) => ({
+      frames: window.glide.debug.frames(),
+      time: performance.now(),
+      latencies: window.glide.debug.latencies(),
+      // Only those of the drag (an entry may arrive late, from before it).
+      longTasks: window.__bench.longTasks.filter((t) => t.start >= since).map((t) => t.duration),
+      longFrames: window.__bench.longFrames.filter((t) => t.start >= since),
+    }),
+    t0.time,
+  );
   const seconds = (stopped.time - t0.time) / 1000;
   return {
     latencies: end.latencies.slice(t0.lat),
@@ -271,7 +299,9 @@ test('web benchmark', async ({ browser }) => {
   lines.push('# Browser benchmark of the app');
   lines.push('');
   lines.push('`npm run bench:web` (tests/bench/web.bench.ts): the production build in headless Chromium, software');
-  lines.push(`WebGL. Measured ${new Date().toISOString().slice(0, 10)} on ${cpus().length} cores of ${cpus()[0]?.model ?? 'an unknown CPU'}`);
+  lines.push(
+    `WebGL. Measured ${new Date().toISOString().slice(0, 10)} on ${cpus().length} cores of ${cpus()[0]?.model ?? 'an unknown CPU'}`,
+  );
   lines.push(`(a VM shared with other work: upper bounds; load average ${f(loadBefore, 1)} before, ${f(loadavg()[0], 1)} after).`);
   lines.push(`Renderer: ${renderer}. The wasm loaded in ${f(initMs, 0)} ms.`);
   lines.push('');
@@ -279,22 +309,38 @@ test('web benchmark', async ({ browser }) => {
   lines.push('');
   lines.push('| | median | 90 % | min |');
   lines.push('|---|---|---|---|');
-  lines.push(`| WebAssembly in the worker (solver time, \`stats.time_ms\`, ${warm.length} solves after 5 warm-ups) | ${f(wasmMedian)} ms | ${f(quantile(warm, 0.9))} ms | ${f(Math.min(...warm))} ms |`);
-  lines.push(`| the same, first 5 solves (the engine still compiling) | ${f(median(solves!.solver.slice(0, 5)))} ms | | ${f(Math.min(...solves!.solver.slice(0, 5)))} ms |`);
-  lines.push(`| \`setScene\` to \`solved()\`: validation, solve, drawing, in the page | ${f(median(solves!.roundTrip.slice(5)))} ms | ${f(quantile(solves!.roundTrip.slice(5), 0.9))} ms | ${f(Math.min(...solves!.roundTrip.slice(5)))} ms |`);
-  lines.push(`| native, \`glide solve\` (one process per solve, ${native.length} runs) | ${f(nativeMedian)} ms | ${f(quantile(native, 0.9))} ms | ${f(Math.min(...native))} ms |`);
-  lines.push(`| native, repeated in one process (\`glide-wasm --example native_timing\`, ${nativeWarm.length} solves after 5) | ${f(median(nativeWarm))} ms | ${f(quantile(nativeWarm, 0.9))} ms | ${f(Math.min(...nativeWarm))} ms |`);
+  lines.push(
+    `| WebAssembly in the worker (solver time, \`stats.time_ms\`, ${warm.length} solves after 5 warm-ups) | ${f(wasmMedian)} ms | ${f(quantile(warm, 0.9))} ms | ${f(Math.min(...warm))} ms |`,
+  );
+  lines.push(
+    `| the same, first 5 solves (the engine still compiling) | ${f(median(solves!.solver.slice(0, 5)))} ms | | ${f(Math.min(...solves!.solver.slice(0, 5)))} ms |`,
+  );
+  lines.push(
+    `| \`setScene\` to \`solved()\`: validation, solve, drawing, in the page | ${f(median(solves!.roundTrip.slice(5)))} ms | ${f(quantile(solves!.roundTrip.slice(5), 0.9))} ms | ${f(Math.min(...solves!.roundTrip.slice(5)))} ms |`,
+  );
+  lines.push(
+    `| native, \`glide solve\` (one process per solve, ${native.length} runs) | ${f(nativeMedian)} ms | ${f(quantile(native, 0.9))} ms | ${f(Math.min(...native))} ms |`,
+  );
+  lines.push(
+    `| native, repeated in one process (\`glide-wasm --example native_timing\`, ${nativeWarm.length} solves after 5) | ${f(median(nativeWarm))} ms | ${f(quantile(nativeWarm, 0.9))} ms | ${f(Math.min(...nativeWarm))} ms |`,
+  );
   lines.push('');
-  lines.push(`WebAssembly / native (medians): ${f(wasmMedian / nativeMedian)} against \`glide solve\`, ${f(wasmMedian / median(nativeWarm))} against the`);
-  lines.push('warm native solves. Goal: under 5 ms in WebAssembly, within 1.5x native. (The worker\'s clock');
+  lines.push(
+    `WebAssembly / native (medians): ${f(wasmMedian / nativeMedian)} against \`glide solve\`, ${f(wasmMedian / median(nativeWarm))} against the`,
+  );
+  lines.push("warm native solves. Goal: under 5 ms in WebAssembly, within 1.5x native. (The worker's clock");
   lines.push('has 0.1 ms resolution: the page is not cross-origin isolated.)');
   lines.push('');
-  lines.push(`## A scripted drag (${DRAG_MOVES} pointer moves, one every ${MOVE_INTERVAL_MS} ms, key pose 2's contact point round a circle)`);
+  lines.push(
+    `## A scripted drag (${DRAG_MOVES} pointer moves, one every ${MOVE_INTERVAL_MS} ms, key pose 2's contact point round a circle)`,
+  );
   lines.push('');
   lines.push('Latency: from the pointer event to the end of the frame that shows the solved motion of that move (or of a');
   lines.push('later one that overtook it); frames: how many frames the view drew in between (1 = the next frame).');
   lines.push('');
-  lines.push('| viewport | frames per second | latency median / 90 % / max | frames median / max | moves shown | long tasks (> 50 ms) | long animation frames (> 50 ms): the longest |');
+  lines.push(
+    '| viewport | frames per second | latency median / 90 % / max | frames median / max | moves shown | long tasks (> 50 ms) | long animation frames (> 50 ms): the longest |',
+  );
   lines.push('|---|---|---|---|---|---|---|');
   for (const { size, drag } of runs) {
     const ms = drag.latencies.map((l) => l.ms);
@@ -308,8 +354,8 @@ test('web benchmark', async ({ browser }) => {
   lines.push('A long animation frame is a frame that took over 50 ms from its first task to its paint; its');
   lines.push('blocking time is how far its tasks went beyond 50 ms each (0: no task was long, the frame waited,');
   lines.push('mostly for the GPU process). Both APIs report only what exceeds 50 ms; the trace below sees every');
-  lines.push('task. The drag starts 1.5 s after the page\'s first frame, when the view has compiled and first used');
-  lines.push('its shader programs (a program\'s first use mid-drag waited up to 120 ms for the GPU process). Software rendering');
+  lines.push("task. The drag starts 1.5 s after the page's first frame, when the view has compiled and first used");
+  lines.push("its shader programs (a program's first use mid-drag waited up to 120 ms for the GPU process). Software rendering");
   lines.push('(SwiftShader on the same two cores as the worker, the page and the browser) makes frames slow; on a');
   lines.push('GPU a frame takes a few milliseconds. While a drag runs, software rendering draws at 0.6 of the');
   lines.push('resolution. Each drag step is one worker round trip (projection, key poses and solve together),');
@@ -318,13 +364,15 @@ test('web benchmark', async ({ browser }) => {
   lines.push('## Main-thread tasks during the drag, from a Chromium trace');
   lines.push('');
   lines.push('The same drag once more at each size, with Chromium tracing on, between two `performance.mark`s at');
-  lines.push('its start and end. A task is one `ThreadControllerImpl::RunTask` event on the page\'s renderer main');
-  lines.push('thread (`CrRendererMain`); all times are wall-clock, from the task\'s start to its end. Tracing costs');
+  lines.push("its start and end. A task is one `ThreadControllerImpl::RunTask` event on the page's renderer main");
+  lines.push("thread (`CrRendererMain`); all times are wall-clock, from the task's start to its end. Tracing costs");
   lines.push('time itself: the frame rate and latency above come from the untraced drag. The last column');
-  lines.push('is the longest task of the page\'s worker (`DedicatedWorker thread`: a drag step\'s projection, key');
+  lines.push("is the longest task of the page's worker (`DedicatedWorker thread`: a drag step's projection, key");
   lines.push('poses and solve, with its messages).');
   lines.push('');
-  lines.push('| viewport | traced drag: seconds, frames per second | main-thread tasks | wall median / 99 % / max | > 16 ms | > 50 ms | main thread busy | longest task: its biggest parts | worker\'s longest task |');
+  lines.push(
+    "| viewport | traced drag: seconds, frames per second | main-thread tasks | wall median / 99 % / max | > 16 ms | > 50 ms | main thread busy | longest task: its biggest parts | worker's longest task |",
+  );
   lines.push('|---|---|---|---|---|---|---|---|---|');
   const partName = (n: string) => n.replace(/^(LayerTreeHost|ProxyMain)::/, '');
   for (const { size, traced, trace } of runs) {
@@ -357,12 +405,12 @@ test('web benchmark', async ({ browser }) => {
         `But the Long Tasks API saw ${longTasks.length} task${longTasks.length > 1 ? 's' : ''} over 50 ms in the untraced drags (the longest ${f(Math.max(...longTasks), 0)} ms; what ran in it: the long animation frames column).`,
       );
     }
-    lines.push('These are wall times, so they are upper bounds on the main thread\'s own work too. They include');
+    lines.push("These are wall times, so they are upper bounds on the main thread's own work too. They include");
     lines.push('waiting: in `BeginMainFrame::commit` (`ProxyMain::BeginMainFrame::commit`) the main thread blocks');
-    lines.push('until the compositor thread has taken the frame\'s commit (`WaitForCommitCompletion`), and the');
+    lines.push("until the compositor thread has taken the frame's commit (`WaitForCommitCompletion`), and the");
     lines.push('compositor is itself short of CPU here. And they include time the thread was descheduled while the');
-    lines.push('two shared cores ran SwiftShader\'s raster threads, the worker and the browser. The longest task\'s');
-    lines.push('parts are its time in requestAnimationFrame callbacks (`FireAnimationFrame`: the app\'s frame, with');
+    lines.push("two shared cores ran SwiftShader's raster threads, the worker and the browser. The longest task's");
+    lines.push("parts are its time in requestAnimationFrame callbacks (`FireAnimationFrame`: the app's frame, with");
     lines.push('three.js\'s draw calls), style, layout, paint and that commit; "other" is the rest of it. "Main');
     lines.push('thread busy" is the tasks\' summed wall time over the traced drag.');
     const cpuSane = mains.every((x) => x.m.cpuMs !== undefined && x.m.cpuOverWall === 0 && x.m.cpuMs <= x.m.busyMs);
@@ -376,9 +424,11 @@ test('web benchmark', async ({ browser }) => {
         ...(mains.some((x) => x.m.cpuMs === undefined) ? ['not every task has one'] : []),
         ...(bad ? [`${bad} tasks report more CPU time than wall time`] : []),
       ];
-      lines.push(`The trace's thread CPU times (\`tdur\`) are not used: on this VM they are unreliable${why.length ? ` (${why.join('; ')})` : ''}.`);
+      lines.push(
+        `The trace's thread CPU times (\`tdur\`) are not used: on this VM they are unreliable${why.length ? ` (${why.join('; ')})` : ''}.`,
+      );
     }
-    lines.push('The worker\'s tasks do not block the main thread; its longest one is a bound on a drag step\'s solve.');
+    lines.push("The worker's tasks do not block the main thread; its longest one is a bound on a drag step's solve.");
     if (runs.some((r) => !r.trace.marked)) lines.push('(The marks were missing from a trace: that row covers the whole trace.)');
     lines.push('');
   }
@@ -395,7 +445,7 @@ test('web benchmark', async ({ browser }) => {
   lines.push('So the profile keeps `opt-level = 3` ("s" is 2.6 times slower for no smaller file), and SIMD is');
   lines.push('on (`wasm/.cargo/config.toml`, wasm-opt `--enable-simd` in the bootstrap): 10 % faster, and every');
   lines.push('current browser has it. The solve times in the tables above were measured with it. Since');
-  lines.push('2026-12-13 the solver reads numbers correctly rounded (serde_json\'s `float_roundtrip`: key poses come');
+  lines.push("2026-12-13 the solver reads numbers correctly rounded (serde_json's `float_roundtrip`: key poses come");
   lines.push('back bit for bit), which makes the file 448 KB; the solve time did not change.');
   lines.push('');
   const text = lines.join('\n');

@@ -1,17 +1,6 @@
 // The first end-to-end slice: the app loads its solver worker, draws the default scene (the
 // toroidal cutter at four key poses over the wave), and redraws when the panel changes it.
-import {
-  amberPixels,
-  bluePixels,
-  capture,
-  changedFraction,
-  choose,
-  drawnFraction,
-  expect,
-  keyBoxes,
-  openApp,
-  test,
-} from './helpers';
+import { amberPixels, bluePixels, capture, changedFraction, choose, drawnFraction, expect, keyBoxes, openApp, test } from './helpers';
 
 test.describe('default scene', () => {
   test('the worker answers and the fixed surface and the cutter at each key pose are drawn', async ({ page }) => {

@@ -4,9 +4,7 @@ import { readFileSync } from 'node:fs';
 import { expect, openApp, test } from './helpers';
 
 const dir = new URL('../../wasm/crates/glide-solver/tests/corpus/', import.meta.url);
-const expected: { file: string; path: string; reason: string }[] = JSON.parse(
-  readFileSync(new URL('expected-errors.json', dir), 'utf8'),
-);
+const expected: { file: string; path: string; reason: string }[] = JSON.parse(readFileSync(new URL('expected-errors.json', dir), 'utf8'));
 
 test('every bad input of the scene format is refused with its exact message; the scene stays', async ({ page }) => {
   await openApp(page);

@@ -27,7 +27,10 @@ test('every edge case gives its documented answer in the app', async ({ page }) 
     const r = (outcome as { result: { stats: { converged: boolean; notes: string[]; max_contact_gap?: number } } }).result;
     if (c.converged !== undefined) expect(r.stats.converged, c.name).toBe(c.converged);
     for (const want of c.notes_contain ?? []) {
-      expect(r.stats.notes.some((n) => n.includes(want)), `${c.name}: ${want}`).toBe(true);
+      expect(
+        r.stats.notes.some((n) => n.includes(want)),
+        `${c.name}: ${want}`,
+      ).toBe(true);
     }
     if (r.stats.max_contact_gap !== undefined) expect(r.stats.max_contact_gap, c.name).toBeLessThan(1e-9);
   }

@@ -2,7 +2,7 @@
 // its motion); the buttons say which step; the keyboard shortcuts work except in a text field,
 // which keeps its own; the history outlives a crash of the solver and a reload of the tab.
 import type { Page } from '@playwright/test';
-import { drag, expect, keyPoint, openApp, result, test } from './helpers';
+import { choose, drag, expect, keyPoint, openApp, result, test } from './helpers';
 
 const scene = (page: Page) => page.evaluate(() => window.glide.getScene());
 const idle = (page: Page) => page.evaluate(() => window.glide.idle());
@@ -97,12 +97,22 @@ test('Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y; setScene and an example are a step each; 
   expect(await scene(page)).toEqual(s1);
   expect((await result(page)).mode).toBe('glide');
 
+  // A select keeps no undo of its own: Ctrl+Z right after choosing a surface takes it back.
+  await choose(page, 'fixed-preset', 'ellipsoid');
+  expect((await scene(page)).fixed).toEqual({ preset: 'ellipsoid' });
+  await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: fixed surface: ellipsoid');
+  await page.keyboard.press('Control+z');
+  await idle(page);
+  expect(await scene(page)).toEqual(s1);
+
   const events = await page.evaluate(() => (window as unknown as { historyEvents: unknown[] }).historyEvents);
   expect(events).toEqual([
     { canUndo: true, canRedo: false },
     { canUndo: true, canRedo: false },
     { canUndo: true, canRedo: true },
     { canUndo: false, canRedo: true },
+    { canUndo: true, canRedo: true },
+    { canUndo: true, canRedo: false },
     { canUndo: true, canRedo: true },
     { canUndo: true, canRedo: false },
     { canUndo: true, canRedo: true },

@@ -23,17 +23,31 @@ test('importing a bad scene shows the solver’s message beside the input and ke
   expect(amberPixels(await capture(page))).toBeGreaterThan(amber0 * 0.9);
 
   // Not JSON at all, from a file: the parser's message, the scene kept.
-  await page.getByTestId('import-file').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"mode": "glide", ') });
+  await page
+    .getByTestId('import-file')
+    .setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"mode": "glide", ') });
   await expect(error).toContainText('broken.json was not opened');
   expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
 
   // The automation interface refuses the same way.
-  const message = await page.evaluate((s) => window.glide.setScene(s).then(() => 'accepted', (e: Error) => e.message), bad);
+  const message = await page.evaluate(
+    (s) =>
+      window.glide.setScene(s).then(
+        () => 'accepted',
+        (e: Error) => e.message,
+      ),
+    bad,
+  );
   expect(message).toMatch(/contacts\[1\]\.fixed_uv/);
 });
 
 test('a link with a bad scene says why and opens the last good scene instead', async ({ page }) => {
-  const bad = { mode: 'glide', fixed: { preset: 'wave' }, moving: { preset: 'cutter' }, contacts: [{ fixed_uv: [0, 0], moving_uv: [0, -1], angle: 0 }] };
+  const bad = {
+    mode: 'glide',
+    fixed: { preset: 'wave' },
+    moving: { preset: 'cutter' },
+    contacts: [{ fixed_uv: [0, 0], moving_uv: [0, -1], angle: 0 }],
+  };
   await page.goto(`./#scene=${encodeURIComponent(JSON.stringify(bad))}`);
   await page.waitForFunction(() => window.glide !== undefined);
   await page.evaluate(() => window.glide.ready());

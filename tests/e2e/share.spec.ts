@@ -130,7 +130,9 @@ test('importing a scene file opens it; an example opens from the panel', async (
       { fixed_uv: [4, 0.8], moving_uv: [2, -1], angle: 1 },
     ],
   };
-  await page.getByTestId('import-file').setInputFiles({ name: 'torus.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
+  await page
+    .getByTestId('import-file')
+    .setInputFiles({ name: 'torus.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene)) });
   await expect.poll(() => page.evaluate(() => window.glide.getScene().fixed?.preset)).toBe('torus');
   await page.evaluate(() => window.glide.idle());
   const got = await page.evaluate(() => window.glide.getScene());

@@ -24,7 +24,11 @@ test('embedded: one finger does not orbit, two fingers do, one finger on a key p
   const touch = await openForTouch(page, './?embed=1');
   const swipe = async (from: TouchPoint[], by: TouchPoint) => {
     await touch('touchStart', from);
-    for (let k = 1; k <= 8; k++) await touch('touchMove', from.map((p) => ({ x: p.x + (by.x * k) / 8, y: p.y + (by.y * k) / 8 })));
+    for (let k = 1; k <= 8; k++)
+      await touch(
+        'touchMove',
+        from.map((p) => ({ x: p.x + (by.x * k) / 8, y: p.y + (by.y * k) / 8 })),
+      );
     await touch('touchEnd', []);
     await page.waitForTimeout(500);
     await page.evaluate(() => window.glide.idle());

@@ -333,7 +333,10 @@ export class App {
     const min = SOLVER.min_closed_entries;
     if (closed && keysOf(this.state).length < min) {
       const w = KEY_WORDS[this.state.mode];
-      this.emit('edit-error', `a closed ${this.state.mode === 'curve' ? 'curve' : 'motion'} needs at least ${min} ${w.many}: add one first`);
+      this.emit(
+        'edit-error',
+        `a closed ${this.state.mode === 'curve' ? 'curve' : 'motion'} needs at least ${min} ${w.many}: add one first`,
+      );
       this.emit('change', toScene(this.state));
       return;
     }
@@ -526,8 +529,13 @@ export class App {
 
   private currentResultFits(): boolean {
     const r = this.lastResult;
-    return r !== null && r.mode === this.state.mode && r.closed === this.state.closed && r.levels[0] !== undefined &&
-      ((this.state.mode === 'curve' ? r.levels[0].points?.length : r.levels[0].poses?.length) ?? -1) === keysOf(this.state).length;
+    return (
+      r !== null &&
+      r.mode === this.state.mode &&
+      r.closed === this.state.closed &&
+      r.levels[0] !== undefined &&
+      ((this.state.mode === 'curve' ? r.levels[0].points?.length : r.levels[0].poses?.length) ?? -1) === keysOf(this.state).length
+    );
   }
 
   /** Drag steps still in the worker. */

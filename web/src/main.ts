@@ -86,7 +86,6 @@ window.addEventListener('pagehide', () => {
   if (persistTimer && pendingScene) writeScene(pendingScene);
 });
 
-
 async function validScene(text: string): Promise<{ scene?: SceneState; error?: string }> {
   const { error } = await service.request('validateText', { text });
   return error ? { error } : { scene: withDefaults(JSON.parse(text) as SceneJson) };
@@ -229,6 +228,16 @@ app.on('recovered', ({ poisoned }) => {
 
 // ---- keyboard ----
 
+/** Inputs that are not text fields: Ctrl+Z over them is the app's undo. */
+const NOT_TEXT = new Set(['checkbox', 'radio', 'range', 'button', 'submit', 'reset', 'color', 'file']);
+
+/** Whether the element is a text field (with an undo of its own): a text box, a number field, an editable area. */
+function isTextField(t: HTMLElement | null): boolean {
+  if (!t) return false;
+  if (t instanceof HTMLInputElement) return !NOT_TEXT.has(t.type);
+  return t instanceof HTMLTextAreaElement || t.isContentEditable;
+}
+
 /** Ctrl/Cmd+Z undoes, Ctrl/Cmd+Shift+Z and Ctrl+Y redo; a text field keeps its own. */
 function historyKey(e: KeyboardEvent): boolean {
   if (!(e.ctrlKey || e.metaKey) || e.altKey) return false;
@@ -242,11 +251,11 @@ function historyKey(e: KeyboardEvent): boolean {
 
 document.addEventListener('keydown', (e) => {
   const t = e.target as HTMLElement | null;
-  if (t?.closest('input, textarea, select, [contenteditable="true"]')) return;
-  if (!pointer.dragging && historyKey(e)) {
+  if (!isTextField(t) && !pointer.dragging && historyKey(e)) {
     e.preventDefault();
     return;
   }
+  if (t?.closest('input, textarea, select, [contenteditable="true"]')) return;
   if (t?.closest('.key-list')) return;
   if (e.ctrlKey || e.metaKey) return;
   const i = app.selected;

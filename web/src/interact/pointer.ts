@@ -234,7 +234,13 @@ export class PointerInput {
       }
       const hit = this.view.pickKey(ev.clientX, ev.clientY);
       this.view.setRingHover(hit?.part === 'ring');
-      this.view.canvas.style.cursor = hit ? (hit.part === 'ring' ? 'ew-resize' : this.app.state.mode === 'motion' ? 'pointer' : 'grab') : '';
+      this.view.canvas.style.cursor = hit
+        ? hit.part === 'ring'
+          ? 'ew-resize'
+          : this.app.state.mode === 'motion'
+            ? 'pointer'
+            : 'grab'
+        : '';
     });
   }
 }

@@ -32,7 +32,17 @@ describe('poses', () => {
     const mid = samplePose(poses, 0.25, false)!;
     expect(mid.t).toEqual([0.5, 0, 0]);
     expect(rotationAngle(mid.q, aboutZ(0.25))).toBeLessThan(1e-12);
-    expect(samplePoint([[0, 0, 0], [1, 0, 0], [1, 1, 0]], 0.75, true)).toEqual([0.75, 0.75, 0]); // closing segment
+    expect(
+      samplePoint(
+        [
+          [0, 0, 0],
+          [1, 0, 0],
+          [1, 1, 0],
+        ],
+        0.75,
+        true,
+      ),
+    ).toEqual([0.75, 0.75, 0]); // closing segment
     expect(samplePose([], 0.5, false)).toBeNull();
   });
 });

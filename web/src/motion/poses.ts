@@ -9,11 +9,7 @@ export function rotate(q: Quat, v: Vec3): Vec3 {
   const [a, b, c] = v;
   // v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
   const t = [2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)];
-  return [
-    a + w * t[0] + (y * t[2] - z * t[1]),
-    b + w * t[1] + (z * t[0] - x * t[2]),
-    c + w * t[2] + (x * t[1] - y * t[0]),
-  ];
+  return [a + w * t[0] + (y * t[2] - z * t[1]), b + w * t[1] + (z * t[0] - x * t[2]), c + w * t[2] + (x * t[1] - y * t[0])];
 }
 
 /** `R(q) x + t`. */

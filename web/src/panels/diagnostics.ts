@@ -190,7 +190,12 @@ export class Diagnostics {
         ...kinds.map((k) => {
           const o = document.createElement('option');
           o.value = k;
-          o.textContent = r.mode === 'motion' && k === 'speed' ? 'speed of the body’s origin' : r.mode === 'curve' && k === 'speed' ? 'speed along the curve' : SERIES_LABELS[k];
+          o.textContent =
+            r.mode === 'motion' && k === 'speed'
+              ? 'speed of the body’s origin'
+              : r.mode === 'curve' && k === 'speed'
+                ? 'speed along the curve'
+                : SERIES_LABELS[k];
           return o;
         }),
       );
@@ -222,7 +227,15 @@ export class Diagnostics {
             values: current === 'gap' ? (_u, v) => v.map((x) => (x == null ? '' : Number(x).toExponential(0))) : undefined,
           },
         ],
-        series: [{}, { stroke: current === 'gap' ? '#ff9f7a' : '#7fc6ff', width: 1.5, fill: current === 'gap' ? undefined : 'rgba(127,198,255,0.12)', points: { show: false } }],
+        series: [
+          {},
+          {
+            stroke: current === 'gap' ? '#ff9f7a' : '#7fc6ff',
+            width: 1.5,
+            fill: current === 'gap' ? undefined : 'rgba(127,198,255,0.12)',
+            points: { show: false },
+          },
+        ],
       },
       [data[0], data[1]],
       this.plotBox,

@@ -89,9 +89,16 @@ export class Panel {
       closed: initial.closed,
     };
     const scene = this.gui.addFolder('scene');
-    testId(scene.add(this.params, 'mode', options(MODES, (m) => MODE_LABELS[m])).name('mode'), 'mode').onChange((m: Mode) =>
-      handlers.mode(m),
-    );
+    testId(
+      scene
+        .add(
+          this.params,
+          'mode',
+          options(MODES, (m) => MODE_LABELS[m]),
+        )
+        .name('mode'),
+      'mode',
+    ).onChange((m: Mode) => handlers.mode(m));
     this.exampleController = testId(scene.add(this.params, 'example', { '(choose an example)': '' }).name('example'), 'example');
     this.exampleController.onChange((name: string) => {
       if (name) handlers.example(name);
@@ -99,11 +106,23 @@ export class Panel {
       this.exampleController.updateDisplay();
     });
     this.fixedController = testId(
-      scene.add(this.params, 'fixed', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('fixed surface'),
+      scene
+        .add(
+          this.params,
+          'fixed',
+          options(PRESET_NAMES, (n) => PRESETS[n].label),
+        )
+        .name('fixed surface'),
       'fixed-preset',
     ).onChange((p: PresetName) => handlers.fixed(p));
     this.movingController = testId(
-      scene.add(this.params, 'moving', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('moving surface'),
+      scene
+        .add(
+          this.params,
+          'moving',
+          options(PRESET_NAMES, (n) => PRESETS[n].label),
+        )
+        .name('moving surface'),
       'moving-preset',
     ).onChange((p: PresetName) => handlers.moving(p));
     const solver = scene.addFolder('subdivision');
@@ -193,6 +212,4 @@ export class Panel {
     });
     c.$input.addEventListener('blur', () => (refused = false));
   }
-
-
 }

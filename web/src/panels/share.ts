@@ -24,7 +24,10 @@ export async function copyText(text: string, field?: HTMLInputElement | HTMLText
   }
 }
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> & { testid?: string } = {}): HTMLElementTagNameMap[K] {
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  props: Partial<HTMLElementTagNameMap[K]> & { testid?: string } = {},
+): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   const { testid, ...rest } = props;
   Object.assign(e, rest);
@@ -58,7 +61,12 @@ export class SharePanel {
       if (f) await this.importText(await f.text(), f.name);
     });
     const openFile = this.button('import scene file…', 'import-file-button', () => file.click());
-    this.pasted = el('textarea', { rows: 3, testid: 'import-text', className: 'code', placeholder: 'or paste a scene (JSON) or a link here' });
+    this.pasted = el('textarea', {
+      rows: 3,
+      testid: 'import-text',
+      className: 'code',
+      placeholder: 'or paste a scene (JSON) or a link here',
+    });
     this.pasted.setAttribute('aria-label', 'scene JSON or link to import');
     const apply = this.button('open pasted scene', 'import-apply', () => void this.importText(this.pasted.value, 'the pasted text'));
     this.importError = el('div', { className: 'field-error', testid: 'import-error' });

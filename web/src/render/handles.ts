@@ -85,7 +85,10 @@ export class Handles {
   }
 
   private addRing(pose: PoseJson, point: Vec3, normal: Vec3, radius: number): void {
-    const ring = new THREE.Mesh(new THREE.TorusGeometry(radius, radius * 0.045, 8, 72), this.hover ? this.materials.ringHover : this.materials.ring);
+    const ring = new THREE.Mesh(
+      new THREE.TorusGeometry(radius, radius * 0.045, 8, 72),
+      this.hover ? this.materials.ringHover : this.materials.ring,
+    );
     ring.position.set(...point);
     ring.quaternion.setFromUnitVectors(Z_UP, new THREE.Vector3(...normal));
     ring.renderOrder = 10;

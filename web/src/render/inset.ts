@@ -31,10 +31,7 @@ export class Inset {
   private readonly keyGroup = new THREE.Group();
   private curve: Line2 | null = null;
   private readonly lineMaterial = new LineMaterial({ color: PALETTE.contactCurve, linewidth: 2.5, depthTest: true });
-  private readonly marker = new THREE.Mesh(
-    new THREE.SphereGeometry(1, 16, 12),
-    new THREE.MeshBasicMaterial({ color: PALETTE.glider }),
-  );
+  private readonly marker = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12), new THREE.MeshBasicMaterial({ color: PALETTE.glider }));
   private radius = 1;
   private readonly center = new THREE.Vector3();
   /** While a key point is dragged the camera holds still (it would chase the pointer). */

@@ -187,7 +187,15 @@ export class Viewport {
     levelLine: new THREE.LineBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.45 }),
     curve: new LineMaterial({ color: PALETTE.curve, linewidth: 3 }),
     contactCurve: new LineMaterial({ color: PALETTE.contactCurve, linewidth: 2.5 }),
-    toolPath: new LineMaterial({ color: PALETTE.toolPath, linewidth: 1.5, dashed: true, dashSize: 0.06, gapSize: 0.05, transparent: true, opacity: 0.8 }),
+    toolPath: new LineMaterial({
+      color: PALETTE.toolPath,
+      linewidth: 1.5,
+      dashed: true,
+      dashSize: 0.06,
+      gapSize: 0.05,
+      transparent: true,
+      opacity: 0.8,
+    }),
     trajectory: new THREE.LineBasicMaterial({ color: PALETTE.trajectory, transparent: true, opacity: 0.5 }),
     edges: new THREE.LineBasicMaterial({ color: 0x3a2606 }),
     glyphLines: new THREE.LineBasicMaterial({ color: PALETTE.body }),
@@ -230,14 +238,7 @@ export class Viewport {
     this.scene.add(key, rim, fill);
     this.glider.visible = false;
     this.glider.name = 'glider';
-    this.scene.add(
-      this.fixedGroup,
-      this.levelGroup,
-      this.finalGroup,
-      this.keyGroup,
-      this.markerGroup,
-      this.glider,
-    );
+    this.scene.add(this.fixedGroup, this.levelGroup, this.finalGroup, this.keyGroup, this.markerGroup, this.glider);
 
     // The solver's z axis is up.
     this.camera.up.copy(Z_UP);
@@ -344,7 +345,10 @@ export class Viewport {
     const g = surfaceGeometry(mesh);
     const surface = new THREE.Mesh(g, this.materials.fixed);
     surface.name = 'fixed';
-    const grid = new THREE.LineSegments(gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines), this.materials.fixedLines);
+    const grid = new THREE.LineSegments(
+      gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines),
+      this.materials.fixedLines,
+    );
     this.fixedGroup.add(surface, grid);
     this.pickMesh = accelerate(pick ? new THREE.Mesh(surfaceGeometry(pick), this.materials.fixed) : surface);
     if (pick) {
@@ -563,7 +567,12 @@ export class Viewport {
     if (f?.poses && this.options.trajectories) {
       if (f.curves) {
         // Glide: the path of the tool's centre (the moving frame's origin).
-        fat(f.poses.map((p) => p.t), this.materials.toolPath, f.closed, 'tool-path');
+        fat(
+          f.poses.map((p) => p.t),
+          this.materials.toolPath,
+          f.closed,
+          'tool-path',
+        );
       } else if (this.body.kind === 'features') {
         const seg: number[] = [];
         const n = f.poses.length;
@@ -701,7 +710,13 @@ export class Viewport {
     ];
     for (const m of meshes) group.add(new THREE.Mesh(box, m));
     group.add(new THREE.InstancedMesh(box, this.materials.bodyFaint, 1));
-    for (const m of [this.materials.fixedLines, this.materials.levelLine, this.materials.trajectory, this.materials.edges, this.materials.glyphLines]) {
+    for (const m of [
+      this.materials.fixedLines,
+      this.materials.levelLine,
+      this.materials.trajectory,
+      this.materials.edges,
+      this.materials.glyphLines,
+    ]) {
       group.add(new THREE.LineSegments(box, m));
     }
     const lineGeometry = new LineGeometry();

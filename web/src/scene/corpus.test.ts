@@ -12,7 +12,9 @@ describe('the wasm API on the corpus of the scene format', () => {
   const wasm = loadWasm();
 
   it('covers every bad corpus file', () => {
-    const bad = readdirSync(dir).filter((f) => f.startsWith('bad-')).sort();
+    const bad = readdirSync(dir)
+      .filter((f) => f.startsWith('bad-'))
+      .sort();
     expect(expected.map((e) => e.file).sort()).toEqual(bad);
   });
 

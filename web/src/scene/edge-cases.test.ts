@@ -19,7 +19,10 @@ describe('the wasm API on the edge cases', () => {
     const r = JSON.parse(json);
     if (c.converged !== undefined) expect(r.stats.converged).toBe(c.converged);
     for (const want of c.notes_contain ?? []) {
-      expect(r.stats.notes.some((n: string) => n.includes(want)), want).toBe(true);
+      expect(
+        r.stats.notes.some((n: string) => n.includes(want)),
+        want,
+      ).toBe(true);
     }
     if (r.stats.max_contact_gap !== undefined) expect(r.stats.max_contact_gap).toBeLessThan(1e-9);
   });

@@ -1,5 +1,17 @@
 import { describe, expect, it } from 'vitest';
-import { deleteKey, entryAfter, entryAt, insertKey, insertionIndex, keys, levelLen, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
+import {
+  deleteKey,
+  entryAfter,
+  entryAt,
+  insertKey,
+  insertionIndex,
+  keys,
+  levelLen,
+  moveOnFixed,
+  setAngle,
+  setMovingUv,
+  setPose,
+} from './edits';
 import { defaultScene, withMode } from './state';
 import type { DomainJson, ResultJson, Vec3 } from './types';
 

@@ -74,7 +74,9 @@ export function deleteKey(s: SceneState, i: number): SceneState {
   const list = keys(s).slice();
   if (i < 0 || i >= list.length) throw new RangeError(`no key pose ${i + 1}`);
   if (list.length <= minKeys(s)) {
-    throw new Error(`a${s.closed ? ' closed' : 'n open'} ${s.mode === 'curve' ? 'curve' : 'motion'} needs at least ${minKeys(s)} ${KEY_WORDS[s.mode].many}`);
+    throw new Error(
+      `a${s.closed ? ' closed' : 'n open'} ${s.mode === 'curve' ? 'curve' : 'motion'} needs at least ${minKeys(s)} ${KEY_WORDS[s.mode].many}`,
+    );
   }
   list.splice(i, 1);
   return withKeys(s, list);

@@ -41,7 +41,23 @@ describe('CSV of the poses', () => {
   it('a sphere has no tool axis; a curve lists its points', () => {
     const scene = { ...toScene(defaultScene()), moving: { preset: 'sphere' as const } };
     expect(resultCsv(scene, result).split('\n')[0]).toBe('index,s,qw,qx,qy,qz,tx,ty,tz,fixed_u,fixed_v,moving_u,moving_v');
-    const curve = { ...result, mode: 'curve', levels: [{ points: [[0, 0, 0], [1, 1, 1]], uv: [[0, 0], [0.5, 0.5]], iterations: [] }] } as unknown as ResultJson;
+    const curve = {
+      ...result,
+      mode: 'curve',
+      levels: [
+        {
+          points: [
+            [0, 0, 0],
+            [1, 1, 1],
+          ],
+          uv: [
+            [0, 0],
+            [0.5, 0.5],
+          ],
+          iterations: [],
+        },
+      ],
+    } as unknown as ResultJson;
     expect(resultCsv(scene, curve)).toBe('index,s,u,v,x,y,z\n0,0,0,0,0,0,0\n1,1,0.5,0.5,1,1,1\n');
   });
 

@@ -111,7 +111,14 @@ export class History {
   restore(saved: unknown): boolean {
     const steps = (x: unknown): x is Step[] =>
       Array.isArray(x) &&
-      x.every((s) => typeof s?.label === 'string' && typeof s.before === 'object' && s.before !== null && typeof s.after === 'object' && s.after !== null);
+      x.every(
+        (s) =>
+          typeof s?.label === 'string' &&
+          typeof s.before === 'object' &&
+          s.before !== null &&
+          typeof s.after === 'object' &&
+          s.after !== null,
+      );
     const h = saved as { undo?: unknown; redo?: unknown } | null;
     if (!h || !steps(h.undo) || !steps(h.redo)) return false;
     this.undos = h.undo.slice(-this.limit);

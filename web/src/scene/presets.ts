@@ -31,6 +31,10 @@ export function surface(preset: PresetName): SurfaceJson {
 
 /** A stable key of a surface (preset and its parameters) for caches. */
 export function surfaceKey(s: SurfaceJson): string {
-  const params = s.params ? Object.keys(s.params).sort().map((k) => `${k}=${s.params![k]}`) : [];
+  const params = s.params
+    ? Object.keys(s.params)
+        .sort()
+        .map((k) => `${k}=${s.params![k]}`)
+    : [];
   return [s.preset, ...params].join(';');
 }

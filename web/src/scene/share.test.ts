@@ -35,12 +35,24 @@ describe('the scene in the URL', () => {
   });
 
   it('local storage that refuses or is missing loses nothing and throws nothing', () => {
-    const refusing = localStore(() => ({ getItem: () => { throw new Error('denied'); }, setItem: () => { throw new Error('full'); } }) as unknown as Storage);
+    const refusing = localStore(
+      () =>
+        ({
+          getItem: () => {
+            throw new Error('denied');
+          },
+          setItem: () => {
+            throw new Error('full');
+          },
+        }) as unknown as Storage,
+    );
     expect(refusing.load()).toBeNull();
     expect(() => refusing.save('x')).not.toThrow();
     expect(localStore(() => null).load()).toBeNull();
     const map = new Map<string, string>();
-    const store = localStore(() => ({ getItem: (k: string) => map.get(k) ?? null, setItem: (k: string, v: string) => map.set(k, v) }) as unknown as Storage);
+    const store = localStore(
+      () => ({ getItem: (k: string) => map.get(k) ?? null, setItem: (k: string, v: string) => map.set(k, v) }) as unknown as Storage,
+    );
     store.save('{"a":1}');
     expect(store.load()).toBe('{"a":1}');
   });

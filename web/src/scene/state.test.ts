@@ -178,7 +178,7 @@ describe('a rigid-body motion needs no fixed surface', () => {
     expect(toScene(withMode(motion, 'curve', WAVE)).fixed).toEqual(glide.fixed);
   });
 
-  it('a motion scene without `fixed` gets the default scene\'s for the other modes', () => {
+  it("a motion scene without `fixed` gets the default scene's for the other modes", () => {
     const s = withDefaults({ mode: 'motion', poses: DEFAULT_POSES, features: DEFAULT_FEATURES });
     expect(s.fixed).toEqual(defaultScene().fixed);
     expect(toScene(s)).not.toHaveProperty('fixed');

@@ -4,18 +4,7 @@
 // a surface's parameter domain changes.
 import { PRESETS } from './presets';
 import { GRIPPER, SOLVER } from './solver';
-import type {
-  ContactPoseJson,
-  DomainJson,
-  Mode,
-  ParamRangeJson,
-  PoseJson,
-  PresetName,
-  SceneJson,
-  SurfaceJson,
-  Vec2,
-  Vec3,
-} from './types';
+import type { ContactPoseJson, DomainJson, Mode, ParamRangeJson, PoseJson, PresetName, SceneJson, SurfaceJson, Vec2, Vec3 } from './types';
 
 /**
  * The app's state is a scene document that may also carry the inputs of the modes it is not

@@ -1,17 +1,7 @@
 // The scene and result documents of the scene format, version 1 (`glide-scene/1`,
 // `glide-result/1`), as TypeScript types. The solver validates; these only describe.
 
-export const PRESET_NAMES = [
-  'plane',
-  'wave',
-  'hypar',
-  'ellipsoid',
-  'sphere',
-  'cylinder',
-  'torus',
-  'cutter',
-  'moebius',
-] as const;
+export const PRESET_NAMES = ['plane', 'wave', 'hypar', 'ellipsoid', 'sphere', 'cylinder', 'torus', 'cutter', 'moebius'] as const;
 export type PresetName = (typeof PRESET_NAMES)[number];
 
 export const MODES = ['glide', 'motion', 'curve'] as const;
@@ -89,9 +79,7 @@ export interface ResultJson {
 }
 
 /** One parameter's range, as the wasm `surface_domain` reports it. */
-export type ParamRangeJson =
-  | { kind: 'bounded'; min: number; max: number; open: boolean }
-  | { kind: 'periodic'; period: number };
+export type ParamRangeJson = { kind: 'bounded'; min: number; max: number; open: boolean } | { kind: 'periodic'; period: number };
 
 export interface DomainJson {
   u: ParamRangeJson;

@@ -200,7 +200,6 @@ describe('adapters the app added', () => {
     expect(reported[0]).toMatch(/^panicked at .*glide-wasm.*\nunit-test panic$/);
   });
 
-
   it('the solver facts the app was built with are the wasm’s (regenerated with each wasm build)', () => {
     expect(SOLVER).toEqual(wasm.facts());
     expect(GRIPPER).toEqual(JSON.parse(wasm.example('gripper-open')!));

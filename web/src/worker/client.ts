@@ -19,7 +19,10 @@ export class Superseded extends Error {
 
 /** The solver (or the worker) refused the request; `message` is its own. */
 export class SolverError extends Error {
-  constructor(message: string, readonly fatal = false) {
+  constructor(
+    message: string,
+    readonly fatal = false,
+  ) {
     super(message);
     this.name = 'SolverError';
   }

@@ -41,8 +41,18 @@ export function contactCurves(wasm: GlideWasm, scene: SceneJson, result: ResultJ
   const level = result.levels[result.levels.length - 1];
   if (result.mode !== 'glide' || !level?.contacts || !level.poses || !scene.moving) return null;
   const flat = (pick: (c: { fixed_uv: Vec2; moving_uv: Vec2 }) => Vec2) => level.contacts!.flatMap(pick);
-  const fixed = points(wasm.surface_points(json(scene.fixed), flat((c) => c.fixed_uv)));
-  const moving = points(wasm.surface_points(json(scene.moving), flat((c) => c.moving_uv)));
+  const fixed = points(
+    wasm.surface_points(
+      json(scene.fixed),
+      flat((c) => c.fixed_uv),
+    ),
+  );
+  const moving = points(
+    wasm.surface_points(
+      json(scene.moving),
+      flat((c) => c.moving_uv),
+    ),
+  );
   const gaps = level.poses.map((p, i) => distance(fixed[i], apply(p, moving[i])));
   return { fixed, moving, gaps };
 }
