@@ -11,10 +11,13 @@
 
 use glide_solver::examples::{example as solver_example, EXAMPLE_NAMES};
 use glide_solver::glide::contact_pose as solver_contact_pose;
-use glide_solver::projection::{project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE};
+use glide_solver::projection::{
+    project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE,
+};
 use glide_solver::scene::{
-    parse_scene, surface_from_json, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE, MAX_INPUT_ENTRIES,
-    MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS, MIN_CLOSED_ENTRIES, MIN_OPEN_ENTRIES,
+    parse_scene, surface_from_json, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE,
+    MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS, MIN_CLOSED_ENTRIES,
+    MIN_OPEN_ENTRIES,
 };
 use glide_solver::surface::{
     tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface, POLE_MARGIN,
@@ -49,7 +52,11 @@ impl JsClock {
 impl Clock for JsClock {
     fn now_ms(&self) -> f64 {
         match &self.now {
-            Some((f, this)) => f.call0(this).ok().and_then(|v| v.as_f64()).unwrap_or_else(js_sys::Date::now),
+            Some((f, this)) => f
+                .call0(this)
+                .ok()
+                .and_then(|v| v.as_f64())
+                .unwrap_or_else(js_sys::Date::now),
             None => js_sys::Date::now(),
         }
     }
@@ -136,7 +143,11 @@ impl Mesh {
 #[wasm_bindgen]
 pub fn tessellate(surface_json: &str, nu: usize, nv: usize) -> Result<Mesh, JsError> {
     let spec = surface_from_json(surface_json).map_err(to_js)?;
-    Ok(Mesh(tessellate_surface(&spec.surface, nu.min(512), nv.min(512))))
+    Ok(Mesh(tessellate_surface(
+        &spec.surface,
+        nu.min(512),
+        nv.min(512),
+    )))
 }
 
 /// The contact pose (scene format "Contact poses") of the moving surface touching the fixed
@@ -163,7 +174,11 @@ pub fn contact_pose(
     .map_err(to_js)?;
     let q = pose.rotation.quaternion();
     let t = pose.translation.vector;
-    Ok(PoseOut { q: [q.w, q.i, q.j, q.k], t: [t.x, t.y, t.z] }.into_ts()?)
+    Ok(PoseOut {
+        q: [q.w, q.i, q.j, q.k],
+        t: [t.x, t.y, t.z],
+    }
+    .into_ts()?)
 }
 
 /// A rigid pose: unit quaternion `q = [w, x, y, z]` and translation `t` (scene format "Pose").
@@ -187,7 +202,11 @@ pub fn surface_point(surface_json: &str, u: f64, v: f64) -> Result<Ts<SurfacePoi
     let spec = surface_from_json(surface_json).map_err(to_js)?;
     let jet = spec.surface.jet(Vector2::new(u, v));
     let n = jet.normal().unwrap_or_default();
-    Ok(SurfacePoint { point: [jet.p.x, jet.p.y, jet.p.z], normal: [n.x, n.y, n.z] }.into_ts()?)
+    Ok(SurfacePoint {
+        point: [jet.p.x, jet.p.y, jet.p.z],
+        normal: [n.x, n.y, n.z],
+    }
+    .into_ts()?)
 }
 
 fn range_json(r: ParamRange) -> serde_json::Value {
@@ -195,7 +214,9 @@ fn range_json(r: ParamRange) -> serde_json::Value {
         ParamRange::Bounded { min, max, open } => {
             serde_json::json!({ "kind": "bounded", "min": min, "max": max, "open": open })
         }
-        ParamRange::Periodic { period } => serde_json::json!({ "kind": "periodic", "period": period }),
+        ParamRange::Periodic { period } => {
+            serde_json::json!({ "kind": "periodic", "period": period })
+        }
     }
 }
 
@@ -249,21 +270,38 @@ pub struct Projection {
 /// method from the parameters `(seed_u, seed_v)` (e.g. where a ray hit the drawn mesh). Throws
 /// where no foot point is found.
 #[wasm_bindgen]
-pub fn project(surface_json: &str, x: f64, y: f64, z: f64, seed_u: f64, seed_v: f64) -> Result<Ts<Projection>, JsError> {
+pub fn project(
+    surface_json: &str,
+    x: f64,
+    y: f64,
+    z: f64,
+    seed_u: f64,
+    seed_v: f64,
+) -> Result<Ts<Projection>, JsError> {
     let spec = surface_from_json(surface_json).map_err(to_js)?;
     let target = Vector3::new(x, y, z);
-    let (uv, clamped) =
-        match solver_project(&spec.surface, &target, Vector2::new(seed_u, seed_v), DEFAULT_PROJECTION_TOLERANCE) {
-            Ok(p) => (p.uv, false),
-            Err(ProjectionError::LeftDomain { uv }) => {
-                let d = spec.surface.domain();
-                let inside = Vector2::new(clamp_range(d.u, uv.x), clamp_range(d.v, uv.y));
-                (d.off_open_ends(inside, POLE_MARGIN), true)
-            }
-            Err(e) => return Err(to_js(e)),
-        };
+    let (uv, clamped) = match solver_project(
+        &spec.surface,
+        &target,
+        Vector2::new(seed_u, seed_v),
+        DEFAULT_PROJECTION_TOLERANCE,
+    ) {
+        Ok(p) => (p.uv, false),
+        Err(ProjectionError::LeftDomain { uv }) => {
+            let d = spec.surface.domain();
+            let inside = Vector2::new(clamp_range(d.u, uv.x), clamp_range(d.v, uv.y));
+            (d.off_open_ends(inside, POLE_MARGIN), true)
+        }
+        Err(e) => return Err(to_js(e)),
+    };
     let p = spec.surface.point(uv);
-    Ok(Projection { uv: [uv.x, uv.y], point: [p.x, p.y, p.z], distance: (p - target).norm(), clamped }.into_ts()?)
+    Ok(Projection {
+        uv: [uv.x, uv.y],
+        point: [p.x, p.y, p.z],
+        distance: (p - target).norm(),
+        clamped,
+    }
+    .into_ts()?)
 }
 
 /// What the app takes from the solver instead of keeping copies: the scene format's defaults,

@@ -311,7 +311,11 @@ fn pose(v: &Value, path: &str) -> R<Pose> {
 }
 
 fn count_check(n: usize, closed: bool, path: &str, what: &str) -> R<()> {
-    let min = if closed { MIN_CLOSED_ENTRIES } else { MIN_OPEN_ENTRIES };
+    let min = if closed {
+        MIN_CLOSED_ENTRIES
+    } else {
+        MIN_OPEN_ENTRIES
+    };
     if n < min {
         let kind = if closed { "a closed" } else { "an open" };
         return Err(InputError::new(
