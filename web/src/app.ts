@@ -13,7 +13,7 @@ import { entryAfter, entryAt, insertionIndex, keys as keysOf } from './scene/edi
 import { History, type Merge, RUN_WINDOW_MS } from './scene/history';
 import { PRESETS, surfaceKey } from './scene/presets';
 import { SOLVER } from './scene/solver';
-import { type SceneState, defaultScene, toScene } from './scene/state';
+import { type SceneState, defaultScene, sameState, toScene } from './scene/state';
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
 import { SolverError, Superseded } from './worker/client';
@@ -380,9 +380,10 @@ export class App {
         const now = surfaceOf(this.state);
         if (!now || surfaceKey(now) !== surfaceKey(dragged) || i >= keysOf(this.state).length) return;
         // The worker applied the same command to the state sent; its answers hold for the
-        // state only if nothing else changed meanwhile (states are immutable: the same object).
+        // state now if that command gives the same document from both (an earlier step of the
+        // same drag, which set the same key, is all that changed meanwhile).
         const command = commands.dragKey(this.state.mode, i, answer.uv, on);
-        const fits = this.state === sent;
+        const fits = sameState(command.apply(this.state), command.apply(sent));
         this.edit(command, { ...opts, persist: false, ...(fits ? { answered: answer } : {}) }, merge);
       })
       .catch((e: unknown) => {

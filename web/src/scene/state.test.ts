@@ -6,6 +6,7 @@ import {
   defaultScene,
   keyCount,
   remapUv,
+  sameState,
   surfacesDiffer,
   toScene,
   withDefaults,
@@ -191,5 +192,18 @@ describe('a rigid-body motion needs no fixed surface', () => {
   it('the fixed surface of a motion does not count as a change of what is drawn', () => {
     const a = withDefaults({ mode: 'motion', fixed: { preset: 'torus' }, poses: DEFAULT_POSES, features: DEFAULT_FEATURES });
     expect(surfacesDiffer(a, { ...a, fixed: { preset: 'wave' } })).toBe(false);
+  });
+});
+
+describe('sameState', () => {
+  it('compares documents bit for bit, sharing or not', () => {
+    const s = defaultScene();
+    expect(sameState(s, structuredClone(s))).toBe(true);
+    expect(sameState(s, { ...s, steps: 5 })).toBe(false);
+    const moved = { ...s, contacts: s.contacts!.map((c, i) => (i === 1 ? { ...c, angle: c.angle + Number.EPSILON } : c)) };
+    expect(sameState(s, moved)).toBe(false);
+    expect(sameState({ a: 0 }, { a: -0 })).toBe(false);
+    expect(sameState({ a: [1, 2] }, { a: [1, 2], b: undefined })).toBe(false);
+    expect(sameState([1], { 0: 1 })).toBe(false);
   });
 });

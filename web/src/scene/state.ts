@@ -206,3 +206,18 @@ export function surfacesDiffer(a: SceneState, b: SceneState): boolean {
     JSON.stringify([s.mode, s.mode === 'motion' ? null : s.fixed, s.mode === 'glide' ? (s.moving ?? null) : null]);
   return key(a) !== key(b);
 }
+
+/**
+ * Whether two states are the same document, numbers bit for bit. Edits share what they leave
+ * alone, so most of two related states are the same objects and compare at once.
+ */
+export function sameState(a: unknown, b: unknown): boolean {
+  if (Object.is(a, b)) return true;
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
+  if (Array.isArray(a) !== Array.isArray(b)) return false;
+  const ka = Object.keys(a);
+  if (ka.length !== Object.keys(b).length) return false;
+  const ra = a as Record<string, unknown>;
+  const rb = b as Record<string, unknown>;
+  return ka.every((k) => k in rb && sameState(ra[k], rb[k]));
+}
