@@ -2,6 +2,7 @@
 // and a scrubber. At 1x one pass takes `PASS_SECONDS`; an open motion starts over after a
 // short rest at its end, a closed one goes round and round.
 import type { App } from '../app';
+import { Emitter } from '../events';
 import type { Viewport } from '../render/viewport';
 
 export const PASS_SECONDS = 6;
@@ -21,7 +22,7 @@ export class Timeline {
   private readonly play: HTMLButtonElement;
   private readonly scrubber: HTMLInputElement;
   private readonly label: HTMLElement;
-  private readonly listeners = new Set<(s: number) => void>();
+  private readonly events = new Emitter<{ change: number }>();
 
   constructor(
     readonly el: HTMLElement,
@@ -66,8 +67,7 @@ export class Timeline {
   }
 
   onChange(fn: (s: number) => void): () => void {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
+    return this.events.on('change', fn);
   }
 
   toggle(): void {
@@ -127,7 +127,7 @@ export class Timeline {
     }
     const label = `${Math.round(this.s * 100)} %`;
     if (this.label.textContent !== label) this.label.textContent = label;
-    for (const fn of this.listeners) fn(this.s);
+    this.events.emit('change', this.s);
   }
 
   private render(): void {

@@ -1,4 +1,5 @@
 // The main thread's side of the worker protocol: typed requests as promises.
+import { Emitter } from '../events';
 import type { FromWorker, Params, Request, RequestKind, Result } from './protocol';
 
 /** The part of a Worker the client uses (a fake in unit tests). */
@@ -48,7 +49,7 @@ export class SolverClient {
   private readonly worker: WorkerLike;
   private readonly pending = new Map<number, Pending>();
   private nextId = 1;
-  private readonly listeners = new Set<(c: SolverClient) => void>();
+  private readonly events = new Emitter<{ change: SolverClient }>();
 
   constructor(factory: () => WorkerLike) {
     this.worker = factory();
@@ -98,8 +99,7 @@ export class SolverClient {
   }
 
   onChange(fn: (c: SolverClient) => void): () => void {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
+    return this.events.on('change', fn);
   }
 
   terminate(): void {
@@ -125,6 +125,6 @@ export class SolverClient {
 
   private setState(s: WorkerState): void {
     this.state = s;
-    for (const fn of this.listeners) fn(this);
+    this.events.emit('change', this);
   }
 }

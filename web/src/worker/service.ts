@@ -4,6 +4,7 @@
 // the crash bookkeeping: while a new worker starts, `recovery` is pending; a scene whose solve
 // crashed the solver twice is `poisoned` (not solved again until it changes).
 import { SolverClient, SolverError, type WorkerLike } from './client';
+import { Emitter } from '../events';
 import type { SceneJson } from '../scene/types';
 import type { Params, RequestKind, Result } from './protocol';
 
@@ -40,7 +41,7 @@ export class SolverService {
   restarts = 0;
   state: ServiceState = 'starting';
   private readonly crashTimes: number[] = [];
-  private readonly listeners = new Set<(e: ServiceEvent) => void>();
+  private readonly events = new Emitter<{ change: ServiceEvent }>();
   private readonly opts: ServiceOptions;
   private readyWaiters: (() => void)[] = [];
   /** Crashed solves, by the scene's JSON text. */
@@ -97,8 +98,7 @@ export class SolverService {
   }
 
   onChange(fn: (e: ServiceEvent) => void): () => void {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
+    return this.events.on('change', fn);
   }
 
   /** Starts a fresh worker now (the "restart" button after repeated crashes). */
@@ -155,6 +155,6 @@ export class SolverService {
   private set(state: ServiceState, text: string, crash?: string, recovered = false): void {
     this.state = state;
     const e: ServiceEvent = { state, text, restarts: this.restarts, ...(crash ? { crash } : {}), ...(recovered ? { recovered } : {}) };
-    for (const fn of this.listeners) fn(e);
+    this.events.emit('change', e);
   }
 }
