@@ -315,11 +315,12 @@ installApi(app, { timeline, pointer, base });
 // ---- the edit history in session storage: a reload of the tab keeps it ----
 
 const HISTORY_KEY = 'glide:history';
-let historyTimer = 0;
+let historyChanged = false;
 
+/** Writes the history when the page goes away or out of sight (not on every drag step: it can be large). */
 function saveHistory(): void {
-  clearTimeout(historyTimer);
-  historyTimer = 0;
+  if (!historyChanged) return;
+  historyChanged = false;
   try {
     sessionStorage.setItem(HISTORY_KEY, JSON.stringify({ state: app.state, history: app.history }));
   } catch {
@@ -327,10 +328,11 @@ function saveHistory(): void {
   }
 }
 app.on('history', () => {
-  if (!historyTimer) historyTimer = window.setTimeout(saveHistory, 300);
+  historyChanged = true;
 });
-window.addEventListener('pagehide', () => {
-  if (historyTimer) saveHistory();
+window.addEventListener('pagehide', saveHistory);
+document.addEventListener('visibilitychange', () => {
+  if (document.visibilityState === 'hidden') saveHistory();
 });
 
 /**
