@@ -14,7 +14,7 @@ import { SharePanel } from './panels/share';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
-import { type SceneState, defaultScene, toScene, withDefaults } from './scene/state';
+import { type SceneState, defaultScene, sameState, toScene, withDefaults } from './scene/state';
 import { appBase, localStore, parseHash, sceneHash } from './scene/share';
 import type { SceneJson } from './scene/types';
 import { KEY_WORDS } from './scene/words';
@@ -352,7 +352,7 @@ function savedHistory(opened: SceneState): { state: SceneState; history: unknown
   if (nav?.type !== 'reload' || !text) return null;
   try {
     const saved = JSON.parse(text) as { state?: SceneState; history?: unknown };
-    if (!saved.state || JSON.stringify(toScene(saved.state)) !== JSON.stringify(toScene(opened))) return null;
+    if (!saved.state || !sameState(toScene(saved.state), toScene(opened))) return null;
     return { state: saved.state, history: saved.history };
   } catch {
     return null;

@@ -2,7 +2,7 @@
 // scene exactly (the same state objects, numbers bit for bit). A run of edits with the same
 // merge key (one drag, or wheel turns of one pose in quick succession) is one step. It is
 // saved as JSON (numbers round-trip exactly), so that a reload of the tab can take it back.
-import type { SceneState } from './state';
+import { type SceneState, sameState } from './state';
 
 export interface Step {
   label: string;
@@ -66,7 +66,7 @@ export class History {
       o.time = now;
       return true;
     }
-    if (before === after || JSON.stringify(before) === JSON.stringify(after)) return false;
+    if (sameState(before, after)) return false;
     this.undos.push({ label, before, after });
     if (this.undos.length > this.limit) this.undos.shift();
     this.redos = [];
