@@ -1,12 +1,10 @@
 import { defineConfig, devices } from '@playwright/test';
 import { CHROMIUM, CHROMIUM_ARGS } from './tests/chromium';
+import { BUILD_URL, DEV_PORT, DEV_URL, PREVIEW_BASE, PREVIEW_PORT } from './tests/e2e/servers';
 
 // End-to-end tests in headless Chromium (Debian's package: Playwright's own browser download
 // does not work here). Two projects run every spec: one against the Vite dev server, one
 // against the production build served from a sub-path (the way a course page would host it).
-const DEV_PORT = Number(process.env.GLIDE_E2E_DEV_PORT ?? 5174);
-const PREVIEW_PORT = Number(process.env.GLIDE_E2E_PREVIEW_PORT ?? 4174);
-const PREVIEW_BASE = '/gliding/demo/';
 // The tests' own production build, apart from the user's dist/ (and ignored by git).
 const E2E_DIST = '../node_modules/.cache/glide-e2e/dist';
 
@@ -32,15 +30,15 @@ export default defineConfig({
     screenshot: 'only-on-failure',
   },
   projects: [
-    { name: 'dev', use: { baseURL: `http://127.0.0.1:${DEV_PORT}/` } },
-    { name: 'build', use: { baseURL: `http://127.0.0.1:${PREVIEW_PORT}${PREVIEW_BASE}` } },
+    { name: 'dev', use: { baseURL: DEV_URL } },
+    { name: 'build', use: { baseURL: BUILD_URL } },
   ],
   webServer: [
     {
       // --bypass-lock: Vite refuses a second dev server for the project otherwise (say, while
       // `npm start` runs).
       command: `npx vite --port ${DEV_PORT} --strictPort --bypass-lock`,
-      url: `http://127.0.0.1:${DEV_PORT}/`,
+      url: DEV_URL,
       reuseExistingServer: false,
       timeout: 120_000,
       stdout: 'ignore',
@@ -51,7 +49,7 @@ export default defineConfig({
       command:
         `npx vite build --bypass-lock --logLevel warn --outDir ${E2E_DIST} && ` +
         `npx vite preview --bypass-lock --outDir ${E2E_DIST} --port ${PREVIEW_PORT} --strictPort --base ${PREVIEW_BASE}`,
-      url: `http://127.0.0.1:${PREVIEW_PORT}${PREVIEW_BASE}`,
+      url: BUILD_URL,
       reuseExistingServer: false,
       timeout: 180_000,
       stdout: 'ignore',

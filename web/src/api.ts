@@ -4,6 +4,7 @@ import type { App, AppEvent, Latency } from './app';
 import type { PointerInput } from './interact/pointer';
 import type { Timeline } from './panels/timeline';
 import type { ScreenBox } from './render/viewport';
+import { checkSnapshotSize } from './render/snapshot';
 import { resultCsv } from './scene/export';
 import { shareLink } from './scene/share';
 import type { ResultJson, SceneJson } from './scene/types';
@@ -43,6 +44,8 @@ export interface GlideApi {
   link(): string;
   /** The final poses as CSV (as the export button writes them). */
   csv(): Promise<string>;
+  /** A PNG of the view at exactly `width` x `height` pixels, drawn off screen. */
+  snapshot(size: { width: number; height: number }): Promise<Blob>;
   /** Worker and solve state as the status line shows it. */
   status(): { worker: string; workerText: string; solve: string; solveText: string; initMs: number | null };
   /** For tests and benchmarks; not a stable interface. */
@@ -95,6 +98,10 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
     setLevel: (l) => app.setViewLevel(l),
     link: () => shareLink(parts.base, app.getScene()),
     csv: async () => resultCsv(app.getScene(), await app.solved()),
+    snapshot: async (size) => {
+      await app.idle();
+      return app.view.snapshot(checkSnapshotSize(size));
+    },
     status: () => ({ ...app.status.snapshot, initMs: app.service.initMs }),
     debug: {
       keyScreenBoxes: () => app.view.keyScreenBoxes(),

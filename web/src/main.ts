@@ -4,6 +4,7 @@
 import './style.css';
 import { installApi } from './api';
 import { App } from './app';
+import { installBridge, parseOrigins } from './bridge';
 import { PointerInput } from './interact/pointer';
 import { Diagnostics } from './panels/diagnostics';
 import { KeysPanel } from './panels/keys';
@@ -22,7 +23,8 @@ import { SolverService } from './worker/service';
 
 const $ = <T extends HTMLElement>(sel: string) => document.querySelector<T>(sel)!;
 
-const embed = new URLSearchParams(location.search).get('embed') === '1';
+const params = new URLSearchParams(location.search);
+const embed = params.get('embed') === '1';
 const framed = (() => {
   try {
     return window.self !== window.top;
@@ -285,7 +287,9 @@ window.addEventListener('hashchange', () => {
   else if (req.kind === 'bad') fail(req.error);
 });
 
-installApi(app, { timeline, pointer, base });
+const api = installApi(app, { timeline, pointer, base });
+// A course page that embeds the app drives it by messages (its origin listed in `?origin=`).
+if (framed) installBridge(api, { parent: window.parent, origins: parseOrigins(params.get('origin')), own: location.origin });
 
 void initialScene().then(async ({ scene, write }) => {
   await app.start(scene);

@@ -20,6 +20,7 @@ import { Inset, type InsetRect } from './inset';
 import { LabelOcclusion } from './occlusion';
 import { PALETTE } from './palette';
 import { accelerate } from './raycast';
+import { type SnapshotSize, snapshot } from './snapshot';
 import { ReducedResolution } from './reduced-resolution';
 
 export type { BodyShape } from './body';
@@ -959,6 +960,21 @@ export class Viewport {
 
   private insetShown(): boolean {
     return this.options.inset && this.insetRect !== null && !this.inset.empty && this.keyMode === 'contact';
+  }
+
+  /** A PNG of the view at exactly `size` pixels, drawn off screen (the canvas stays as it is). */
+  snapshot(size: SnapshotSize): Promise<Blob> {
+    this.scene.updateMatrixWorld();
+    return snapshot(
+      {
+        scene: this.scene,
+        camera: this.camera,
+        renderer: this.renderer,
+        lines: [this.materials.curve, this.materials.contactCurve, this.materials.toolPath],
+        viewHeight: this.size.h,
+      },
+      size,
+    );
   }
 
   // ---- frames ----
