@@ -300,6 +300,31 @@ fn examples_are_listed_and_solve() {
     assert_eq!(out.status.code(), Some(2));
 }
 
+/// Issue 11: the gripper example with its `fixed` removed (a motion needs no surface) validates
+/// and solves, with nothing on standard error; so does the corpus's motion scene without one.
+#[test]
+fn a_motion_scene_without_fixed_exits_0() {
+    let out = glide(&["example", "gripper-open"]);
+    let mut scene: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(scene.as_object_mut().unwrap().remove("fixed").is_some());
+    let scene = scene.to_string();
+    let out = glide_stdin(&["validate", "-"], &scene);
+    assert_eq!(
+        (out.status.code(), text(&out.stdout), text(&out.stderr)),
+        (Some(0), "ok\n".into(), String::new())
+    );
+    let out = glide_stdin(&["solve", "-"], &scene);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stderr), "");
+    check_result(&out.stdout, "motion", 4);
+    let out = glide(&[
+        "solve",
+        corpus("good-motion-without-fixed.json").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    check_result(&out.stdout, "motion", 4);
+}
+
 /// The shared edge cases (`tests/corpus/edge-cases.json`) through the binary: a refused scene
 /// exits 2 with its message; the others exit 0 with a finite result whose convergence and
 /// notes are as documented, the notes also on standard error.

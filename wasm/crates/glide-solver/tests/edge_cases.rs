@@ -51,7 +51,7 @@ fn check(s: &Scene, r: &SolveResult) {
         }
     }
     if s.mode == Mode::Glide {
-        let (f, m) = (&s.fixed.surface, &s.moving.as_ref().unwrap().surface);
+        let (f, m) = (&s.fixed.as_ref().unwrap().surface, &s.moving.as_ref().unwrap().surface);
         let last = r.levels.last().unwrap();
         for (p, c) in last.poses.iter().zip(&last.contacts) {
             let (gap, angle) = contact_error(f, m, p, c.fixed_uv, c.moving_uv);
@@ -121,9 +121,9 @@ fn a_fair_curve_over_a_pole_steps_next_to_it() {
             "{method}: {top:?}"
         );
         if method == "tangential" {
-            assert!(s.fixed.surface.jet(top).frame().is_some());
+            assert!(s.fixed.as_ref().unwrap().surface.jet(top).frame().is_some());
         }
-        let p = s.fixed.surface.point(top);
+        let p = s.fixed.as_ref().unwrap().surface.point(top);
         assert!((p - nalgebra::Vector3::z()).norm() < 1e-4, "{method}: {p}");
         if method == "tangential" {
             assert!(!r.levels[1].converged);

@@ -229,3 +229,31 @@ fn bad_motion_input_names_the_field() {
         assert_eq!(e.path, path, "{e}");
     }
 }
+
+/// Issue 11: a rigid-body motion needs no surface. The gripper without `fixed` solves, and a
+/// `fixed` given in motion mode (even one that would be bad input elsewhere) is ignored
+/// without a note: the same levels, bit for bit.
+#[test]
+fn a_motion_scene_needs_no_fixed_surface_and_ignores_one_given() {
+    let with = example("gripper-open").unwrap();
+    let mut without = with.clone();
+    without.as_object_mut().unwrap().remove("fixed");
+    let mut bogus = with.clone();
+    bogus["fixed"] = serde_json::json!({ "preset": "klein", "params": { "r": -1 } });
+    let reference = solved(&scene_from_value(&with).unwrap());
+    assert!(reference.stats.notes.is_empty(), "{:?}", reference.stats.notes);
+    for v in [without, bogus] {
+        let s = scene_from_value(&v).unwrap_or_else(|e| panic!("refused: {e}"));
+        assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+        let r = solved(&s);
+        assert!(r.stats.notes.is_empty(), "{:?}", r.stats.notes);
+        // Everything but the timings.
+        let key = |r: &SolveResult| -> Vec<_> {
+            r.levels
+                .iter()
+                .map(|l| (l.poses.clone(), l.iterations.clone(), l.converged, l.energy))
+                .collect()
+        };
+        assert_eq!(key(&r), key(&reference));
+    }
+}

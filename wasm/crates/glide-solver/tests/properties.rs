@@ -229,7 +229,7 @@ fn check_result(scene: &Scene, r: &SolveResult) {
                     );
                     assert_eq!(level.points[i << l], first.points[i]);
                 }
-                let d = scene.fixed.surface.domain();
+                let d = scene.fixed.as_ref().unwrap().surface.domain();
                 assert!(
                     level.uv.iter().all(|p| d.contains(*p)),
                     "level {l} leaves the domain"
@@ -261,7 +261,7 @@ fn check_result(scene: &Scene, r: &SolveResult) {
     }
     if scene.mode == Mode::Glide {
         let (fixed, moving) = (
-            &scene.fixed.surface,
+            &scene.fixed.as_ref().unwrap().surface,
             &scene.moving.as_ref().unwrap().surface,
         );
         let last = r.levels.last().unwrap();

@@ -109,7 +109,11 @@ pub fn subdivide_step_within<S: Surface + ?Sized>(
 /// Mode `curve`: level 0 is the input, level `l` the result of `l` subdivision steps. Stops
 /// early, with a note, once the time budget is spent.
 pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let surface = &scene.fixed.surface;
+    let surface = &scene
+        .fixed
+        .as_ref()
+        .expect("validated curve scenes have a surface")
+        .surface;
     let closed = scene.closed;
     let opts = CurveOptions {
         max_iterations: scene.max_iterations,

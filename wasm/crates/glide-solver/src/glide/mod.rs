@@ -301,7 +301,11 @@ pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError>
     };
     for (i, c) in scene.contacts.iter().enumerate() {
         let pose = contact_pose(
-            &scene.fixed.surface,
+            &scene
+                .fixed
+                .as_ref()
+                .expect("validated glide scenes have a fixed surface")
+                .surface,
             moving,
             c.fixed_uv,
             c.moving_uv,
@@ -327,7 +331,11 @@ pub fn glide_features(scene: &Scene, moving: &Preset) -> FeatureSet {
 
 /// Mode `glide`.
 pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let fixed = &scene.fixed.surface;
+    let fixed = &scene
+        .fixed
+        .as_ref()
+        .expect("validated glide scenes have a fixed surface")
+        .surface;
     let moving = &scene
         .moving
         .as_ref()

@@ -114,7 +114,8 @@ pub struct Scene {
     pub steps: usize,
     pub max_iterations: usize,
     pub tolerance: f64,
-    pub fixed: SurfaceSpec,
+    /// Curve: the surface; glide: Psi; motion: none.
+    pub fixed: Option<SurfaceSpec>,
     pub moving: Option<SurfaceSpec>,
     /// Curve: input parameters, canonicalised.
     pub points: Vec<Vector2<f64>>,

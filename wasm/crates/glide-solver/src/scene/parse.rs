@@ -503,7 +503,14 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
             t
         }
     };
-    let fixed = surface(required(m, "fixed", "the fixed surface")?, "fixed")?;
+    // Motion mode has no surface: a `fixed` given there is ignored.
+    let fixed = match mode {
+        Mode::Motion => None,
+        Mode::Curve | Mode::Glide => Some(surface(
+            required(m, "fixed", "the fixed surface")?,
+            "fixed",
+        )?),
+    };
     let options = options(m)?;
     let mut scene = Scene {
         mode,
@@ -530,7 +537,7 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
             scene.points = a
                 .iter()
                 .enumerate()
-                .map(|(i, p)| surface_uv(p, &format!("points[{i}]"), &scene.fixed))
+                .map(|(i, p)| surface_uv(p, &format!("points[{i}]"), fixed_of(&scene)))
                 .collect::<R<_>>()?;
         }
         Mode::Motion => {
@@ -563,7 +570,7 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
             scene.contacts = a
                 .iter()
                 .enumerate()
-                .map(|(i, c)| contact(c, &format!("contacts[{i}]"), &scene.fixed, &moving))
+                .map(|(i, c)| contact(c, &format!("contacts[{i}]"), fixed_of(&scene), &moving))
                 .collect::<R<_>>()?;
             scene.moving = Some(moving);
             if let Some(f) = m.get("features") {
@@ -579,4 +586,8 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
         ));
     }
     Ok(scene)
+}
+
+fn fixed_of(scene: &Scene) -> &SurfaceSpec {
+    scene.fixed.as_ref().expect("curve and glide scenes have a fixed surface")
 }
