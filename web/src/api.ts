@@ -4,7 +4,7 @@ import type { App, AppEvent, Latency } from './app';
 import type { PointerInput } from './interact/pointer';
 import type { Timeline } from './panels/timeline';
 import type { ScreenBox } from './render/viewport';
-import { checkSnapshotSize } from './render/snapshot';
+import type { Media } from './media';
 import { resultCsv } from './scene/export';
 import { shareLink } from './scene/share';
 import type { ResultJson, SceneJson } from './scene/types';
@@ -46,6 +46,13 @@ export interface GlideApi {
   csv(): Promise<string>;
   /** A PNG of the view at exactly `width` x `height` pixels, drawn off screen. */
   snapshot(size: { width: number; height: number }): Promise<Blob>;
+  /**
+   * Binary glTF 2.0 (GLB): the fixed surface, a node with the moving body, and an animation of
+   * that node through the final poses (keyframe times: s times `duration`, 1 s by default).
+   */
+  gltf(options?: { duration?: number }): Promise<ArrayBuffer>;
+  /** A WebM of the gliding copy running once through the motion (`seconds`, `fps`; 6 s at 30 by default). */
+  record(options?: { seconds?: number; fps?: number }): Promise<Blob>;
   /** Worker and solve state as the status line shows it. */
   status(): { worker: string; workerText: string; solve: string; solveText: string; initMs: number | null };
   /** For tests and benchmarks; not a stable interface. */
@@ -79,7 +86,8 @@ declare global {
   }
 }
 
-export function installApi(app: App, parts: { timeline: Timeline; pointer: PointerInput; base: string }): GlideApi {
+export function installApi(app: App, parts: { timeline: Timeline; pointer: PointerInput; base: string; media: Media }): GlideApi {
+  const m = parts.media;
   const api: GlideApi = {
     version: 1,
     ready: () => app.ready(),
@@ -98,10 +106,9 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
     setLevel: (l) => app.setViewLevel(l),
     link: () => shareLink(parts.base, app.getScene()),
     csv: async () => resultCsv(app.getScene(), await app.solved()),
-    snapshot: async (size) => {
-      await app.idle();
-      return app.view.snapshot(checkSnapshotSize(size));
-    },
+    snapshot: (size) => m.snapshot(size),
+    record: (options) => m.record(options),
+    gltf: (options) => m.gltf(options),
     status: () => ({ ...app.status.snapshot, initMs: app.service.initMs }),
     debug: {
       keyScreenBoxes: () => app.view.keyScreenBoxes(),

@@ -1,13 +1,16 @@
 // Entry point: wires the solver worker, the view, the pointer input, the panels, the timeline,
 // the scene's place in the URL and local storage, and `window.glide` together.
 // `?embed=1` shows the canvas and the timeline only (for course pages).
+import type GUI from 'lil-gui';
 import './style.css';
 import { installApi } from './api';
 import { App } from './app';
 import { installBridge, parseOrigins } from './bridge';
+import { media } from './media';
 import { PointerInput } from './interact/pointer';
 import { Diagnostics } from './panels/diagnostics';
 import { KeysPanel } from './panels/keys';
+import { MediaPanel } from './panels/media';
 import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
 import { SharePanel } from './panels/share';
@@ -131,6 +134,7 @@ async function initialScene(): Promise<{ scene: SceneState; write: boolean }> {
 // ---- panels (the full app) ----
 
 let diagnostics: Diagnostics | null = null;
+let shareFolder: GUI | null = null;
 if (!embed) {
   const panel = new Panel(
     $('#panel'),
@@ -160,7 +164,8 @@ if (!embed) {
   new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
   diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
-  new SharePanel(panel.gui.addFolder('share & export').close(), app, base);
+  shareFolder = panel.gui.addFolder('share & export').close();
+  new SharePanel(shareFolder, app, base);
   if (narrow) panel.gui.close();
   // The open panel covers the view's right side: the scene is centred in the rest.
   const guiRoot = panel.gui.domElement;
@@ -178,6 +183,8 @@ if (!embed) {
 document.body.classList.toggle('inset-off', embed || window.innerWidth < 720);
 
 const timeline = new Timeline($('#timeline'), app, view);
+const takeaway = media(app, timeline);
+if (shareFolder) new MediaPanel(shareFolder, app, takeaway);
 timeline.onChange((s) => diagnostics?.setPlayhead(s));
 const pointer = new PointerInput(app, view, $('#app'), embed || framed);
 
@@ -287,7 +294,7 @@ window.addEventListener('hashchange', () => {
   else if (req.kind === 'bad') fail(req.error);
 });
 
-const api = installApi(app, { timeline, pointer, base });
+const api = installApi(app, { timeline, pointer, base, media: takeaway });
 // A course page that embeds the app drives it by messages (its origin listed in `?origin=`).
 if (framed) installBridge(api, { parent: window.parent, origins: parseOrigins(params.get('origin')), own: location.origin });
 

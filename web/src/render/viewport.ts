@@ -962,6 +962,12 @@ export class Viewport {
     return this.options.inset && this.insetRect !== null && !this.inset.empty && this.keyMode === 'contact';
   }
 
+  /** The drawn fixed surface's and moving body's geometries, for export (the view's own: not to be changed). */
+  meshes(): { fixed: THREE.BufferGeometry | null; body: THREE.BufferGeometry | null } {
+    const fixed = this.fixedGroup.getObjectByName('fixed');
+    return { fixed: fixed instanceof THREE.Mesh ? (fixed.geometry as THREE.BufferGeometry) : null, body: this.geo.solid };
+  }
+
   /** A PNG of the view at exactly `size` pixels, drawn off screen (the canvas stays as it is). */
   snapshot(size: SnapshotSize): Promise<Blob> {
     this.scene.updateMatrixWorld();

@@ -53,9 +53,9 @@ export function baseName(scene: SceneJson): string {
   return name.replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^-+|-+$/g, '') || 'scene';
 }
 
-/** Offers `text` as a download (browser only). */
-export function download(fileName: string, text: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+/** Offers text or binary data as a download (browser only). */
+export function download(fileName: string, data: string | Blob | ArrayBuffer, type: string): void {
+  const url = URL.createObjectURL(data instanceof Blob ? data : new Blob([data], { type }));
   const a = document.createElement('a');
   a.href = url;
   a.download = fileName;

@@ -1,0 +1,60 @@
+// What a page can take away from the app besides scenes and results: a picture of the view, a
+// video of the motion and the motion as glTF. One implementation for `window.glide` (and so the
+// postMessage bridge) and the share panel's buttons.
+import type { App } from './app';
+import type { Timeline } from './panels/timeline';
+import { motionGlb } from './render/gltf';
+import { type RecordOptions, checkRecordOptions, recordCanvas } from './render/record';
+import { checkSnapshotSize } from './render/snapshot';
+
+export interface Media {
+  /** A PNG of the view at exactly `width` x `height` pixels, drawn off screen. */
+  snapshot(size: { width: number; height: number }): Promise<Blob>;
+  /** A WebM of the gliding copy running once through the motion in `seconds`. */
+  record(options?: Partial<RecordOptions>, progress?: (done: number) => void): Promise<Blob>;
+  /** Binary glTF 2.0 of the surfaces and the motion (keyframes at s times `duration` seconds). */
+  gltf(options?: { duration?: number }): Promise<ArrayBuffer>;
+}
+
+export function media(app: App, timeline: Timeline): Media {
+  let recording = false;
+  return {
+    async snapshot(size) {
+      const checked = checkSnapshotSize(size);
+      await app.idle();
+      return app.view.snapshot(checked);
+    },
+    async record(options, progress) {
+      const opts = checkRecordOptions(options);
+      if (recording) throw new Error('record: a recording is already running');
+      recording = true;
+      await app.idle();
+      const before = { s: timeline.s, playing: timeline.playing };
+      timeline.pause();
+      try {
+        return await recordCanvas(
+          app.view.canvas,
+          opts,
+          async (s) => {
+            timeline.seek(s);
+            await app.view.rendered();
+          },
+          progress,
+        );
+      } finally {
+        recording = false;
+        timeline.seek(before.s);
+        if (before.playing) timeline.start();
+      }
+    },
+    async gltf(options = {}) {
+      const result = await app.solved();
+      const poses = result.levels[result.levels.length - 1].poses;
+      if (!poses) throw new Error('gltf: a curve has no motion to export (glide and motion modes have)');
+      await app.idle();
+      const { fixed, body } = app.view.meshes();
+      if (!body) throw new Error('gltf: there is no moving body drawn yet');
+      return motionGlb({ fixed, body, poses, closed: result.closed, duration: options.duration });
+    },
+  };
+}
