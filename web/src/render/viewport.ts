@@ -23,6 +23,7 @@ import { LabelOcclusion } from './occlusion';
 import { canvasNdc, insetNdc, keyHit, nearestInsetKey, nearestMarker } from './picking';
 import { PALETTE } from './palette';
 import { accelerate } from './raycast';
+import { type SnapshotSize, snapshot } from './snapshot';
 import { ReducedResolution } from './reduced-resolution';
 
 export type { BodyShape } from './body';
@@ -896,6 +897,27 @@ export class Viewport {
 
   private insetShown(): boolean {
     return this.options.inset && this.insetRect !== null && !this.inset.empty && this.keyMode === 'contact';
+  }
+
+  /** The drawn fixed surface's and moving body's geometries, for export (the view's own: not to be changed). */
+  meshes(): { fixed: THREE.BufferGeometry | null; body: THREE.BufferGeometry | null } {
+    const fixed = this.fixedGroup.getObjectByName('fixed');
+    return { fixed: fixed instanceof THREE.Mesh ? (fixed.geometry as THREE.BufferGeometry) : null, body: this.geo.solid };
+  }
+
+  /** A PNG of the view at exactly `size` pixels, drawn off screen (the canvas stays as it is). */
+  snapshot(size: SnapshotSize): Promise<Blob> {
+    this.scene.updateMatrixWorld();
+    return snapshot(
+      {
+        scene: this.scene,
+        camera: this.camera,
+        renderer: this.renderer,
+        lines: [this.materials.curve, this.materials.contactCurve, this.materials.toolPath],
+        viewHeight: this.size.h,
+      },
+      size,
+    );
   }
 
   // ---- frames (drawn on demand by the frame loop) ----
