@@ -60,13 +60,27 @@ test('the example course page drives the app from another origin', async ({ page
   const solved = (await page.evaluate(() => window.call('solved'))) as { levels: unknown[] };
   expect(solved.levels.length).toBe(3);
   await expect(page.locator('#poses')).toHaveText(String((4 - 1) * 4 + 1));
-  const refusal = await page.evaluate((s) => window.call('setScene', s).then(() => 'accepted', (e: Error) => e.message), {
-    ...scene,
-    steps: 99,
-  });
+  const refusal = await page.evaluate(
+    (s) =>
+      window.call('setScene', s).then(
+        () => 'accepted',
+        (e: Error) => e.message,
+      ),
+    {
+      ...scene,
+      steps: 99,
+    },
+  );
   expect(refusal).toContain('steps');
   expect((await frame.evaluate(() => window.glide.getScene())).steps).toBe(2);
-  expect(await page.evaluate(() => window.call('debug').then(() => 'answered', (e: Error) => e.message))).toContain('no such call');
+  expect(
+    await page.evaluate(() =>
+      window.call('debug').then(
+        () => 'answered',
+        (e: Error) => e.message,
+      ),
+    ),
+  ).toContain('no such call');
 
   // The snapshot comes back as a PNG Blob of exactly the asked size.
   await page.getByRole('button', { name: 'snapshot' }).click();
@@ -96,7 +110,21 @@ test('a page on an origin the app does not allow gets no answer and changes noth
   const before = await frame.evaluate(() => window.glide.getScene());
   await page.evaluate(() => {
     const w = window as unknown as { send(m: unknown): void };
-    w.send({ glide: 1, id: 1, call: 'setScene', args: [{ mode: 'curve', fixed: { preset: 'torus' }, points: [[0, 0], [1, 1]] }] });
+    w.send({
+      glide: 1,
+      id: 1,
+      call: 'setScene',
+      args: [
+        {
+          mode: 'curve',
+          fixed: { preset: 'torus' },
+          points: [
+            [0, 0],
+            [1, 1],
+          ],
+        },
+      ],
+    });
     w.send({ glide: 1, id: 2, call: 'getScene', args: [] });
     w.send({ glide: 1, id: 3, call: 'on', args: ['solved'] });
     w.send({ glide: 1, id: 4, call: 'loadExample', args: ['gripper-open'] });

@@ -50,7 +50,12 @@ test('record: a WebM of the gliding copy through the motion, about the asked len
   expect(info.duration).toBeGreaterThan(1);
   expect(info.duration).toBeLessThan(4);
   expect(info.width).toBeGreaterThan(100);
-  const refusal = await page.evaluate(() => window.glide.record({ seconds: 0 }).then(() => 'taken', (e: Error) => e.message));
+  const refusal = await page.evaluate(() =>
+    window.glide.record({ seconds: 0 }).then(
+      () => 'taken',
+      (e: Error) => e.message,
+    ),
+  );
   expect(refusal).toBe('record: seconds must be a number above 0 and at most 120, got 0');
 });
 

@@ -24,7 +24,11 @@ function setup(origins: string[] = ['https://course.example']) {
     },
     on: (event: string, fn: (d: unknown) => void) => {
       subscribers.set(event, [...(subscribers.get(event) ?? []), fn]);
-      return () => subscribers.set(event, (subscribers.get(event) ?? []).filter((f) => f !== fn));
+      return () =>
+        subscribers.set(
+          event,
+          (subscribers.get(event) ?? []).filter((f) => f !== fn),
+        );
     },
     debug: {},
   } as unknown as GlideApi;
@@ -60,12 +64,14 @@ describe('the postMessage bridge', () => {
     await b.settle();
     // Each answered as it finishes (the order of the answers is not the calls').
     expect(b.posted).toHaveLength(4);
-    expect(b.posted).toEqual(expect.arrayContaining([
-      { message: { glide: 1, id: 7, ok: true, value: { mode: 'glide', steps: 4 } }, origin: 'https://course.example' },
-      { message: { glide: 1, id: 'x', ok: true, value: null }, origin: 'https://course.example' },
-      { message: { glide: 1, id: 9, ok: false, error: 'steps: must be at most 12' }, origin: 'https://course.example' },
-      { message: { glide: 1, id: 10, ok: false, error: 'debug: there is no such call' }, origin: 'https://course.example' },
-    ]));
+    expect(b.posted).toEqual(
+      expect.arrayContaining([
+        { message: { glide: 1, id: 7, ok: true, value: { mode: 'glide', steps: 4 } }, origin: 'https://course.example' },
+        { message: { glide: 1, id: 'x', ok: true, value: null }, origin: 'https://course.example' },
+        { message: { glide: 1, id: 9, ok: false, error: 'steps: must be at most 12' }, origin: 'https://course.example' },
+        { message: { glide: 1, id: 10, ok: false, error: 'debug: there is no such call' }, origin: 'https://course.example' },
+      ]),
+    );
     expect(b.scene().steps).toBe(2);
   });
 
@@ -92,7 +98,9 @@ describe('the postMessage bridge', () => {
     await b.settle();
     b.posted.length = 0;
     b.emit('solved', { stats: { time_ms: 1 } });
-    expect(b.posted).toEqual([{ message: { glide: 1, event: 'solved', detail: { stats: { time_ms: 1 } } }, origin: 'https://course.example' }]);
+    expect(b.posted).toEqual([
+      { message: { glide: 1, event: 'solved', detail: { stats: { time_ms: 1 } } }, origin: 'https://course.example' },
+    ]);
     b.send({ glide: 1, id: 2, call: 'off', args: ['solved'] });
     await b.settle();
     b.posted.length = 0;

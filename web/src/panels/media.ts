@@ -29,7 +29,10 @@ export class MediaPanel {
     for (const k of SCALES) images.append(this.button(`image ${k}×`, `save-image-${k}`, () => this.image(k)));
     const more = document.createElement('div');
     more.className = 'share-row';
-    more.append(this.button('record video', 'record-video', () => this.video()), this.button('glTF (GLB)', 'export-gltf', () => this.gltf()));
+    more.append(
+      this.button('record video', 'record-video', () => this.video()),
+      this.button('glTF (GLB)', 'export-gltf', () => this.gltf()),
+    );
     this.progress = document.createElement('progress');
     this.progress.max = 1;
     this.progress.value = 0;

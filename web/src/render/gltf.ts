@@ -32,7 +32,8 @@ export function keyframeTimes(n: number, closed: boolean, duration: number): num
 /** A GLB with the fixed surface, the moving body and its animation through `poses`. */
 export async function motionGlb(parts: GltfParts): Promise<ArrayBuffer> {
   const duration = parts.duration ?? DEFAULT_GLTF_DURATION;
-  if (!(duration > 0) || !Number.isFinite(duration)) throw new Error(`gltf: duration must be a positive number of seconds, got ${duration}`);
+  if (!(duration > 0) || !Number.isFinite(duration))
+    throw new Error(`gltf: duration must be a positive number of seconds, got ${duration}`);
   if (parts.poses.length === 0) throw new Error('gltf: the motion has no poses yet');
   const scene = new THREE.Scene();
   const materials: THREE.Material[] = [];
