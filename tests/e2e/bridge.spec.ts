@@ -1,30 +1,17 @@
 // The postMessage bridge across origins: the example course page (public/embed-example.html)
 // on one server drives the app served by the other; a page on an origin the app does not list
 // gets no answer and changes nothing.
-import type { Frame, Page } from '@playwright/test';
 import { expect, test } from './helpers';
-import { CHROMIUM, CHROMIUM_ARGS } from '../chromium';
+import { ROUTED_PAGES, appFrame } from './frames';
 import { BUILD_URL, DEV_URL } from './servers';
 
-// The page of a disallowed origin is served by the test itself (a route), which Chromium counts
-// as a public site: its local-network checks would block the frame before the app could refuse.
-test.use({
-  launchOptions: { executablePath: CHROMIUM, args: [...CHROMIUM_ARGS, '--disable-features=LocalNetworkAccessChecks'] },
-});
+// The page of a disallowed origin is served by the test itself.
+test.use(ROUTED_PAGES);
 
 /** The app's URL for this project, and a course page's server on the other origin. */
 function origins(baseURL: string | undefined): { app: string; course: string } {
   const app = baseURL ?? DEV_URL;
   return { app, course: app === DEV_URL ? BUILD_URL : DEV_URL };
-}
-
-async function appFrame(page: Page, app: string): Promise<Frame> {
-  const origin = new URL(app).origin;
-  await expect.poll(() => page.frames().some((f) => f.url().startsWith(origin))).toBe(true);
-  const frame = page.frames().find((f) => f.url().startsWith(origin))!;
-  await frame.waitForFunction(() => window.glide !== undefined);
-  await frame.evaluate(() => window.glide.ready());
-  return frame;
 }
 
 declare global {

@@ -29,6 +29,10 @@ const $ = <T extends HTMLElement>(sel: string) => document.querySelector<T>(sel)
 
 const params = new URLSearchParams(location.search);
 const embed = params.get('embed') === '1';
+/** `readonly=1`: no edits by pointer or keyboard (orbit, zoom, play and scrub stay). */
+const readonly = params.get('readonly') === '1';
+/** `reset=1`: a button that restores the scene the page opened with. */
+const resettable = params.get('reset') === '1';
 const framed = (() => {
   try {
     return window.self !== window.top;
@@ -37,6 +41,7 @@ const framed = (() => {
   }
 })();
 document.body.classList.toggle('embed', embed);
+document.body.classList.toggle('readonly', readonly);
 const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 
 const canvas = $<HTMLCanvasElement>('#view');
@@ -135,7 +140,8 @@ async function initialScene(): Promise<{ scene: SceneState; write: boolean }> {
 
 let diagnostics: Diagnostics | null = null;
 let shareFolder: GUI | null = null;
-if (!embed) {
+// A read-only page has no panel: every control there edits the scene.
+if (!embed && !readonly) {
   const panel = new Panel(
     $('#panel'),
     {
@@ -187,8 +193,34 @@ const timeline = new Timeline($('#timeline'), app, view);
 const takeaway = media(app, timeline);
 if (shareFolder) new MediaPanel(shareFolder, app, takeaway);
 timeline.onChange((s) => diagnostics?.setPlayhead(s));
-timeline.el.append(new HistoryButtons(app).el);
-const pointer = new PointerInput(app, view, $('#app'), embed || framed);
+if (!readonly) timeline.el.append(new HistoryButtons(app).el);
+/** The scene the page opened with (set once it has), for `reset=1`. */
+let openedScene: SceneJson | null = null;
+if (resettable) {
+  const reset = document.createElement('button');
+  reset.type = 'button';
+  reset.className = 'reset';
+  reset.textContent = 'reset';
+  reset.title = 'back to the scene this page opened with';
+  reset.dataset.testid = 'reset';
+  reset.addEventListener('click', () => {
+    if (openedScene)
+      void app.setScene(openedScene).catch((e: Error) => notice.show('error', 'The scene could not be restored.', e.message));
+  });
+  timeline.el.append(reset);
+}
+const wheelHint = $('#wheel-hint');
+let wheelHintTimer = 0;
+const pointer = new PointerInput(app, view, $('#app'), {
+  touchScrolls: embed || framed,
+  wheelScrolls: embed || framed,
+  editable: !readonly,
+  onWheelScrolled: () => {
+    wheelHint.classList.add('shown');
+    clearTimeout(wheelHintTimer);
+    wheelHintTimer = window.setTimeout(() => wheelHint.classList.remove('shown'), 1500);
+  },
+});
 
 // The inset's place on the canvas follows its frame in the page.
 const insetEl = $('#inset');
@@ -258,8 +290,11 @@ function historyKey(e: KeyboardEvent): boolean {
   return true;
 }
 
+/** What a read-only page's keyboard still does: play and pause, framing. */
+const READONLY_KEYS = new Set([' ', 'f', 'Escape']);
 document.addEventListener('keydown', (e) => {
   const t = e.target as HTMLElement | null;
+  if (readonly && (e.ctrlKey || e.metaKey || !READONLY_KEYS.has(e.key))) return;
   if (!isTextField(t) && !pointer.dragging && historyKey(e)) {
     e.preventDefault();
     return;
@@ -375,6 +410,7 @@ void initialScene().then(async ({ scene: opened, write }) => {
   const scene = saved?.state ?? opened;
   if (saved) app.restoreHistory(saved.history);
   await app.start(scene);
+  openedScene = toScene(opened);
   // Shader programs for what the first interactions draw, compiled right after the first frame.
   setTimeout(() => void view.warmUp().catch(() => {}), 0);
   if (write) writeScene(app.getScene());

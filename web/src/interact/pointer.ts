@@ -7,7 +7,9 @@
 // - double-click the fixed surface to add a key there;
 // - motion mode: the selected key pose gets a gizmo (move / turn), orbiting pauses while it drags.
 // Orbiting (OrbitControls) gets every pointer gesture these do not take. In an embedded page
-// on a touch device one finger scrolls the page and two fingers orbit (see `touchScrolls`).
+// on a touch device one finger scrolls the page and two fingers orbit (see `touchScrolls`), and
+// the wheel scrolls the page unless the view has focus or Ctrl / Cmd is held (`wheelScrolls`).
+// A read-only page (`editable` false) takes none of the editing gestures: only orbit and zoom.
 import type { App } from '../app';
 import type { Viewport } from '../render/viewport';
 
@@ -22,6 +24,17 @@ const SHIFT_TURN = Math.PI / 240;
 const WHEEL_TURN = Math.PI / 36;
 const CLICK_SLOP = 5;
 
+export interface PointerOptions {
+  /** Embedded on a touch device: one finger scrolls the page, two orbit. */
+  touchScrolls: boolean;
+  /** Embedded: the wheel scrolls the page unless the view has focus or Ctrl / Cmd is held. */
+  wheelScrolls: boolean;
+  /** Whether pointer gestures may edit the scene (false: a read-only page). */
+  editable: boolean;
+  /** Called when a wheel turn went to the page instead of zooming (to say how to zoom). */
+  onWheelScrolled?: () => void;
+}
+
 export class PointerInput {
   private drag: Drag | null = null;
   private down: { x: number; y: number; onKey: boolean } | null = null;
@@ -32,10 +45,10 @@ export class PointerInput {
     private readonly app: App,
     private readonly view: Viewport,
     root: HTMLElement,
-    /** Embedded on a touch device: one finger scrolls the page, two orbit. */
-    private readonly touchScrolls: boolean,
+    private readonly opts: PointerOptions,
   ) {
     const canvas = view.canvas;
+    const touchScrolls = opts.touchScrolls;
     // Capture on the parent: runs before OrbitControls' listeners on the canvas, so a gesture
     // that starts on a key pose never orbits.
     root.addEventListener('pointerdown', (e) => this.onDown(e), { capture: true });
@@ -66,6 +79,10 @@ export class PointerInput {
   }
 
   private onDown(e: PointerEvent): void {
+    // A click gives the view focus: from then on the wheel zooms it (an embedded page's wheel
+    // otherwise scrolls the page).
+    if (e.target === this.view.canvas) this.view.canvas.focus({ preventScroll: true });
+    if (!this.opts.editable) return;
     if (e.target !== this.view.canvas || e.button !== 0 || this.drag) return;
     const mode = this.app.state.mode;
     if (mode === 'motion' && this.view.overGizmo(e.clientX, e.clientY)) return; // the gizmo takes it
@@ -127,7 +144,7 @@ export class PointerInput {
   private onMove(e: PointerEvent): void {
     const d = this.drag;
     if (!d) {
-      if (e.buttons === 0) this.queueHover(e);
+      if (e.buttons === 0 && this.opts.editable) this.queueHover(e);
       return;
     }
     if (e.pointerId !== d.pointerId) return;
@@ -181,6 +198,7 @@ export class PointerInput {
   }
 
   private onDoubleClick(e: MouseEvent): void {
+    if (!this.opts.editable) return;
     if (this.view.inInset(e.clientX, e.clientY) || this.view.pickKey(e.clientX, e.clientY)) return;
     const mode = this.app.state.mode;
     if (mode === 'motion') {
@@ -193,6 +211,13 @@ export class PointerInput {
 
   private onWheel(e: WheelEvent): void {
     if (e.target !== this.view.canvas) return;
+    if (this.opts.wheelScrolls && !e.ctrlKey && !e.metaKey && document.activeElement !== this.view.canvas) {
+      // The page scrolls (no preventDefault); OrbitControls must not zoom as well.
+      e.stopPropagation();
+      this.opts.onWheelScrolled?.();
+      return;
+    }
+    if (!this.opts.editable) return;
     const i = this.app.selected;
     const contact = i === null ? undefined : this.app.state.contacts?.[i];
     if (this.app.state.mode !== 'glide' || !contact) return;
@@ -205,7 +230,7 @@ export class PointerInput {
   }
 
   private onTouchStart(e: TouchEvent): void {
-    if (!this.touchScrolls) return;
+    if (!this.opts.touchScrolls) return;
     // Two fingers orbit (not the page's pinch or scroll); one finger on a key pose (or on its
     // point in the inset) drags it; one finger elsewhere scrolls the page.
     if (e.touches.length >= 2) {
@@ -215,7 +240,7 @@ export class PointerInput {
     const t = e.touches[0];
     if (!t) return;
     const onInsetKey = this.app.state.mode === 'glide' && this.view.pickInsetKey(t.clientX, t.clientY) !== null;
-    if (onInsetKey || this.view.pickKey(t.clientX, t.clientY)) e.preventDefault();
+    if (this.opts.editable && (onInsetKey || this.view.pickKey(t.clientX, t.clientY))) e.preventDefault();
   }
 
   /** Hover feedback (cursor, ring highlight), at most once a frame. */
