@@ -1,69 +1,34 @@
-// The three.js view: renderer, camera, lights, orbit controls, and what the scene shows: the
-// fixed surface, the moving body at each key pose (solid; the selected one highlighted, with a
-// ring to turn it), the computed poses at a chosen level (faint), the contact curve, the tool
-// path or feature-point trajectories, a copy gliding along the motion, and the inset with the
-// contact curve on the moving surface. Renders on demand (frame-loop.ts); the handles are in
-// handles.ts, the picking geometry in picking.ts.
+// The three.js view: renderer, camera, lights, orbit controls, key labels, framing and the
+// inset with the contact curve on the moving surface; it puts together what the scene shows
+// (content.ts: surfaces, bodies, levels, curves, the gliding copy), the handles that turn and
+// move key poses (handles.ts) and picking (picking.ts), and draws on demand (frame-loop.ts).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
-import { apply, samplePoint, samplePose } from '../motion/poses';
 import type { PoseJson, Vec2, Vec3 } from '../scene/types';
-import type { ContactCurves, MeshData } from '../worker/protocol';
-import { type BodyGeometries, type BodyShape, bodyGeometries, disposeBody } from './body';
+import type { MeshData } from '../worker/protocol';
+import type { BodyShape } from './body';
+import { type FinalView, type KeyMode, type KeyView, SceneContent, type ViewOptions, Z_UP } from './content';
 import { isSoftwareRenderer, rendererName } from './capabilities';
 import { FrameLoop } from './frame-loop';
-import { gridLines, surfaceGeometry } from './geometry';
 import { type GizmoMode, Handles, type RingShape } from './handles';
 import { Inset, type InsetRect } from './inset';
 import { LabelOcclusion } from './occlusion';
 import { canvasNdc, insetNdc, keyHit, nearestInsetKey, nearestMarker } from './picking';
 import { PALETTE } from './palette';
-import { accelerate } from './raycast';
 import { type SnapshotSize, snapshot } from './snapshot';
 import { ReducedResolution } from './reduced-resolution';
 
 export type { BodyShape } from './body';
+export type { FinalView, KeyView, ViewOptions } from './content';
 
 export interface ScreenBox {
   x0: number;
   y0: number;
   x1: number;
   y1: number;
-}
-
-/** What is drawn at one key entry. */
-export interface KeyView {
-  pose?: PoseJson;
-  /** The point on the fixed surface (contact point, curve point). */
-  point?: Vec3;
-  /** The fixed surface's normal there. */
-  normal?: Vec3;
-  /** Glide: the contact point on the moving surface, in its own frame. */
-  movingPoint?: Vec3;
-}
-
-/** The final level of a solved scene, as drawn. */
-export interface FinalView {
-  closed: boolean;
-  poses?: PoseJson[];
-  /** Curve mode: the curve's points. */
-  points?: Vec3[];
-  curves?: ContactCurves | null;
-}
-
-export interface ViewOptions {
-  /** The computed poses (or curve points) of the chosen level. */
-  faint: boolean;
-  /** The contact curve (glide) or the curve (curve mode). */
-  contactCurve: boolean;
-  /** Feature-point trajectories (motion) or the tool centre's path (glide). */
-  trajectories: boolean;
-  /** The inset with the contact curve on the moving surface (glide). */
-  inset: boolean;
 }
 
 export type KeyPart = 'ring' | 'body' | 'marker';
@@ -78,7 +43,6 @@ export interface InsetKeyPoint {
 /** What can be dragging the view: the camera's orbit, a drag of the app's, the motion gizmo. */
 export type Gesture = 'orbit' | 'drag' | 'gizmo';
 
-const Z_UP = new THREE.Vector3(0, 0, 1);
 const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
 /**
  * The resolution (per axis) frames are drawn at while a drag or an orbit runs, when WebGL runs
@@ -86,24 +50,6 @@ const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
  * the view following the pointer; it is drawn sharp again when the gesture ends.
  */
 export const SOFTWARE_INTERACTION_SCALE = 0.6;
-
-function applyPose(o: THREE.Object3D, p: PoseJson): void {
-  o.quaternion.set(p.q[1], p.q[2], p.q[3], p.q[0]).normalize();
-  o.position.set(p.t[0], p.t[1], p.t[2]);
-}
-
-/** Frees the GPU buffers of a tree's geometries, except shared ones. */
-function disposeTree(o: THREE.Object3D, keep: Set<THREE.BufferGeometry | null>): void {
-  o.traverse((c) => {
-    const g = (c as THREE.Mesh).geometry as THREE.BufferGeometry | undefined;
-    if (g && !keep.has(g)) g.dispose();
-  });
-}
-
-function clear(group: THREE.Group, keep: Set<THREE.BufferGeometry | null>): void {
-  disposeTree(group, keep);
-  group.clear();
-}
 
 export class Viewport {
   readonly renderer: THREE.WebGLRenderer;
@@ -124,84 +70,14 @@ export class Viewport {
   /** What can hide a key's label: the fixed surface and the bodies at the key poses. */
   private occluders: THREE.Mesh[] = [];
   private readonly occlusion = new LabelOcclusion();
-  private readonly fixedGroup = new THREE.Group();
-  private readonly keyGroup = new THREE.Group();
-  private readonly markerGroup = new THREE.Group();
-  private readonly levelGroup = new THREE.Group();
-  private readonly finalGroup = new THREE.Group();
-  private readonly glider = new THREE.Group();
-  private pickMesh: THREE.Mesh | null = null;
-  /** The ground grid drawn instead of a fixed surface (motion mode), or null. */
-  private ground: THREE.GridHelper | null = null;
-  private body: BodyShape = { kind: 'none' };
-  private geo: BodyGeometries = { solid: null, faint: null, edges: null, radius: 0, style: 'none' };
-  private shared = new Set<THREE.BufferGeometry | null>();
-  private sceneRadius = 3;
+  private readonly content: SceneContent;
   private frameWanted = false;
   private keys: KeyView[] = [];
-  private keyMode: 'contact' | 'curve' | 'pose' = 'contact';
+  private keyMode: KeyMode = 'contact';
   private selected: number | null = null;
-  private final: FinalView | null = null;
   private playhead: number | null = null;
   private readonly raycaster = new THREE.Raycaster();
   private readonly loop = new FrameLoop(() => this.draw());
-
-  private readonly materials = {
-    fixed: new THREE.MeshStandardMaterial({
-      color: PALETTE.fixed,
-      roughness: 0.55,
-      metalness: 0.0,
-      side: THREE.DoubleSide,
-      polygonOffset: true,
-      polygonOffsetFactor: 1,
-      polygonOffsetUnits: 1,
-    }),
-    fixedLines: new THREE.LineBasicMaterial({ color: PALETTE.fixedLines, transparent: true, opacity: 0.2 }),
-    // No environment map: prefiltering one (PMREM) takes seconds in software rendering.
-    body: new THREE.MeshStandardMaterial({ color: PALETTE.body, roughness: 0.32, metalness: 0.3, side: THREE.DoubleSide }),
-    selected: new THREE.MeshStandardMaterial({
-      color: PALETTE.selected,
-      emissive: PALETTE.selectedEmissive,
-      roughness: 0.3,
-      metalness: 0.25,
-      side: THREE.DoubleSide,
-    }),
-    glider: new THREE.MeshStandardMaterial({
-      color: PALETTE.glider,
-      emissive: PALETTE.gliderEmissive,
-      roughness: 0.25,
-      metalness: 0.35,
-      side: THREE.DoubleSide,
-    }),
-    // Many faint copies overlap: a cheap material keeps software rendering usable.
-    bodyFaint: new THREE.MeshLambertMaterial({
-      color: PALETTE.bodyFaint,
-      transparent: true,
-      opacity: 0.16,
-      depthWrite: false,
-      side: THREE.DoubleSide,
-    }),
-    contact: new THREE.MeshBasicMaterial({ color: PALETTE.contact }),
-    markerSelected: new THREE.MeshBasicMaterial({ color: PALETTE.selected }),
-    curvePoint: new THREE.MeshBasicMaterial({ color: PALETTE.curve }),
-    levelPoint: new THREE.MeshBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.7 }),
-    levelLine: new THREE.LineBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.45 }),
-    curve: new LineMaterial({ color: PALETTE.curve, linewidth: 3 }),
-    contactCurve: new LineMaterial({ color: PALETTE.contactCurve, linewidth: 2.5 }),
-    toolPath: new LineMaterial({
-      color: PALETTE.toolPath,
-      linewidth: 1.5,
-      dashed: true,
-      dashSize: 0.06,
-      gapSize: 0.05,
-      transparent: true,
-      opacity: 0.8,
-    }),
-    trajectory: new THREE.LineBasicMaterial({ color: PALETTE.trajectory, transparent: true, opacity: 0.5 }),
-    edges: new THREE.LineBasicMaterial({ color: 0x3a2606 }),
-    glyphLines: new THREE.LineBasicMaterial({ color: PALETTE.body }),
-  };
-  private readonly markerGeometry = new THREE.SphereGeometry(1, 20, 14);
 
   /** Gestures running now (a drag of the app's, an orbit, a gizmo drag), and frames drawn since one began. */
   private readonly gestures = new Set<Gesture>();
@@ -237,9 +113,7 @@ export class Viewport {
     const fill = new THREE.DirectionalLight(0xdfe8ff, 0.7);
     fill.position.set(5, -7, 1.5);
     this.scene.add(key, rim, fill);
-    this.glider.visible = false;
-    this.glider.name = 'glider';
-    this.scene.add(this.fixedGroup, this.levelGroup, this.finalGroup, this.keyGroup, this.markerGroup, this.glider);
+    this.content = new SceneContent(this.scene);
 
     // The solver's z axis is up.
     this.camera.up.copy(Z_UP);
@@ -252,7 +126,7 @@ export class Viewport {
     this.controls.addEventListener('end', () => this.gesture('orbit', false));
 
     // The ring of a selected glide key; motion mode's gizmo that moves and turns a key pose.
-    this.handles = new Handles(this.camera, canvas, this.scene, this.controls, this.markerGeometry, {
+    this.handles = new Handles(this.camera, canvas, this.scene, this.controls, this.content.markerGeometry, {
       requestRender: () => this.requestRender(),
       gesture: (on) => this.gesture('gizmo', on),
     });
@@ -307,7 +181,7 @@ export class Viewport {
     if (this.software && this.frames > 0) this.reducedResolution.prepare(this.renderer, SOFTWARE_INTERACTION_SCALE);
     this.labels.setSize(w, h);
     this.applyViewOffset(w, h);
-    for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) m.resolution.set(w, h);
+    for (const m of this.content.lineMaterials) m.resolution.set(w, h);
     this.requestRender();
   }
 
@@ -341,23 +215,8 @@ export class Viewport {
 
   /** Draws the fixed surface; `frame` also points the camera at it. `pick` is raycast for drags. */
   setFixed(mesh: MeshData, lines: [number, number], frame: boolean, pick?: MeshData): void {
-    clear(this.fixedGroup, new Set());
-    this.ground = null;
-    const g = surfaceGeometry(mesh);
-    const surface = new THREE.Mesh(g, this.materials.fixed);
-    surface.name = 'fixed';
-    const grid = new THREE.LineSegments(
-      gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines),
-      this.materials.fixedLines,
-    );
-    this.fixedGroup.add(surface, grid);
-    this.pickMesh = accelerate(pick ? new THREE.Mesh(surfaceGeometry(pick), this.materials.fixed) : surface);
-    if (pick) {
-      this.pickMesh.visible = false;
-      this.fixedGroup.add(this.pickMesh);
-    }
+    this.content.setFixed(mesh, lines, pick);
     this.updateOccluders();
-    this.sceneRadius = g.boundingSphere!.radius;
     // Framed once the key poses are in place too (see setKeys).
     if (frame) this.frameWanted = true;
     this.requestRender();
@@ -368,39 +227,18 @@ export class Viewport {
    * poses whenever the scene is framed. Nothing to pick on.
    */
   setGround(frame: boolean): void {
-    clear(this.fixedGroup, new Set());
-    this.pickMesh = null;
-    this.ground = new THREE.GridHelper(1, 1, PALETTE.ground, PALETTE.ground);
-    this.ground.name = 'ground';
-    this.ground.rotation.x = Math.PI / 2;
-    const m = this.ground.material as THREE.LineBasicMaterial;
-    m.transparent = true;
-    m.opacity = 0.5;
-    this.fixedGroup.add(this.ground);
+    this.content.setGround();
     this.updateOccluders();
     if (frame) this.frameWanted = true;
     this.requestRender();
   }
 
-  /** The ground grid under the key poses' bounding box: whole units, a margin round them. */
-  private placeGround(): void {
-    const g = this.ground;
-    if (!g) return;
-    const box = new THREE.Box3().setFromObject(this.keyGroup);
-    if (box.isEmpty()) return;
-    const size = Math.max(2, Math.ceil(Math.max(box.max.x - box.min.x, box.max.y - box.min.y) + 2));
-    g.geometry.dispose();
-    g.geometry = new THREE.GridHelper(size, size, PALETTE.ground, PALETTE.ground).geometry;
-    g.position.set(Math.round((box.min.x + box.max.x) / 2), Math.round((box.min.y + box.max.y) / 2), box.min.z - 0.05);
-    this.sceneRadius = size / 2;
-  }
-
   /** Points the camera at the fixed surface (or the ground) and the key poses. */
   frameAll(): void {
     this.scene.updateMatrixWorld();
-    this.placeGround();
+    this.content.placeGround();
     this.scene.updateMatrixWorld();
-    const box = new THREE.Box3().setFromObject(this.fixedGroup).union(new THREE.Box3().setFromObject(this.keyGroup));
+    const box = this.content.bounds();
     if (!box.isEmpty()) this.frameSphere(box.getBoundingSphere(new THREE.Sphere()));
     this.frameWanted = false;
     this.requestRender();
@@ -420,71 +258,27 @@ export class Viewport {
 
   /** The body drawn at every pose (its own frame). */
   setBody(body: BodyShape): void {
-    for (const g of [this.keyGroup, this.levelGroup, this.finalGroup]) clear(g, this.shared);
-    this.glider.clear();
-    disposeBody(this.geo);
-    this.body = body;
-    this.geo = bodyGeometries(body);
-    // The faint copies of a closed body: one pass over the outer side (software rendering is
-    // vertex-bound, and a transparent double-sided mesh takes two passes).
-    const closed = body.kind === 'features' || (body.kind === 'mesh' && body.closed === true);
-    this.materials.bodyFaint.side = closed ? THREE.FrontSide : THREE.DoubleSide;
-    this.materials.bodyFaint.needsUpdate = true;
-    this.shared = new Set([this.geo.solid, this.geo.faint, this.geo.edges, this.markerGeometry]);
-    if (this.geo.solid) this.glider.add(this.makeBody(this.materials.glider));
-    this.inset.setSurface(body.kind === 'mesh' ? this.geo.solid : null);
-    this.final = null;
+    this.content.setBody(body);
+    this.inset.setSurface(body.kind === 'mesh' ? this.content.bodyGeometry : null);
     this.requestRender();
   }
 
-  private makeBody(material: THREE.Material): THREE.Object3D {
-    const o = new THREE.Group();
-    if (this.geo.solid) o.add(new THREE.Mesh(this.geo.solid, material));
-    if (this.geo.edges) {
-      // Boxes get dark edges; a star glyph of feature points is drawn in the body's colour.
-      const star = this.geo.style === 'balls';
-      o.add(new THREE.LineSegments(this.geo.edges, star ? this.materials.glyphLines : this.materials.edges));
-    }
-    return o;
-  }
-
-  /** Key entries: the body at each pose and a marker at each point on the fixed surface. */
-  setKeys(entries: KeyView[], mode: 'contact' | 'curve' | 'pose'): void {
+  /** Key entries: the body at each pose, a marker at each key's point, and its number. */
+  setKeys(entries: KeyView[], mode: KeyMode): void {
     this.keys = entries;
     this.keyMode = mode;
-    for (const g of [this.keyGroup, this.markerGroup]) clear(g, this.shared);
+    this.content.setKeys(entries, mode, this.selected);
     this.labelObjects = [];
     for (const [i, e] of entries.entries()) {
-      const selected = i === this.selected;
-      if (e.pose && this.geo.solid) {
-        const b = this.makeBody(selected ? this.materials.selected : this.materials.body);
-        b.name = `key-${i}`;
-        b.userData.key = i;
-        applyPose(b, e.pose);
-        this.keyGroup.add(b);
-      }
-      // The key's handle: its contact point or curve point, or (motion) its frame's origin.
-      const at = e.point ?? (mode === 'pose' ? e.pose?.t : undefined);
-      if (at) {
-        const m = new THREE.Mesh(
-          this.markerGeometry,
-          selected ? this.materials.markerSelected : mode === 'curve' ? this.materials.curvePoint : this.materials.contact,
-        );
-        m.scale.setScalar((mode === 'curve' ? 0.02 : 0.011) * this.sceneRadius * (selected ? 1.45 : 1));
-        m.position.set(...at);
-        m.userData.key = i;
-        this.markerGroup.add(m);
-      }
-      const anchor = this.labelAnchor(e);
-      if (anchor) {
-        const el = document.createElement('div');
-        el.className = `key-label${selected ? ' selected' : ''}`;
-        el.textContent = String(i + 1);
-        const label = new CSS2DObject(el);
-        label.position.copy(anchor);
-        this.markerGroup.add(label);
-        this.labelObjects.push(label);
-      }
+      const anchor = this.content.labelAnchor(e);
+      if (!anchor) continue;
+      const el = document.createElement('div');
+      el.className = `key-label${i === this.selected ? ' selected' : ''}`;
+      el.textContent = String(i + 1);
+      const label = new CSS2DObject(el);
+      label.position.copy(anchor);
+      this.content.markerGroup.add(label);
+      this.labelObjects.push(label);
     }
     this.updateOccluders();
     this.updateHandles();
@@ -494,22 +288,8 @@ export class Viewport {
   }
 
   private updateOccluders(): void {
-    const bodies: THREE.Mesh[] = [];
-    this.keyGroup.traverse((o) => {
-      if (o instanceof THREE.Mesh) bodies.push(accelerate(o));
-    });
-    this.occluders = this.pickMesh ? [this.pickMesh, ...bodies] : bodies;
+    this.occluders = this.content.occluders();
     this.occlusion.invalidate();
-  }
-
-  private labelAnchor(e: KeyView): THREE.Vector3 | null {
-    const lift = (this.geo.radius || 0.03 * this.sceneRadius) * 1.5;
-    if (e.point) {
-      const n = e.normal ? new THREE.Vector3(...e.normal) : Z_UP;
-      return new THREE.Vector3(...e.point).addScaledVector(n, e.pose ? lift * 1.6 : 0.06 * this.sceneRadius);
-    }
-    if (e.pose) return new THREE.Vector3(...e.pose.t).addScaledVector(Z_UP, lift);
-    return null;
   }
 
   /** Which key pose is selected (highlighted, with its ring or gizmo), or null. */
@@ -521,77 +301,13 @@ export class Viewport {
 
   /** The computed entries of the chosen level: faint bodies at its poses, or the curve's polygon. */
   setLevel(level: { poses?: PoseJson[]; points?: Vec3[] } | null): void {
-    clear(this.levelGroup, this.shared);
-    if (level?.poses && level.poses.length > 0 && this.geo.faint) {
-      const inst = new THREE.InstancedMesh(this.geo.faint, this.materials.bodyFaint, level.poses.length);
-      const o = new THREE.Object3D();
-      level.poses.forEach((p, i) => {
-        applyPose(o, p);
-        o.updateMatrix();
-        inst.setMatrixAt(i, o.matrix);
-      });
-      inst.computeBoundingSphere();
-      this.levelGroup.add(inst);
-    }
-    if (level?.points && level.points.length > 0) {
-      const pts = level.points.map((p) => new THREE.Vector3(...p));
-      this.levelGroup.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), this.materials.levelLine));
-      const r = 0.008 * this.sceneRadius;
-      for (const p of pts) {
-        const m = new THREE.Mesh(this.markerGeometry, this.materials.levelPoint);
-        m.scale.setScalar(r);
-        m.position.copy(p);
-        this.levelGroup.add(m);
-      }
-    }
-    this.levelGroup.visible = this.options.faint;
+    this.content.setLevel(level, this.options.faint);
     this.requestRender();
   }
 
   /** The final level: contact curve, tool path or trajectories, and the glider's path. */
   setFinal(f: FinalView | null): void {
-    clear(this.finalGroup, this.shared);
-    this.final = f;
-    const fat = (pts: Vec3[], material: LineMaterial, closed: boolean, name: string) => {
-      if (pts.length < 2) return;
-      const flat = pts.flat();
-      if (closed) flat.push(...pts[0]);
-      const g = new LineGeometry();
-      g.setPositions(flat);
-      const line = new Line2(g, material);
-      line.computeLineDistances();
-      line.name = name;
-      this.finalGroup.add(line);
-    };
-    if (f?.curves) fat(f.curves.fixed, this.materials.contactCurve, f.closed, 'contact-curve');
-    if (f?.points) fat(f.points, this.materials.curve, f.closed, 'curve');
-    if (f?.poses && this.options.trajectories) {
-      if (f.curves) {
-        // Glide: the path of the tool's centre (the moving frame's origin).
-        fat(
-          f.poses.map((p) => p.t),
-          this.materials.toolPath,
-          f.closed,
-          'tool-path',
-        );
-      } else if (this.body.kind === 'features') {
-        const seg: number[] = [];
-        const n = f.poses.length;
-        for (const x of this.body.points) {
-          const path = f.poses.map((p) => apply(p, x));
-          const end = f.closed ? n : n - 1;
-          for (let j = 0; j < end; j++) seg.push(...path[j], ...path[(j + 1) % n]);
-        }
-        const g = new THREE.BufferGeometry();
-        g.setAttribute('position', new THREE.Float32BufferAttribute(seg, 3));
-        const lines = new THREE.LineSegments(g, this.materials.trajectory);
-        lines.name = 'trajectories';
-        this.finalGroup.add(lines);
-      }
-    }
-    for (const c of this.finalGroup.children) {
-      if (c.name === 'contact-curve' || c.name === 'curve') c.visible = this.options.contactCurve;
-    }
+    this.content.setFinal(f, this.options);
     this.updateInsetKeys();
     this.updateGlider();
     this.requestRender();
@@ -600,11 +316,8 @@ export class Viewport {
   setOptions(o: Partial<ViewOptions>): void {
     const before = this.options.trajectories;
     this.options = { ...this.options, ...o };
-    this.levelGroup.visible = this.options.faint;
-    if (before !== this.options.trajectories) this.setFinal(this.final);
-    for (const c of this.finalGroup.children) {
-      if (c.name === 'contact-curve' || c.name === 'curve') c.visible = this.options.contactCurve;
-    }
+    if (before !== this.options.trajectories) this.setFinal(this.content.final);
+    this.content.showCurves(this.options);
     this.requestRender();
   }
 
@@ -616,40 +329,19 @@ export class Viewport {
   }
 
   private updateGlider(): void {
-    const f = this.final;
-    const s = this.playhead;
-    let shown = false;
-    if (f && s !== null) {
-      if (f.poses && f.poses.length > 0 && this.geo.solid) {
-        const p = samplePose(f.poses, s, f.closed)!;
-        applyPose(this.glider, p);
-        this.glider.scale.setScalar(1);
-        shown = true;
-      } else if (f.points && f.points.length > 0) {
-        const p = samplePoint(f.points, s, f.closed)!;
-        this.glider.position.set(...p);
-        this.glider.quaternion.identity();
-        if (this.glider.children.length === 0) {
-          const ball = new THREE.Mesh(this.markerGeometry, this.materials.glider);
-          this.glider.add(ball);
-        }
-        this.glider.scale.setScalar(0.03 * this.sceneRadius);
-        shown = true;
-      }
-    }
-    this.glider.visible = shown;
-    this.inset.setPlayhead(shown && f?.curves ? samplePoint(f.curves.moving, s!, f.closed) : null);
+    this.inset.setPlayhead(this.content.placeGlider(this.playhead));
   }
 
   private updateInsetKeys(): void {
     const moving = this.keys.flatMap((k, index) => (k.movingPoint ? [{ index, point: k.movingPoint }] : []));
-    this.inset.setCurve(this.final?.curves?.moving ?? null, moving, this.selected, this.final?.closed ?? false);
+    const f = this.content.final;
+    this.inset.setCurve(f?.curves?.moving ?? null, moving, this.selected, f?.closed ?? false);
   }
 
   /** The ring of the selected glide key pose (turn about the common normal), or the gizmo. */
   private updateHandles(): void {
     const i = this.selected;
-    const radius = Math.max(this.geo.radius * 1.35, 0.04 * this.sceneRadius);
+    const radius = Math.max(this.content.bodyRadius * 1.35, 0.04 * this.content.sceneRadius);
     this.handles.update(i === null ? undefined : this.keys[i], this.keyMode, radius);
   }
 
@@ -697,32 +389,13 @@ export class Viewport {
   warmUp(): Promise<void> {
     const box = new THREE.BoxGeometry(1e-3, 1e-3, 1e-3);
     const group = new THREE.Group();
-    const meshes = [
-      this.materials.fixed,
-      this.materials.body,
-      this.materials.selected,
-      this.materials.glider,
-      this.materials.contact,
-      this.materials.markerSelected,
-      this.materials.curvePoint,
-      this.materials.levelPoint,
-      this.handles.materials.ring,
-      this.handles.materials.ringHover,
-    ];
+    const meshes = [...this.content.meshMaterials, this.handles.materials.ring, this.handles.materials.ringHover];
     for (const m of meshes) group.add(new THREE.Mesh(box, m));
-    group.add(new THREE.InstancedMesh(box, this.materials.bodyFaint, 1));
-    for (const m of [
-      this.materials.fixedLines,
-      this.materials.levelLine,
-      this.materials.trajectory,
-      this.materials.edges,
-      this.materials.glyphLines,
-    ]) {
-      group.add(new THREE.LineSegments(box, m));
-    }
+    group.add(new THREE.InstancedMesh(box, this.content.materials.bodyFaint, 1));
+    for (const m of this.content.plainLineMaterials) group.add(new THREE.LineSegments(box, m));
     const lineGeometry = new LineGeometry();
     lineGeometry.setPositions([0, 0, 0, 1e-3, 0, 0]);
-    for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) group.add(new Line2(lineGeometry, m));
+    for (const m of this.content.lineMaterials) group.add(new Line2(lineGeometry, m));
     group.position.copy(this.controls.target);
     this.scene.add(group);
     // compileAsync lets the driver link the programs in parallel (KHR_parallel_shader_compile)
@@ -807,8 +480,8 @@ export class Viewport {
 
   /** Where the pointer meets the fixed surface (the drawn or pick mesh), with the mesh's parameters there. */
   raycastFixed(clientX: number, clientY: number): { point: Vec3; uv: Vec2 } | null {
-    if (!this.pickMesh) return null;
-    const hit = this.ray(clientX, clientY).intersectObject(this.pickMesh, false)[0];
+    if (!this.content.pickMesh) return null;
+    const hit = this.ray(clientX, clientY).intersectObject(this.content.pickMesh, false)[0];
     if (!hit?.uv) return null;
     return { point: [hit.point.x, hit.point.y, hit.point.z], uv: [hit.uv.x, hit.uv.y] };
   }
@@ -818,9 +491,9 @@ export class Viewport {
     if (this.inInset(clientX, clientY)) return null;
     const ray = this.ray(clientX, clientY);
     if (this.handles.hitsRing(ray)) return { index: this.selected!, part: 'ring' };
-    const marker = nearestMarker(this.markerGroup.children, this.camera, this.canvas, clientX, clientY);
+    const marker = nearestMarker(this.content.markerGroup.children, this.camera, this.canvas, clientX, clientY);
     if (marker !== null) return { index: marker, part: 'marker' };
-    const body = keyHit(ray, this.keyGroup.children);
+    const body = keyHit(ray, this.content.keyGroup.children);
     return body === null ? null : { index: body, part: 'body' };
   }
 
@@ -870,7 +543,7 @@ export class Viewport {
   /** Bounding boxes (scene coordinates) of the bodies drawn at the key poses. */
   keyBounds(): THREE.Box3[] {
     this.scene.updateMatrixWorld();
-    return this.keyGroup.children.map((o) => new THREE.Box3().setFromObject(o));
+    return this.content.keyGroup.children.map((o) => new THREE.Box3().setFromObject(o));
   }
 
   /** Screen point (CSS pixels, relative to the canvas) of a point in the scene. */
@@ -901,8 +574,7 @@ export class Viewport {
 
   /** The drawn fixed surface's and moving body's geometries, for export (the view's own: not to be changed). */
   meshes(): { fixed: THREE.BufferGeometry | null; body: THREE.BufferGeometry | null } {
-    const fixed = this.fixedGroup.getObjectByName('fixed');
-    return { fixed: fixed instanceof THREE.Mesh ? (fixed.geometry as THREE.BufferGeometry) : null, body: this.geo.solid };
+    return { fixed: this.content.fixedGeometry, body: this.content.bodyGeometry };
   }
 
   /** A PNG of the view at exactly `size` pixels, drawn off screen (the canvas stays as it is). */
@@ -913,7 +585,7 @@ export class Viewport {
         scene: this.scene,
         camera: this.camera,
         renderer: this.renderer,
-        lines: [this.materials.curve, this.materials.contactCurve, this.materials.toolPath],
+        lines: this.content.lineMaterials,
         viewHeight: this.size.h,
       },
       size,
@@ -956,7 +628,7 @@ export class Viewport {
     if (!this.reduced) this.renderer.render(this.scene, this.camera);
     if (firstUse) this.scene.remove(firstUse);
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
-    this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.sceneRadius);
+    this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.content.sceneRadius);
     this.labels.render(this.scene, this.camera);
     return moving;
   }
