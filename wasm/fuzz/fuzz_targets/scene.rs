@@ -24,7 +24,7 @@ fn finite(v: &Value) -> bool {
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
     let Ok(mut scene) = glide_solver::scene::parse_scene(text) else { return };
-    scene.options.time_budget_ms = scene.options.time_budget_ms.min(BUDGET_MS);
+    scene.common.options.time_budget_ms = scene.common.options.time_budget_ms.min(BUDGET_MS);
     let start = Instant::now();
     let result = glide_solver::solve(&scene);
     let took = start.elapsed().as_secs_f64();

@@ -97,7 +97,7 @@ fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Opt
         Err(e) => return fail(2, &e),
     };
     if let Some(t) = time_budget_ms {
-        scene.options.time_budget_ms = t;
+        scene.common.options.time_budget_ms = t;
     }
     let result = match solve(&scene) {
         Ok(r) => r,

@@ -1,7 +1,7 @@
 //! The solver's entry point: a validated scene in, a result (every level) out.
 
 use crate::error::SolveError;
-use crate::scene::{Mode, Scene, SolveResult, Stats};
+use crate::scene::{Input, Scene, SolveResult, Stats};
 
 /// Milliseconds since an arbitrary origin; the solver measures its time and budget with it.
 pub trait Clock {
@@ -94,11 +94,12 @@ pub fn solve_json(text: &str) -> Result<String, SolveError> {
 
 /// Solves `scene`, timing it (and enforcing its time budget) with `clock`.
 pub fn solve_with_clock(scene: &Scene, clock: &dyn Clock) -> Result<SolveResult, SolveError> {
-    let budget = Budget::new(clock, scene.options.time_budget_ms);
-    let mut result = match scene.mode {
-        Mode::Curve => crate::curve::solve(scene, &budget)?,
-        Mode::Motion => crate::motion::solve(scene, &budget)?,
-        Mode::Glide => crate::glide::solve(scene, &budget)?,
+    let common = &scene.common;
+    let budget = Budget::new(clock, common.options.time_budget_ms);
+    let mut result = match &scene.input {
+        Input::Curve(input) => crate::curve::solve(common, input, &budget)?,
+        Input::Motion(input) => crate::motion::solve(common, input, &budget)?,
+        Input::Glide(input) => crate::glide::solve(common, input, &budget)?,
     };
     result.stats.time_ms = budget.elapsed_ms();
     result

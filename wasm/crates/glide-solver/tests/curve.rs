@@ -3,7 +3,7 @@
 //! methods' energies, and bad input.
 
 use glide_solver::projection::{project, DEFAULT_PROJECTION_TOLERANCE};
-use glide_solver::scene::{level_len, parse_scene, SolveResult};
+use glide_solver::scene::{level_len, parse_scene, Input, SolveResult};
 use glide_solver::surface::{Preset, Surface};
 use glide_solver::variational::{interleave, polygon_energy, Sequences};
 use glide_solver::{solve_json, solve_with_clock, Clock, SolveError};
@@ -157,9 +157,13 @@ fn every_level_interpolates_the_previous_one() {
                     );
                 }
             }
-            let input = parse_scene(&scene_json(&case, method).to_string())
+            let Input::Curve(input) = parse_scene(&scene_json(&case, method).to_string())
                 .unwrap()
-                .points;
+                .input
+            else {
+                panic!("a curve scene")
+            };
+            let input = input.points;
             let last = r.levels.last().unwrap();
             for (i, uv) in input.iter().enumerate() {
                 assert_eq!(

@@ -7,7 +7,8 @@
 
 use glide_solver::glide::contact_error;
 use glide_solver::scene::{
-    level_len, scene_from_value, Mode, Scene, SolveResult, MAX_INPUT_ENTRIES, MAX_OUTPUT_ENTRIES,
+    level_len, scene_from_value, CurveInput, Input, Scene, SolveResult, MAX_INPUT_ENTRIES,
+    MAX_OUTPUT_ENTRIES,
 };
 use glide_solver::surface::{Surface, POLE_MARGIN};
 use glide_solver::{solve, solve_with_clock, Clock, SolveError};
@@ -25,6 +26,13 @@ fn refused(v: &Value) -> (String, String) {
     (e.path, e.reason)
 }
 
+fn curve(s: &Scene) -> &CurveInput {
+    match &s.input {
+        Input::Curve(c) => c,
+        other => panic!("not a curve scene: {other:?}"),
+    }
+}
+
 fn solved(v: &Value) -> (Scene, SolveResult) {
     let s = scene(v);
     let r = solve(&s).unwrap_or_else(|e| panic!("{e}\n{v}"));
@@ -37,21 +45,21 @@ fn check(s: &Scene, r: &SolveResult) {
     let json = r.to_json();
     assert!(!json.contains("null"), "a non-finite number: {json}");
     for (l, level) in r.levels.iter().enumerate() {
-        let n = level_len(s.input_len(), l, s.closed);
-        let len = match s.mode {
-            Mode::Curve => level.uv.len(),
+        let n = level_len(s.input.len(), l, s.common.closed);
+        let len = match s.input {
+            Input::Curve(_) => level.uv.len(),
             _ => level.poses.len(),
         };
         assert_eq!(len, n, "level {l}");
-        for i in 0..s.input_len() {
-            match s.mode {
-                Mode::Curve => assert_eq!(level.uv[i << l], s.points[i]),
+        for i in 0..s.input.len() {
+            match &s.input {
+                Input::Curve(c) => assert_eq!(level.uv[i << l], c.points[i]),
                 _ => assert_eq!(level.poses[i << l], r.levels[0].poses[i]),
             }
         }
     }
-    if s.mode == Mode::Glide {
-        let (f, m) = (&s.fixed.as_ref().unwrap().surface, &s.moving.as_ref().unwrap().surface);
+    if let Input::Glide(g) = &s.input {
+        let (f, m) = (&g.fixed.surface, &g.moving.surface);
         let last = r.levels.last().unwrap();
         for (p, c) in last.poses.iter().zip(&last.contacts) {
             let (gap, angle) = contact_error(f, m, p, c.fixed_uv, c.moving_uv);
@@ -121,9 +129,9 @@ fn a_fair_curve_over_a_pole_steps_next_to_it() {
             "{method}: {top:?}"
         );
         if method == "tangential" {
-            assert!(s.fixed.as_ref().unwrap().surface.jet(top).frame().is_some());
+            assert!(curve(&s).surface.surface.jet(top).frame().is_some());
         }
-        let p = s.fixed.as_ref().unwrap().surface.point(top);
+        let p = curve(&s).surface.surface.point(top);
         assert!((p - nalgebra::Vector3::z()).norm() < 1e-4, "{method}: {p}");
         if method == "tangential" {
             assert!(!r.levels[1].converged);
@@ -270,9 +278,9 @@ fn a_curve_across_the_moebius_seam_is_continuous() {
                    "points": [[5.6, 0.4], [6.1, 0.3], [TAU + 0.4, -0.2], [TAU + 1.0, -0.5]]});
     let (s, r) = solved(&v);
     assert!(
-        (s.points[2] - nalgebra::Vector2::new(0.4, 0.2)).norm() < 1e-12,
+        (curve(&s).points[2] - nalgebra::Vector2::new(0.4, 0.2)).norm() < 1e-12,
         "canonical: {:?}",
-        s.points[2]
+        curve(&s).points[2]
     );
     let pts = &r.levels[4].points;
     let longest = pts

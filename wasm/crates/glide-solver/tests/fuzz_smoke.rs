@@ -306,7 +306,7 @@ fn exercise(text: &str) -> Result<bool, String> {
                 return Ok(false);
             }
         };
-        scene.options.time_budget_ms = scene.options.time_budget_ms.min(BUDGET_MS);
+        scene.common.options.time_budget_ms = scene.common.options.time_budget_ms.min(BUDGET_MS);
         let start = Instant::now();
         let result = solve(&scene);
         let took = start.elapsed();
@@ -453,7 +453,7 @@ fn good_corpus_scenes_solve() {
     for (name, text) in corpus().iter().filter(|(n, _)| n.starts_with("good-")) {
         let scene = parse_scene(text).unwrap_or_else(|e| panic!("{name}: {e}"));
         let r = solve(&scene).unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert_eq!(r.levels.len(), scene.steps + 1, "{name}");
+        assert_eq!(r.levels.len(), scene.common.steps + 1, "{name}");
         if let Some(gap) = r.stats.max_contact_gap {
             assert!(gap < 1e-9, "{name}: gap {gap}");
         }

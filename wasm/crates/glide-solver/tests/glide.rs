@@ -9,7 +9,9 @@ use glide_solver::glide::{
 use glide_solver::kinematics::{Line, Pose};
 use glide_solver::linalg::BlockTridiagonal;
 use glide_solver::motion::{motion_energy, optimisation_step, FeatureSet, Homologous, Step};
-use glide_solver::scene::{level_len, scene_from_value, ContactParams, Scene, SolveResult};
+use glide_solver::scene::{
+    level_len, scene_from_value, ContactParams, GlideInput, Input, Scene, SolveResult,
+};
 use glide_solver::solve;
 use glide_solver::surface::Surface;
 use nalgebra::{Vector2, Vector3};
@@ -35,13 +37,21 @@ fn solved(name: &str) -> (Scene, SolveResult) {
     (s, r)
 }
 
+fn input(s: &Scene) -> &GlideInput {
+    match &s.input {
+        Input::Glide(g) => g,
+        other => panic!("not a glide scene: {other:?}"),
+    }
+}
+
 fn surfaces(
     s: &Scene,
 ) -> (
     &glide_solver::surface::Preset,
     &glide_solver::surface::Preset,
 ) {
-    (&s.fixed.as_ref().unwrap().surface, &s.moving.as_ref().unwrap().surface)
+    let g = input(&s);
+    (&g.fixed.surface, &g.moving.surface)
 }
 
 #[test]
@@ -51,10 +61,10 @@ fn counts_and_exact_interpolation_at_every_level() {
         let (fixed, moving) = surfaces(&s);
         assert_eq!(r.levels.len(), 5);
         for (l, level) in r.levels.iter().enumerate() {
-            let n = level_len(s.contacts.len(), l, s.closed);
+            let n = level_len(input(&s).contacts.len(), l, s.common.closed);
             assert_eq!(level.poses.len(), n, "{name} level {l}");
             assert_eq!(level.contacts.len(), n);
-            for (i, c) in s.contacts.iter().enumerate() {
+            for (i, c) in input(&s).contacts.iter().enumerate() {
                 let key = contact_pose(fixed, moving, c.fixed_uv, c.moving_uv, c.angle).unwrap();
                 let got = &level.poses[i << l];
                 assert!(
@@ -102,19 +112,19 @@ fn each_level_reaches_a_stationary_point() {
     for name in EXAMPLES {
         let s = scene(name);
         let (fixed, moving) = surfaces(&s);
-        let features = glide_features(&s, moving);
-        let mut m = glide_solver::glide::key_motion(&s, moving).unwrap();
-        for step in 1..=s.steps {
-            let constrained = step >= s.options.constrained_from_step;
+        let features = glide_features(input(&s), &s.common.options);
+        let mut m = glide_solver::glide::key_motion(input(&s)).unwrap();
+        for step in 1..=s.common.steps {
+            let constrained = step >= s.common.options.constrained_from_step;
             let opts = GlideOptions {
-                closed: s.closed,
-                max_iterations: s.max_iterations,
-                tolerance: s.tolerance,
+                closed: s.common.closed,
+                max_iterations: s.common.max_iterations,
+                tolerance: s.common.tolerance,
                 constrained,
             };
             let out = subdivide_glide(fixed, moving, &m, &features, &opts, step).unwrap();
             assert!(
-                out.converged && out.iterations.iter().all(|&j| j < s.max_iterations),
+                out.converged && out.iterations.iter().all(|&j| j < s.common.max_iterations),
                 "{name} step {step}"
             );
             let old: Vec<Pose> = out.motion.poses.iter().step_by(2).cloned().collect();
@@ -144,7 +154,7 @@ fn each_level_reaches_a_stationary_point() {
                 .collect();
             let before = new.clone();
             if constrained {
-                optimisation_step::<5>(&body, &old, &mut new, s.closed, Step::Newton, |i| {
+                optimisation_step::<5>(&body, &old, &mut new, s.common.closed, Step::Newton, |i| {
                     gliding_basis(&axes[i])
                 })
                 .unwrap();
@@ -154,14 +164,14 @@ fn each_level_reaches_a_stationary_point() {
                         .pose;
                 }
             } else {
-                optimisation_step::<1>(&body, &old, &mut new, s.closed, Step::Newton, |i| {
+                optimisation_step::<1>(&body, &old, &mut new, s.common.closed, Step::Newton, |i| {
                     rotation_basis(&axes[i])
                 })
                 .unwrap();
             }
             let moved = body.squared_moves(&before, &new);
             assert!(
-                moved < s.tolerance,
+                moved < s.common.tolerance,
                 "{name} step {step}: a further step moved {moved}"
             );
             m = out.motion;
@@ -191,10 +201,10 @@ fn the_gliding_motion_is_smooth() {
         v["steps"] = Value::from(5);
         let s = scene_from_value(&v).unwrap();
         let r = solve(&s).unwrap();
-        let features = glide_features(&s, surfaces(&s).1);
+        let features = glide_features(input(&s), &s.common.options);
         let l = r.levels.len() - 1;
-        let ratio = 8.0 * max_third_difference(&r.levels[l].poses, &features, s.closed)
-            / max_third_difference(&r.levels[l - 1].poses, &features, s.closed);
+        let ratio = 8.0 * max_third_difference(&r.levels[l].poses, &features, s.common.closed)
+            / max_third_difference(&r.levels[l - 1].poses, &features, s.common.closed);
         println!("{name}: third-difference ratio {ratio:.3}");
         assert!(ratio < 1.75, "{name}: ratio {ratio}");
     }
@@ -264,18 +274,18 @@ fn lift<S: Surface + ?Sized>(
 /// each pose rebuilt with the contact construction.
 fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
     let (fixed, moving) = surfaces(s);
-    let n = s.contacts.len();
+    let n = input(&s).contacts.len();
     let (a, wa) = lift(
         fixed,
-        &s.contacts.iter().map(|c| c.fixed_uv).collect::<Vec<_>>(),
-        s.closed,
+        &input(&s).contacts.iter().map(|c| c.fixed_uv).collect::<Vec<_>>(),
+        s.common.closed,
     );
     let (b, wb) = lift(
         moving,
-        &s.contacts.iter().map(|c| c.moving_uv).collect::<Vec<_>>(),
-        s.closed,
+        &input(&s).contacts.iter().map(|c| c.moving_uv).collect::<Vec<_>>(),
+        s.common.closed,
     );
-    let theta: Vec<f64> = s.contacts.iter().map(|c| c.angle).collect();
+    let theta: Vec<f64> = input(&s).contacts.iter().map(|c| c.angle).collect();
     // Closed: remove the winding linearly, spline periodically, add it back.
     let channel = |vals: Vec<f64>, wind: f64| {
         let detrended: Vec<f64> = vals
@@ -283,7 +293,7 @@ fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
             .enumerate()
             .map(|(i, v)| v - wind * i as f64 / n as f64)
             .collect();
-        spline(&detrended, s.closed, per)
+        spline(&detrended, s.common.closed, per)
             .into_iter()
             .enumerate()
             .map(|(j, v)| v + wind * j as f64 / (n * per) as f64)
@@ -293,7 +303,7 @@ fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
     let av = channel(a.iter().map(|p| p.y).collect(), wa.y);
     let bu = channel(b.iter().map(|p| p.x).collect(), wb.x);
     let bv = channel(b.iter().map(|p| p.y).collect(), wb.y);
-    let th = spline(&theta, s.closed, per);
+    let th = spline(&theta, s.common.closed, per);
     (0..au.len())
         .map(|j| {
             let fa = fixed.domain().canonicalize(Vector2::new(au[j], av[j]));
@@ -308,13 +318,13 @@ fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
 fn fairness_against_the_parameter_domain_interpolation() {
     for name in EXAMPLES {
         let (s, r) = solved(name);
-        let features = glide_features(&s, surfaces(&s).1);
-        let per = 1 << s.steps;
+        let features = glide_features(input(&s), &s.common.options);
+        let per = 1 << s.common.steps;
         let baseline = spline_motion(&s, per);
         let last = r.levels.last().unwrap();
         assert_eq!(baseline.len(), last.poses.len());
-        let e_glide = motion_energy(&features, &last.poses, s.closed);
-        let e_spline = motion_energy(&features, &baseline, s.closed);
+        let e_glide = motion_energy(&features, &last.poses, s.common.closed);
+        let e_spline = motion_energy(&features, &baseline, s.common.closed);
         println!("{name}: fairness energy glide {e_glide:.6e}, parameter-domain splines {e_spline:.6e}, ratio {:.3}", e_glide / e_spline);
         assert!((e_glide - r.stats.energy).abs() < 1e-12 * e_glide.max(1.0));
         // Clearly fairer where the key poses are far apart; about equal on the mild ruled surface.
@@ -332,7 +342,7 @@ fn fairness_against_the_parameter_domain_interpolation() {
 #[test]
 fn constrained_phase_converges_from_the_first_step_on_far_apart_wave_poses() {
     let (s, r) = solved("cutter-wave");
-    assert_eq!(s.options.constrained_from_step, 1);
+    assert_eq!(s.common.options.constrained_from_step, 1);
     for (l, level) in r.levels.iter().enumerate().skip(1) {
         assert!(level.converged, "level {l}");
         assert!(
@@ -429,7 +439,7 @@ fn gliding_motion_is_invariant_under_relabelling_of_time() {
         let rr = solve(&t).unwrap();
         let a = &r.levels.last().unwrap().poses;
         let b = &rr.levels.last().unwrap().poses;
-        let features = glide_features(&s, surfaces(&s).1);
+        let features = glide_features(input(&s), &s.common.options);
         let worst = a
             .iter()
             .zip(b.iter().rev())

@@ -3,7 +3,7 @@
 use glide_solver::examples::{example, gripper_vertices};
 use glide_solver::kinematics::Pose;
 use glide_solver::motion::{subdivide_motion, FeatureSet, Homologous};
-use glide_solver::scene::{level_len, scene_from_value, Scene, SolveResult};
+use glide_solver::scene::{level_len, scene_from_value, Input, MotionInput, Scene, SolveResult};
 use glide_solver::solve;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde_json::Value;
@@ -13,6 +13,13 @@ type Edit = Box<dyn Fn(&mut Value)>;
 
 fn scene(name: &str) -> Scene {
     scene_from_value(&example(name).unwrap()).unwrap()
+}
+
+fn input(s: &Scene) -> &MotionInput {
+    match &s.input {
+        Input::Motion(m) => m,
+        other => panic!("not a motion scene: {other:?}"),
+    }
 }
 
 fn solved(s: &Scene) -> SolveResult {
@@ -35,14 +42,14 @@ fn counts_interpolation_and_unit_quaternions_at_every_level() {
     for name in ["gripper-open", "gripper-closed"] {
         let s = scene(name);
         let r = solved(&s);
-        assert_eq!(r.levels.len(), s.steps + 1);
+        assert_eq!(r.levels.len(), s.common.steps + 1);
         for (l, level) in r.levels.iter().enumerate() {
             assert_eq!(
                 level.poses.len(),
-                level_len(5, l, s.closed),
+                level_len(5, l, s.common.closed),
                 "{name} level {l}"
             );
-            for (i, key) in s.poses.iter().enumerate() {
+            for (i, key) in input(&s).poses.iter().enumerate() {
                 assert!(
                     same_pose(&level.poses[i << l], key) < 1e-12,
                     "{name}: key pose {i} moved at level {l}"
@@ -60,19 +67,19 @@ fn counts_interpolation_and_unit_quaternions_at_every_level() {
 fn each_level_reaches_a_stationary_point() {
     for name in ["gripper-open", "gripper-closed"] {
         let s = scene(name);
-        let features = FeatureSet::uniform(s.features.as_deref().unwrap());
-        let mut poses = s.poses.clone();
-        for step in 1..=s.steps {
+        let features = FeatureSet::uniform(&input(&s).features);
+        let mut poses = input(&s).poses.clone();
+        for step in 1..=s.common.steps {
             let out = subdivide_motion(
                 &poses,
                 &features,
-                s.closed,
-                s.max_iterations,
-                s.tolerance,
+                s.common.closed,
+                s.common.max_iterations,
+                s.common.tolerance,
                 step,
             )
             .unwrap();
-            assert!(out.converged && out.iterations < s.max_iterations);
+            assert!(out.converged && out.iterations < s.common.max_iterations);
             // One more optimisation step from the result moves the feature points by less than T.
             let old: Vec<_> = out.poses.iter().step_by(2).cloned().collect();
             let mut new: Vec<_> = out.poses.iter().skip(1).step_by(2).cloned().collect();
@@ -82,14 +89,14 @@ fn each_level_reaches_a_stationary_point() {
                 &body,
                 &old,
                 &mut new,
-                s.closed,
+                s.common.closed,
                 glide_solver::motion::Step::Newton,
                 |_| nalgebra::SMatrix::<f64, 6, 6>::identity(),
             )
             .unwrap();
             let moved = body.squared_moves(&before, &new);
             assert!(
-                moved < s.tolerance,
+                moved < s.common.tolerance,
                 "{name} step {step}: a further step moved {moved}"
             );
             poses = out.poses;
@@ -99,7 +106,9 @@ fn each_level_reaches_a_stationary_point() {
 
 fn displaced(s: &Scene, d: &Isometry3<f64>) -> Scene {
     let mut t = s.clone();
-    t.poses = s.poses.iter().map(|p| d * p).collect();
+    if let Input::Motion(m) = &mut t.input {
+        m.poses = input(s).poses.iter().map(|p| d * p).collect();
+    }
     t
 }
 
@@ -127,15 +136,15 @@ fn moving_the_key_poses_rigidly_moves_the_motion_alike() {
 fn feature_sets_with_equal_inertia_give_the_same_motion() {
     for name in ["gripper-open", "gripper-closed"] {
         let s = scene(name);
-        let all = FeatureSet::uniform(s.features.as_deref().unwrap());
+        let all = FeatureSet::uniform(&input(&s).features);
         let six = all.inertia_points();
         assert_eq!((all.len(), six.len()), (24, 6));
-        let (mut a, mut b) = (s.poses.clone(), s.poses.clone());
-        for step in 1..=s.steps {
-            a = subdivide_motion(&a, &all, s.closed, s.max_iterations, s.tolerance, step)
+        let (mut a, mut b) = (input(&s).poses.clone(), input(&s).poses.clone());
+        for step in 1..=s.common.steps {
+            a = subdivide_motion(&a, &all, s.common.closed, s.common.max_iterations, s.common.tolerance, step)
                 .unwrap()
                 .poses;
-            b = subdivide_motion(&b, &six, s.closed, s.max_iterations, s.tolerance, step)
+            b = subdivide_motion(&b, &six, s.common.closed, s.common.max_iterations, s.common.tolerance, step)
                 .unwrap()
                 .poses;
         }
@@ -143,8 +152,8 @@ fn feature_sets_with_equal_inertia_give_the_same_motion() {
             assert!(same_pose(pa, pb) < 1e-9, "{name}: {}", same_pose(pa, pb));
         }
         let (ea, eb) = (
-            glide_solver::motion::motion_energy(&all, &a, s.closed),
-            glide_solver::motion::motion_energy(&six, &b, s.closed),
+            glide_solver::motion::motion_energy(&all, &a, s.common.closed),
+            glide_solver::motion::motion_energy(&six, &b, s.common.closed),
         );
         assert!((ea - eb).abs() < 1e-9 * ea, "{name}: energies {ea} vs {eb}");
         // The solver's own choice (it reduces to inertia points) agrees as well.
@@ -186,7 +195,7 @@ fn the_motion_is_smooth() {
         let mut v = example(name).unwrap();
         v["steps"] = Value::from(5);
         let s = scene_from_value(&v).unwrap();
-        let ratio = smoothness_ratio(&solved(&s), s.closed);
+        let ratio = smoothness_ratio(&solved(&s), s.common.closed);
         println!("{name}: third-difference ratio {ratio:.3}");
         assert!(ratio < 1.75, "{name}: ratio {ratio}");
     }

@@ -14,7 +14,7 @@
 //! --release --test properties` runs longer.
 
 use glide_solver::glide::contact_error;
-use glide_solver::scene::{level_len, scene_from_value, Mode, Scene, SolveResult};
+use glide_solver::scene::{level_len, scene_from_value, Input, Mode, Scene, SolveResult};
 use glide_solver::surface::{Domain, ParamRange, Surface};
 use glide_solver::{solve, SolveError};
 use proptest::prelude::*;
@@ -206,36 +206,36 @@ fn check_result(scene: &Scene, r: &SolveResult) {
     assert_no_null(&doc, "result");
     assert_eq!(doc["format"], "glide-result/1");
     let levels = r.levels.len();
-    assert!(levels >= 1 && levels <= scene.steps + 1);
-    if levels < scene.steps + 1 {
+    assert!(levels >= 1 && levels <= scene.common.steps + 1);
+    if levels < scene.common.steps + 1 {
         assert!(
             r.stats.budget_exceeded,
             "levels missing without the budget: {:?}",
             r.stats.notes
         );
     }
-    let n0 = scene.input_len();
+    let n0 = scene.input.len();
     let first = &r.levels[0];
     for (l, level) in r.levels.iter().enumerate() {
-        let n = level_len(n0, l, scene.closed);
-        match scene.mode {
-            Mode::Curve => {
+        let n = level_len(n0, l, scene.common.closed);
+        match &scene.input {
+            Input::Curve(curve) => {
                 assert_eq!((level.points.len(), level.uv.len()), (n, n), "level {l}");
                 for i in 0..n0 {
                     assert_eq!(
                         level.uv[i << l],
-                        scene.points[i],
+                        curve.points[i],
                         "level {l}: input point {i} moved"
                     );
                     assert_eq!(level.points[i << l], first.points[i]);
                 }
-                let d = scene.fixed.as_ref().unwrap().surface.domain();
+                let d = curve.surface.surface.domain();
                 assert!(
                     level.uv.iter().all(|p| d.contains(*p)),
                     "level {l} leaves the domain"
                 );
             }
-            Mode::Motion | Mode::Glide => {
+            Input::Motion(_) | Input::Glide(_) => {
                 assert_eq!(level.poses.len(), n, "level {l}");
                 for i in 0..n0 {
                     assert_eq!(
@@ -244,26 +244,23 @@ fn check_result(scene: &Scene, r: &SolveResult) {
                         "level {l}: key pose {i} moved"
                     );
                 }
-                if scene.mode == Mode::Motion {
+                if let Input::Motion(motion) = &scene.input {
                     for i in 0..n0 {
-                        assert_eq!(first.poses[i], scene.poses[i]);
+                        assert_eq!(first.poses[i], motion.poses[i]);
                     }
                 }
             }
         }
-        if scene.mode == Mode::Glide {
+        if let Input::Glide(glide) = &scene.input {
             assert_eq!(level.contacts.len(), n);
-            for (i, c) in scene.contacts.iter().enumerate() {
+            for (i, c) in glide.contacts.iter().enumerate() {
                 assert_eq!(level.contacts[i << l].fixed_uv, c.fixed_uv);
                 assert_eq!(level.contacts[i << l].moving_uv, c.moving_uv);
             }
         }
     }
-    if scene.mode == Mode::Glide {
-        let (fixed, moving) = (
-            &scene.fixed.as_ref().unwrap().surface,
-            &scene.moving.as_ref().unwrap().surface,
-        );
+    if let Input::Glide(glide) = &scene.input {
+        let (fixed, moving) = (&glide.fixed.surface, &glide.moving.surface);
         let last = r.levels.last().unwrap();
         for (i, (pose, c)) in last.poses.iter().zip(&last.contacts).enumerate() {
             let (gap, angle) = contact_error(fixed, moving, pose, c.fixed_uv, c.moving_uv);
@@ -294,7 +291,7 @@ fn check(v: &Value) {
         Ok(r) => check_result(&scene, &r),
         // A fair curve through points near a bounded patch's edge may leave it: a numeric
         // failure, exit status 3 in the CLI. Gliding and rigid motions always give a result.
-        Err(SolveError::Numeric(e)) if scene.mode == Mode::Curve => {
+        Err(SolveError::Numeric(e)) if scene.mode() == Mode::Curve => {
             let msg = e.to_string();
             assert!(msg.starts_with("subdivision step"), "{msg}");
         }

@@ -10,7 +10,7 @@ mod tangential;
 pub use parameter_domain::insert as parameter_domain_insert;
 
 use crate::error::{NumericError, SolveError};
-use crate::scene::{CurveMethod, Level, Mode, Scene, SolveResult, Stats};
+use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, SolveResult, Stats};
 use crate::surface::Surface;
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
@@ -108,12 +108,12 @@ pub fn subdivide_step_within<S: Surface + ?Sized>(
 
 /// Mode `curve`: level 0 is the input, level `l` the result of `l` subdivision steps. Stops
 /// early, with a note, once the time budget is spent.
-pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let surface = &scene
-        .fixed
-        .as_ref()
-        .expect("validated curve scenes have a surface")
-        .surface;
+pub fn solve(
+    scene: &Common,
+    input: &CurveInput,
+    budget: &Budget,
+) -> Result<SolveResult, SolveError> {
+    let surface = &input.surface.surface;
     let closed = scene.closed;
     let opts = CurveOptions {
         max_iterations: scene.max_iterations,
@@ -133,7 +133,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         }
     };
     let mut stats = Stats::default();
-    let mut levels = vec![level(scene.points.clone(), Vec::new(), true)];
+    let mut levels = vec![level(input.points.clone(), Vec::new(), true)];
     for step in 1..=scene.steps {
         if budget.spent_before(step, scene.steps, &mut stats) {
             break;

@@ -32,9 +32,10 @@ use crate::motion::{
     solve_twists, FeatureSet, Homologous, Step,
 };
 use crate::scene::{
-    ContactParams, CurveMethod, Level, Scene, SolveResult, Stats, PAPER_CONSTRAINED_FROM_STEP,
+    Common, ContactParams, CurveMethod, GlideInput, Level, Mode, Options, SolveResult, Stats,
+    PAPER_CONSTRAINED_FROM_STEP,
 };
-use crate::surface::{Preset, Surface};
+use crate::surface::Surface;
 use crate::variational::interleave;
 use crate::Budget;
 
@@ -294,19 +295,15 @@ pub fn contact_quality<F: Surface + ?Sized, M: Surface + ?Sized>(
 }
 
 /// The key poses of a scene.
-pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError> {
+pub fn key_motion(input: &GlideInput) -> Result<Gliding, SolveError> {
     let mut m = Gliding {
         poses: Vec::new(),
         contacts: Vec::new(),
     };
-    for (i, c) in scene.contacts.iter().enumerate() {
+    for (i, c) in input.contacts.iter().enumerate() {
         let pose = contact_pose(
-            &scene
-                .fixed
-                .as_ref()
-                .expect("validated glide scenes have a fixed surface")
-                .surface,
-            moving,
+            &input.fixed.surface,
+            &input.moving.surface,
             c.fixed_uv,
             c.moving_uv,
             c.angle,
@@ -322,26 +319,21 @@ pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError>
 }
 
 /// The feature points a gliding scene measures fairness on.
-pub fn glide_features(scene: &Scene, moving: &Preset) -> FeatureSet {
-    match &scene.features {
-        Some(f) => scene_features(&FeatureSet::uniform(f), scene.options.feature_points),
-        None => surface_features(moving),
+pub fn glide_features(input: &GlideInput, options: &Options) -> FeatureSet {
+    match &input.features {
+        Some(f) => scene_features(&FeatureSet::uniform(f), options.feature_points),
+        None => surface_features(&input.moving.surface),
     }
 }
 
 /// Mode `glide`.
-pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let fixed = &scene
-        .fixed
-        .as_ref()
-        .expect("validated glide scenes have a fixed surface")
-        .surface;
-    let moving = &scene
-        .moving
-        .as_ref()
-        .expect("validated glide scenes have a moving surface")
-        .surface;
-    let features = glide_features(scene, moving);
+pub fn solve(
+    scene: &Common,
+    input: &GlideInput,
+    budget: &Budget,
+) -> Result<SolveResult, SolveError> {
+    let (fixed, moving) = (&input.fixed.surface, &input.moving.surface);
+    let features = glide_features(input, &scene.options);
     let closed = scene.closed;
     let level = |m: Gliding, iterations: Vec<usize>, converged: bool| Level {
         energy: motion_energy(&features, &m.poses, closed),
@@ -351,7 +343,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         converged,
         ..Level::default()
     };
-    let mut current = key_motion(scene, moving)?;
+    let mut current = key_motion(input)?;
     let mut levels = vec![level(current.clone(), Vec::new(), true)];
     let mut stats = Stats {
         converged: true,
@@ -432,7 +424,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     stats.notes.extend(gouging_notes(fixed, moving, &current));
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
     Ok(SolveResult {
-        mode: scene.mode,
+        mode: Mode::Glide,
         closed,
         levels,
         stats,

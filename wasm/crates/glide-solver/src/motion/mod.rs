@@ -17,7 +17,7 @@ pub use optimization::{
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
-use crate::scene::{FeatureChoice, Level, Scene, SolveResult, Stats};
+use crate::scene::{Common, FeatureChoice, Level, Mode, MotionInput, SolveResult, Stats};
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
 use nalgebra::SMatrix;
@@ -125,8 +125,12 @@ pub fn subdivide_motion_within(
 }
 
 /// Mode `motion`.
-pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let given = FeatureSet::uniform(scene.features.as_deref().unwrap_or_default());
+pub fn solve(
+    scene: &Common,
+    input: &MotionInput,
+    budget: &Budget,
+) -> Result<SolveResult, SolveError> {
+    let given = FeatureSet::uniform(&input.features);
     let features = scene_features(&given, scene.options.feature_points);
     let closed = scene.closed;
     let level = |poses: Vec<Pose>, iterations: Vec<usize>, converged: bool| Level {
@@ -136,7 +140,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
         converged,
         ..Level::default()
     };
-    let mut levels = vec![level(scene.poses.clone(), Vec::new(), true)];
+    let mut levels = vec![level(input.poses.clone(), Vec::new(), true)];
     let mut stats = Stats {
         converged: true,
         ..Stats::default()
@@ -177,7 +181,7 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     }
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
     Ok(SolveResult {
-        mode: scene.mode,
+        mode: Mode::Motion,
         closed,
         levels,
         stats,

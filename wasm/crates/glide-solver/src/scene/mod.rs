@@ -106,44 +106,99 @@ impl Default for Options {
     }
 }
 
-/// A validated scene.
+/// A validated scene: the settings every mode has, and the mode's own inputs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
-    pub mode: Mode,
-    pub closed: bool,
-    pub steps: usize,
-    pub max_iterations: usize,
-    pub tolerance: f64,
-    /// Curve: the surface; glide: Psi; motion: none.
-    pub fixed: Option<SurfaceSpec>,
-    pub moving: Option<SurfaceSpec>,
-    /// Curve: input parameters, canonicalised.
-    pub points: Vec<Vector2<f64>>,
-    /// Motion: input poses.
-    pub poses: Vec<Pose>,
-    pub features: Option<Vec<Point3<f64>>>,
-    /// Glide: key contact poses.
-    pub contacts: Vec<ContactPose>,
-    pub options: Options,
+    pub common: Common,
+    pub input: Input,
     /// Things accepted but worth telling (unknown fields ignored).
     pub warnings: Vec<String>,
+}
+
+/// The fields of a scene that every mode has.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Common {
+    pub closed: bool,
+    /// S: subdivision steps.
+    pub steps: usize,
+    /// M: most optimisation steps per subdivision step.
+    pub max_iterations: usize,
+    /// T: an optimisation stops once its measure of change is below it.
+    pub tolerance: f64,
+    pub options: Options,
+}
+
+/// What a scene asks for: one variant per mode, holding exactly that mode's inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Input {
+    Curve(CurveInput),
+    Motion(MotionInput),
+    Glide(GlideInput),
+}
+
+/// Mode `curve`: a fair curve on a surface through given points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CurveInput {
+    /// The surface the curve lies on (the scene's `fixed`).
+    pub surface: SurfaceSpec,
+    /// The input points' parameters, canonicalised.
+    pub points: Vec<Vector2<f64>>,
+}
+
+/// Mode `motion`: a fair rigid-body motion through given poses (no surface).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionInput {
+    pub poses: Vec<Pose>,
+    /// The body's feature points in its own frame.
+    pub features: Vec<Point3<f64>>,
+}
+
+/// Mode `glide`: a fair motion of Phi gliding on Psi through given key contact poses.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlideInput {
+    /// Psi.
+    pub fixed: SurfaceSpec,
+    /// Phi.
+    pub moving: SurfaceSpec,
+    pub contacts: Vec<ContactPose>,
+    /// The feature points fairness is measured on; by default Phi's inertia points.
+    pub features: Option<Vec<Point3<f64>>>,
+}
+
+impl Input {
+    pub fn mode(&self) -> Mode {
+        match self {
+            Input::Curve(_) => Mode::Curve,
+            Input::Motion(_) => Mode::Motion,
+            Input::Glide(_) => Mode::Glide,
+        }
+    }
+
+    /// Number of input entries (points, poses or contacts).
+    pub fn len(&self) -> usize {
+        match self {
+            Input::Curve(c) => c.points.len(),
+            Input::Motion(m) => m.poses.len(),
+            Input::Glide(g) => g.contacts.len(),
+        }
+    }
+
+    /// Whether there are no input entries (never, for a validated scene).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl Scene {
+    pub fn mode(&self) -> Mode {
+        self.input.mode()
+    }
 }
 
 /// Scene format defaults.
 pub const DEFAULT_STEPS: usize = 4;
 pub const DEFAULT_MAX_ITERATIONS: usize = 50;
 pub const DEFAULT_TOLERANCE: f64 = 1e-14;
-
-impl Scene {
-    /// Number of input entries (points, poses or contacts).
-    pub fn input_len(&self) -> usize {
-        match self.mode {
-            Mode::Curve => self.points.len(),
-            Mode::Motion => self.poses.len(),
-            Mode::Glide => self.contacts.len(),
-        }
-    }
-}
 
 /// Entries at subdivision level `level` for `n0` inputs (scene format "Result").
 pub fn level_len(n0: usize, level: usize, closed: bool) -> usize {

@@ -503,91 +503,97 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
             t
         }
     };
-    // Motion mode has no surface: a `fixed` given there is ignored.
-    let fixed = match mode {
-        Mode::Motion => None,
-        Mode::Curve | Mode::Glide => Some(surface(
-            required(m, "fixed", "the fixed surface")?,
-            "fixed",
-        )?),
-    };
-    let options = options(m)?;
-    let mut scene = Scene {
-        mode,
-        closed,
-        steps,
-        max_iterations,
-        tolerance,
-        fixed,
-        moving: None,
-        points: Vec::new(),
-        poses: Vec::new(),
-        features: None,
-        contacts: Vec::new(),
-        options,
-        warnings,
-    };
-    match mode {
+    // Errors come in the order of the fields: `fixed`, the extensions, the mode's inputs.
+    let (options, input) = match mode {
         Mode::Curve => {
-            let a = array(
-                required(m, "points", "curve mode needs its input points")?,
-                "points",
-            )?;
-            count_check(a.len(), closed, "points", "curve")?;
-            scene.points = a
-                .iter()
-                .enumerate()
-                .map(|(i, p)| surface_uv(p, &format!("points[{i}]"), fixed_of(&scene)))
-                .collect::<R<_>>()?;
+            let surface = fixed(m)?;
+            (options(m)?, Input::Curve(curve_input(m, closed, surface)?))
         }
-        Mode::Motion => {
-            let a = array(
-                required(m, "poses", "motion mode needs its input poses")?,
-                "poses",
-            )?;
-            count_check(a.len(), closed, "poses", "motion")?;
-            scene.poses = a
-                .iter()
-                .enumerate()
-                .map(|(i, p)| pose(p, &format!("poses[{i}]")))
-                .collect::<R<_>>()?;
-            scene.features = Some(features(required(
-                m,
-                "features",
-                "motion mode needs the body's feature points",
-            )?)?);
-        }
+        // A rigid-body motion has no surface: a `fixed` given is ignored.
+        Mode::Motion => (options(m)?, Input::Motion(motion_input(m, closed)?)),
         Mode::Glide => {
-            let moving = surface(
-                required(m, "moving", "glide mode needs the moving surface")?,
-                "moving",
-            )?;
-            let a = array(
-                required(m, "contacts", "glide mode needs its key contact poses")?,
-                "contacts",
-            )?;
-            count_check(a.len(), closed, "contacts", "gliding motion")?;
-            scene.contacts = a
-                .iter()
-                .enumerate()
-                .map(|(i, c)| contact(c, &format!("contacts[{i}]"), fixed_of(&scene), &moving))
-                .collect::<R<_>>()?;
-            scene.moving = Some(moving);
-            if let Some(f) = m.get("features") {
-                scene.features = Some(features(f)?);
-            }
+            let fixed = fixed(m)?;
+            (options(m)?, Input::Glide(glide_input(m, closed, fixed)?))
         }
-    }
-    let out = level_len(scene.input_len(), steps, closed);
+    };
+    let out = level_len(input.len(), steps, closed);
     if out > MAX_OUTPUT_ENTRIES {
         return Err(InputError::new(
             "steps",
             format!("{steps} steps would give {out} entries at the final level, more than the limit of {MAX_OUTPUT_ENTRIES}"),
         ));
     }
-    Ok(scene)
+    Ok(Scene {
+        common: Common {
+            closed,
+            steps,
+            max_iterations,
+            tolerance,
+            options,
+        },
+        input,
+        warnings,
+    })
 }
 
-fn fixed_of(scene: &Scene) -> &SurfaceSpec {
-    scene.fixed.as_ref().expect("curve and glide scenes have a fixed surface")
+/// The scene's `fixed` surface (curve and glide).
+fn fixed(m: &Map<String, Value>) -> R<SurfaceSpec> {
+    surface(required(m, "fixed", "the fixed surface")?, "fixed")
+}
+
+fn curve_input(m: &Map<String, Value>, closed: bool, surface: SurfaceSpec) -> R<CurveInput> {
+    let a = array(
+        required(m, "points", "curve mode needs its input points")?,
+        "points",
+    )?;
+    count_check(a.len(), closed, "points", "curve")?;
+    let points = a
+        .iter()
+        .enumerate()
+        .map(|(i, p)| surface_uv(p, &format!("points[{i}]"), &surface))
+        .collect::<R<_>>()?;
+    Ok(CurveInput { surface, points })
+}
+
+fn motion_input(m: &Map<String, Value>, closed: bool) -> R<MotionInput> {
+    let a = array(
+        required(m, "poses", "motion mode needs its input poses")?,
+        "poses",
+    )?;
+    count_check(a.len(), closed, "poses", "motion")?;
+    let poses = a
+        .iter()
+        .enumerate()
+        .map(|(i, p)| pose(p, &format!("poses[{i}]")))
+        .collect::<R<_>>()?;
+    let features = features(required(
+        m,
+        "features",
+        "motion mode needs the body's feature points",
+    )?)?;
+    Ok(MotionInput { poses, features })
+}
+
+fn glide_input(m: &Map<String, Value>, closed: bool, fixed: SurfaceSpec) -> R<GlideInput> {
+    let moving = surface(
+        required(m, "moving", "glide mode needs the moving surface")?,
+        "moving",
+    )?;
+    let a = array(
+        required(m, "contacts", "glide mode needs its key contact poses")?,
+        "contacts",
+    )?;
+    count_check(a.len(), closed, "contacts", "gliding motion")?;
+    let contacts = a
+        .iter()
+        .enumerate()
+        .map(|(i, c)| contact(c, &format!("contacts[{i}]"), &fixed, &moving))
+        .collect::<R<_>>()?;
+    let features = m.get("features").map(features).transpose()?;
+    Ok(GlideInput {
+        fixed,
+        moving,
+        contacts,
+        features,
+    })
 }
