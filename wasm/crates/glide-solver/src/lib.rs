@@ -8,6 +8,7 @@ pub mod error;
 pub mod examples;
 pub mod glide;
 pub mod kinematics;
+pub mod levels;
 pub mod linalg;
 pub mod motion;
 pub mod projection;

@@ -277,12 +277,20 @@ fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
     let n = input(&s).contacts.len();
     let (a, wa) = lift(
         fixed,
-        &input(&s).contacts.iter().map(|c| c.fixed_uv).collect::<Vec<_>>(),
+        &input(&s)
+            .contacts
+            .iter()
+            .map(|c| c.fixed_uv)
+            .collect::<Vec<_>>(),
         s.common.closed,
     );
     let (b, wb) = lift(
         moving,
-        &input(&s).contacts.iter().map(|c| c.moving_uv).collect::<Vec<_>>(),
+        &input(&s)
+            .contacts
+            .iter()
+            .map(|c| c.moving_uv)
+            .collect::<Vec<_>>(),
         s.common.closed,
     );
     let theta: Vec<f64> = input(&s).contacts.iter().map(|c| c.angle).collect();

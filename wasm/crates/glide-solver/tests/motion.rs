@@ -141,12 +141,26 @@ fn feature_sets_with_equal_inertia_give_the_same_motion() {
         assert_eq!((all.len(), six.len()), (24, 6));
         let (mut a, mut b) = (input(&s).poses.clone(), input(&s).poses.clone());
         for step in 1..=s.common.steps {
-            a = subdivide_motion(&a, &all, s.common.closed, s.common.max_iterations, s.common.tolerance, step)
-                .unwrap()
-                .poses;
-            b = subdivide_motion(&b, &six, s.common.closed, s.common.max_iterations, s.common.tolerance, step)
-                .unwrap()
-                .poses;
+            a = subdivide_motion(
+                &a,
+                &all,
+                s.common.closed,
+                s.common.max_iterations,
+                s.common.tolerance,
+                step,
+            )
+            .unwrap()
+            .poses;
+            b = subdivide_motion(
+                &b,
+                &six,
+                s.common.closed,
+                s.common.max_iterations,
+                s.common.tolerance,
+                step,
+            )
+            .unwrap()
+            .poses;
         }
         for (pa, pb) in a.iter().zip(&b) {
             assert!(same_pose(pa, pb) < 1e-9, "{name}: {}", same_pose(pa, pb));
@@ -250,7 +264,11 @@ fn a_motion_scene_needs_no_fixed_surface_and_ignores_one_given() {
     let mut bogus = with.clone();
     bogus["fixed"] = serde_json::json!({ "preset": "klein", "params": { "r": -1 } });
     let reference = solved(&scene_from_value(&with).unwrap());
-    assert!(reference.stats.notes.is_empty(), "{:?}", reference.stats.notes);
+    assert!(
+        reference.stats.notes.is_empty(),
+        "{:?}",
+        reference.stats.notes
+    );
     for v in [without, bogus] {
         let s = scene_from_value(&v).unwrap_or_else(|e| panic!("refused: {e}"));
         assert!(s.warnings.is_empty(), "{:?}", s.warnings);

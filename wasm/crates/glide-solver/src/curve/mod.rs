@@ -10,7 +10,8 @@ mod tangential;
 pub use parameter_domain::insert as parameter_domain_insert;
 
 use crate::error::{NumericError, SolveError};
-use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, SolveResult, Stats};
+use crate::levels::{subdivide_levels, Refined, Subdivision};
+use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, SolveResult};
 use crate::surface::Surface;
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
@@ -106,64 +107,76 @@ pub fn subdivide_step_within<S: Surface + ?Sized>(
     Ok(outcome)
 }
 
+/// Alg. 1 as the level loop runs it.
+struct CurveLevels<'a, S: ?Sized> {
+    surface: &'a S,
+    closed: bool,
+    opts: CurveOptions,
+}
+
+impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
+    type Entries = Vec<Vector2<f64>>;
+
+    fn step(
+        &self,
+        uv: &Self::Entries,
+        step: usize,
+        budget: &Budget,
+    ) -> Result<Refined<Self::Entries>, NumericError> {
+        let out = subdivide_step_within(
+            self.surface,
+            uv,
+            self.closed,
+            &self.opts,
+            step,
+            Some(budget),
+        )?;
+        Ok(Refined::optimised(
+            interleave(uv, &out.inserted),
+            out.iterations,
+            out.converged,
+            self.opts.max_iterations,
+        ))
+    }
+
+    fn level(&self, uv: &Self::Entries) -> Level {
+        let points: Vec<_> = uv.iter().map(|&p| self.surface.point(p)).collect();
+        Level {
+            energy: polygon_energy(&points, self.closed),
+            points,
+            uv: uv.clone(),
+            ..Level::default()
+        }
+    }
+
+    fn not_converged(&self, step: usize, iterations: &[usize]) -> String {
+        format!(
+            "level {step}: F_2 still changed by more than the tolerance {} after {} optimisation steps",
+            self.opts.tolerance, iterations[0]
+        )
+    }
+}
+
 /// Mode `curve`: level 0 is the input, level `l` the result of `l` subdivision steps. Stops
 /// early, with a note, once the time budget is spent.
 pub fn solve(
-    scene: &Common,
+    common: &Common,
     input: &CurveInput,
     budget: &Budget,
 ) -> Result<SolveResult, SolveError> {
-    let surface = &input.surface.surface;
-    let closed = scene.closed;
-    let opts = CurveOptions {
-        max_iterations: scene.max_iterations,
-        tolerance: scene.tolerance,
-        method: scene.options.curve_method,
+    let mode = CurveLevels {
+        surface: &input.surface.surface,
+        closed: common.closed,
+        opts: CurveOptions {
+            max_iterations: common.max_iterations,
+            tolerance: common.tolerance,
+            method: common.options.curve_method,
+        },
     };
-    let level = |uv: Vec<Vector2<f64>>, iterations: Vec<usize>, converged: bool| {
-        let points: Vec<_> = uv.iter().map(|&p| surface.point(p)).collect();
-        let energy = polygon_energy(&points, closed);
-        Level {
-            points,
-            uv,
-            iterations,
-            converged,
-            energy,
-            ..Level::default()
-        }
-    };
-    let mut stats = Stats::default();
-    let mut levels = vec![level(input.points.clone(), Vec::new(), true)];
-    for step in 1..=scene.steps {
-        if budget.spent_before(step, scene.steps, &mut stats) {
-            break;
-        }
-        let uv = &levels[step - 1].uv;
-        let out = subdivide_step_within(surface, uv, closed, &opts, step, Some(budget))?;
-        // The optimisation stops short of M unconverged only when the budget ran out.
-        let cut = !out.converged && out.iterations < opts.max_iterations;
-        if cut {
-            budget.spent_during(step, scene.steps, out.iterations, &mut stats);
-        } else if !out.converged {
-            stats.notes.push(format!(
-                "level {step}: F_2 still changed by more than the tolerance {} after {} optimisation steps",
-                opts.tolerance, out.iterations
-            ));
-        }
-        let refined = interleave(uv, &out.inserted);
-        levels.push(Level {
-            time_ms: budget.elapsed_ms(),
-            ..level(refined, vec![out.iterations], out.converged)
-        });
-        if cut {
-            break;
-        }
-    }
-    stats.converged = levels.iter().all(|l| l.converged);
-    stats.energy = levels.last().map_or(0.0, |l| l.energy);
+    let (levels, stats) = subdivide_levels(&mode, input.points.clone(), common.steps, budget)?;
     Ok(SolveResult {
         mode: Mode::Curve,
-        closed,
+        closed: common.closed,
         levels,
         stats,
     })

@@ -27,6 +27,7 @@ pub use relative_curvature::gap_hessian;
 use crate::curve::CurveOptions;
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::{Line, Pose};
+use crate::levels::{subdivide_levels, Refined, Subdivision};
 use crate::motion::{
     apply_twists, backtrack, motion_energy, optimisation_step, refined_energy, scene_features,
     solve_twists, FeatureSet, Homologous, Step,
@@ -326,48 +327,33 @@ pub fn glide_features(input: &GlideInput, options: &Options) -> FeatureSet {
     }
 }
 
-/// Mode `glide`.
-pub fn solve(
-    scene: &Common,
-    input: &GlideInput,
-    budget: &Budget,
-) -> Result<SolveResult, SolveError> {
-    let (fixed, moving) = (&input.fixed.surface, &input.moving.surface);
-    let features = glide_features(input, &scene.options);
-    let closed = scene.closed;
-    let level = |m: Gliding, iterations: Vec<usize>, converged: bool| Level {
-        energy: motion_energy(&features, &m.poses, closed),
-        poses: m.poses,
-        contacts: m.contacts,
-        iterations,
-        converged,
-        ..Level::default()
-    };
-    let mut current = key_motion(input)?;
-    let mut levels = vec![level(current.clone(), Vec::new(), true)];
-    let mut stats = Stats {
-        converged: true,
-        ..Stats::default()
-    };
-    for step in 1..=scene.steps {
-        if budget.spent_before(step, scene.steps, &mut stats) {
-            break;
-        }
+/// Alg. 3 as the level loop runs it.
+struct GlideLevels<'a, F: ?Sized, M: ?Sized> {
+    fixed: &'a F,
+    moving: &'a M,
+    features: FeatureSet,
+    common: &'a Common,
+}
+
+impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F, M> {
+    type Entries = Gliding;
+
+    fn step(
+        &self,
+        current: &Gliding,
+        step: usize,
+        budget: &Budget,
+    ) -> Result<Refined<Gliding>, NumericError> {
+        let (fixed, moving, features) = (self.fixed, self.moving, &self.features);
         let opts = GlideOptions {
-            closed,
-            max_iterations: scene.max_iterations,
-            tolerance: scene.tolerance,
-            constrained: step >= scene.options.constrained_from_step,
+            closed: self.common.closed,
+            max_iterations: self.common.max_iterations,
+            tolerance: self.common.tolerance,
+            constrained: step >= self.common.options.constrained_from_step,
         };
-        let mut out = subdivide_glide_within(
-            fixed,
-            moving,
-            &current,
-            &features,
-            &opts,
-            step,
-            Some(budget),
-        )?;
+        let mut notes = Vec::new();
+        let mut out =
+            subdivide_glide_within(fixed, moving, current, features, &opts, step, Some(budget))?;
         if opts.constrained
             && !out.converged
             && !out.budget_exceeded
@@ -386,46 +372,67 @@ pub fn solve(
             out = subdivide_glide_within(
                 fixed,
                 moving,
-                &current,
-                &features,
+                current,
+                features,
                 &rotation_only,
                 step,
                 Some(budget),
             )?;
-            stats.notes.push(format!("subdivision step {step}: constrained optimisation dropped ({why}); rotation phase only"));
+            notes.push(format!("subdivision step {step}: constrained optimisation dropped ({why}); rotation phase only"));
         }
-        stats.notes.extend(out.notes);
-        if out.budget_exceeded {
-            stats.converged = false;
-            let iterations = out.iterations[0] + out.iterations[1];
-            budget.spent_during(step, scene.steps, iterations, &mut stats);
-        } else if !out.converged {
-            stats.converged = false;
-            if out.failures.is_empty() {
-                stats.notes.push(format!(
-                    "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
-                    scene.max_iterations
-                ));
-            }
-        }
-        stats.notes.extend(out.failures);
-        current = out.motion;
-        levels.push(Level {
-            time_ms: budget.elapsed_ms(),
-            ..level(current.clone(), out.iterations.to_vec(), out.converged)
-        });
-        if out.budget_exceeded {
-            break;
+        notes.extend(out.notes);
+        Ok(Refined {
+            entries: out.motion,
+            iterations: out.iterations.to_vec(),
+            converged: out.converged,
+            budget_exceeded: out.budget_exceeded,
+            notes,
+            failures: out.failures,
+        })
+    }
+
+    fn level(&self, m: &Gliding) -> Level {
+        Level {
+            energy: motion_energy(&self.features, &m.poses, self.common.closed),
+            poses: m.poses.clone(),
+            contacts: m.contacts.clone(),
+            ..Level::default()
         }
     }
-    let (gap, angle) = contact_quality(fixed, moving, &current);
-    stats.max_contact_gap = Some(gap);
-    stats.max_normal_angle = Some(angle);
-    stats.notes.extend(gouging_notes(fixed, moving, &current));
-    stats.energy = levels.last().map_or(0.0, |l| l.energy);
+
+    fn not_converged(&self, step: usize, _iterations: &[usize]) -> String {
+        format!(
+            "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
+            self.common.max_iterations
+        )
+    }
+
+    fn finish(&self, m: &Gliding, stats: &mut Stats) {
+        let (gap, angle) = contact_quality(self.fixed, self.moving, m);
+        stats.max_contact_gap = Some(gap);
+        stats.max_normal_angle = Some(angle);
+        stats
+            .notes
+            .extend(gouging_notes(self.fixed, self.moving, m));
+    }
+}
+
+/// Mode `glide`.
+pub fn solve(
+    common: &Common,
+    input: &GlideInput,
+    budget: &Budget,
+) -> Result<SolveResult, SolveError> {
+    let mode = GlideLevels {
+        fixed: &input.fixed.surface,
+        moving: &input.moving.surface,
+        features: glide_features(input, &common.options),
+        common,
+    };
+    let (levels, stats) = subdivide_levels(&mode, key_motion(input)?, common.steps, budget)?;
     Ok(SolveResult {
         mode: Mode::Glide,
-        closed,
+        closed: common.closed,
         levels,
         stats,
     })

@@ -17,7 +17,8 @@ pub use optimization::{
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
-use crate::scene::{Common, FeatureChoice, Level, Mode, MotionInput, SolveResult, Stats};
+use crate::levels::{subdivide_levels, Refined, Subdivision};
+use crate::scene::{Common, FeatureChoice, Level, Mode, MotionInput, SolveResult};
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
 use nalgebra::SMatrix;
@@ -124,65 +125,73 @@ pub fn subdivide_motion_within(
     })
 }
 
+/// Alg. 2 as the level loop runs it.
+struct MotionLevels {
+    features: FeatureSet,
+    closed: bool,
+    max_iterations: usize,
+    tolerance: f64,
+}
+
+impl Subdivision for MotionLevels {
+    type Entries = Vec<Pose>;
+
+    fn step(
+        &self,
+        poses: &Self::Entries,
+        step: usize,
+        budget: &Budget,
+    ) -> Result<Refined<Self::Entries>, NumericError> {
+        let out = subdivide_motion_within(
+            poses,
+            &self.features,
+            self.closed,
+            self.max_iterations,
+            self.tolerance,
+            step,
+            Some(budget),
+        )?;
+        Ok(Refined::optimised(
+            out.poses,
+            out.iterations,
+            out.converged,
+            self.max_iterations,
+        ))
+    }
+
+    fn level(&self, poses: &Self::Entries) -> Level {
+        Level {
+            energy: motion_energy(&self.features, poses, self.closed),
+            poses: poses.clone(),
+            ..Level::default()
+        }
+    }
+
+    fn not_converged(&self, step: usize, _iterations: &[usize]) -> String {
+        format!(
+            "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
+            self.max_iterations
+        )
+    }
+}
+
 /// Mode `motion`.
 pub fn solve(
-    scene: &Common,
+    common: &Common,
     input: &MotionInput,
     budget: &Budget,
 ) -> Result<SolveResult, SolveError> {
     let given = FeatureSet::uniform(&input.features);
-    let features = scene_features(&given, scene.options.feature_points);
-    let closed = scene.closed;
-    let level = |poses: Vec<Pose>, iterations: Vec<usize>, converged: bool| Level {
-        energy: motion_energy(&features, &poses, closed),
-        poses,
-        iterations,
-        converged,
-        ..Level::default()
+    let mode = MotionLevels {
+        features: scene_features(&given, common.options.feature_points),
+        closed: common.closed,
+        max_iterations: common.max_iterations,
+        tolerance: common.tolerance,
     };
-    let mut levels = vec![level(input.poses.clone(), Vec::new(), true)];
-    let mut stats = Stats {
-        converged: true,
-        ..Stats::default()
-    };
-    for step in 1..=scene.steps {
-        if budget.spent_before(step, scene.steps, &mut stats) {
-            break;
-        }
-        let prev = &levels.last().expect("level 0 exists").poses;
-        let out = subdivide_motion_within(
-            prev,
-            &features,
-            closed,
-            scene.max_iterations,
-            scene.tolerance,
-            step,
-            Some(budget),
-        )?;
-        // The optimisation stops short of M unconverged only when the budget ran out.
-        let cut = !out.converged && out.iterations < scene.max_iterations;
-        if cut {
-            stats.converged = false;
-            budget.spent_during(step, scene.steps, out.iterations, &mut stats);
-        } else if !out.converged {
-            stats.converged = false;
-            stats.notes.push(format!(
-                "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
-                scene.max_iterations
-            ));
-        }
-        levels.push(Level {
-            time_ms: budget.elapsed_ms(),
-            ..level(out.poses, vec![out.iterations], out.converged)
-        });
-        if cut {
-            break;
-        }
-    }
-    stats.energy = levels.last().map_or(0.0, |l| l.energy);
+    let (levels, stats) = subdivide_levels(&mode, input.poses.clone(), common.steps, budget)?;
     Ok(SolveResult {
         mode: Mode::Motion,
-        closed,
+        closed: common.closed,
         levels,
         stats,
     })
