@@ -338,6 +338,7 @@ fn tangential_and_parameter_domain_energies() {
                     method: glide_solver::scene::CurveMethod::ParameterDomain,
                 },
                 l,
+                None,
             )
             .unwrap();
             let pd_points: Vec<_> = interleave(&coarse.uv, &pd.inserted)

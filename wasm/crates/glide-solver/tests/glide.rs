@@ -122,7 +122,7 @@ fn each_level_reaches_a_stationary_point() {
                 tolerance: s.common.tolerance,
                 constrained,
             };
-            let out = subdivide_glide(fixed, moving, &m, &features, &opts, step).unwrap();
+            let out = subdivide_glide(fixed, moving, &m, &features, &opts, step, None).unwrap();
             assert!(
                 out.converged && out.iterations.iter().all(|&j| j < s.common.max_iterations),
                 "{name} step {step}"

@@ -77,6 +77,7 @@ fn each_level_reaches_a_stationary_point() {
                 s.common.max_iterations,
                 s.common.tolerance,
                 step,
+                None,
             )
             .unwrap();
             assert!(out.converged && out.iterations < s.common.max_iterations);
@@ -148,6 +149,7 @@ fn feature_sets_with_equal_inertia_give_the_same_motion() {
                 s.common.max_iterations,
                 s.common.tolerance,
                 step,
+                None,
             )
             .unwrap()
             .poses;
@@ -158,6 +160,7 @@ fn feature_sets_with_equal_inertia_give_the_same_motion() {
                 s.common.max_iterations,
                 s.common.tolerance,
                 step,
+                None,
             )
             .unwrap()
             .poses;

@@ -39,23 +39,12 @@ pub struct StepOutcome {
     pub converged: bool,
 }
 
-/// One subdivision step on the surface points with canonical parameters `uv`.
+/// One subdivision step on the surface points with canonical parameters `uv`; with a `budget`,
+/// the optimisation also stops (not converged, with the points so far) once it is spent.
 ///
 /// Fails when a linear system is singular, a projection fails, or an inserted point leaves the
 /// surface's domain (a curve running off a bounded patch).
 pub fn subdivide_step<S: Surface + ?Sized>(
-    surface: &S,
-    uv: &[Vector2<f64>],
-    closed: bool,
-    opts: &CurveOptions,
-    step: usize,
-) -> Result<StepOutcome, NumericError> {
-    subdivide_step_within(surface, uv, closed, opts, step, None)
-}
-
-/// [`subdivide_step`], whose optimisation also stops (not converged, with the points so far)
-/// once `budget` is spent.
-pub fn subdivide_step_within<S: Surface + ?Sized>(
     surface: &S,
     uv: &[Vector2<f64>],
     closed: bool,
@@ -123,7 +112,7 @@ impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
         step: usize,
         budget: &Budget,
     ) -> Result<Refined<Self::Entries>, NumericError> {
-        let out = subdivide_step_within(
+        let out = subdivide_step(
             self.surface,
             uv,
             self.closed,

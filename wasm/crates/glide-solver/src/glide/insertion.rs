@@ -3,7 +3,7 @@
 //! there with opposite normals, turned about the common normal like their neighbours.
 
 use super::contact_pose;
-use crate::curve::{parameter_domain_insert, subdivide_step_within, CurveOptions};
+use crate::curve::{parameter_domain_insert, subdivide_step, CurveOptions};
 use crate::error::NumericError;
 use crate::kinematics::Pose;
 use crate::motion::half_rotation;
@@ -21,27 +21,15 @@ pub struct Inserted {
     pub notes: Vec<String>,
 }
 
-/// Inserts a contact pose between each pair of neighbours.
-pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
-    fixed: &F,
-    moving: &M,
-    poses: &[Pose],
-    contacts: &[ContactParams],
-    closed: bool,
-    opts: &CurveOptions,
-    step: usize,
-) -> Result<Inserted, NumericError> {
-    insert_contact_poses_within(fixed, moving, poses, contacts, closed, opts, step, None)
-}
-
-/// [`insert_contact_poses`], the curve optimisations also stopping once `budget` is spent.
+/// Inserts a contact pose between each pair of neighbours; with a `budget`, the curve
+/// optimisations also stop once it is spent.
 ///
 /// The new contact points are only the starting guesses of the pose optimisation, so where the
 /// surface-curve scheme fails on a surface (typically: the fair curve through the contact
 /// points runs off a bounded patch) the parameter domain method's points are used instead, and
 /// those outside the domain are put on its edge; each such pose gets a note.
 #[allow(clippy::too_many_arguments)]
-pub fn insert_contact_poses_within<F: Surface + ?Sized, M: Surface + ?Sized>(
+pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed: &F,
     moving: &M,
     poses: &[Pose],
@@ -104,7 +92,7 @@ fn contact_points<S: Surface + ?Sized>(
     which: &str,
     notes: &mut Vec<String>,
 ) -> Result<Vec<Vector2<f64>>, NumericError> {
-    let why = match subdivide_step_within(surface, uv, closed, opts, step, budget) {
+    let why = match subdivide_step(surface, uv, closed, opts, step, budget) {
         Ok(out) => return Ok(out.inserted),
         Err(e @ NumericError::Projection { .. }) => e,
         Err(e) => return Err(e),

@@ -21,7 +21,7 @@ pub use features::{surface_features, SURFACE_SAMPLES};
 pub use gouging::{
     gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES,
 };
-pub use insertion::{insert_contact_poses, insert_contact_poses_within, Inserted};
+pub use insertion::{insert_contact_poses, Inserted};
 pub use relative_curvature::gap_hessian;
 
 use crate::curve::CurveOptions;
@@ -82,21 +82,9 @@ fn normal_line<F: Surface + ?Sized>(
         .map(|n| Line::through(&(jet.p - body.origin), &n))
 }
 
-/// One step of Alg. 3.
+/// One step of Alg. 3; with a `budget`, its optimisations also stop once it is spent: the poses
+/// so far (each in exact contact) are returned, not converged, with `budget_exceeded` set.
 pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
-    fixed: &F,
-    moving: &M,
-    motion: &Gliding,
-    features: &FeatureSet,
-    opts: &GlideOptions,
-    step: usize,
-) -> Result<GlideStep, NumericError> {
-    subdivide_glide_within(fixed, moving, motion, features, opts, step, None)
-}
-
-/// [`subdivide_glide`], whose optimisations also stop once `budget` is spent: the poses so far
-/// (each in exact contact) are returned, not converged, with `budget_exceeded` set.
-pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed: &F,
     moving: &M,
     motion: &Gliding,
@@ -115,7 +103,7 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
         poses: mut new,
         contacts: mut new_contacts,
         notes,
-    } = insert_contact_poses_within(
+    } = insert_contact_poses(
         fixed,
         moving,
         &motion.poses,
@@ -353,7 +341,7 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
         };
         let mut notes = Vec::new();
         let mut out =
-            subdivide_glide_within(fixed, moving, current, features, &opts, step, Some(budget))?;
+            subdivide_glide(fixed, moving, current, features, &opts, step, Some(budget))?;
         if opts.constrained
             && !out.converged
             && !out.budget_exceeded
@@ -369,7 +357,7 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
                 constrained: false,
                 ..opts
             };
-            out = subdivide_glide_within(
+            out = subdivide_glide(
                 fixed,
                 moving,
                 current,

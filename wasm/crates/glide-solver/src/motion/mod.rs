@@ -55,29 +55,9 @@ pub fn scene_features(given: &FeatureSet, choice: FeatureChoice) -> FeatureSet {
     }
 }
 
-/// One step of Alg. 2.
+/// One step of Alg. 2; with a `budget`, the optimisation also stops (not converged, with the
+/// poses so far) once it is spent.
 pub fn subdivide_motion(
-    poses: &[Pose],
-    features: &FeatureSet,
-    closed: bool,
-    max_iterations: usize,
-    tolerance: f64,
-    step: usize,
-) -> Result<MotionStep, NumericError> {
-    subdivide_motion_within(
-        poses,
-        features,
-        closed,
-        max_iterations,
-        tolerance,
-        step,
-        None,
-    )
-}
-
-/// [`subdivide_motion`], whose optimisation also stops (not converged, with the poses so far)
-/// once `budget` is spent.
-pub fn subdivide_motion_within(
     poses: &[Pose],
     features: &FeatureSet,
     closed: bool,
@@ -142,7 +122,7 @@ impl Subdivision for MotionLevels {
         step: usize,
         budget: &Budget,
     ) -> Result<Refined<Self::Entries>, NumericError> {
-        let out = subdivide_motion_within(
+        let out = subdivide_motion(
             poses,
             &self.features,
             self.closed,
