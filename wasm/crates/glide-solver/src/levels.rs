@@ -4,7 +4,7 @@
 //! solve, with a note.
 
 use crate::error::NumericError;
-use crate::scene::{Level, Stats};
+use crate::scene::{Level, Note, Stats};
 use crate::Budget;
 
 /// One mode's subdivision step, as the level loop runs it.
@@ -27,7 +27,7 @@ pub trait Subdivision {
 
     /// The note for step `step` whose optimisation did not reach the tolerance within M steps
     /// (`iterations` spent).
-    fn not_converged(&self, step: usize, iterations: &[usize]) -> String;
+    fn not_converged(&self, step: usize, iterations: &[usize]) -> Note;
 
     /// Statistics of the final entries beyond the loop's own (contact quality, say).
     fn finish(&self, _entries: &Self::Entries, _stats: &mut Stats) {}
@@ -45,9 +45,9 @@ pub struct Refined<E> {
     /// optimised, and the solve stops after this level).
     pub budget_exceeded: bool,
     /// Notes on how the step went, told before its convergence.
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     /// Failures that explain why it did not converge, told after (no not-converged note then).
-    pub failures: Vec<String>,
+    pub failures: Vec<Note>,
 }
 
 impl<E> Refined<E> {

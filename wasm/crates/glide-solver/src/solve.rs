@@ -1,7 +1,7 @@
 //! The solver's entry point: a validated scene in, a result (every level) out.
 
 use crate::error::SolveError;
-use crate::scene::{Input, Scene, SolveResult, Stats};
+use crate::scene::{Input, Note, Scene, SolveResult, Stats};
 
 /// Milliseconds since an arbitrary origin; the solver measures its time and budget with it.
 pub trait Clock {
@@ -55,27 +55,24 @@ impl<'a> Budget<'a> {
             return false;
         }
         stats.budget_exceeded = true;
-        stats.notes.push(format!(
-            "the time budget of {} ms ran out before level {step}: levels {step} to {steps} were not computed",
-            self.limit_ms
-        ));
+        stats.notes.push(Note::BudgetSpentBefore {
+            budget_ms: self.limit_ms,
+            level: step,
+            steps,
+        });
         true
     }
 
     /// Records in `stats` that the budget ran out during subdivision step `step` of `steps`,
     /// after `iterations` optimisation steps there (that level is kept, not fully optimised).
     pub fn spent_during(&self, step: usize, steps: usize, iterations: usize, stats: &mut Stats) {
-        let rest = if step < steps {
-            format!("; levels {} to {steps} were not computed", step + 1)
-        } else {
-            String::new()
-        };
         stats.budget_exceeded = true;
-        stats.notes.push(format!(
-            "the time budget of {} ms ran out during level {step}, after {iterations} optimisation steps there: \
-             its entries are not fully optimised{rest}",
-            self.limit_ms
-        ));
+        stats.notes.push(Note::BudgetSpentDuring {
+            budget_ms: self.limit_ms,
+            level: step,
+            steps,
+            iterations,
+        });
     }
 }
 

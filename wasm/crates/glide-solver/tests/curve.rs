@@ -408,7 +408,10 @@ fn a_spent_time_budget_stops_refinement_with_a_note() {
     );
     assert!(r.stats.budget_exceeded && !r.stats.converged);
     assert!(
-        r.stats.notes.iter().any(|n| n.contains("time budget")),
+        r.stats
+            .notes
+            .iter()
+            .any(|n| n.to_string().contains("time budget")),
         "{:?}",
         r.stats.notes
     );
@@ -424,7 +427,10 @@ fn not_converging_within_m_steps_is_reported() {
         .iter()
         .all(|l| !l.converged && l.iterations == [1]));
     assert!(
-        r.stats.notes.iter().any(|n| n.starts_with("level 1:")),
+        r.stats
+            .notes
+            .iter()
+            .any(|n| n.to_string().starts_with("level 1:")),
         "{:?}",
         r.stats.notes
     );

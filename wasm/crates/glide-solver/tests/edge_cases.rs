@@ -33,6 +33,11 @@ fn curve(s: &Scene) -> &CurveInput {
     }
 }
 
+/// The result's notes as their text.
+fn notes(r: &SolveResult) -> Vec<String> {
+    r.stats.notes.iter().map(ToString::to_string).collect()
+}
+
 fn solved(v: &Value) -> (Scene, SolveResult) {
     let s = scene(v);
     let r = solve(&s).unwrap_or_else(|e| panic!("{e}\n{v}"));
@@ -110,7 +115,7 @@ fn curve_points_next_to_the_poles_are_accepted() {
     let v = json!({"mode": "curve", "steps": 3, "fixed": {"preset": "ellipsoid"},
                    "points": [[0.3, 1.570796326], [1.0, 0.0], [2.0, -1.570796326]]});
     let (_, r) = solved(&v);
-    assert!(r.stats.converged, "{:?}", r.stats.notes);
+    assert!(r.stats.converged, "{:?}", notes(&r));
 }
 
 /// Two points at one latitude on opposite meridians: the fair curve runs over the pole, which has
@@ -136,7 +141,7 @@ fn a_fair_curve_over_a_pole_steps_next_to_it() {
         if method == "tangential" {
             assert!(!r.levels[1].converged);
             assert_eq!(
-                r.stats.notes[0],
+                notes(&r)[0],
                 "level 1: F_2 still changed by more than the tolerance 0.00000000000001 after 50 optimisation steps"
             );
         }
@@ -260,8 +265,8 @@ fn contacts_whose_fair_path_leaves_the_fixed_domain_are_noted_per_pose() {
     let start = Instant::now();
     let (_, r) = solved(&v);
     assert!(start.elapsed() < Duration::from_secs(2));
-    assert!(r.stats.notes.contains(&"subdivision step 1, inserted pose 0: its contact point on the fixed surface would lie outside the domain, at (3.5, 0.5); put on the domain's edge at (3, 0.5)".to_string()), "{:?}", r.stats.notes);
-    assert!(r.stats.notes.iter().any(|n| n.contains(
+    assert!(notes(&r).contains(&"subdivision step 1, inserted pose 0: its contact point on the fixed surface would lie outside the domain, at (3.5, 0.5); put on the domain's edge at (3, 0.5)".to_string()), "{:?}", notes(&r));
+    assert!(notes(&r).iter().any(|n| n.contains(
         "contact not restored: the common normal would leave the fixed surface's domain"
     )));
     assert_eq!(r.levels.len(), 4);
@@ -316,12 +321,12 @@ fn coincident_and_nearly_coincident_key_poses_give_finite_fair_results() {
             json!([{"q": [1, 0, 0, 0], "t": [0, 0, 0]}, {"q": [1, 0, 0, 0], "t": second}, turned]),
         );
         let (_, r) = solved(&v);
-        assert!(r.stats.converged, "{:?}", r.stats.notes);
+        assert!(r.stats.converged, "{:?}", notes(&r));
     }
     for second in [[0.5, 0.2], [0.5, 0.2 + 1e-13]] {
         let v = json!({"mode": "curve", "fixed": {"preset": "ellipsoid"}, "points": [[0.5, 0.2], second, [1.5, 0.4]]});
         let (_, r) = solved(&v);
-        assert!(r.stats.converged, "{:?}", r.stats.notes);
+        assert!(r.stats.converged, "{:?}", notes(&r));
     }
     for (second, angle) in [([0.0, 0.0], 0.0), ([1e-12, 0.0], 1e-12)] {
         let v = glide(
@@ -334,7 +339,7 @@ fn coincident_and_nearly_coincident_key_poses_give_finite_fair_results() {
             ],
         );
         let (_, r) = solved(&v);
-        assert!(r.stats.converged, "{:?}", r.stats.notes);
+        assert!(r.stats.converged, "{:?}", notes(&r));
     }
 }
 
@@ -371,7 +376,7 @@ fn a_big_moving_surface_in_a_concave_region_is_reported_as_gouging() {
     v["steps"] = json!(2);
     let (_, r) = solved(&v);
     assert_eq!(
-        r.stats.notes,
+        notes(&r),
         vec!["final poses 0 to 4 (of 5): local gouging: the moving surface is less curved than the fixed surface \
               allows and cuts into it beside the contact point (relative normal curvature -0.232000 at pose 2)"]
     );
@@ -386,9 +391,9 @@ fn a_big_moving_surface_in_a_concave_region_is_reported_as_gouging() {
     );
     let (_, r) = solved(&small);
     assert!(
-        r.stats.notes.iter().all(|n| !n.contains("gouging")),
+        notes(&r).iter().all(|n| !n.contains("gouging")),
         "{:?}",
-        r.stats.notes
+        notes(&r)
     );
 }
 
@@ -402,9 +407,9 @@ fn the_example_scenes_do_not_gouge() {
     ] {
         let (_, r) = solved(&glide_solver::examples::example(name).unwrap());
         assert!(
-            r.stats.notes.iter().all(|n| !n.contains("gouging")),
+            notes(&r).iter().all(|n| !n.contains("gouging")),
             "{name}: {:?}",
-            r.stats.notes
+            notes(&r)
         );
     }
 }
@@ -419,14 +424,14 @@ fn one_optimisation_step_is_not_enough_and_says_so() {
     let (_, r) = solved(&curve);
     assert!(!r.stats.converged && !r.levels[1].converged);
     assert_eq!(r.levels[1].iterations, vec![1]);
-    assert_eq!(r.stats.notes[0], "level 1: F_2 still changed by more than the tolerance 0.00000000000001 after 1 optimisation steps");
+    assert_eq!(notes(&r)[0], "level 1: F_2 still changed by more than the tolerance 0.00000000000001 after 1 optimisation steps");
 
     let mut m = glide_solver::examples::example("gripper-open").unwrap();
     m["max_iterations"] = json!(1);
     let (_, r) = solved(&m);
     assert!(!r.stats.converged && !r.levels[1].converged);
     assert_eq!(
-        r.stats.notes[0],
+        notes(&r)[0],
         "subdivision step 1: the optimisation did not reach the tolerance in 1 steps"
     );
 
@@ -435,12 +440,12 @@ fn one_optimisation_step_is_not_enough_and_says_so() {
     let (_, r) = solved(&g);
     assert!(!r.stats.converged && !r.levels[1].converged);
     assert!(
-        r.stats.notes.contains(
+        notes(&r).contains(
             &"subdivision step 3: the optimisation did not reach the tolerance in 1 steps"
                 .to_string()
         ),
         "{:?}",
-        r.stats.notes
+        notes(&r)
     );
     assert!(r.stats.max_contact_gap.unwrap() < 1e-9);
 }
@@ -509,7 +514,7 @@ fn the_budget_stops_long_optimisations_inside_a_level() {
             "{mode}: level 1 is kept, not fully optimised"
         );
         assert!(!r.levels[1].converged);
-        let note = r.stats.notes.last().unwrap();
+        let note = notes(&r).pop().unwrap();
         assert!(
             note.starts_with("the time budget of 30 ms ran out during level 1, after ")
                 && note.ends_with(" optimisation steps there: its entries are not fully optimised; levels 2 to 12 were not computed"),
@@ -537,7 +542,7 @@ fn a_budget_spent_before_a_level_stops_before_it() {
         assert_eq!(r.levels.len(), 1, "{mode}");
         assert!(r.stats.budget_exceeded);
         assert_eq!(
-            r.stats.notes,
+            notes(&r),
             vec!["the time budget of 1 ms ran out before level 1: levels 1 to 2 were not computed"]
         );
     }

@@ -50,7 +50,7 @@ fn surfaces(
     &glide_solver::surface::Preset,
     &glide_solver::surface::Preset,
 ) {
-    let g = input(&s);
+    let g = input(s);
     (&g.fixed.surface, &g.moving.surface)
 }
 
@@ -274,10 +274,10 @@ fn lift<S: Surface + ?Sized>(
 /// each pose rebuilt with the contact construction.
 fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
     let (fixed, moving) = surfaces(s);
-    let n = input(&s).contacts.len();
+    let n = input(s).contacts.len();
     let (a, wa) = lift(
         fixed,
-        &input(&s)
+        &input(s)
             .contacts
             .iter()
             .map(|c| c.fixed_uv)
@@ -286,14 +286,14 @@ fn spline_motion(s: &Scene, per: usize) -> Vec<Pose> {
     );
     let (b, wb) = lift(
         moving,
-        &input(&s)
+        &input(s)
             .contacts
             .iter()
             .map(|c| c.moving_uv)
             .collect::<Vec<_>>(),
         s.common.closed,
     );
-    let theta: Vec<f64> = input(&s).contacts.iter().map(|c| c.angle).collect();
+    let theta: Vec<f64> = input(s).contacts.iter().map(|c| c.angle).collect();
     // Closed: remove the winding linearly, spline periodically, add it back.
     let channel = |vals: Vec<f64>, wind: f64| {
         let detrended: Vec<f64> = vals

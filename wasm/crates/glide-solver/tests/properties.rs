@@ -268,7 +268,7 @@ fn check_result(scene: &Scene, r: &SolveResult) {
                 .stats
                 .notes
                 .iter()
-                .any(|n| n.contains(&format!("final pose {i} ")));
+                .any(|n| n.to_string().contains(&format!("final pose {i} ")));
             assert!(
                 (gap <= GAP && angle <= ANGLE) || noted,
                 "final pose {i}: gap {gap:e}, angle {angle:e}, notes {:?}",

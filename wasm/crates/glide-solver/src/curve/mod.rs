@@ -11,7 +11,7 @@ pub use parameter_domain::insert as parameter_domain_insert;
 
 use crate::error::{NumericError, SolveError};
 use crate::levels::{subdivide_levels, Refined, Subdivision};
-use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, SolveResult};
+use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, Note, SolveResult};
 use crate::surface::Surface;
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
@@ -138,11 +138,12 @@ impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
         }
     }
 
-    fn not_converged(&self, step: usize, iterations: &[usize]) -> String {
-        format!(
-            "level {step}: F_2 still changed by more than the tolerance {} after {} optimisation steps",
-            self.opts.tolerance, iterations[0]
-        )
+    fn not_converged(&self, step: usize, iterations: &[usize]) -> Note {
+        Note::CurveNotConverged {
+            level: step,
+            tolerance: self.opts.tolerance,
+            iterations: iterations[0],
+        }
     }
 }
 

@@ -10,7 +10,7 @@
 
 use super::Gliding;
 use crate::kinematics::Pose;
-use crate::scene::ContactParams;
+use crate::scene::{ContactParams, Note};
 use crate::surface::{Jet, Surface};
 use nalgebra::{Matrix2, Matrix3x2, UnitQuaternion, Vector3};
 
@@ -77,7 +77,7 @@ pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed: &F,
     moving: &M,
     m: &Gliding,
-) -> Vec<String> {
+) -> Vec<Note> {
     let n = m.poses.len();
     let mut runs: Vec<(usize, usize, usize, f64)> = Vec::new();
     for (i, (pose, c)) in m.poses.iter().zip(&m.contacts).enumerate() {
@@ -97,15 +97,15 @@ pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(
             _ => runs.push((i, i, i, lowest)),
         }
     }
-    let mut notes: Vec<String> = runs
+    let mut notes: Vec<Note> = runs
         .iter()
         .take(MAX_GOUGING_NOTES)
-        .map(|&(first, last, worst, k)| {
-            let which = if first == last { format!("final pose {first}") } else { format!("final poses {first} to {last}") };
-            format!(
-                "{which} (of {n}): local gouging: the moving surface is less curved than the fixed surface allows \
-                 and cuts into it beside the contact point (relative normal curvature {k:.6} at pose {worst})"
-            )
+        .map(|&(from, to, worst, curvature)| Note::Gouging {
+            from,
+            to,
+            poses: n,
+            worst,
+            curvature,
         })
         .collect();
     if runs.len() > MAX_GOUGING_NOTES {
@@ -113,10 +113,10 @@ pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(
             .iter()
             .map(|r| r.1 - r.0 + 1)
             .sum();
-        notes.push(format!(
-            "local gouging at {rest} more final poses in {} more runs",
-            runs.len() - MAX_GOUGING_NOTES
-        ));
+        notes.push(Note::MoreGouging {
+            poses: rest,
+            runs: runs.len() - MAX_GOUGING_NOTES,
+        });
     }
     notes
 }

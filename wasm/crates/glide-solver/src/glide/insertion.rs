@@ -7,7 +7,7 @@ use crate::curve::{parameter_domain_insert, subdivide_step, CurveOptions};
 use crate::error::NumericError;
 use crate::kinematics::Pose;
 use crate::motion::half_rotation;
-use crate::scene::ContactParams;
+use crate::scene::{ContactParams, Note, Side};
 use crate::surface::{off_pole, Domain, ParamRange, Surface, POLE_MARGIN};
 use crate::Budget;
 use nalgebra::Vector2;
@@ -18,7 +18,7 @@ pub struct Inserted {
     pub contacts: Vec<ContactParams>,
     /// Inserted poses whose contact point the curve scheme would have put outside a surface's
     /// domain (a bounded patch's edge), with what was done instead.
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
 }
 
 /// Inserts a contact pose between each pair of neighbours; with a `budget`, the curve
@@ -42,8 +42,26 @@ pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
     let a: Vec<_> = contacts.iter().map(|c| c.fixed_uv).collect();
     let b: Vec<_> = contacts.iter().map(|c| c.moving_uv).collect();
     let mut notes = Vec::new();
-    let a_new = contact_points(fixed, &a, closed, opts, step, budget, "fixed", &mut notes)?;
-    let b_new = contact_points(moving, &b, closed, opts, step, budget, "moving", &mut notes)?;
+    let a_new = contact_points(
+        fixed,
+        &a,
+        closed,
+        opts,
+        step,
+        budget,
+        Side::Fixed,
+        &mut notes,
+    )?;
+    let b_new = contact_points(
+        moving,
+        &b,
+        closed,
+        opts,
+        step,
+        budget,
+        Side::Moving,
+        &mut notes,
+    )?;
     let n = poses.len();
     let mut out = Inserted {
         poses: Vec::with_capacity(a_new.len()),
@@ -89,8 +107,8 @@ fn contact_points<S: Surface + ?Sized>(
     opts: &CurveOptions,
     step: usize,
     budget: Option<&Budget>,
-    which: &str,
-    notes: &mut Vec<String>,
+    side: Side,
+    notes: &mut Vec<Note>,
 ) -> Result<Vec<Vector2<f64>>, NumericError> {
     let why = match subdivide_step(surface, uv, closed, opts, step, budget) {
         Ok(out) => return Ok(out.inserted),
@@ -101,7 +119,7 @@ fn contact_points<S: Surface + ?Sized>(
     let guess = parameter_domain_insert(&domain, uv, closed).map_err(|_| {
         NumericError::NotPositiveDefinite {
             step,
-            what: format!("parameter domain insertion on the {which} surface"),
+            what: format!("parameter domain insertion on the {side} surface"),
         }
     })?;
     let mut clamped = 0;
@@ -112,20 +130,23 @@ fn contact_points<S: Surface + ?Sized>(
             let q = clamp_into(&domain, p);
             if !domain.contains(p) {
                 clamped += 1;
-                notes.push(format!(
-                    "subdivision step {step}, inserted pose {i}: its contact point on the {which} surface would lie \
-                     outside the domain, at ({}, {}); put on the domain's edge at ({}, {})",
-                    p.x, p.y, q.x, q.y
-                ));
+                notes.push(Note::ContactOnDomainEdge {
+                    step,
+                    pose: i,
+                    side,
+                    outside: p,
+                    edge: q,
+                });
             }
             q
         })
         .collect();
     if clamped == 0 {
-        notes.push(format!(
-            "subdivision step {step}: the contact points on the {which} surface were inserted in its parameter \
-             domain ({why})"
-        ));
+        notes.push(Note::ContactsInParameterDomain {
+            step,
+            side,
+            reason: why,
+        });
     }
     Ok(points)
 }

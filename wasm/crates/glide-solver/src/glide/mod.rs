@@ -33,7 +33,7 @@ use crate::motion::{
     solve_twists, FeatureSet, Homologous, Step,
 };
 use crate::scene::{
-    Common, ContactParams, CurveMethod, GlideInput, Level, Mode, Options, SolveResult, Stats,
+    Common, ContactParams, CurveMethod, GlideInput, Level, Mode, Note, Options, SolveResult, Stats,
     PAPER_CONSTRAINED_FROM_STEP,
 };
 use crate::surface::Surface;
@@ -54,9 +54,9 @@ pub struct GlideStep {
     pub iterations: [usize; 2],
     pub converged: bool,
     /// Poses where contact could not be restored, with the reason.
-    pub failures: Vec<String>,
+    pub failures: Vec<Note>,
     /// Inserted poses whose contact point had to be put on a surface's domain edge.
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     /// Whether the time budget ran out during the step (its poses are then not fully optimised).
     pub budget_exceeded: bool,
 }
@@ -244,9 +244,11 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                     }
                     match lost {
                         // Every trial lost contact somewhere: say where, keep the poses in contact.
-                        Some((i, e)) => failures.push(format!(
-                            "subdivision step {step}, inserted pose {i}: contact not restored: {e}"
-                        )),
+                        Some((i, e)) => failures.push(Note::ContactNotRestored {
+                            step,
+                            pose: i,
+                            reason: e,
+                        }),
                         // No shorter step lowers F_2: a minimum to working precision.
                         None => converged2 = true,
                     }
@@ -340,19 +342,14 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
             constrained: step >= self.common.options.constrained_from_step,
         };
         let mut notes = Vec::new();
-        let mut out =
-            subdivide_glide(fixed, moving, current, features, &opts, step, Some(budget))?;
+        let mut out = subdivide_glide(fixed, moving, current, features, &opts, step, Some(budget))?;
         if opts.constrained
             && !out.converged
             && !out.budget_exceeded
             && step < PAPER_CONSTRAINED_FROM_STEP
         {
             // Before the paper's schedule would constrain, fall back to its rotation phase alone.
-            let why = out
-                .failures
-                .first()
-                .cloned()
-                .unwrap_or_else(|| "it did not converge".into());
+            let cause = out.failures.first().cloned().map(Box::new);
             let rotation_only = GlideOptions {
                 constrained: false,
                 ..opts
@@ -366,7 +363,7 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
                 step,
                 Some(budget),
             )?;
-            notes.push(format!("subdivision step {step}: constrained optimisation dropped ({why}); rotation phase only"));
+            notes.push(Note::ConstrainedDropped { step, cause });
         }
         notes.extend(out.notes);
         Ok(Refined {
@@ -388,11 +385,11 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
         }
     }
 
-    fn not_converged(&self, step: usize, _iterations: &[usize]) -> String {
-        format!(
-            "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
-            self.common.max_iterations
-        )
+    fn not_converged(&self, step: usize, _iterations: &[usize]) -> Note {
+        Note::NotConverged {
+            step,
+            max_iterations: self.common.max_iterations,
+        }
     }
 
     fn finish(&self, m: &Gliding, stats: &mut Stats) {

@@ -18,7 +18,7 @@ pub use optimization::{
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
 use crate::levels::{subdivide_levels, Refined, Subdivision};
-use crate::scene::{Common, FeatureChoice, Level, Mode, MotionInput, SolveResult};
+use crate::scene::{Common, FeatureChoice, Level, Mode, MotionInput, Note, SolveResult};
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
 use nalgebra::SMatrix;
@@ -147,11 +147,11 @@ impl Subdivision for MotionLevels {
         }
     }
 
-    fn not_converged(&self, step: usize, _iterations: &[usize]) -> String {
-        format!(
-            "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
-            self.max_iterations
-        )
+    fn not_converged(&self, step: usize, _iterations: &[usize]) -> Note {
+        Note::NotConverged {
+            step,
+            max_iterations: self.max_iterations,
+        }
     }
 }
 

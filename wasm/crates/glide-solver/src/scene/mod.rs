@@ -2,10 +2,12 @@
 //! `glide-result/1`, validated with a field path for every refusal.
 
 mod limits;
+mod note;
 mod parse;
 mod result;
 
 pub use limits::*;
+pub use note::{Note, Side};
 pub use parse::{parse_scene, scene_from_value, surface_from_json, UNIT_QUATERNION_TOLERANCE};
 pub use result::{ContactParams, Level, SolveResult, Stats};
 
@@ -112,7 +114,7 @@ pub struct Scene {
     pub common: Common,
     pub input: Input,
     /// Things accepted but worth telling (unknown fields ignored).
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Note>,
 }
 
 /// The fields of a scene that every mode has.

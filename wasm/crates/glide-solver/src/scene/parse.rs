@@ -447,7 +447,7 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
     let mut warnings = Vec::new();
     for k in m.keys() {
         if !TOP_FIELDS.contains(&k.as_str()) {
-            warnings.push(format!("unknown field `{k}` ignored"));
+            warnings.push(Note::UnknownField { field: k.clone() });
         }
     }
     if let Some(f) = m.get("format") {

@@ -52,7 +52,7 @@ pub struct Stats {
     pub budget_exceeded: bool,
     /// Things the user should know: unknown fields ignored, levels that did not converge,
     /// poses where contact could not be restored.
-    pub notes: Vec<String>,
+    pub notes: Vec<super::Note>,
 }
 
 /// The solver's answer to a scene.
