@@ -4,11 +4,14 @@
 //! solve, with a note.
 
 use crate::error::NumericError;
-use crate::scene::{Level, Note, Stats};
+use crate::scene::{Common, Level, Mode, Note, SolveResult, Stats};
 use crate::Budget;
 
 /// One mode's subdivision step, as the level loop runs it.
 pub trait Subdivision {
+    /// The mode whose subdivision this is.
+    const MODE: Mode;
+
     /// The entries of one level: a curve's parameters, a motion's poses, a gliding motion.
     type Entries: Clone;
 
@@ -70,14 +73,15 @@ impl<E> Refined<E> {
     }
 }
 
-/// Runs `steps` subdivision steps of `mode` from `input`: the levels made and their statistics
-/// (convergence, energy, notes, the budget).
+/// Runs the scene's S subdivision steps of `mode` from `input`: the levels made and their
+/// statistics (convergence, energy, notes, the budget).
 pub fn subdivide_levels<S: Subdivision>(
     mode: &S,
     input: S::Entries,
-    steps: usize,
+    common: &Common,
     budget: &Budget,
-) -> Result<(Vec<Level>, Stats), NumericError> {
+) -> Result<SolveResult, NumericError> {
+    let steps = common.steps;
     let mut stats = Stats::default();
     let mut levels = vec![Level {
         converged: true,
@@ -112,5 +116,10 @@ pub fn subdivide_levels<S: Subdivision>(
     mode.finish(&current, &mut stats);
     stats.converged = levels.iter().all(|l| l.converged);
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
-    Ok((levels, stats))
+    Ok(SolveResult {
+        mode: S::MODE,
+        closed: common.closed,
+        levels,
+        stats,
+    })
 }

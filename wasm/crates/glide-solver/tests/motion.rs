@@ -140,31 +140,24 @@ fn feature_sets_with_equal_inertia_give_the_same_motion() {
         let all = FeatureSet::uniform(&input(&s).features);
         let six = all.inertia_points();
         assert_eq!((all.len(), six.len()), (24, 6));
-        let (mut a, mut b) = (input(&s).poses.clone(), input(&s).poses.clone());
-        for step in 1..=s.common.steps {
-            a = subdivide_motion(
-                &a,
-                &all,
-                s.common.closed,
-                s.common.max_iterations,
-                s.common.tolerance,
-                step,
-                None,
-            )
-            .unwrap()
-            .poses;
-            b = subdivide_motion(
-                &b,
-                &six,
-                s.common.closed,
-                s.common.max_iterations,
-                s.common.tolerance,
-                step,
-                None,
-            )
-            .unwrap()
-            .poses;
-        }
+        let refine = |features: &FeatureSet| {
+            let mut poses = input(&s).poses.clone();
+            for step in 1..=s.common.steps {
+                poses = subdivide_motion(
+                    &poses,
+                    features,
+                    s.common.closed,
+                    s.common.max_iterations,
+                    s.common.tolerance,
+                    step,
+                    None,
+                )
+                .unwrap()
+                .poses;
+            }
+            poses
+        };
+        let (a, b) = (refine(&all), refine(&six));
         for (pa, pb) in a.iter().zip(&b) {
             assert!(same_pose(pa, pb) < 1e-9, "{name}: {}", same_pose(pa, pb));
         }

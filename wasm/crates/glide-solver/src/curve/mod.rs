@@ -104,6 +104,8 @@ struct CurveLevels<'a, S: ?Sized> {
 }
 
 impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
+    const MODE: Mode = Mode::Curve;
+
     type Entries = Vec<Vector2<f64>>;
 
     fn step(
@@ -163,11 +165,10 @@ pub fn solve(
             method: common.options.curve_method,
         },
     };
-    let (levels, stats) = subdivide_levels(&mode, input.points.clone(), common.steps, budget)?;
-    Ok(SolveResult {
-        mode: Mode::Curve,
-        closed: common.closed,
-        levels,
-        stats,
-    })
+    Ok(subdivide_levels(
+        &mode,
+        input.points.clone(),
+        common,
+        budget,
+    )?)
 }

@@ -326,6 +326,8 @@ struct GlideLevels<'a, F: ?Sized, M: ?Sized> {
 }
 
 impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F, M> {
+    const MODE: Mode = Mode::Glide;
+
     type Entries = Gliding;
 
     fn step(
@@ -414,11 +416,5 @@ pub fn solve(
         features: glide_features(input, &common.options),
         common,
     };
-    let (levels, stats) = subdivide_levels(&mode, key_motion(input)?, common.steps, budget)?;
-    Ok(SolveResult {
-        mode: Mode::Glide,
-        closed: common.closed,
-        levels,
-        stats,
-    })
+    Ok(subdivide_levels(&mode, key_motion(input)?, common, budget)?)
 }

@@ -114,6 +114,8 @@ struct MotionLevels {
 }
 
 impl Subdivision for MotionLevels {
+    const MODE: Mode = Mode::Motion;
+
     type Entries = Vec<Pose>;
 
     fn step(
@@ -168,11 +170,10 @@ pub fn solve(
         max_iterations: common.max_iterations,
         tolerance: common.tolerance,
     };
-    let (levels, stats) = subdivide_levels(&mode, input.poses.clone(), common.steps, budget)?;
-    Ok(SolveResult {
-        mode: Mode::Motion,
-        closed: common.closed,
-        levels,
-        stats,
-    })
+    Ok(subdivide_levels(
+        &mode,
+        input.poses.clone(),
+        common,
+        budget,
+    )?)
 }
