@@ -8,6 +8,12 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 step() { printf '\n\033[1m[test] %s\033[0m\n' "$*"; }
 run() { "$@" 2>&1 | tee -a "$log"; }
+# --- Rust lint gates: rustfmt and clippy (warnings are errors) over the whole workspace ---
+step "cargo fmt --check (Rust formatting)"
+run cargo fmt --manifest-path wasm/Cargo.toml --all --check
+step "cargo clippy (Rust lints, warnings are errors)"
+run cargo clippy --manifest-path wasm/Cargo.toml --workspace --all-targets --release -- -D warnings
+# --- end of the Rust lint gates ---
 step "cargo test (Rust workspace)"
 run cargo test --manifest-path wasm/Cargo.toml --workspace --release
 step "TypeScript type check"

@@ -11,7 +11,11 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "glide", version, about = "Solve gliding-motion, motion and surface-curve scenes")]
+#[command(
+    name = "glide",
+    version,
+    about = "Solve gliding-motion, motion and surface-curve scenes"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -43,7 +47,9 @@ enum Command {
 fn read_input(path: &str) -> Result<Vec<u8>, String> {
     if path == "-" {
         let mut s = Vec::new();
-        std::io::stdin().read_to_end(&mut s).map_err(|e| format!("cannot read standard input: {e}"))?;
+        std::io::stdin()
+            .read_to_end(&mut s)
+            .map_err(|e| format!("cannot read standard input: {e}"))?;
         Ok(s)
     } else {
         std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))
@@ -54,7 +60,10 @@ fn read_input(path: &str) -> Result<Vec<u8>, String> {
 /// that are not UTF-8 text are malformed JSON).
 fn scene_from_bytes(bytes: &[u8]) -> Result<Scene, String> {
     let text = std::str::from_utf8(bytes).map_err(|e| {
-        format!("invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset {})", e.valid_up_to())
+        format!(
+            "invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset {})",
+            e.valid_up_to()
+        )
     })?;
     parse_scene(text).map_err(|e| format!("invalid scene: {e}"))
 }
@@ -63,7 +72,9 @@ fn scene_from_bytes(bytes: &[u8]) -> Result<Scene, String> {
 fn parse_budget(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
-        _ => Err(format!("must be a finite number of milliseconds > 0, got `{s}`")),
+        _ => Err(format!(
+            "must be a finite number of milliseconds > 0, got `{s}`"
+        )),
     }
 }
 
@@ -87,7 +98,12 @@ fn print(text: &str) -> ExitCode {
     }
 }
 
-fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Option<f64>) -> ExitCode {
+fn run_solve(
+    path: &str,
+    pretty: bool,
+    output: Option<&str>,
+    time_budget_ms: Option<f64>,
+) -> ExitCode {
     let bytes = match read_input(path) {
         Ok(t) => t,
         Err(e) => return fail(1, &e),
@@ -125,13 +141,24 @@ fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Opt
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Solve { scene, pretty, output, time_budget_ms } => {
-            run_solve(&scene, pretty, output.as_deref(), time_budget_ms)
-        }
+        Command::Solve {
+            scene,
+            pretty,
+            output,
+            time_budget_ms,
+        } => run_solve(&scene, pretty, output.as_deref(), time_budget_ms),
         Command::Example { name: None } => print(&EXAMPLE_NAMES.join("\n")),
         Command::Example { name: Some(name) } => match example(&name) {
-            Some(scene) => print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON")),
-            None => fail(2, &format!("no example named `{name}` (try: {})", EXAMPLE_NAMES.join(", "))),
+            Some(scene) => {
+                print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON"))
+            }
+            None => fail(
+                2,
+                &format!(
+                    "no example named `{name}` (try: {})",
+                    EXAMPLE_NAMES.join(", ")
+                ),
+            ),
         },
         Command::Validate { scene } => match read_input(&scene).map(|t| scene_from_bytes(&t)) {
             Err(e) => fail(1, &e),

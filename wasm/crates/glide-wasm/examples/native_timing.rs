@@ -7,10 +7,16 @@
 use std::io::Read;
 
 fn main() {
-    let runs: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(40);
+    let runs: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(40);
     let mut text = String::new();
-    std::io::stdin().read_to_string(&mut text).expect("a scene on standard input");
-    let scene = glide_solver::scene::parse_scene(&text).unwrap_or_else(|e| panic!("invalid scene: {e}"));
+    std::io::stdin()
+        .read_to_string(&mut text)
+        .expect("a scene on standard input");
+    let scene =
+        glide_solver::scene::parse_scene(&text).unwrap_or_else(|e| panic!("invalid scene: {e}"));
     for _ in 0..runs {
         let result = glide_solver::solve(&scene).unwrap_or_else(|e| panic!("solve failed: {e}"));
         println!("{}", result.stats.time_ms);
