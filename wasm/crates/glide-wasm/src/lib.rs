@@ -9,11 +9,16 @@
 
 use glide_solver::examples::{example as solver_example, EXAMPLE_NAMES};
 use glide_solver::glide::contact_pose as solver_contact_pose;
-use glide_solver::projection::{project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE};
-use glide_solver::scene::{
-    parse_scene, surface_from_json, MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS,
+use glide_solver::projection::{
+    project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE,
 };
-use glide_solver::surface::{tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface};
+use glide_solver::scene::{
+    parse_scene, surface_from_json, MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES,
+    MAX_STEPS,
+};
+use glide_solver::surface::{
+    tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface,
+};
 use glide_solver::{solve_with_clock, Clock};
 use nalgebra::{Vector2, Vector3};
 use wasm_bindgen::prelude::*;
@@ -42,7 +47,11 @@ impl JsClock {
 impl Clock for JsClock {
     fn now_ms(&self) -> f64 {
         match &self.now {
-            Some((f, this)) => f.call0(this).ok().and_then(|v| v.as_f64()).unwrap_or_else(js_sys::Date::now),
+            Some((f, this)) => f
+                .call0(this)
+                .ok()
+                .and_then(|v| v.as_f64())
+                .unwrap_or_else(js_sys::Date::now),
             None => js_sys::Date::now(),
         }
     }
@@ -129,7 +138,11 @@ impl Mesh {
 #[wasm_bindgen]
 pub fn tessellate(surface_json: &str, nu: usize, nv: usize) -> Result<Mesh, JsError> {
     let spec = surface_from_json(surface_json).map_err(to_js)?;
-    Ok(Mesh(tessellate_surface(&spec.surface, nu.min(512), nv.min(512))))
+    Ok(Mesh(tessellate_surface(
+        &spec.surface,
+        nu.min(512),
+        nv.min(512),
+    )))
 }
 
 /// The contact pose (scene format "Contact poses") of the moving surface touching the fixed
@@ -175,7 +188,9 @@ fn range_json(r: ParamRange) -> serde_json::Value {
         ParamRange::Bounded { min, max, open } => {
             serde_json::json!({ "kind": "bounded", "min": min, "max": max, "open": open })
         }
-        ParamRange::Periodic { period } => serde_json::json!({ "kind": "periodic", "period": period }),
+        ParamRange::Periodic { period } => {
+            serde_json::json!({ "kind": "periodic", "period": period })
+        }
     }
 }
 
@@ -208,8 +223,16 @@ pub fn surface_points(surface_json: &str, uvs: &[f64]) -> Result<Vec<f64>, JsErr
 
 fn clamp_range(r: ParamRange, x: f64) -> f64 {
     match r {
-        ParamRange::Bounded { min, max, open: false } => x.clamp(min, max),
-        ParamRange::Bounded { min, max, open: true } => {
+        ParamRange::Bounded {
+            min,
+            max,
+            open: false,
+        } => x.clamp(min, max),
+        ParamRange::Bounded {
+            min,
+            max,
+            open: true,
+        } => {
             let inset = (max - min) * 1e-6;
             x.clamp(min + inset, max - inset)
         }
@@ -224,20 +247,42 @@ fn clamp_range(r: ParamRange, x: f64) -> f64 {
 /// bounded domain and the nearest parameters inside it were taken instead (a drag past the
 /// edge of the wave stops at its edge). Throws where no foot point is found.
 #[wasm_bindgen]
-pub fn project(surface_json: &str, x: f64, y: f64, z: f64, seed_u: f64, seed_v: f64) -> Result<Vec<f64>, JsError> {
+pub fn project(
+    surface_json: &str,
+    x: f64,
+    y: f64,
+    z: f64,
+    seed_u: f64,
+    seed_v: f64,
+) -> Result<Vec<f64>, JsError> {
     let spec = surface_from_json(surface_json).map_err(to_js)?;
     let target = Vector3::new(x, y, z);
-    let (uv, clamped) =
-        match solver_project(&spec.surface, &target, Vector2::new(seed_u, seed_v), DEFAULT_PROJECTION_TOLERANCE) {
-            Ok(p) => (p.uv, false),
-            Err(ProjectionError::LeftDomain { uv }) => {
-                let d = spec.surface.domain();
-                (Vector2::new(clamp_range(d.u, uv.x), clamp_range(d.v, uv.y)), true)
-            }
-            Err(e) => return Err(to_js(e)),
-        };
+    let (uv, clamped) = match solver_project(
+        &spec.surface,
+        &target,
+        Vector2::new(seed_u, seed_v),
+        DEFAULT_PROJECTION_TOLERANCE,
+    ) {
+        Ok(p) => (p.uv, false),
+        Err(ProjectionError::LeftDomain { uv }) => {
+            let d = spec.surface.domain();
+            (
+                Vector2::new(clamp_range(d.u, uv.x), clamp_range(d.v, uv.y)),
+                true,
+            )
+        }
+        Err(e) => return Err(to_js(e)),
+    };
     let p = spec.surface.point(uv);
-    Ok(vec![uv.x, uv.y, p.x, p.y, p.z, (p - target).norm(), if clamped { 1.0 } else { 0.0 }])
+    Ok(vec![
+        uv.x,
+        uv.y,
+        p.x,
+        p.y,
+        p.z,
+        (p - target).norm(),
+        if clamped { 1.0 } else { 0.0 },
+    ])
 }
 
 /// Names of the solver's example scenes, as a JSON array.
