@@ -9,6 +9,7 @@ import { installBridge, parseOrigins } from './bridge';
 import { media } from './media';
 import { PointerInput } from './interact/pointer';
 import { Diagnostics } from './panels/diagnostics';
+import { HistoryButtons } from './panels/history';
 import { KeysPanel } from './panels/keys';
 import { MediaPanel } from './panels/media';
 import { Notice } from './panels/notice';
@@ -17,9 +18,9 @@ import { SharePanel } from './panels/share';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
-import { type SceneState, defaultScene, withDefaults } from './scene/state';
+import { type SceneState, defaultScene, sameState, toScene, withDefaults } from './scene/state';
 import { appBase, localStore, parseHash, sceneHash } from './scene/share';
-import type { ResultJson, SceneJson } from './scene/types';
+import type { SceneJson } from './scene/types';
 import { KEY_WORDS } from './scene/words';
 import { StatusLine } from './status';
 import { SolverService } from './worker/service';
@@ -28,6 +29,10 @@ const $ = <T extends HTMLElement>(sel: string) => document.querySelector<T>(sel)
 
 const params = new URLSearchParams(location.search);
 const embed = params.get('embed') === '1';
+/** `readonly=1`: no edits by pointer or keyboard (orbit, zoom, play and scrub stay). */
+const readonly = params.get('readonly') === '1';
+/** `reset=1`: a button that restores the scene the page opened with. */
+const resettable = params.get('reset') === '1';
 const framed = (() => {
   try {
     return window.self !== window.top;
@@ -36,6 +41,7 @@ const framed = (() => {
   }
 })();
 document.body.classList.toggle('embed', embed);
+document.body.classList.toggle('readonly', readonly);
 const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 
 const canvas = $<HTMLCanvasElement>('#view');
@@ -90,7 +96,6 @@ window.addEventListener('pagehide', () => {
   if (persistTimer && pendingScene) writeScene(pendingScene);
 });
 
-
 async function validScene(text: string): Promise<{ scene?: SceneState; error?: string }> {
   const { error } = await service.request('validateText', { text });
   return error ? { error } : { scene: withDefaults(JSON.parse(text) as SceneJson) };
@@ -135,7 +140,8 @@ async function initialScene(): Promise<{ scene: SceneState; write: boolean }> {
 
 let diagnostics: Diagnostics | null = null;
 let shareFolder: GUI | null = null;
-if (!embed) {
+// A read-only page has no panel: every control there edits the scene.
+if (!embed && !readonly) {
   const panel = new Panel(
     $('#panel'),
     {
@@ -151,14 +157,15 @@ if (!embed) {
     app.state,
   );
   app.on('change', () => panel.sync(app.state));
-  app.on('solved', (r) => panel.showResult(r as ResultJson, app.state.mode));
+  app.on('solved', (r) => panel.showResult(r, app.state.mode));
+  const historyRow = document.createElement('div');
+  historyRow.className = 'panel-history';
+  historyRow.append(new HistoryButtons(app).el);
+  panel.gui.$children.prepend(historyRow);
   void service
     .ready()
-    .then(() => Promise.all([app.exampleNames(), app.limits()]))
-    .then(([names, limits]) => {
-      panel.setExamples(names);
-      panel.setLimits(limits);
-    })
+    .then(() => app.exampleNames())
+    .then((names) => panel.setExamples(names))
     .catch(() => {});
   const narrow = window.innerWidth < 720;
   new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
@@ -186,18 +193,43 @@ const timeline = new Timeline($('#timeline'), app, view);
 const takeaway = media(app, timeline);
 if (shareFolder) new MediaPanel(shareFolder, app, takeaway);
 timeline.onChange((s) => diagnostics?.setPlayhead(s));
-const pointer = new PointerInput(app, view, $('#app'), embed || framed);
+if (!readonly) timeline.el.append(new HistoryButtons(app).el);
+/** The scene the page opened with (set once it has), for `reset=1`. */
+let openedScene: SceneJson | null = null;
+if (resettable) {
+  const reset = document.createElement('button');
+  reset.type = 'button';
+  reset.className = 'reset';
+  reset.textContent = 'reset';
+  reset.title = 'back to the scene this page opened with';
+  reset.dataset.testid = 'reset';
+  reset.addEventListener('click', () => {
+    if (openedScene)
+      void app.setScene(openedScene).catch((e: Error) => notice.show('error', 'The scene could not be restored.', e.message));
+  });
+  timeline.el.append(reset);
+}
+const wheelHint = $('#wheel-hint');
+let wheelHintTimer = 0;
+const pointer = new PointerInput(app, view, $('#app'), {
+  touchScrolls: embed || framed,
+  wheelScrolls: embed || framed,
+  editable: !readonly,
+  onWheelScrolled: () => {
+    wheelHint.classList.add('shown');
+    clearTimeout(wheelHintTimer);
+    wheelHintTimer = window.setTimeout(() => wheelHint.classList.remove('shown'), 1500);
+  },
+});
 
 // The inset's place on the canvas follows its frame in the page.
 const insetEl = $('#inset');
 function placeInset(): void {
   const c = canvas.getBoundingClientRect();
   const r = insetEl.getBoundingClientRect();
-  view.insetRect =
-    r.width > 0 && r.height > 0
-      ? { left: r.left - c.left, bottom: c.bottom - r.bottom, width: r.width, height: r.height }
-      : null;
-  view.requestRender();
+  view.setInsetRect(
+    r.width > 0 && r.height > 0 ? { left: r.left - c.left, bottom: c.bottom - r.bottom, width: r.width, height: r.height } : null,
+  );
 }
 new ResizeObserver(placeInset).observe(insetEl);
 window.addEventListener('resize', placeInset);
@@ -216,9 +248,8 @@ app.on('change', syncModeClass);
 
 // ---- what went wrong, said in words ----
 
-app.on('crash', (d) => {
-  const { giveUp } = d as { message: string; giveUp: boolean };
-  const message = (d as { message: string }).message.replace(/^the solver crashed: /, '');
+app.on('crash', ({ giveUp, message: text }) => {
+  const message = text.replace(/^the solver crashed: /, '');
   if (giveUp) {
     notice.show(
       'error',
@@ -230,21 +261,50 @@ app.on('crash', (d) => {
     notice.show('error', 'The solver crashed and was restarted; your scene is kept and is being solved again.', message);
   }
 });
-app.on('recovered', (d) => {
-  if ((d as { poisoned: boolean }).poisoned) {
+app.on('recovered', ({ poisoned }) => {
+  if (poisoned) {
     notice.show('warning', 'This scene crashed the solver twice, so it is not solved again until you change it.');
   }
 });
 
 // ---- keyboard ----
 
+/** Inputs that are not text fields: Ctrl+Z over them is the app's undo. */
+const NOT_TEXT = new Set(['checkbox', 'radio', 'range', 'button', 'submit', 'reset', 'color', 'file']);
+
+/** Whether the element is a text field (with an undo of its own): a text box, a number field, an editable area. */
+function isTextField(t: HTMLElement | null): boolean {
+  if (!t) return false;
+  if (t instanceof HTMLInputElement) return !NOT_TEXT.has(t.type);
+  return t instanceof HTMLTextAreaElement || t.isContentEditable;
+}
+
+/** Ctrl/Cmd+Z undoes, Ctrl/Cmd+Shift+Z and Ctrl+Y redo; a text field keeps its own. */
+function historyKey(e: KeyboardEvent): boolean {
+  if (!(e.ctrlKey || e.metaKey) || e.altKey) return false;
+  const key = e.key.toLowerCase();
+  const redo = key === 'z' ? e.shiftKey : key === 'y' && e.ctrlKey && !e.shiftKey ? true : null;
+  if (redo === null) return false;
+  if (redo) app.redo();
+  else app.undo();
+  return true;
+}
+
+/** What a read-only page's keyboard still does: play and pause, framing. */
+const READONLY_KEYS = new Set([' ', 'f', 'Escape']);
 document.addEventListener('keydown', (e) => {
   const t = e.target as HTMLElement | null;
-  if (t?.closest('input, textarea, select, [contenteditable="true"], .key-list')) return;
+  if (readonly && (e.ctrlKey || e.metaKey || !READONLY_KEYS.has(e.key))) return;
+  if (!isTextField(t) && !pointer.dragging && historyKey(e)) {
+    e.preventDefault();
+    return;
+  }
+  if (t?.closest('input, textarea, select, [contenteditable="true"]')) return;
+  if (t?.closest('.key-list')) return;
   if (e.ctrlKey || e.metaKey) return;
   const i = app.selected;
   const contact = i === null ? undefined : app.state.contacts?.[i];
-  const turn = (d: number) => contact && app.turnKey(i!, contact.angle + d);
+  const turn = (d: number) => contact && app.turnKey(i!, contact.angle + d, { group: 'run' });
   switch (e.key) {
     case 'Delete':
     case 'Backspace':
@@ -269,10 +329,10 @@ document.addEventListener('keydown', (e) => {
       timeline.toggle();
       break;
     case 't':
-      view.gizmo.setMode('translate');
+      view.setGizmoMode('translate');
       break;
     case 'r':
-      view.gizmo.setMode('rotate');
+      view.setGizmoMode('rotate');
       break;
     case 'f':
       view.frameAll();
@@ -298,8 +358,59 @@ const api = installApi(app, { timeline, pointer, base, media: takeaway });
 // A course page that embeds the app drives it by messages (its origin listed in `?origin=`).
 if (framed) installBridge(api, { parent: window.parent, origins: parseOrigins(params.get('origin')), own: location.origin });
 
-void initialScene().then(async ({ scene, write }) => {
+// ---- the edit history in session storage: a reload of the tab keeps it ----
+
+const HISTORY_KEY = 'glide:history';
+let historyChanged = false;
+
+/** Writes the history when the page goes away or out of sight (not on every drag step: it can be large). */
+function saveHistory(): void {
+  if (!historyChanged) return;
+  historyChanged = false;
+  try {
+    sessionStorage.setItem(HISTORY_KEY, JSON.stringify({ state: app.state, history: app.history }));
+  } catch {
+    // Storage full or refused: the history lives on in this page only.
+  }
+}
+app.on('history', () => {
+  historyChanged = true;
+});
+window.addEventListener('pagehide', saveHistory);
+document.addEventListener('visibilitychange', () => {
+  if (document.visibilityState === 'hidden') saveHistory();
+});
+
+/**
+ * The history saved before a reload of this tab, with its full state (which keeps the inputs
+ * of the other modes), if it ends at the scene the page opens with; a link opened fresh (any
+ * other navigation) starts a new history.
+ */
+function savedHistory(opened: SceneState): { state: SceneState; history: unknown } | null {
+  const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming | undefined;
+  let text: string | null = null;
+  try {
+    text = sessionStorage.getItem(HISTORY_KEY);
+    if (nav?.type !== 'reload') sessionStorage.removeItem(HISTORY_KEY);
+  } catch {
+    return null;
+  }
+  if (nav?.type !== 'reload' || !text) return null;
+  try {
+    const saved = JSON.parse(text) as { state?: SceneState; history?: unknown };
+    if (!saved.state || !sameState(toScene(saved.state), toScene(opened))) return null;
+    return { state: saved.state, history: saved.history };
+  } catch {
+    return null;
+  }
+}
+
+void initialScene().then(async ({ scene: opened, write }) => {
+  const saved = savedHistory(opened);
+  const scene = saved?.state ?? opened;
+  if (saved) app.restoreHistory(saved.history);
   await app.start(scene);
+  openedScene = toScene(opened);
   // Shader programs for what the first interactions draw, compiled right after the first frame.
   setTimeout(() => void view.warmUp().catch(() => {}), 0);
   if (write) writeScene(app.getScene());

@@ -4,9 +4,9 @@
 // app decides what that does to the scene.
 import GUI, { type Controller, type NumberController } from 'lil-gui';
 import { PRESETS } from '../scene/presets';
+import { SOLVER } from '../scene/solver';
 import type { SceneState } from '../scene/state';
 import { MODES, PRESET_NAMES, type Mode, type PresetName, type ResultJson } from '../scene/types';
-import type { SolverLimits } from '../worker/protocol';
 
 export interface PanelHandlers {
   mode(mode: Mode): void;
@@ -89,9 +89,16 @@ export class Panel {
       closed: initial.closed,
     };
     const scene = this.gui.addFolder('scene');
-    testId(scene.add(this.params, 'mode', options(MODES, (m) => MODE_LABELS[m])).name('mode'), 'mode').onChange((m: Mode) =>
-      handlers.mode(m),
-    );
+    testId(
+      scene
+        .add(
+          this.params,
+          'mode',
+          options(MODES, (m) => MODE_LABELS[m]),
+        )
+        .name('mode'),
+      'mode',
+    ).onChange((m: Mode) => handlers.mode(m));
     this.exampleController = testId(scene.add(this.params, 'example', { '(choose an example)': '' }).name('example'), 'example');
     this.exampleController.onChange((name: string) => {
       if (name) handlers.example(name);
@@ -99,15 +106,27 @@ export class Panel {
       this.exampleController.updateDisplay();
     });
     this.fixedController = testId(
-      scene.add(this.params, 'fixed', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('fixed surface'),
+      scene
+        .add(
+          this.params,
+          'fixed',
+          options(PRESET_NAMES, (n) => PRESETS[n].label),
+        )
+        .name('fixed surface'),
       'fixed-preset',
     ).onChange((p: PresetName) => handlers.fixed(p));
     this.movingController = testId(
-      scene.add(this.params, 'moving', options(PRESET_NAMES, (n) => PRESETS[n].label)).name('moving surface'),
+      scene
+        .add(
+          this.params,
+          'moving',
+          options(PRESET_NAMES, (n) => PRESETS[n].label),
+        )
+        .name('moving surface'),
       'moving-preset',
     ).onChange((p: PresetName) => handlers.moving(p));
     const solver = scene.addFolder('subdivision');
-    this.stepsController = testId(solver.add(this.params, 'steps', 0, Math.max(1, initial.steps), 1).name('steps S'), 'steps') as NumberController;
+    this.stepsController = testId(solver.add(this.params, 'steps', 0, SOLVER.max_steps, 1).name('steps S'), 'steps') as NumberController;
     this.guardTyped(this.stepsController, 'steps', (s) => handlers.steps(s));
     this.iterationsController = testId(
       solver.add(this.params, 'maxIterations', 0, MAX_ITERATIONS_SLIDER, 1).name('max. iterations M'),
@@ -149,11 +168,6 @@ export class Panel {
     this.fixedController.show(s.mode !== 'motion');
     this.movingController.show(s.mode === 'glide');
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
-  }
-
-  /** The solver's limits: S may go up to its most steps. */
-  setLimits(limits: SolverLimits): void {
-    this.stepsController.max(limits.max_steps);
   }
 
   /** The final level's size and the solve time, under the subdivision controls. */
@@ -198,6 +212,4 @@ export class Panel {
     });
     c.$input.addEventListener('blur', () => (refused = false));
   }
-
-
 }

@@ -2,10 +2,10 @@
 // fixed surface, the moving body at each key pose (solid; the selected one highlighted, with a
 // ring to turn it), the computed poses at a chosen level (faint), the contact curve, the tool
 // path or feature-point trajectories, a copy gliding along the motion, and the inset with the
-// contact curve on the moving surface. Renders on demand: nothing is drawn while nothing changes.
+// contact curve on the moving surface. Renders on demand (frame-loop.ts); the handles are in
+// handles.ts, the picking geometry in picking.ts.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
@@ -15,9 +15,12 @@ import type { PoseJson, Vec2, Vec3 } from '../scene/types';
 import type { ContactCurves, MeshData } from '../worker/protocol';
 import { type BodyGeometries, type BodyShape, bodyGeometries, disposeBody } from './body';
 import { isSoftwareRenderer, rendererName } from './capabilities';
+import { FrameLoop } from './frame-loop';
 import { gridLines, surfaceGeometry } from './geometry';
+import { type GizmoMode, Handles, type RingShape } from './handles';
 import { Inset, type InsetRect } from './inset';
 import { LabelOcclusion } from './occlusion';
+import { canvasNdc, insetNdc, keyHit, nearestInsetKey, nearestMarker } from './picking';
 import { PALETTE } from './palette';
 import { accelerate } from './raycast';
 import { type SnapshotSize, snapshot } from './snapshot';
@@ -65,13 +68,18 @@ export interface ViewOptions {
 
 export type KeyPart = 'ring' | 'body' | 'marker';
 
+/** A key's contact point drawn in the inset: canvas point (CSS pixels) and key index. */
+export interface InsetKeyPoint {
+  index: number;
+  x: number;
+  y: number;
+}
+
 /** What can be dragging the view: the camera's orbit, a drag of the app's, the motion gizmo. */
 export type Gesture = 'orbit' | 'drag' | 'gizmo';
 
 const Z_UP = new THREE.Vector3(0, 0, 1);
 const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
-/** How close (CSS pixels) the pointer must be to a key's marker to pick it. */
-const PICK_PIXELS = 16;
 /**
  * The resolution (per axis) frames are drawn at while a drag or an orbit runs, when WebGL runs
  * in software: there every frame costs in proportion to its pixels, and a third of them keeps
@@ -100,16 +108,15 @@ function clear(group: THREE.Group, keep: Set<THREE.BufferGeometry | null>): void
 export class Viewport {
   readonly renderer: THREE.WebGLRenderer;
   readonly camera = new THREE.PerspectiveCamera(38, 1, 0.01, 500);
-  readonly controls: OrbitControls;
-  readonly gizmo: TransformControls;
+  private readonly controls: OrbitControls;
+  private readonly handles: Handles;
   readonly scene = new THREE.Scene();
   readonly inset = new Inset();
   /** Frames drawn so far. */
-  frames = 0;
   /** Whether WebGL runs in software (then without multisampling). */
   readonly software: boolean;
   /** Where the inset is drawn (CSS pixels from the canvas' bottom left), or null for none. */
-  insetRect: InsetRect | null = null;
+  private insetRect: InsetRect | null = null;
   options: ViewOptions = { faint: true, contactCurve: true, trajectories: true, inset: true };
 
   private readonly labels: CSS2DRenderer;
@@ -122,9 +129,7 @@ export class Viewport {
   private readonly markerGroup = new THREE.Group();
   private readonly levelGroup = new THREE.Group();
   private readonly finalGroup = new THREE.Group();
-  private readonly handleGroup = new THREE.Group();
   private readonly glider = new THREE.Group();
-  private readonly gizmoProxy = new THREE.Object3D();
   private pickMesh: THREE.Mesh | null = null;
   /** The ground grid drawn instead of a fixed surface (motion mode), or null. */
   private ground: THREE.GridHelper | null = null;
@@ -138,10 +143,8 @@ export class Viewport {
   private selected: number | null = null;
   private final: FinalView | null = null;
   private playhead: number | null = null;
-  private ring: THREE.Mesh | null = null;
-  private ringHover = false;
   private readonly raycaster = new THREE.Raycaster();
-  private readonly frameListeners = new Set<(frame: number, time: number) => void>();
+  private readonly loop = new FrameLoop(() => this.draw());
 
   private readonly materials = {
     fixed: new THREE.MeshStandardMaterial({
@@ -185,12 +188,18 @@ export class Viewport {
     levelLine: new THREE.LineBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.45 }),
     curve: new LineMaterial({ color: PALETTE.curve, linewidth: 3 }),
     contactCurve: new LineMaterial({ color: PALETTE.contactCurve, linewidth: 2.5 }),
-    toolPath: new LineMaterial({ color: PALETTE.toolPath, linewidth: 1.5, dashed: true, dashSize: 0.06, gapSize: 0.05, transparent: true, opacity: 0.8 }),
+    toolPath: new LineMaterial({
+      color: PALETTE.toolPath,
+      linewidth: 1.5,
+      dashed: true,
+      dashSize: 0.06,
+      gapSize: 0.05,
+      transparent: true,
+      opacity: 0.8,
+    }),
     trajectory: new THREE.LineBasicMaterial({ color: PALETTE.trajectory, transparent: true, opacity: 0.5 }),
     edges: new THREE.LineBasicMaterial({ color: 0x3a2606 }),
     glyphLines: new THREE.LineBasicMaterial({ color: PALETTE.body }),
-    ring: new THREE.MeshBasicMaterial({ color: PALETTE.ring, transparent: true, opacity: 0.75, depthTest: false }),
-    ringHover: new THREE.MeshBasicMaterial({ color: PALETTE.ringHover, transparent: true, opacity: 0.95, depthTest: false }),
   };
   private readonly markerGeometry = new THREE.SphereGeometry(1, 20, 14);
 
@@ -201,10 +210,8 @@ export class Viewport {
   private readonly reducedResolution = new ReducedResolution();
   /** CSS pixels of the canvas' right side under the panel. */
   private coveredRight = 0;
-  private frameRequested = false;
   /** Objects the next frame draws once with the scene (their programs' first use; see warmUp). */
   private firstUse: THREE.Object3D | null = null;
-  private readonly waiters: (() => void)[] = [];
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -232,16 +239,7 @@ export class Viewport {
     this.scene.add(key, rim, fill);
     this.glider.visible = false;
     this.glider.name = 'glider';
-    this.scene.add(
-      this.fixedGroup,
-      this.levelGroup,
-      this.finalGroup,
-      this.keyGroup,
-      this.markerGroup,
-      this.glider,
-      this.handleGroup,
-      this.gizmoProxy,
-    );
+    this.scene.add(this.fixedGroup, this.levelGroup, this.finalGroup, this.keyGroup, this.markerGroup, this.glider);
 
     // The solver's z axis is up.
     this.camera.up.copy(Z_UP);
@@ -253,17 +251,11 @@ export class Viewport {
     this.controls.addEventListener('start', () => this.gesture('orbit', true));
     this.controls.addEventListener('end', () => this.gesture('orbit', false));
 
-    // Motion mode: key poses are moved and turned with a gizmo; orbiting pauses while it drags.
-    this.gizmo = new TransformControls(this.camera, canvas);
-    this.gizmo.setSize(0.9);
-    this.gizmo.addEventListener('dragging-changed', (e) => {
-      const dragging = (e as unknown as { value: boolean }).value;
-      this.controls.enabled = !dragging;
-      this.gesture('gizmo', dragging);
+    // The ring of a selected glide key; motion mode's gizmo that moves and turns a key pose.
+    this.handles = new Handles(this.camera, canvas, this.scene, this.controls, this.markerGeometry, {
+      requestRender: () => this.requestRender(),
+      gesture: (on) => this.gesture('gizmo', on),
     });
-    this.gizmo.addEventListener('change', () => this.requestRender());
-    this.scene.add(this.gizmo.getHelper());
-    canvas.style.touchAction = ''; // TransformControls sets 'none'; the stylesheet decides
 
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement ?? canvas);
     this.resize();
@@ -354,7 +346,10 @@ export class Viewport {
     const g = surfaceGeometry(mesh);
     const surface = new THREE.Mesh(g, this.materials.fixed);
     surface.name = 'fixed';
-    const grid = new THREE.LineSegments(gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines), this.materials.fixedLines);
+    const grid = new THREE.LineSegments(
+      gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines),
+      this.materials.fixedLines,
+    );
     this.fixedGroup.add(surface, grid);
     this.pickMesh = accelerate(pick ? new THREE.Mesh(surfaceGeometry(pick), this.materials.fixed) : surface);
     if (pick) {
@@ -573,7 +568,12 @@ export class Viewport {
     if (f?.poses && this.options.trajectories) {
       if (f.curves) {
         // Glide: the path of the tool's centre (the moving frame's origin).
-        fat(f.poses.map((p) => p.t), this.materials.toolPath, f.closed, 'tool-path');
+        fat(
+          f.poses.map((p) => p.t),
+          this.materials.toolPath,
+          f.closed,
+          'tool-path',
+        );
       } else if (this.body.kind === 'features') {
         const seg: number[] = [];
         const n = f.poses.length;
@@ -648,58 +648,44 @@ export class Viewport {
 
   /** The ring of the selected glide key pose (turn about the common normal), or the gizmo. */
   private updateHandles(): void {
-    clear(this.handleGroup, this.shared);
-    this.ring = null;
     const i = this.selected;
-    const k = i === null ? undefined : this.keys[i];
-    if (k?.pose && k.point && k.normal && this.keyMode === 'contact') {
-      const radius = Math.max(this.geo.radius * 1.35, 0.04 * this.sceneRadius);
-      const ring = new THREE.Mesh(new THREE.TorusGeometry(radius, radius * 0.045, 8, 72), this.ringHover ? this.materials.ringHover : this.materials.ring);
-      ring.position.set(...k.point);
-      ring.quaternion.setFromUnitVectors(Z_UP, new THREE.Vector3(...k.normal));
-      ring.renderOrder = 10;
-      ring.name = 'ring';
-      // A knob where the body's own x axis points (turns with the key pose).
-      const n = new THREE.Vector3(...k.normal);
-      const x = new THREE.Vector3(1, 0, 0).applyQuaternion(new THREE.Quaternion(k.pose.q[1], k.pose.q[2], k.pose.q[3], k.pose.q[0]));
-      x.addScaledVector(n, -x.dot(n));
-      if (x.lengthSq() > 1e-12) {
-        const knob = new THREE.Mesh(this.markerGeometry, ring.material);
-        knob.scale.setScalar(radius * 0.12);
-        knob.position.copy(x.normalize().multiplyScalar(radius)).applyQuaternion(ring.quaternion.clone().invert());
-        knob.renderOrder = 10;
-        ring.add(knob);
-      }
-      this.handleGroup.add(ring);
-      this.ring = ring;
-    }
-    const gizmoOn = this.keyMode === 'pose' && k?.pose !== undefined;
-    // Off while nothing is attached (it would capture every pointer otherwise).
-    this.gizmo.enabled = gizmoOn;
-    if (gizmoOn) {
-      if (!this.gizmo.dragging) applyPose(this.gizmoProxy, k!.pose!);
-      if (this.gizmo.object !== this.gizmoProxy) this.gizmo.attach(this.gizmoProxy);
-    } else if (this.gizmo.object) {
-      this.gizmo.detach();
-    }
+    const radius = Math.max(this.geo.radius * 1.35, 0.04 * this.sceneRadius);
+    this.handles.update(i === null ? undefined : this.keys[i], this.keyMode, radius);
   }
 
   /** The pose the gizmo is at (motion mode, while it drags). */
   gizmoPose(): PoseJson {
-    const q = this.gizmoProxy.quaternion;
-    const p = this.gizmoProxy.position;
-    return { q: [q.w, q.x, q.y, q.z], t: [p.x, p.y, p.z] };
+    return this.handles.gizmoPose();
+  }
+
+  /** Listens to the motion-mode gizmo: `change` while it moves the key pose, `end` when it lets go. */
+  onGizmo(change: () => void, end: () => void): void {
+    this.handles.onGizmo(change, end);
+  }
+
+  /** Whether the motion-mode gizmo is dragging. */
+  get gizmoDragging(): boolean {
+    return this.handles.gizmoDragging;
+  }
+
+  /** The gizmo moves (`translate`) or turns (`rotate`) the key pose. */
+  setGizmoMode(mode: GizmoMode): void {
+    this.handles.setGizmoMode(mode);
   }
 
   setRingHover(on: boolean): void {
-    if (on === this.ringHover) return;
-    this.ringHover = on;
-    if (this.ring) {
-      const m = on ? this.materials.ringHover : this.materials.ring;
-      this.ring.material = m;
-      for (const c of this.ring.children) (c as THREE.Mesh).material = m;
-      this.requestRender();
-    }
+    if (this.handles.setRingHover(on)) this.requestRender();
+  }
+
+  /** Embedded on a touch device: one finger scrolls the page, so only two fingers orbit and zoom. */
+  setTwoFingerOrbit(): void {
+    this.controls.touches = { ONE: null as never, TWO: THREE.TOUCH.DOLLY_ROTATE };
+  }
+
+  /** Where the inset is drawn on the canvas (its frame in the page), or null for none. */
+  setInsetRect(rect: InsetRect | null): void {
+    this.insetRect = rect;
+    this.requestRender();
   }
 
   /**
@@ -720,12 +706,18 @@ export class Viewport {
       this.materials.markerSelected,
       this.materials.curvePoint,
       this.materials.levelPoint,
-      this.materials.ring,
-      this.materials.ringHover,
+      this.handles.materials.ring,
+      this.handles.materials.ringHover,
     ];
     for (const m of meshes) group.add(new THREE.Mesh(box, m));
     group.add(new THREE.InstancedMesh(box, this.materials.bodyFaint, 1));
-    for (const m of [this.materials.fixedLines, this.materials.levelLine, this.materials.trajectory, this.materials.edges, this.materials.glyphLines]) {
+    for (const m of [
+      this.materials.fixedLines,
+      this.materials.levelLine,
+      this.materials.trajectory,
+      this.materials.edges,
+      this.materials.glyphLines,
+    ]) {
       group.add(new THREE.LineSegments(box, m));
     }
     const lineGeometry = new LineGeometry();
@@ -758,8 +750,7 @@ export class Viewport {
   // ---- picking ----
 
   private ndc(clientX: number, clientY: number): THREE.Vector2 {
-    const r = this.canvas.getBoundingClientRect();
-    return new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    return canvasNdc(this.canvas, clientX, clientY);
   }
 
   private ray(clientX: number, clientY: number): THREE.Raycaster {
@@ -775,11 +766,7 @@ export class Viewport {
   /** The inset's normalised coordinates of a client point, or null outside the shown inset. */
   private insetNdc(clientX: number, clientY: number): THREE.Vector2 | null {
     const rect = this.insetRect;
-    if (!rect || !this.insetShown()) return null;
-    const r = this.canvas.getBoundingClientRect();
-    const x = (clientX - r.left - rect.left) / rect.width;
-    const y = (r.bottom - clientY - rect.bottom) / rect.height;
-    return x >= 0 && x <= 1 && y >= 0 && y <= 1 ? new THREE.Vector2(2 * x - 1, 2 * y - 1) : null;
+    return rect && this.insetShown() ? insetNdc(this.canvas, rect, clientX, clientY) : null;
   }
 
   /** Inset: where the pointer meets the moving surface (its own frame), with the mesh's parameters there. */
@@ -792,18 +779,11 @@ export class Viewport {
   pickInsetKey(clientX: number, clientY: number): number | null {
     const ndc = this.insetNdc(clientX, clientY);
     const rect = this.insetRect;
-    if (!ndc || !rect) return null;
-    let best: { index: number; d: number } | null = null;
-    for (const k of this.inset.keyPoints()) {
-      // Keys often touch at the same point of the tool: the selected one wins a tie.
-      const d = Math.hypot(((k.ndc.x - ndc.x) / 2) * rect.width, ((k.ndc.y - ndc.y) / 2) * rect.height) - (k.index === this.selected ? 0.5 : 0);
-      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: k.index, d };
-    }
-    return best?.index ?? null;
+    return ndc && rect ? nearestInsetKey(this.inset.keyPoints(), ndc, rect, this.selected) : null;
   }
 
-  /** Screen points (CSS pixels, relative to the canvas) of the key points in the inset. For tests. */
-  insetKeyScreenPoints(): { index: number; x: number; y: number }[] {
+  /** Canvas points (CSS pixels) of the key points drawn in the inset, with their key index; none while it is hidden. */
+  insetKeyPoints(): InsetKeyPoint[] {
     const rect = this.insetRect;
     if (!rect || !this.insetShown()) return [];
     const h = this.canvas.getBoundingClientRect().height;
@@ -829,7 +809,7 @@ export class Viewport {
   raycastFixed(clientX: number, clientY: number): { point: Vec3; uv: Vec2 } | null {
     if (!this.pickMesh) return null;
     const hit = this.ray(clientX, clientY).intersectObject(this.pickMesh, false)[0];
-    if (!hit || !hit.uv) return null;
+    if (!hit?.uv) return null;
     return { point: [hit.point.x, hit.point.y, hit.point.z], uv: [hit.uv.x, hit.uv.y] };
   }
 
@@ -837,57 +817,34 @@ export class Viewport {
   pickKey(clientX: number, clientY: number): { index: number; part: KeyPart } | null {
     if (this.inInset(clientX, clientY)) return null;
     const ray = this.ray(clientX, clientY);
-    if (this.ring && ray.intersectObject(this.ring, true).length > 0) return { index: this.selected!, part: 'ring' };
-    const r = this.canvas.getBoundingClientRect();
-    let best: { index: number; d: number } | null = null;
-    for (const m of this.markerGroup.children) {
-      if (!(m instanceof THREE.Mesh)) continue;
-      const s = m.position.clone().project(this.camera);
-      const d = Math.hypot(((s.x + 1) / 2) * r.width - (clientX - r.left), ((1 - s.y) / 2) * r.height - (clientY - r.top));
-      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: m.userData.key as number, d };
-    }
-    if (best) return { index: best.index, part: 'marker' };
-    const hit = ray.intersectObjects(this.keyGroup.children, true)[0];
-    if (hit) {
-      let o: THREE.Object3D | null = hit.object;
-      while (o && o.userData.key === undefined) o = o.parent;
-      if (o) return { index: o.userData.key as number, part: 'body' };
-    }
-    return null;
+    if (this.handles.hitsRing(ray)) return { index: this.selected!, part: 'ring' };
+    const marker = nearestMarker(this.markerGroup.children, this.camera, this.canvas, clientX, clientY);
+    if (marker !== null) return { index: marker, part: 'marker' };
+    const body = keyHit(ray, this.keyGroup.children);
+    return body === null ? null : { index: body, part: 'body' };
   }
 
   /** Whether the pointer is over the motion-mode gizmo (so that it, not the app, takes the drag). */
   overGizmo(clientX: number, clientY: number): boolean {
-    if (!this.gizmo.object) return false;
-    const p = this.ndc(clientX, clientY);
-    this.gizmo.pointerHover({ x: p.x, y: p.y, button: 0 } as never);
-    return this.gizmo.axis !== null;
+    return this.gizmoAxisAt(clientX, clientY) !== null;
   }
 
-  /**
-   * A screen point (relative to the canvas) on the gizmo's handle for `axis` ('X', 'Y', 'Z':
-   * move along; 'XY', ...: move in a plane), found by probing along the handle's direction;
-   * null without a gizmo. For tests.
-   */
-  gizmoHandle(axis: string): { x: number; y: number } | null {
-    if (!this.gizmo.object) return null;
-    const r = this.canvas.getBoundingClientRect();
+  /** The gizmo's axis under a client point ('X', 'XY', ...: see TransformControls), or null. */
+  gizmoAxisAt(clientX: number, clientY: number): string | null {
+    const axis = this.handles.gizmoAxisAt(this.ndc(clientX, clientY));
+    this.handles.clearGizmoHover();
+    return axis;
+  }
+
+  /** Where the gizmo is (its key pose's origin), or null without one; brings the scene's matrices up to date for probing it. */
+  gizmoCentre(): Vec3 | null {
     this.scene.updateMatrixWorld();
-    const o = this.gizmoProxy.position.clone();
-    const c = this.toClient(o.toArray() as Vec3);
-    for (let radius = 4; radius < 260; radius += 3) {
-      for (let k = 0; k < 48; k++) {
-        const a = (k / 48) * Math.PI * 2;
-        const x = c.x + radius * Math.cos(a);
-        const y = c.y + radius * Math.sin(a);
-        if (this.overGizmo(x, y) && this.gizmo.axis === axis) {
-          this.gizmo.axis = null;
-          return { x: x - r.left, y: y - r.top };
-        }
-      }
-    }
-    this.gizmo.axis = null;
-    return null;
+    return this.handles.gizmoCentre;
+  }
+
+  /** The selected key's ring as drawn, or null. */
+  get ring(): RingShape | null {
+    return this.selected === null ? null : this.handles.ringGeometry;
   }
 
   /** Where the pointer ray meets the tangent plane of key `i`'s contact point. */
@@ -910,27 +867,22 @@ export class Viewport {
     return { x: r.left + ((s.x + 1) / 2) * r.width, y: r.top + ((1 - s.y) / 2) * r.height };
   }
 
-  /** Screen rectangles (CSS pixels, relative to the canvas) of the bodies at the key poses. */
-  keyScreenBoxes(): ScreenBox[] {
+  /** Bounding boxes (scene coordinates) of the bodies drawn at the key poses. */
+  keyBounds(): THREE.Box3[] {
     this.scene.updateMatrixWorld();
-    return this.keyGroup.children.map((o) => this.screenBox(new THREE.Box3().setFromObject(o)));
+    return this.keyGroup.children.map((o) => new THREE.Box3().setFromObject(o));
   }
 
-  private screenBox(box: THREE.Box3): ScreenBox {
-    const out: ScreenBox = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
-    const w = this.canvas.clientWidth;
-    const h = this.canvas.clientHeight;
-    for (let c = 0; c < 8; c++) {
-      const v = new THREE.Vector3(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
-      v.project(this.camera);
-      const x = ((v.x + 1) / 2) * w;
-      const y = ((1 - v.y) / 2) * h;
-      out.x0 = Math.min(out.x0, x);
-      out.y0 = Math.min(out.y0, y);
-      out.x1 = Math.max(out.x1, x);
-      out.y1 = Math.max(out.y1, y);
-    }
-    return out;
+  /** Screen point (CSS pixels, relative to the canvas) of a point in the scene. */
+  toCanvas(p: Vec3): { x: number; y: number } {
+    const r = this.canvas.getBoundingClientRect();
+    const c = this.toClient(p);
+    return { x: c.x - r.left, y: c.y - r.top };
+  }
+
+  /** The camera's right direction (unit, scene coordinates). */
+  screenRight(): Vec3 {
+    return new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion).toArray() as Vec3;
   }
 
   /** Screen points (CSS pixels, relative to the canvas) of each key's handle: its contact point, or its pose's origin. */
@@ -941,21 +893,6 @@ export class Viewport {
       const c = this.toClient(p);
       return { x: c.x - r.left, y: c.y - r.top };
     });
-  }
-
-  /** Screen points (relative to the canvas) on the selected key's ring: its centre and radius along the screen's x. */
-  ringScreen(): { x: number; y: number; r: number } | null {
-    if (!this.ring || this.selected === null) return null;
-    const r = this.canvas.getBoundingClientRect();
-    const k = this.keys[this.selected];
-    const c = this.toClient(k.point!);
-    const radius = (this.ring.geometry as THREE.TorusGeometry).parameters.radius;
-    const n = new THREE.Vector3(...k.normal!);
-    // A point on the ring on the side facing the camera's right.
-    const right = new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion);
-    right.addScaledVector(n, -right.dot(n)).normalize();
-    const e = this.toClient(new THREE.Vector3(...k.point!).addScaledVector(right, radius).toArray() as Vec3);
-    return { x: c.x - r.left, y: c.y - r.top, r: Math.hypot(e.x - c.x, e.y - c.y) };
   }
 
   private insetShown(): boolean {
@@ -983,30 +920,29 @@ export class Viewport {
     );
   }
 
-  // ---- frames ----
+  // ---- frames (drawn on demand by the frame loop) ----
+
+  /** Frames drawn so far. */
+  get frames(): number {
+    return this.loop.frames;
+  }
 
   requestRender(): void {
-    if (this.frameRequested) return;
-    this.frameRequested = true;
-    requestAnimationFrame(() => this.frame());
+    this.loop.request();
   }
 
   /** Resolves once a frame with everything set so far has been drawn. */
   rendered(): Promise<void> {
-    return new Promise((resolve) => {
-      this.waiters.push(resolve);
-      this.requestRender();
-    });
+    return this.loop.rendered();
   }
 
   /** Called after each drawn frame with its number and time. */
   onFrame(fn: (frame: number, time: number) => void): () => void {
-    this.frameListeners.add(fn);
-    return () => this.frameListeners.delete(fn);
+    return this.loop.onFrame(fn);
   }
 
-  private frame(): void {
-    this.frameRequested = false;
+  /** Draws one frame; true while the camera still moves (damping), so that another follows. */
+  private draw(): boolean {
     const moving = this.controls.update();
     const { w, h } = this.size;
     this.renderer.setViewport(0, 0, w, h);
@@ -1022,10 +958,6 @@ export class Viewport {
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
     this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.sceneRadius);
     this.labels.render(this.scene, this.camera);
-    this.frames++;
-    const now = performance.now();
-    for (const fn of this.frameListeners) fn(this.frames, now);
-    if (moving) this.requestRender();
-    for (const wtr of this.waiters.splice(0)) wtr();
+    return moving;
   }
 }
