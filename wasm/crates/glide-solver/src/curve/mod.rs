@@ -10,7 +10,8 @@ mod tangential;
 pub use parameter_domain::insert as parameter_domain_insert;
 
 use crate::error::{NumericError, SolveError};
-use crate::scene::{CurveMethod, Level, Mode, Scene, SolveResult, Stats};
+use crate::levels::{subdivide_levels, Refined, Subdivision};
+use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, Note, SolveResult};
 use crate::surface::Surface;
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
@@ -38,23 +39,12 @@ pub struct StepOutcome {
     pub converged: bool,
 }
 
-/// One subdivision step on the surface points with canonical parameters `uv`.
+/// One subdivision step on the surface points with canonical parameters `uv`; with a `budget`,
+/// the optimisation also stops (not converged, with the points so far) once it is spent.
 ///
 /// Fails when a linear system is singular, a projection fails, or an inserted point leaves the
 /// surface's domain (a curve running off a bounded patch).
 pub fn subdivide_step<S: Surface + ?Sized>(
-    surface: &S,
-    uv: &[Vector2<f64>],
-    closed: bool,
-    opts: &CurveOptions,
-    step: usize,
-) -> Result<StepOutcome, NumericError> {
-    subdivide_step_within(surface, uv, closed, opts, step, None)
-}
-
-/// [`subdivide_step`], whose optimisation also stops (not converged, with the points so far)
-/// once `budget` is spent.
-pub fn subdivide_step_within<S: Surface + ?Sized>(
     surface: &S,
     uv: &[Vector2<f64>],
     closed: bool,
@@ -106,65 +96,79 @@ pub fn subdivide_step_within<S: Surface + ?Sized>(
     Ok(outcome)
 }
 
-/// Mode `curve`: level 0 is the input, level `l` the result of `l` subdivision steps. Stops
-/// early, with a note, once the time budget is spent.
-pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let surface = &scene
-        .fixed
-        .as_ref()
-        .expect("validated curve scenes have a surface")
-        .surface;
-    let closed = scene.closed;
-    let opts = CurveOptions {
-        max_iterations: scene.max_iterations,
-        tolerance: scene.tolerance,
-        method: scene.options.curve_method,
-    };
-    let level = |uv: Vec<Vector2<f64>>, iterations: Vec<usize>, converged: bool| {
-        let points: Vec<_> = uv.iter().map(|&p| surface.point(p)).collect();
-        let energy = polygon_energy(&points, closed);
-        Level {
-            points,
+/// Alg. 1 as the level loop runs it.
+struct CurveLevels<'a, S: ?Sized> {
+    surface: &'a S,
+    closed: bool,
+    opts: CurveOptions,
+}
+
+impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
+    const MODE: Mode = Mode::Curve;
+
+    type Entries = Vec<Vector2<f64>>;
+
+    fn step(
+        &self,
+        uv: &Self::Entries,
+        step: usize,
+        budget: &Budget,
+    ) -> Result<Refined<Self::Entries>, NumericError> {
+        let out = subdivide_step(
+            self.surface,
             uv,
-            iterations,
-            converged,
-            energy,
+            self.closed,
+            &self.opts,
+            step,
+            Some(budget),
+        )?;
+        Ok(Refined::optimised(
+            interleave(uv, &out.inserted),
+            out.iterations,
+            out.converged,
+            self.opts.max_iterations,
+        ))
+    }
+
+    fn level(&self, uv: &Self::Entries) -> Level {
+        let points: Vec<_> = uv.iter().map(|&p| self.surface.point(p)).collect();
+        Level {
+            energy: polygon_energy(&points, self.closed),
+            points,
+            uv: uv.clone(),
             ..Level::default()
         }
-    };
-    let mut stats = Stats::default();
-    let mut levels = vec![level(scene.points.clone(), Vec::new(), true)];
-    for step in 1..=scene.steps {
-        if budget.spent_before(step, scene.steps, &mut stats) {
-            break;
-        }
-        let uv = &levels[step - 1].uv;
-        let out = subdivide_step_within(surface, uv, closed, &opts, step, Some(budget))?;
-        // The optimisation stops short of M unconverged only when the budget ran out.
-        let cut = !out.converged && out.iterations < opts.max_iterations;
-        if cut {
-            budget.spent_during(step, scene.steps, out.iterations, &mut stats);
-        } else if !out.converged {
-            stats.notes.push(format!(
-                "level {step}: F_2 still changed by more than the tolerance {} after {} optimisation steps",
-                opts.tolerance, out.iterations
-            ));
-        }
-        let refined = interleave(uv, &out.inserted);
-        levels.push(Level {
-            time_ms: budget.elapsed_ms(),
-            ..level(refined, vec![out.iterations], out.converged)
-        });
-        if cut {
-            break;
+    }
+
+    fn not_converged(&self, step: usize, iterations: &[usize]) -> Note {
+        Note::CurveNotConverged {
+            level: step,
+            tolerance: self.opts.tolerance,
+            iterations: iterations[0],
         }
     }
-    stats.converged = levels.iter().all(|l| l.converged);
-    stats.energy = levels.last().map_or(0.0, |l| l.energy);
-    Ok(SolveResult {
-        mode: Mode::Curve,
-        closed,
-        levels,
-        stats,
-    })
+}
+
+/// Mode `curve`: level 0 is the input, level `l` the result of `l` subdivision steps. Stops
+/// early, with a note, once the time budget is spent.
+pub fn solve(
+    common: &Common,
+    input: &CurveInput,
+    budget: &Budget,
+) -> Result<SolveResult, SolveError> {
+    let mode = CurveLevels {
+        surface: &input.surface.surface,
+        closed: common.closed,
+        opts: CurveOptions {
+            max_iterations: common.max_iterations,
+            tolerance: common.tolerance,
+            method: common.options.curve_method,
+        },
+    };
+    Ok(subdivide_levels(
+        &mode,
+        input.points.clone(),
+        common,
+        budget,
+    )?)
 }

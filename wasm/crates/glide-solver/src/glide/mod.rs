@@ -21,20 +21,22 @@ pub use features::{surface_features, SURFACE_SAMPLES};
 pub use gouging::{
     gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES,
 };
-pub use insertion::{insert_contact_poses, insert_contact_poses_within, Inserted};
+pub use insertion::{insert_contact_poses, Inserted};
 pub use relative_curvature::gap_hessian;
 
 use crate::curve::CurveOptions;
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::{Line, Pose};
+use crate::levels::{subdivide_levels, Refined, Subdivision};
 use crate::motion::{
     apply_twists, backtrack, motion_energy, optimisation_step, refined_energy, scene_features,
     solve_twists, FeatureSet, Homologous, Step,
 };
 use crate::scene::{
-    ContactParams, CurveMethod, Level, Scene, SolveResult, Stats, PAPER_CONSTRAINED_FROM_STEP,
+    Common, ContactParams, CurveMethod, GlideInput, Level, Mode, Note, Options, SolveResult, Stats,
+    PAPER_CONSTRAINED_FROM_STEP,
 };
-use crate::surface::{Preset, Surface};
+use crate::surface::Surface;
 use crate::variational::interleave;
 use crate::Budget;
 
@@ -52,9 +54,9 @@ pub struct GlideStep {
     pub iterations: [usize; 2],
     pub converged: bool,
     /// Poses where contact could not be restored, with the reason.
-    pub failures: Vec<String>,
+    pub failures: Vec<Note>,
     /// Inserted poses whose contact point had to be put on a surface's domain edge.
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     /// Whether the time budget ran out during the step (its poses are then not fully optimised).
     pub budget_exceeded: bool,
 }
@@ -80,21 +82,9 @@ fn normal_line<F: Surface + ?Sized>(
         .map(|n| Line::through(&(jet.p - body.origin), &n))
 }
 
-/// One step of Alg. 3.
+/// One step of Alg. 3; with a `budget`, its optimisations also stop once it is spent: the poses
+/// so far (each in exact contact) are returned, not converged, with `budget_exceeded` set.
 pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
-    fixed: &F,
-    moving: &M,
-    motion: &Gliding,
-    features: &FeatureSet,
-    opts: &GlideOptions,
-    step: usize,
-) -> Result<GlideStep, NumericError> {
-    subdivide_glide_within(fixed, moving, motion, features, opts, step, None)
-}
-
-/// [`subdivide_glide`], whose optimisations also stop once `budget` is spent: the poses so far
-/// (each in exact contact) are returned, not converged, with `budget_exceeded` set.
-pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed: &F,
     moving: &M,
     motion: &Gliding,
@@ -113,7 +103,7 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
         poses: mut new,
         contacts: mut new_contacts,
         notes,
-    } = insert_contact_poses_within(
+    } = insert_contact_poses(
         fixed,
         moving,
         &motion.poses,
@@ -254,9 +244,11 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
                     }
                     match lost {
                         // Every trial lost contact somewhere: say where, keep the poses in contact.
-                        Some((i, e)) => failures.push(format!(
-                            "subdivision step {step}, inserted pose {i}: contact not restored: {e}"
-                        )),
+                        Some((i, e)) => failures.push(Note::ContactNotRestored {
+                            step,
+                            pose: i,
+                            reason: e,
+                        }),
                         // No shorter step lowers F_2: a minimum to working precision.
                         None => converged2 = true,
                     }
@@ -294,19 +286,15 @@ pub fn contact_quality<F: Surface + ?Sized, M: Surface + ?Sized>(
 }
 
 /// The key poses of a scene.
-pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError> {
+pub fn key_motion(input: &GlideInput) -> Result<Gliding, SolveError> {
     let mut m = Gliding {
         poses: Vec::new(),
         contacts: Vec::new(),
     };
-    for (i, c) in scene.contacts.iter().enumerate() {
+    for (i, c) in input.contacts.iter().enumerate() {
         let pose = contact_pose(
-            &scene
-                .fixed
-                .as_ref()
-                .expect("validated glide scenes have a fixed surface")
-                .surface,
-            moving,
+            &input.fixed.surface,
+            &input.moving.surface,
             c.fixed_uv,
             c.moving_uv,
             c.angle,
@@ -322,119 +310,111 @@ pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError>
 }
 
 /// The feature points a gliding scene measures fairness on.
-pub fn glide_features(scene: &Scene, moving: &Preset) -> FeatureSet {
-    match &scene.features {
-        Some(f) => scene_features(&FeatureSet::uniform(f), scene.options.feature_points),
-        None => surface_features(moving),
+pub fn glide_features(input: &GlideInput, options: &Options) -> FeatureSet {
+    match &input.features {
+        Some(f) => scene_features(&FeatureSet::uniform(f), options.feature_points),
+        None => surface_features(&input.moving.surface),
     }
 }
 
-/// Mode `glide`.
-pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let fixed = &scene
-        .fixed
-        .as_ref()
-        .expect("validated glide scenes have a fixed surface")
-        .surface;
-    let moving = &scene
-        .moving
-        .as_ref()
-        .expect("validated glide scenes have a moving surface")
-        .surface;
-    let features = glide_features(scene, moving);
-    let closed = scene.closed;
-    let level = |m: Gliding, iterations: Vec<usize>, converged: bool| Level {
-        energy: motion_energy(&features, &m.poses, closed),
-        poses: m.poses,
-        contacts: m.contacts,
-        iterations,
-        converged,
-        ..Level::default()
-    };
-    let mut current = key_motion(scene, moving)?;
-    let mut levels = vec![level(current.clone(), Vec::new(), true)];
-    let mut stats = Stats {
-        converged: true,
-        ..Stats::default()
-    };
-    for step in 1..=scene.steps {
-        if budget.spent_before(step, scene.steps, &mut stats) {
-            break;
-        }
+/// Alg. 3 as the level loop runs it.
+struct GlideLevels<'a, F: ?Sized, M: ?Sized> {
+    fixed: &'a F,
+    moving: &'a M,
+    features: FeatureSet,
+    common: &'a Common,
+}
+
+impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F, M> {
+    const MODE: Mode = Mode::Glide;
+
+    type Entries = Gliding;
+
+    fn step(
+        &self,
+        current: &Gliding,
+        step: usize,
+        budget: &Budget,
+    ) -> Result<Refined<Gliding>, NumericError> {
+        let (fixed, moving, features) = (self.fixed, self.moving, &self.features);
         let opts = GlideOptions {
-            closed,
-            max_iterations: scene.max_iterations,
-            tolerance: scene.tolerance,
-            constrained: step >= scene.options.constrained_from_step,
+            closed: self.common.closed,
+            max_iterations: self.common.max_iterations,
+            tolerance: self.common.tolerance,
+            constrained: step >= self.common.options.constrained_from_step,
         };
-        let mut out = subdivide_glide_within(
-            fixed,
-            moving,
-            &current,
-            &features,
-            &opts,
-            step,
-            Some(budget),
-        )?;
+        let mut notes = Vec::new();
+        let mut out = subdivide_glide(fixed, moving, current, features, &opts, step, Some(budget))?;
         if opts.constrained
             && !out.converged
             && !out.budget_exceeded
             && step < PAPER_CONSTRAINED_FROM_STEP
         {
             // Before the paper's schedule would constrain, fall back to its rotation phase alone.
-            let why = out
-                .failures
-                .first()
-                .cloned()
-                .unwrap_or_else(|| "it did not converge".into());
+            let cause = out.failures.first().cloned().map(Box::new);
             let rotation_only = GlideOptions {
                 constrained: false,
                 ..opts
             };
-            out = subdivide_glide_within(
+            out = subdivide_glide(
                 fixed,
                 moving,
-                &current,
-                &features,
+                current,
+                features,
                 &rotation_only,
                 step,
                 Some(budget),
             )?;
-            stats.notes.push(format!("subdivision step {step}: constrained optimisation dropped ({why}); rotation phase only"));
+            notes.push(Note::ConstrainedDropped { step, cause });
         }
-        stats.notes.extend(out.notes);
-        if out.budget_exceeded {
-            stats.converged = false;
-            let iterations = out.iterations[0] + out.iterations[1];
-            budget.spent_during(step, scene.steps, iterations, &mut stats);
-        } else if !out.converged {
-            stats.converged = false;
-            if out.failures.is_empty() {
-                stats.notes.push(format!(
-                    "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
-                    scene.max_iterations
-                ));
-            }
-        }
-        stats.notes.extend(out.failures);
-        current = out.motion;
-        levels.push(Level {
-            time_ms: budget.elapsed_ms(),
-            ..level(current.clone(), out.iterations.to_vec(), out.converged)
-        });
-        if out.budget_exceeded {
-            break;
+        notes.extend(out.notes);
+        Ok(Refined {
+            entries: out.motion,
+            iterations: out.iterations.to_vec(),
+            converged: out.converged,
+            budget_exceeded: out.budget_exceeded,
+            notes,
+            failures: out.failures,
+        })
+    }
+
+    fn level(&self, m: &Gliding) -> Level {
+        Level {
+            energy: motion_energy(&self.features, &m.poses, self.common.closed),
+            poses: m.poses.clone(),
+            contacts: m.contacts.clone(),
+            ..Level::default()
         }
     }
-    let (gap, angle) = contact_quality(fixed, moving, &current);
-    stats.max_contact_gap = Some(gap);
-    stats.max_normal_angle = Some(angle);
-    stats.notes.extend(gouging_notes(fixed, moving, &current));
-    stats.energy = levels.last().map_or(0.0, |l| l.energy);
-    Ok(SolveResult {
-        mode: scene.mode,
-        closed,
-        levels,
-        stats,
-    })
+
+    fn not_converged(&self, step: usize, _iterations: &[usize]) -> Note {
+        Note::NotConverged {
+            step,
+            max_iterations: self.common.max_iterations,
+        }
+    }
+
+    fn finish(&self, m: &Gliding, stats: &mut Stats) {
+        let (gap, angle) = contact_quality(self.fixed, self.moving, m);
+        stats.max_contact_gap = Some(gap);
+        stats.max_normal_angle = Some(angle);
+        stats
+            .notes
+            .extend(gouging_notes(self.fixed, self.moving, m));
+    }
+}
+
+/// Mode `glide`.
+pub fn solve(
+    common: &Common,
+    input: &GlideInput,
+    budget: &Budget,
+) -> Result<SolveResult, SolveError> {
+    let mode = GlideLevels {
+        fixed: &input.fixed.surface,
+        moving: &input.moving.surface,
+        features: glide_features(input, &common.options),
+        common,
+    };
+    Ok(subdivide_levels(&mode, key_motion(input)?, common, budget)?)
 }
