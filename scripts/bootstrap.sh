@@ -18,6 +18,15 @@ if command -v rustup >/dev/null; then
     step "adding the wasm32-unknown-unknown target"
     rustup target add wasm32-unknown-unknown || die "rustup target add wasm32-unknown-unknown"
   fi
+  # The test command's lint gates run rustfmt and clippy (a minimal Rust profile lacks them).
+  if [ "$purpose" = "test" ]; then
+    for c in rustfmt clippy; do
+      if ! rustup component list --installed | grep -q "^$c"; then
+        step "adding the Rust component $c"
+        rustup component add "$c" || die "rustup component add $c"
+      fi
+    done
+  fi
 fi
 
 # The wasm-bindgen CLI must be exactly the version of the crate in Cargo.lock.
