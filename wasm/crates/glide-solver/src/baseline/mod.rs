@@ -1,0 +1,277 @@
+//! Naive interpolations through the same input as a scene, to compare the paper's fair motions
+//! with (scene format, "Baselines"): at the uniform parameter `s = index / 2^S` of the final
+//! level, the inputs' parameters interpolated linearly or by natural (closed: periodic) cubic
+//! splines, then lifted by the surface, or rebuilt into poses by the contact-pose construction.
+//! They interpolate the input exactly; glide baselines keep exact contact but are not fair.
+
+mod interpolant;
+
+pub use interpolant::{Interpolant, Interpolation};
+
+use crate::glide::contact_pose;
+use crate::kinematics::Pose;
+use crate::linalg::NotPositiveDefinite;
+use crate::scene::{level_len, ContactParams, ContactPose};
+use crate::surface::{Domain, Surface};
+use nalgebra::{
+    Isometry3, Quaternion, SVector, Translation3, UnitQuaternion, Vector2, Vector3, Vector4,
+};
+
+/// The interpolation a scene's `baseline` asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaselineKind {
+    /// Linear in the parameters; rotations by slerp along the shortest arc.
+    Linear,
+    /// Natural (closed: periodic) cubic splines; rotations on the quaternion components.
+    Spline,
+}
+
+impl BaselineKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            BaselineKind::Linear => "linear",
+            BaselineKind::Spline => "spline",
+        }
+    }
+
+    /// The kind named `name` in a scene.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "linear" => Some(BaselineKind::Linear),
+            "spline" => Some(BaselineKind::Spline),
+            _ => None,
+        }
+    }
+
+    fn interpolation(self) -> Interpolation {
+        match self {
+            BaselineKind::Linear => Interpolation::Linear,
+            BaselineKind::Spline => Interpolation::Cubic,
+        }
+    }
+}
+
+/// Why a baseline cannot be computed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum BaselineError {
+    /// A closed motion whose key quaternions, signs chosen for non-negative dot products with
+    /// their predecessors, end with a negative dot product against the first.
+    #[error(
+        "a closed motion's key rotations do not close up (the last and the first key quaternion \
+         have a negative dot product once consecutive ones are made to agree in sign), so it has \
+         no `spline` baseline; use `linear`"
+    )]
+    RotationsDoNotClose,
+    /// The spline system could not be solved (it is positive definite for every input).
+    #[error("the spline system is singular")]
+    Singular(#[from] NotPositiveDefinite),
+    /// A baseline contact pose could not be built (a normal vanishes there).
+    #[error("baseline pose {index}: {reason}")]
+    Contact { index: usize, reason: String },
+}
+
+/// The knot coordinate of each entry of the final level: entry `j` at `j / 2^steps`.
+fn knot_coordinates(n0: usize, steps: usize, closed: bool) -> impl Iterator<Item = f64> {
+    let scale = (1u64 << steps) as f64;
+    (0..level_len(n0, steps, closed)).map(move |j| j as f64 / scale)
+}
+
+/// Interpolates `values` (lifted to be continuous) at the final level's entries. On a closed
+/// input whose lifted values do not come back to the start (a periodic coordinate that winds by
+/// `D`, or the Moebius strip's flip), `c - D t / n0` is interpolated periodically and `D t / n0`
+/// added back, so that the result closes up on the surface.
+fn interpolate<const D: usize>(
+    values: Vec<SVector<f64, D>>,
+    closing: SVector<f64, D>,
+    kind: BaselineKind,
+    closed: bool,
+    steps: usize,
+) -> Result<Vec<SVector<f64, D>>, BaselineError> {
+    let n0 = values.len();
+    let drift = if closed {
+        (closing - values[0]) / n0 as f64
+    } else {
+        SVector::zeros()
+    };
+    let detrended = values
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v - drift * i as f64)
+        .collect();
+    let f = Interpolant::new(detrended, kind.interpolation(), closed)?;
+    Ok(knot_coordinates(n0, steps, closed)
+        .map(|t| f.at(t) + drift * t)
+        .collect())
+}
+
+/// Parameter pairs lifted to a continuous sequence across periodic seams; and, closed, the lift
+/// of the first one next to the last (where the loop comes back to).
+fn lift(domain: &Domain, uv: &[Vector2<f64>]) -> (Vec<Vector2<f64>>, Vector2<f64>) {
+    let mut out: Vec<Vector2<f64>> = Vec::with_capacity(uv.len());
+    for &p in uv {
+        let next = match out.last() {
+            Some(&prev) => domain.unwrap_near(prev, p),
+            None => p,
+        };
+        out.push(next);
+    }
+    let closing = domain.unwrap_near(*out.last().expect("at least one entry"), uv[0]);
+    (out, closing)
+}
+
+/// A curve baseline: parameters and points of the final level's entries.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CurveBaseline {
+    pub uv: Vec<Vector2<f64>>,
+    pub points: Vec<Vector3<f64>>,
+}
+
+/// The curve through the input parameters `uv` on `surface`, interpolated in the parameters.
+pub fn curve_baseline<S: Surface + ?Sized>(
+    surface: &S,
+    uv: &[Vector2<f64>],
+    closed: bool,
+    steps: usize,
+    kind: BaselineKind,
+) -> Result<CurveBaseline, BaselineError> {
+    let domain = surface.domain();
+    let (lifted, closing) = lift(&domain, uv);
+    let uv = interpolate(lifted, closing, kind, closed, steps)?
+        .into_iter()
+        .map(|p| domain.canonicalize(p))
+        .collect::<Vec<_>>();
+    let points = uv.iter().map(|&p| surface.point(p)).collect();
+    Ok(CurveBaseline { uv, points })
+}
+
+/// Key quaternions with signs chosen so that consecutive ones have non-negative dot products.
+fn aligned_quaternions(poses: &[Pose]) -> Vec<Vector4<f64>> {
+    let mut out: Vec<Vector4<f64>> = Vec::with_capacity(poses.len());
+    for p in poses {
+        let q = p.rotation.into_inner().coords;
+        let q = match out.last() {
+            Some(prev) if prev.dot(&q) < 0.0 => -q,
+            _ => q,
+        };
+        out.push(q);
+    }
+    out
+}
+
+/// The motion through `poses`: translations interpolated linearly or by cubic splines,
+/// rotations by slerp along the shortest arc (linear) or by cubic splines on the aligned
+/// quaternion components, normalised (spline).
+pub fn motion_baseline(
+    poses: &[Pose],
+    closed: bool,
+    steps: usize,
+    kind: BaselineKind,
+) -> Result<Vec<Pose>, BaselineError> {
+    let t: Vec<Vector3<f64>> = poses.iter().map(|p| p.translation.vector).collect();
+    let translations = interpolate(t.clone(), t[0], kind, closed, steps)?;
+    let q = aligned_quaternions(poses);
+    let rotations: Vec<UnitQuaternion<f64>> = match kind {
+        BaselineKind::Linear => {
+            let n0 = poses.len();
+            knot_coordinates(n0, steps, closed)
+                .map(|x| {
+                    let i = (x.floor() as usize).min(if closed { n0 - 1 } else { n0 - 2 });
+                    let a = x - i as f64;
+                    let (q0, q1) = (poses[i].rotation, poses[(i + 1) % n0].rotation);
+                    // Shortest arc: slerp between q0 and whichever of +-q1 is nearer.
+                    let q1 = if q0.coords.dot(&q1.coords) < 0.0 {
+                        UnitQuaternion::new_unchecked(-q1.into_inner())
+                    } else {
+                        q1
+                    };
+                    q0.try_slerp(&q1, a, 1e-12).unwrap_or(q0)
+                })
+                .collect()
+        }
+        BaselineKind::Spline => {
+            if closed && q.last().expect("poses").dot(&q[0]) < 0.0 {
+                return Err(BaselineError::RotationsDoNotClose);
+            }
+            interpolate(q.clone(), q[0], kind, closed, steps)?
+                .into_iter()
+                .map(|c| UnitQuaternion::from_quaternion(Quaternion::from(c)))
+                .collect()
+        }
+    };
+    Ok(translations
+        .into_iter()
+        .zip(rotations)
+        .map(|(t, r)| Isometry3::from_parts(Translation3::from(t), r))
+        .collect())
+}
+
+/// A glide baseline: poses in exact contact and their contact parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlideBaseline {
+    pub poses: Vec<Pose>,
+    pub contacts: Vec<ContactParams>,
+}
+
+/// The gliding motion through the key contacts: `(u, v, u', v', theta)` interpolated (periodic
+/// coordinates and theta lifted to be continuous), each pose then built by the contact-pose
+/// construction of the scene format.
+pub fn glide_baseline<F: Surface + ?Sized, M: Surface + ?Sized>(
+    fixed: &F,
+    moving: &M,
+    contacts: &[ContactPose],
+    closed: bool,
+    steps: usize,
+    kind: BaselineKind,
+) -> Result<GlideBaseline, BaselineError> {
+    let (fd, md) = (fixed.domain(), moving.domain());
+    let fixed_uv: Vec<_> = contacts.iter().map(|c| c.fixed_uv).collect();
+    let moving_uv: Vec<_> = contacts.iter().map(|c| c.moving_uv).collect();
+    let (a, a_close) = lift(&fd, &fixed_uv);
+    let (b, b_close) = lift(&md, &moving_uv);
+    // Angles: consecutive differences brought into (-pi, pi]; closed, the loop's own winding.
+    let tau = std::f64::consts::TAU;
+    let mut theta: Vec<f64> = Vec::with_capacity(contacts.len());
+    for c in contacts {
+        let next = match theta.last() {
+            Some(&prev) => prev + (c.angle - prev - tau * ((c.angle - prev) / tau).round()),
+            None => c.angle,
+        };
+        theta.push(next);
+    }
+    let last = *theta.last().expect("contacts");
+    let theta_close =
+        last + (contacts[0].angle - last - tau * ((contacts[0].angle - last) / tau).round());
+    let pack =
+        |a: Vector2<f64>, b: Vector2<f64>, t: f64| SVector::<f64, 5>::new(a.x, a.y, b.x, b.y, t);
+    let values = (0..contacts.len())
+        .map(|i| pack(a[i], b[i], theta[i]))
+        .collect();
+    let samples = interpolate(
+        values,
+        pack(a_close, b_close, theta_close),
+        kind,
+        closed,
+        steps,
+    )?;
+    let mut poses = Vec::with_capacity(samples.len());
+    let mut params = Vec::with_capacity(samples.len());
+    for (index, x) in samples.iter().enumerate() {
+        let fixed_uv = fd.canonicalize(Vector2::new(x[0], x[1]));
+        let moving_uv = md.canonicalize(Vector2::new(x[2], x[3]));
+        let pose = contact_pose(fixed, moving, fixed_uv, moving_uv, x[4]).map_err(|e| {
+            BaselineError::Contact {
+                index,
+                reason: e.to_string(),
+            }
+        })?;
+        poses.push(pose);
+        params.push(ContactParams {
+            fixed_uv,
+            moving_uv,
+        });
+    }
+    Ok(GlideBaseline {
+        poses,
+        contacts: params,
+    })
+}
