@@ -101,6 +101,17 @@ pub fn solve_with_clock(scene: &Scene, clock: &dyn Clock) -> Result<SolveResult,
         Input::Motion(input) => crate::motion::solve(common, input, &budget)?,
         Input::Glide(input) => crate::glide::solve(common, input, &budget)?,
     };
+    if let Some(kind) = common.options.baseline {
+        // A baseline that cannot be built (a normal vanishing where the naive interpolation
+        // passes) leaves the result as it is and says why.
+        match crate::baseline::scene_baseline(scene, kind) {
+            Ok(b) => result.baseline = Some(b),
+            Err(e) => result
+                .stats
+                .notes
+                .push(format!("no {} baseline: {e}", kind.name())),
+        }
+    }
     result.stats.time_ms = budget.elapsed_ms();
     result
         .stats

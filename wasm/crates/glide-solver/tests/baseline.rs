@@ -223,3 +223,158 @@ fn glide_baselines_interpolate_the_key_poses_in_exact_contact() {
         }
     }
 }
+
+mod through_the_solver {
+    use glide_solver::examples::example;
+    use glide_solver::glide::glide_features;
+    use glide_solver::scene::{scene_from_value, Input};
+    use glide_solver::solve;
+    use nalgebra::{Point3, Vector3};
+    use serde_json::{json, Value};
+
+    fn solved(name: &str, baseline: &str) -> (glide_solver::scene::Scene, Value) {
+        let mut v = example(name).unwrap();
+        v["baseline"] = json!(baseline);
+        let scene = scene_from_value(&v).unwrap();
+        let r: Value = serde_json::from_str(&solve(&scene).unwrap().to_json()).unwrap();
+        (scene, r)
+    }
+
+    fn vec3(v: &Value) -> Vector3<f64> {
+        Vector3::new(
+            v[0].as_f64().unwrap(),
+            v[1].as_f64().unwrap(),
+            v[2].as_f64().unwrap(),
+        )
+    }
+
+    /// Sum of squared second differences of each feature's trajectory, from the poses' JSON.
+    fn feature_energy(
+        poses: &[Value],
+        features: &[Point3<f64>],
+        weights: &[f64],
+        closed: bool,
+    ) -> f64 {
+        let n = poses.len();
+        let image = |p: &Value, x: &Point3<f64>| {
+            let q = &p["q"];
+            let r = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+                q[0].as_f64().unwrap(),
+                q[1].as_f64().unwrap(),
+                q[2].as_f64().unwrap(),
+                q[3].as_f64().unwrap(),
+            ));
+            r * x.coords + vec3(&p["t"])
+        };
+        let range = if closed { 0..n } else { 1..n - 1 };
+        let mut e = 0.0;
+        for (x, w) in features.iter().zip(weights) {
+            for i in range.clone() {
+                let d = image(&poses[(i + n - 1) % n], x) - 2.0 * image(&poses[i], x)
+                    + image(&poses[(i + 1) % n], x);
+                e += w * d.norm_squared();
+            }
+        }
+        e
+    }
+
+    #[test]
+    fn every_mode_gets_its_baseline_in_the_final_levels_format_with_its_energy() {
+        for name in [
+            "curve-torus",
+            "curve-wave",
+            "gripper-open",
+            "gripper-closed",
+            "cutter-wave",
+            "cutter-ellipsoid",
+            "cutter-torus-closed",
+        ] {
+            for kind in ["linear", "spline"] {
+                let (scene, r) = solved(name, kind);
+                let b = &r["baseline"];
+                assert_eq!(b["kind"], kind, "{name}");
+                let last = r["levels"].as_array().unwrap().last().unwrap();
+                let closed = r["closed"].as_bool().unwrap();
+                let energy = b["energy"].as_f64().unwrap();
+                match &scene.input {
+                    Input::Curve(_) => {
+                        let pts: Vec<Vector3<f64>> =
+                            b["points"].as_array().unwrap().iter().map(vec3).collect();
+                        assert_eq!(
+                            pts.len(),
+                            last["points"].as_array().unwrap().len(),
+                            "{name}"
+                        );
+                        assert_eq!(b["uv"].as_array().unwrap().len(), pts.len());
+                        let n = pts.len();
+                        let range = if closed { 0..n } else { 1..n - 1 };
+                        let e: f64 = range
+                            .map(|i| {
+                                (pts[(i + n - 1) % n] - 2.0 * pts[i] + pts[(i + 1) % n])
+                                    .norm_squared()
+                            })
+                            .sum();
+                        assert!(
+                            (e - energy).abs() <= 1e-12 * e.max(1.0),
+                            "{name} {kind}: {e} vs {energy}"
+                        );
+                    }
+                    Input::Motion(m) => {
+                        let poses = b["poses"].as_array().unwrap();
+                        assert_eq!(poses.len(), last["poses"].as_array().unwrap().len());
+                        let w = vec![1.0; m.features.len()];
+                        let e = feature_energy(poses, &m.features, &w, closed);
+                        assert!(
+                            (e - energy).abs() <= 1e-9 * e.max(1.0),
+                            "{name} {kind}: {e} vs {energy}"
+                        );
+                    }
+                    Input::Glide(g) => {
+                        let poses = b["poses"].as_array().unwrap();
+                        assert_eq!(poses.len(), last["poses"].as_array().unwrap().len());
+                        assert_eq!(b["contacts"].as_array().unwrap().len(), poses.len());
+                        let f = glide_features(g, &scene.common.options);
+                        let pts: Vec<Point3<f64>> = f.points.clone();
+                        let e = feature_energy(poses, &pts, &f.weights, closed);
+                        assert!(
+                            (e - energy).abs() <= 1e-9 * e.max(1.0),
+                            "{name} {kind}: {e} vs {energy}"
+                        );
+                        // The paper's motion against the spline through the same key contacts.
+                        eprintln!(
+                            "{name} {kind}: fair {:.4} / baseline {:.4}",
+                            r["stats"]["energy"], energy
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_bad_baseline_is_refused_naming_the_field() {
+        let mut v = example("cutter-wave").unwrap();
+        v["baseline"] = json!("cubic");
+        assert_eq!(
+            scene_from_value(&v).unwrap_err().to_string(),
+            "baseline: must be \"linear\" or \"spline\""
+        );
+        // A closed motion whose rotations do not close up has no spline baseline.
+        let mut m = example("gripper-closed").unwrap();
+        let turn =
+            |a: f64| json!({"q": [(a / 2.0).cos(), 0.0, 0.0, (a / 2.0).sin()], "t": [a, 0.0, 0.0]});
+        m["poses"] = json!([
+            turn(0.0),
+            turn(0.8 * std::f64::consts::PI),
+            turn(1.6 * std::f64::consts::PI)
+        ]);
+        m["baseline"] = json!("spline");
+        let err = scene_from_value(&m).unwrap_err().to_string();
+        assert!(
+            err.starts_with("baseline: a closed motion's key rotations do not close up"),
+            "{err}"
+        );
+        m["baseline"] = json!("linear");
+        assert!(scene_from_value(&m).is_ok());
+    }
+}

@@ -275,3 +275,78 @@ pub fn glide_baseline<F: Surface + ?Sized, M: Surface + ?Sized>(
         contacts: params,
     })
 }
+
+/// Whether a closed motion's key rotations close up for the `spline` baseline: with signs
+/// chosen consecutively, the last quaternion and the first have a non-negative dot product.
+pub fn rotations_close(poses: &[Pose]) -> bool {
+    let q = aligned_quaternions(poses);
+    match (q.first(), q.last()) {
+        (Some(first), Some(last)) => last.dot(first) >= 0.0,
+        _ => true,
+    }
+}
+
+/// The baseline a scene asks for, in the result's format, with its fairness energy measured as
+/// the scene's `stats.energy` is (the same points, or the same feature points).
+pub fn scene_baseline(
+    scene: &crate::scene::Scene,
+    kind: BaselineKind,
+) -> Result<crate::scene::BaselineResult, BaselineError> {
+    use crate::motion::{motion_energy, scene_features, FeatureSet};
+    use crate::scene::{BaselineResult, Input, Level};
+    use crate::variational::polygon_energy;
+    let common = &scene.common;
+    let (closed, steps) = (common.closed, common.steps);
+    let (entries, energy) = match &scene.input {
+        Input::Curve(c) => {
+            let b = curve_baseline(&c.surface.surface, &c.points, closed, steps, kind)?;
+            let energy = polygon_energy(&b.points, closed);
+            let level = Level {
+                points: b.points,
+                uv: b.uv,
+                ..Level::default()
+            };
+            (level, energy)
+        }
+        Input::Motion(m) => {
+            let poses = motion_baseline(&m.poses, closed, steps, kind)?;
+            let features = scene_features(
+                &FeatureSet::uniform(&m.features),
+                common.options.feature_points,
+            );
+            let energy = motion_energy(&features, &poses, closed);
+            (
+                Level {
+                    poses,
+                    ..Level::default()
+                },
+                energy,
+            )
+        }
+        Input::Glide(g) => {
+            let b = glide_baseline(
+                &g.fixed.surface,
+                &g.moving.surface,
+                &g.contacts,
+                closed,
+                steps,
+                kind,
+            )?;
+            let features = crate::glide::glide_features(g, &common.options);
+            let energy = motion_energy(&features, &b.poses, closed);
+            (
+                Level {
+                    poses: b.poses,
+                    contacts: b.contacts,
+                    ..Level::default()
+                },
+                energy,
+            )
+        }
+    };
+    Ok(BaselineResult {
+        kind,
+        energy,
+        entries,
+    })
+}

@@ -166,5 +166,6 @@ pub fn solve(
         closed,
         levels,
         stats,
+        baseline: None,
     })
 }

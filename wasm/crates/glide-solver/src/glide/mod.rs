@@ -428,5 +428,6 @@ pub fn solve(
         closed,
         levels,
         stats,
+        baseline: None,
     })
 }

@@ -185,5 +185,6 @@ pub fn solve(
         closed,
         levels,
         stats,
+        baseline: None,
     })
 }

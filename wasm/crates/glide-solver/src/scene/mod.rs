@@ -7,8 +7,9 @@ mod result;
 
 pub use limits::*;
 pub use parse::{parse_scene, scene_from_value, surface_from_json, UNIT_QUATERNION_TOLERANCE};
-pub use result::{ContactParams, Level, SolveResult, Stats};
+pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
 
+use crate::baseline::BaselineKind;
 use crate::kinematics::Pose;
 use crate::surface::Preset;
 use nalgebra::{Point3, Vector2};
@@ -83,6 +84,8 @@ pub struct Options {
     pub constrained_from_step: usize,
     /// Wall-clock budget of one solve; past it the best result so far is returned.
     pub time_budget_ms: f64,
+    /// Extension `baseline`: a naive interpolation to compute beside the result.
+    pub baseline: Option<BaselineKind>,
 }
 
 /// Default of [`Options::constrained_from_step`]: the constrained optimisation at every step.
@@ -102,6 +105,7 @@ impl Default for Options {
             feature_points: FeatureChoice::Given,
             constrained_from_step: DEFAULT_CONSTRAINED_FROM_STEP,
             time_budget_ms: DEFAULT_TIME_BUDGET_MS,
+            baseline: None,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! Validation of a `glide-scene/1` document: every refusal names the field and the reason.
 
 use super::*;
+use crate::baseline::BaselineKind;
 use crate::error::InputError;
 use crate::surface::Surface;
 use nalgebra::{Quaternion, Translation3, UnitQuaternion};
@@ -8,7 +9,7 @@ use serde_json::{Map, Value};
 
 type R<T> = Result<T, InputError>;
 
-const TOP_FIELDS: [&str; 17] = [
+const TOP_FIELDS: [&str; 19] = [
     "format",
     "mode",
     "closed",
@@ -26,6 +27,8 @@ const TOP_FIELDS: [&str; 17] = [
     "constrained_from_step",
     "time_budget_ms",
     "name",
+    "description",
+    "baseline",
 ];
 
 /// Tolerance on `|q| = 1` for input quaternions (they are normalised after the check).
@@ -428,6 +431,13 @@ fn options(m: &Map<String, Value>) -> R<Options> {
     if let Some(v) = m.get("constrained_from_step") {
         o.constrained_from_step = integer(v, "constrained_from_step", MAX_STEPS + 1)?;
     }
+    if let Some(v) = m.get("baseline") {
+        o.baseline = Some(
+            v.as_str()
+                .and_then(BaselineKind::from_name)
+                .ok_or_else(|| InputError::new("baseline", "must be \"linear\" or \"spline\""))?,
+        );
+    }
     if let Some(v) = m.get("time_budget_ms") {
         let t = number(v, "time_budget_ms")?;
         if t <= 0.0 {
@@ -516,6 +526,14 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
             (options(m)?, Input::Glide(glide_input(m, closed, fixed)?))
         }
     };
+    if let (Some(BaselineKind::Spline), Input::Motion(motion)) = (options.baseline, &input) {
+        if closed && !crate::baseline::rotations_close(&motion.poses) {
+            return Err(InputError::new(
+                "baseline",
+                crate::baseline::BaselineError::RotationsDoNotClose.to_string(),
+            ));
+        }
+    }
     let out = level_len(input.len(), steps, closed);
     if out > MAX_OUTPUT_ENTRIES {
         return Err(InputError::new(

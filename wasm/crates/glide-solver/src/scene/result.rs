@@ -62,6 +62,18 @@ pub struct SolveResult {
     pub closed: bool,
     pub levels: Vec<Level>,
     pub stats: Stats,
+    /// Extension `baseline`: the naive interpolation the scene asked for.
+    pub baseline: Option<BaselineResult>,
+}
+
+/// A baseline (scene format, "Baselines"): as many entries as the final level, in its format.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BaselineResult {
+    pub kind: crate::baseline::BaselineKind,
+    /// The fairness energy of the entries, measured as `stats.energy` is.
+    pub energy: f64,
+    /// The entries (only their points, parameters, poses and contacts are used).
+    pub entries: Level,
 }
 
 struct Arr<'a, T>(&'a [T], fn(&T) -> Vec<f64>);
@@ -78,9 +90,9 @@ fn pose_json(p: &Pose) -> serde_json::Value {
     serde_json::json!({ "q": [q.w, q.i, q.j, q.k], "t": [t.x, t.y, t.z] })
 }
 
-impl Serialize for Level {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(None)?;
+impl Level {
+    /// The entries of the level (points and parameters, poses, contacts) into the map `m`.
+    fn serialize_entries<M: SerializeMap>(&self, m: &mut M) -> Result<(), M::Error> {
         if !self.points.is_empty() {
             m.serialize_entry("points", &Arr(&self.points, |p| vec![p.x, p.y, p.z]))?;
             m.serialize_entry("uv", &Arr(&self.uv, |p| vec![p.x, p.y]))?;
@@ -102,6 +114,14 @@ impl Serialize for Level {
                 .collect();
             m.serialize_entry("contacts", &c)?;
         }
+        Ok(())
+    }
+}
+
+impl Serialize for Level {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(None)?;
+        self.serialize_entries(&mut m)?;
         m.serialize_entry("iterations", &self.iterations)?;
         m.serialize_entry("converged", &self.converged)?;
         m.serialize_entry("energy", &self.energy)?;
@@ -112,12 +132,25 @@ impl Serialize for Level {
 
 impl Serialize for SolveResult {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(5))?;
+        let mut m = s.serialize_map(None)?;
         m.serialize_entry("format", "glide-result/1")?;
         m.serialize_entry("mode", &self.mode)?;
         m.serialize_entry("closed", &self.closed)?;
         m.serialize_entry("levels", &self.levels)?;
         m.serialize_entry("stats", &self.stats)?;
+        if let Some(b) = &self.baseline {
+            m.serialize_entry("baseline", b)?;
+        }
+        m.end()
+    }
+}
+
+impl Serialize for BaselineResult {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(None)?;
+        m.serialize_entry("kind", self.kind.name())?;
+        m.serialize_entry("energy", &self.energy)?;
+        self.entries.serialize_entries(&mut m)?;
         m.end()
     }
 }
