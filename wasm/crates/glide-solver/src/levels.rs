@@ -121,5 +121,6 @@ pub fn subdivide_levels<S: Subdivision>(
         closed: common.closed,
         levels,
         stats,
+        baseline: None,
     })
 }
