@@ -30,14 +30,6 @@ impl Sequences<'_> {
         self.new.len() / self.k
     }
 
-    fn old_at(&self, i: usize, j: usize) -> &Vector3<f64> {
-        &self.old[(i % self.n_old()) * self.k + j]
-    }
-
-    fn new_at(&self, i: usize, j: usize) -> &Vector3<f64> {
-        &self.new[i * self.k + j]
-    }
-
     /// `F_2`: the weighted sum of squared second differences of the refined sequences.
     pub fn energy(&self) -> f64 {
         let mut e = 0.0;
@@ -103,7 +95,7 @@ impl Sequences<'_> {
         &self,
         jac: impl Fn(usize, usize) -> SMatrix<f64, 3, D>,
     ) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
-        self.normal_equations(jac).solve()
+        self.normal_equations(jac).into_solution()
     }
 }
 
@@ -140,22 +132,37 @@ enum Stencil {
 }
 
 /// Calls `f(stencil, residual, weight, feature)` for every second difference of the refined
-/// sequences, evaluated at the current positions.
+/// sequences, evaluated at the current positions: entry by entry, all features of an entry
+/// together (the arrays are read once, in order).
 fn for_each_residual(s: &Sequences, mut f: impl FnMut(Stencil, Vector3<f64>, f64, usize)) {
+    let k = s.k;
     let n_new = s.n_new();
     let n_old = s.n_old();
-    for j in 0..s.k {
-        let w = s.weights[j];
-        for i in 0..n_new {
-            let r = s.old_at(i, j) + s.old_at(i + 1, j) - 2.0 * s.new_at(i, j);
-            f(Stencil::AtNew(i), r, w, j);
+    let old = |i: usize| &s.old[i * k..i * k + k];
+    let new = |i: usize| &s.new[i * k..i * k + k];
+    for i in 0..n_new {
+        let (f0, f1, q) = (old(i), old(if i + 1 == n_old { 0 } else { i + 1 }), new(i));
+        for j in 0..k {
+            f(
+                Stencil::AtNew(i),
+                f0[j] + f1[j] - 2.0 * q[j],
+                s.weights[j],
+                j,
+            );
         }
-        let (first, last) = if s.closed { (0, n_old) } else { (1, n_old - 1) };
-        for m in first..last {
-            let a = (m + n_new - 1) % n_new;
-            let b = m % n_new;
-            let r = s.new_at(a, j) - 2.0 * s.old_at(m, j) + s.new_at(b, j);
-            f(Stencil::AtOld(a, b), r, w, j);
+    }
+    let (first, last) = if s.closed { (0, n_old) } else { (1, n_old - 1) };
+    for m in first..last {
+        let a = (m + n_new - 1) % n_new;
+        let b = m % n_new;
+        let (qa, fm, qb) = (new(a), old(m), new(b));
+        for j in 0..k {
+            f(
+                Stencil::AtOld(a, b),
+                qa[j] - 2.0 * fm[j] + qb[j],
+                s.weights[j],
+                j,
+            );
         }
     }
 }

@@ -237,9 +237,8 @@ pub fn subdivide_glide_within<F: Surface + ?Sized, M: Surface + ?Sized>(
             });
             j2 += 1;
             match accepted {
-                Some(scale) => {
-                    trial(scale, &mut new, &mut new_contacts)
-                        .expect("the accepted step was taken before");
+                // The last trial was the accepted one: `new` holds its poses already.
+                Some(_) => {
                     if body.squared_moves(&base, &new) < opts.tolerance {
                         converged2 = true;
                         break;

@@ -73,94 +73,188 @@ impl<const D: usize> BlockTridiagonal<D> {
     /// Solves `H x = rhs` by block Cholesky. Open: `L` is block lower bidiagonal. Cyclic: the
     /// last block row of `L` fills in (an arrow), still `O(n D^3)`.
     pub fn solve(&self) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
+        self.clone().into_solution()
+    }
+
+    /// [`BlockTridiagonal::solve`], factorising in place: `L`'s diagonal blocks overwrite
+    /// `diag`, its subdiagonal ones `upper` and the solution `rhs`, so only the fill-in of the
+    /// cyclic case takes new memory.
+    pub fn into_solution(mut self) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
         let n = self.len();
         if n == 0 {
             return Ok(Vec::new());
         }
         let cyclic = self.cyclic && n >= 3;
-        // diag[i] = L_ii, sub[i] = L_{i+1,i}, last[i] = L_{n-1,i} (cyclic, i < n - 2).
-        let mut diag: Vec<SMatrix<f64, D, D>> = Vec::with_capacity(n);
-        let mut sub: Vec<SMatrix<f64, D, D>> = Vec::with_capacity(n.saturating_sub(1));
-        let mut last: Vec<SMatrix<f64, D, D>> = Vec::new();
-        // X L^{-T} for lower-triangular L.
-        let right_solve = |l: &SMatrix<f64, D, D>,
-                           x: &SMatrix<f64, D, D>|
-         -> Result<SMatrix<f64, D, D>, NotPositiveDefinite> {
-            l.solve_lower_triangular(&x.transpose())
-                .map(|y| y.transpose())
-                .ok_or(NotPositiveDefinite)
-        };
+        // After step i: diag[i] = L_ii, upper[i] = L_{i+1,i}, last[i] = L_{n-1,i} (cyclic,
+        // i < n - 2).
+        let mut last: Vec<SMatrix<f64, D, D>> = Vec::with_capacity(if cyclic { n - 2 } else { 0 });
         let mut last_sq = SMatrix::<f64, D, D>::zeros();
         for i in 0..n {
-            let mut s = self.diag[i];
+            let l = &mut self.diag[i];
             if i > 0 {
-                s -= sub[i - 1] * sub[i - 1].transpose();
+                add_product_t(l, -1.0, &self.upper[i - 1], &self.upper[i - 1]);
             }
             if cyclic && i == n - 1 {
-                s -= last_sq;
+                *l -= last_sq;
             }
-            let l = s.cholesky().ok_or(NotPositiveDefinite)?.l();
+            if !cholesky_in_place(l) {
+                return Err(NotPositiveDefinite);
+            }
+            let l = &self.diag[i];
             if i + 1 < n {
                 // H_{i+1,i} = upper[i]^T, and in the cyclic case the corner joins the last row.
                 let mut h = self.upper[i].transpose();
                 if cyclic && i + 1 == n - 1 && i >= 1 {
-                    h -= last[i - 1] * sub[i - 1].transpose();
+                    add_product_t(&mut h, -1.0, &last[i - 1], &self.upper[i - 1]);
                 }
-                sub.push(right_solve(&l, &h)?);
                 if cyclic && i + 2 < n {
-                    let mut h = if i == 0 {
+                    let mut c = if i == 0 {
                         self.upper[n - 1]
                     } else {
                         SMatrix::zeros()
                     };
                     if i >= 1 {
-                        h -= last[i - 1] * sub[i - 1].transpose();
+                        add_product_t(&mut c, -1.0, &last[i - 1], &self.upper[i - 1]);
                     }
-                    let li = right_solve(&l, &h)?;
-                    last_sq += li * li.transpose();
+                    let li = right_solve(l, c);
+                    add_product_t(&mut last_sq, 1.0, &li, &li);
                     last.push(li);
                 }
+                self.upper[i] = right_solve(l, h);
             }
-            diag.push(l);
         }
+        let (l, sub, x) = (&self.diag, &self.upper, &mut self.rhs);
         // Forward: L y = b.
-        let mut y: Vec<SVector<f64, D>> = Vec::with_capacity(n);
         for i in 0..n {
-            let mut b = self.rhs[i];
+            let mut b = x[i];
             if i > 0 {
-                b -= sub[i - 1] * y[i - 1];
+                b -= sub[i - 1] * x[i - 1];
             }
             if cyclic && i == n - 1 {
                 for (j, lj) in last.iter().enumerate() {
-                    b -= lj * y[j];
+                    b -= lj * x[j];
                 }
             }
-            y.push(
-                diag[i]
-                    .solve_lower_triangular(&b)
-                    .ok_or(NotPositiveDefinite)?,
-            );
+            forward(&l[i], &mut b);
+            x[i] = b;
         }
         // Backward: L^T x = y.
-        let mut x = vec![SVector::<f64, D>::zeros(); n];
         for i in (0..n).rev() {
-            let mut b = y[i];
+            let mut b = x[i];
             if i + 1 < n {
                 b -= sub[i].transpose() * x[i + 1];
             }
             if cyclic && i + 2 < n {
                 b -= last[i].transpose() * x[n - 1];
             }
-            x[i] = diag[i]
-                .transpose()
-                .solve_upper_triangular(&b)
-                .ok_or(NotPositiveDefinite)?;
+            backward(&l[i], &mut b);
+            x[i] = b;
         }
         if x.iter().any(|v| v.iter().any(|c| !c.is_finite())) {
             return Err(NotPositiveDefinite);
         }
-        Ok(x)
+        Ok(self.rhs)
     }
+}
+
+// Triangular solves with the Cholesky factor `L` of one block (positive diagonal), in the order of
+// nalgebra's `solve_lower_triangular` / `solve_upper_triangular`, written out for fixed sizes so
+// the compiler sees whole columns.
+
+/// `b <- L^{-1} b`.
+#[inline(always)]
+fn forward<const D: usize>(l: &SMatrix<f64, D, D>, v: &mut SVector<f64, D>) {
+    let (l, b) = (&l.data.0, &mut v.data.0[0]);
+    for i in 0..D {
+        let mut s = b[i];
+        for j in 0..i {
+            s -= l[j][i] * b[j];
+        }
+        b[i] = s / l[i][i];
+    }
+}
+
+/// `b <- L^{-T} b`.
+#[inline(always)]
+fn backward<const D: usize>(l: &SMatrix<f64, D, D>, v: &mut SVector<f64, D>) {
+    let (l, b) = (&l.data.0, &mut v.data.0[0]);
+    for i in (0..D).rev() {
+        let mut s = b[i];
+        for j in (i + 1..D).rev() {
+            s -= l[i][j] * b[j];
+        }
+        b[i] = s / l[i][i];
+    }
+}
+
+/// Overwrites `a` (symmetric) with its Cholesky factor `L` (upper part zeroed), column by
+/// column; `false` if `a` is not positive definite.
+#[inline(always)]
+fn cholesky_in_place<const D: usize>(m: &mut SMatrix<f64, D, D>) -> bool {
+    // Columns as arrays: indices the compiler can see are in bounds.
+    let a = &mut m.data.0;
+    for j in 0..D {
+        for k in 0..j {
+            let c = a[k][j];
+            for i in j..D {
+                a[j][i] -= a[k][i] * c;
+            }
+        }
+        let d = a[j][j];
+        if !(d > 0.0) {
+            return false;
+        }
+        let d = d.sqrt();
+        a[j][j] = d;
+        for i in j + 1..D {
+            a[j][i] /= d;
+        }
+        for i in 0..j {
+            a[j][i] = 0.0;
+        }
+    }
+    true
+}
+
+/// `c += sign a b^T`, column by column.
+#[inline(always)]
+fn add_product_t<const D: usize>(
+    c: &mut SMatrix<f64, D, D>,
+    sign: f64,
+    a: &SMatrix<f64, D, D>,
+    b: &SMatrix<f64, D, D>,
+) {
+    let (c, a, b) = (&mut c.data.0, &a.data.0, &b.data.0);
+    for j in 0..D {
+        for k in 0..D {
+            let s = sign * b[k][j];
+            for r in 0..D {
+                c[j][r] += a[k][r] * s;
+            }
+        }
+    }
+}
+
+/// `X L^{-T}`: each row of `X` through [`forward`], all rows at once (column by column).
+#[inline(always)]
+fn right_solve<const D: usize>(
+    l: &SMatrix<f64, D, D>,
+    mut m: SMatrix<f64, D, D>,
+) -> SMatrix<f64, D, D> {
+    let (l, x) = (&l.data.0, &mut m.data.0);
+    for i in 0..D {
+        for j in 0..i {
+            let c = l[j][i];
+            for r in 0..D {
+                x[i][r] -= c * x[j][r];
+            }
+        }
+        let d = l[i][i];
+        for r in 0..D {
+            x[i][r] /= d;
+        }
+    }
+    m
 }
 
 #[cfg(test)]

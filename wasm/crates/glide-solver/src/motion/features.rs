@@ -11,6 +11,27 @@ pub struct FeatureSet {
     pub weights: Vec<f64>,
 }
 
+/// What sums over the weighted feature points of an affine image depend on (Prop. 8): the mass
+/// `m`, the barycentre `s` and a square root `G` of the central moment
+/// (`G G^T = sum_k w_k (x_k - s)(x_k - s)^T`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Moments {
+    pub mass: f64,
+    pub barycentre: Vector3<f64>,
+    pub spread: Matrix3<f64>,
+}
+
+impl Moments {
+    /// `sum_k w_k |A x_k + b|^2 = |A G|_F^2 + m |A s + b|^2`: about the barycentre the cross term
+    /// vanishes, so neither term cancels the other. For the second difference of three poses
+    /// (`A = R_0 - 2 R_1 + R_2`, `b` likewise) it is that residual's share of the fairness
+    /// energy, at the cost of one 3 x 3 product instead of one transform per feature point.
+    #[inline]
+    pub fn squared_sum(&self, a: &Matrix3<f64>, b: &Vector3<f64>) -> f64 {
+        (a * self.spread).norm_squared() + self.mass * (a * self.barycentre + b).norm_squared()
+    }
+}
+
 /// Relative size below which the second principal moment counts as zero (collinear points).
 const COLLINEAR: f64 = 1e-10;
 
@@ -56,6 +77,24 @@ impl FeatureSet {
                 *w * d * d.transpose()
             })
             .sum()
+    }
+
+    /// Mass, barycentre and a square root of the central moment (zero for no points).
+    pub fn moments(&self) -> Moments {
+        if self.is_empty() || self.mass() == 0.0 {
+            return Moments {
+                mass: 0.0,
+                barycentre: Vector3::zeros(),
+                spread: Matrix3::zeros(),
+            };
+        }
+        let eig = SymmetricEigen::new(self.central_moment());
+        let roots = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
+        Moments {
+            mass: self.mass(),
+            barycentre: self.barycentre().coords,
+            spread: eig.eigenvectors * Matrix3::from_diagonal(&roots),
+        }
     }
 
     /// Whether the points fix a rigid motion: they do not all lie on one line.
@@ -113,6 +152,27 @@ mod tests {
         assert!((six.mass() - f.mass()).abs() < 1e-12);
         assert!((six.barycentre() - f.barycentre()).norm() < 1e-12);
         assert!((six.central_moment() - f.central_moment()).norm() < 1e-10);
+    }
+
+    #[test]
+    fn moments_give_the_sums_of_squares_of_affine_images() {
+        let f = FeatureSet {
+            weights: (0..24).map(|i| 0.5 + (i % 5) as f64).collect(),
+            ..cloud()
+        };
+        let a = Matrix3::new(0.3, -1.2, 0.4, 2.0, 0.1, -0.7, 0.5, 0.9, 1.1);
+        let b = Vector3::new(4.0, -3.0, 20.0);
+        let direct: f64 = f
+            .points
+            .iter()
+            .zip(&f.weights)
+            .map(|(x, w)| w * (a * x.coords + b).norm_squared())
+            .sum();
+        let closed = f.moments().squared_sum(&a, &b);
+        assert!(
+            (closed - direct).abs() < 1e-12 * direct,
+            "{closed} vs {direct}"
+        );
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! working frame centred on the poses (paper Sect. 4.3), and the squared feature-point
 //! moves of eq. (28).
 
-use super::FeatureSet;
+use super::{FeatureSet, Moments};
 use crate::kinematics::Pose;
 use nalgebra::{Point3, Vector3};
 
@@ -13,6 +13,8 @@ use nalgebra::{Point3, Vector3};
 pub struct Homologous<'a> {
     pub features: &'a FeatureSet,
     pub origin: Vector3<f64>,
+    /// The features' mass, barycentre and central moment, for energies in closed form.
+    pub moments: Moments,
 }
 
 impl<'a> Homologous<'a> {
@@ -21,7 +23,11 @@ impl<'a> Homologous<'a> {
         let s = features.barycentre();
         let origin =
             poses.iter().map(|p| (p * s).coords).sum::<Vector3<f64>>() / poses.len().max(1) as f64;
-        Homologous { features, origin }
+        Homologous {
+            features,
+            origin,
+            moments: features.moments(),
+        }
     }
 
     pub fn k(&self) -> usize {

@@ -6,15 +6,17 @@ use super::FeatureSet;
 use crate::kinematics::Pose;
 use crate::linalg::NotPositiveDefinite;
 use crate::variational::Sequences;
-use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// The rotation half-way from `a` to `b` along the shortest arc (eq. 15).
+///
+/// The square root of the relative rotation `r = (cos(t/2), sin(t/2) u)`, taken with `cos >= 0`
+/// (the shorter way round), is `1 + r` normalised: `2 cos(t/4) (cos(t/4), sin(t/4) u)`. No
+/// trigonometry, and no `acos` losing digits at small angles.
 pub fn half_rotation(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
-    let rel = b * a.inverse();
-    match rel.axis_angle() {
-        Some((axis, angle)) => UnitQuaternion::from_axis_angle(&axis, angle / 2.0) * a,
-        None => *a,
-    }
+    let rel = (b * a.inverse()).into_inner();
+    let rel = if rel.w < 0.0 { -rel } else { rel };
+    UnitQuaternion::new_normalize(Quaternion::new(1.0 + rel.w, rel.i, rel.j, rel.k)) * a
 }
 
 /// One variational subdivision step (second differences) of a polygon in space: the inserted

@@ -7,18 +7,18 @@ mod homologous;
 mod insertion;
 mod optimization;
 
-pub use features::FeatureSet;
+pub use features::{FeatureSet, Moments};
 pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses, subdivide_points};
 pub use optimization::{
-    apply_twists, backtrack, optimisation_step, refined_energy, solve_twists, ExtraCurvature, Step,
-    TwistVector,
+    apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
+    solve_twists, ExtraCurvature, Frame, Step, TwistVector,
 };
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
 use crate::scene::{FeatureChoice, Level, Scene, SolveResult, Stats};
-use crate::variational::{interleave, polygon_energy};
+use crate::variational::interleave;
 use crate::Budget;
 use nalgebra::SMatrix;
 
@@ -31,15 +31,20 @@ pub struct MotionStep {
 }
 
 /// Fairness energy of a motion: the weighted sum over feature points of the squared second
-/// differences of their trajectories.
+/// differences of their trajectories, in closed form in the poses (see [`Moments`]).
 pub fn motion_energy(features: &FeatureSet, poses: &[Pose], closed: bool) -> f64 {
-    features
-        .points
-        .iter()
-        .zip(&features.weights)
-        .map(|(x, w)| {
-            let traj: Vec<_> = poses.iter().map(|p| (p * x).coords).collect();
-            w * polygon_energy(&traj, closed)
+    let n = poses.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let moments = features.moments();
+    let frames: Vec<_> = poses.iter().map(frame).collect();
+    let range = if closed { 0..n } else { 1..n - 1 };
+    range
+        .map(|i| {
+            let (a, b) =
+                second_difference(&frames[(i + n - 1) % n], &frames[i], &frames[(i + 1) % n]);
+            moments.squared_sum(&a, &b)
         })
         .sum()
 }

@@ -7,8 +7,7 @@
 
 use super::Homologous;
 use crate::kinematics::{helical_displacement, Pose, Twist};
-use crate::linalg::NotPositiveDefinite;
-use crate::variational::Sequences;
+use crate::linalg::{BlockTridiagonal, NotPositiveDefinite};
 use nalgebra::{Matrix3, SMatrix, Translation3, Vector3, Vector6};
 
 /// Relative Levenberg-Marquardt damping of every step's system. It does not move the fixed
@@ -17,16 +16,6 @@ pub const DAMPING: f64 = 1e-12;
 
 /// `(c, cbar)` stacked as a 6-vector.
 pub type TwistVector = Vector6<f64>;
-
-/// The 3 x 6 Jacobian of `v(q) = cbar + c x q` with respect to `(c, cbar)`.
-fn velocity_jacobian(q: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
-    let mut j = SMatrix::<f64, 3, 6>::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(-q.cross_matrix()));
-    j.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&Matrix3::identity());
-    j
-}
 
 /// How each optimisation step computes its twists.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -42,24 +31,78 @@ pub enum Step {
     Newton,
 }
 
-/// The Hessian in `xi = (c, cbar)` of `g . exp(xi) q` at `xi = 0`, i.e. of `g . (xi^2 q) / 2`
-/// with `xi^2 q = c x (c x q) + c x cbar` (the helical displacement agrees with `exp` to
-/// second order).
-fn curvature(q: &Vector3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
-    let mut h = SMatrix::<f64, 6, 6>::zeros();
-    let cc = g * q.transpose() + q * g.transpose() - 2.0 * g.dot(q) * Matrix3::identity();
-    let gx = g.cross_matrix();
-    h.fixed_view_mut::<3, 3>(0, 0).copy_from(&(0.5 * cc));
-    h.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-0.5 * gx));
-    h.fixed_view_mut::<3, 3>(3, 0).copy_from(&(0.5 * gx));
-    h
-}
-
 /// A further curvature term of a retraction: for inserted pose `i` and the pull `g` of a
 /// feature point (see `Sequences::newton_equations`), the Hessian in `(c, cbar)` of `g . d(xi)`
 /// for the part `d` of the displacement beyond the helical motion (glide: the translation that
 /// restores contact).
 pub type ExtraCurvature<'a> = &'a dyn Fn(usize, &Vector3<f64>) -> Option<SMatrix<f64, 6, 6>>;
+
+/// Weighted sums over the feature points of one inserted pose, or of two neighbouring ones
+/// (`a_j`, `b_j`): `sum w b_j a_j^T`, `sum w a_j`, `sum w b_j` and `sum w`.
+///
+/// The Gauss-Newton blocks `sum_j w J(a_j)^T J(b_j)` of the rigid velocity fields depend on
+/// the points only through these sums (the paper's Prop. 8 in another guise), so each block is
+/// assembled once per pose from them instead of as a 6 x 6 product per feature point.
+#[derive(Clone, Copy)]
+struct PairSums {
+    ba: Matrix3<f64>,
+    a: Vector3<f64>,
+    b: Vector3<f64>,
+    w: f64,
+}
+
+impl PairSums {
+    const ZERO: PairSums = PairSums {
+        ba: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        a: Vector3::new(0.0, 0.0, 0.0),
+        b: Vector3::new(0.0, 0.0, 0.0),
+        w: 0.0,
+    };
+
+    #[inline]
+    fn add(&mut self, w: f64, a: &Vector3<f64>, b: &Vector3<f64>) {
+        self.ba += (w * b) * a.transpose();
+        self.a += w * a;
+        self.b += w * b;
+        self.w += w;
+    }
+
+    /// `sum_j w J(a_j)^T J(b_j)` with `J(q) = [-[q]x, I]`: with `-[a]x [b]x = (a . b) I - b a^T`
+    /// it is `[[tr(BA) I - BA, [sum w a]x], [-[sum w b]x, (sum w) I]]`.
+    fn block(&self) -> SMatrix<f64, 6, 6> {
+        let mut m = SMatrix::<f64, 6, 6>::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::from_diagonal_element(self.ba.trace()) - self.ba));
+        m.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&self.a.cross_matrix());
+        m.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&(-self.b.cross_matrix()));
+        m.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&Matrix3::from_diagonal_element(self.w));
+        m
+    }
+}
+
+/// `J(q)^T r` for `J(q) = [-[q]x, I]`: `(q x r, r)`.
+#[inline]
+fn velocity_gradient(q: &Vector3<f64>, r: &Vector3<f64>) -> TwistVector {
+    let c = q.cross(r);
+    TwistVector::new(c.x, c.y, c.z, r.x, r.y, r.z)
+}
+
+/// The sum over feature points `j` of the Hessians in `xi = (c, cbar)` of `g_j . exp(xi) q_j`
+/// at `xi = 0`, i.e. of `g_j . (xi^2 q_j) / 2` with `xi^2 q = c x (c x q) + c x cbar` (the
+/// helical displacement agrees with `exp` to second order), from `G = sum g_j q_j^T` and
+/// `sum g_j`.
+fn summed_curvature(gq: &Matrix3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
+    let mut h = SMatrix::<f64, 6, 6>::zeros();
+    let gx = g.cross_matrix();
+    h.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(0.5 * (gq + gq.transpose()) - Matrix3::from_diagonal_element(gq.trace())));
+    h.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-0.5 * gx));
+    h.fixed_view_mut::<3, 3>(3, 0).copy_from(&(0.5 * gx));
+    h
+}
 
 /// The twists `basis(i) x_i` of the inserted poses `new` (between the fixed `old` poses) that
 /// minimise F_2 to second order (`Step::Newton`) or its linearisation (`Step::GaussNewton`).
@@ -72,41 +115,187 @@ pub fn solve_twists<const D: usize>(
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
     extra: Option<ExtraCurvature>,
 ) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
-    let k = body.k();
     let old_pts = body.points(old);
     let new_pts = body.points(new);
-    let bases: Vec<_> = (0..new.len()).map(basis).collect();
-    let seq = Sequences {
-        k,
-        weights: &body.features.weights,
-        old: &old_pts,
-        new: &new_pts,
-        closed,
+    twists_at(body, &old_pts, &new_pts, closed, step, basis, extra)
+}
+
+/// [`solve_twists`] on the homologous points `old_pts`, `new_pts` of the poses.
+///
+/// The system is that of `Sequences::newton_equations` with the Jacobian `J(q) basis(i)` per
+/// feature point, assembled pose by pose: the residuals a pose is in are summed over its feature
+/// points in the full twist space first (the sums of [`PairSums`], the curvature from
+/// `sum g q^T`) and only then reduced to the basis, one 6 x 6 block per pose and per neighbouring
+/// pair instead of one per feature point and residual, with no per-point arrays.
+fn twists_at<const D: usize>(
+    body: &Homologous,
+    old_pts: &[Vector3<f64>],
+    new_pts: &[Vector3<f64>],
+    closed: bool,
+    step: Step,
+    basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
+    extra: Option<ExtraCurvature>,
+) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
+    let k = body.k();
+    let n = new_pts.len() / k;
+    let n_old = old_pts.len() / k;
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    // The whole twist space (Alg. 2) needs no reduction and no stored bases.
+    let whole = D == 6 && (0..n).all(|i| basis(i) == SMatrix::<f64, 6, D>::identity());
+    let bases: Vec<_> = if whole {
+        Vec::new()
+    } else {
+        (0..n).map(&basis).collect()
     };
-    let jac = |i: usize, j: usize| velocity_jacobian(&new_pts[i * k + j]) * bases[i];
-    let newton = match step {
-        Step::Newton => {
-            let mut sys = seq.newton_equations::<D>(jac, |i, j, g| {
-                let mut h = curvature(&new_pts[i * k + j], g);
-                if let Some(more) = extra.and_then(|e| e(i, g)) {
-                    h += more;
-                }
-                Some(bases[i].transpose() * h * bases[i])
-            });
-            sys.damp(DAMPING);
-            sys.solve().ok()
+    let reduce = |a: usize, m: &SMatrix<f64, 6, 6>, b: usize| -> SMatrix<f64, D, D> {
+        if whole {
+            m.fixed_view::<D, D>(0, 0).into_owned()
+        } else {
+            bases[a].transpose() * m * bases[b]
         }
+    };
+    // Built by pushing, pose by pose (no zero-filled blocks first): pose i's coupling with
+    // i - 1 is upper[i - 1]; pose 0's, when closed, the wrap upper[n - 1], pushed last.
+    let system = |newton: bool| {
+        let mut diag = Vec::with_capacity(n);
+        let mut rhs = Vec::with_capacity(n);
+        let mut upper = Vec::with_capacity(n);
+        let mut wrap = None;
+        assemble(body, old_pts, new_pts, closed, n_old, |i, blocks| {
+            let mut h = blocks.gauss_newton;
+            if newton {
+                h += blocks.curvature;
+                if let Some(e) = extra {
+                    for g in &blocks.pull {
+                        if let Some(more) = e(i, g) {
+                            h += more;
+                        }
+                    }
+                }
+            }
+            diag.push(reduce(i, &h, i));
+            rhs.push(if whole {
+                blocks.gradient.fixed_rows::<D>(0).into_owned()
+            } else {
+                bases[i].transpose() * blocks.gradient
+            });
+            if let Some((a, c)) = blocks.coupling {
+                let block = reduce(a, &c, i);
+                if i == 0 {
+                    wrap = Some(block);
+                } else {
+                    upper.push(block);
+                }
+            }
+        });
+        upper.extend(wrap);
+        let mut sys = BlockTridiagonal {
+            diag,
+            upper,
+            rhs,
+            cyclic: closed,
+        };
+        sys.damp(DAMPING);
+        sys
+    };
+    let newton = match step {
+        Step::Newton => system(true).into_solution().ok(),
         Step::GaussNewton => None,
     };
     let x = match newton {
         Some(x) => x,
-        None => {
-            let mut sys = seq.normal_equations::<D>(jac);
-            sys.damp(DAMPING);
-            sys.solve()?
-        }
+        None => system(false).into_solution()?,
     };
-    Ok(bases.iter().zip(&x).map(|(b, x)| b * x).collect())
+    Ok(if whole {
+        x.iter()
+            .map(|x| TwistVector::from_fn(|r, _| if r < D { x[r] } else { 0.0 }))
+            .collect()
+    } else {
+        bases.iter().zip(&x).map(|(b, x)| b * x).collect()
+    })
+}
+
+/// The parts of the step's system that one inserted pose contributes, in the full twist space.
+struct PoseBlocks {
+    /// Its Gauss-Newton diagonal block.
+    gauss_newton: SMatrix<f64, 6, 6>,
+    /// The curvature of the helical motions at its feature points.
+    curvature: SMatrix<f64, 6, 6>,
+    /// Its right-hand side.
+    gradient: TwistVector,
+    /// The pull of each feature point: the weighted sum of the residuals it is in, with their
+    /// stencil coefficients (see `Sequences::newton_equations`).
+    pull: Vec<Vector3<f64>>,
+    /// The coupling block `(a, i)` with the previous inserted pose `a`, where there is one.
+    coupling: Option<(usize, SMatrix<f64, 6, 6>)>,
+}
+
+/// Calls `f(i, blocks)` for every inserted pose `i`: the sums over the second differences it
+/// is in (`r = f_i + f_{i+1} - 2 q_i` centred at it, `r = q_a - 2 f_m + q_b` at its old
+/// neighbours) and over the feature points.
+fn assemble(
+    body: &Homologous,
+    old_pts: &[Vector3<f64>],
+    new_pts: &[Vector3<f64>],
+    closed: bool,
+    n_old: usize,
+    mut f: impl FnMut(usize, &PoseBlocks),
+) {
+    let k = body.k();
+    let weights = &body.features.weights;
+    let n = new_pts.len() / k;
+    let old_at = |i: usize| &old_pts[i * k..i * k + k];
+    let new_at = |i: usize| &new_pts[i * k..i * k + k];
+    // The second difference centred at old entry m, between inserted a and b, exists for every
+    // m when closed and for 1 <= m <= n_old - 2 when open.
+    let centred_at_old = |m: usize| closed || (m >= 1 && m + 1 < n_old);
+    let mut blocks = PoseBlocks {
+        gauss_newton: SMatrix::zeros(),
+        curvature: SMatrix::zeros(),
+        gradient: TwistVector::zeros(),
+        pull: vec![Vector3::zeros(); k],
+        coupling: None,
+    };
+    for i in 0..n {
+        let q = new_at(i);
+        let next = if i + 1 == n_old { 0 } else { i + 1 };
+        let (f0, f1) = (old_at(i), old_at(next));
+        let left = centred_at_old(i).then(|| (old_at(i), new_at((i + n - 1) % n)));
+        let right = centred_at_old(next).then(|| (old_at(next), new_at(next)));
+        let coefficient =
+            4.0 + f64::from(u8::from(left.is_some())) + f64::from(u8::from(right.is_some()));
+        let mut diag = PairSums::ZERO;
+        let mut pair = PairSums::ZERO;
+        let mut gradient = TwistVector::zeros();
+        let mut gq = Matrix3::zeros();
+        let mut gs = Vector3::zeros();
+        for j in 0..k {
+            let w = weights[j];
+            // e = w (2 r_centre - r_left - r_right); the pull is -e, the gradient J^T e.
+            let mut e = 2.0 * (f0[j] + f1[j] - 2.0 * q[j]);
+            if let Some((fm, qa)) = left {
+                e -= qa[j] - 2.0 * fm[j] + q[j];
+                pair.add(w, &qa[j], &q[j]);
+            }
+            if let Some((fm, qb)) = right {
+                e -= q[j] - 2.0 * fm[j] + qb[j];
+            }
+            e *= w;
+            diag.add(coefficient * w, &q[j], &q[j]);
+            gradient += velocity_gradient(&q[j], &e);
+            let g = -e;
+            gq += g * q[j].transpose();
+            gs += g;
+            blocks.pull[j] = g;
+        }
+        blocks.gauss_newton = diag.block();
+        blocks.curvature = summed_curvature(&gq, &gs);
+        blocks.gradient = gradient;
+        blocks.coupling = left.map(|_| ((i + n - 1) % n, pair.block()));
+        f(i, &blocks);
+    }
 }
 
 /// Moves each pose by the helical motion of `scale` times its twist (eqs. 25-27), the twists
@@ -123,17 +312,43 @@ pub fn apply_twists(body: &Homologous, poses: &mut [Pose], twists: &[TwistVector
     }
 }
 
-/// F_2 of the refined sequence (old poses and inserted ones) on the feature points.
+/// A pose as rotation matrix and translation, the form the energies' closed form reads.
+pub type Frame = (Matrix3<f64>, Vector3<f64>);
+
+/// The [`Frame`] of a pose.
+#[inline]
+pub fn frame(p: &Pose) -> Frame {
+    (
+        p.rotation.to_rotation_matrix().into_inner(),
+        p.translation.vector,
+    )
+}
+
+/// The affine map `x -> (R_0 - 2 R_1 + R_2) x + (t_0 - 2 t_1 + t_2)` taking a body point to the
+/// second difference of its positions in three poses.
+#[inline]
+pub fn second_difference(p0: &Frame, p1: &Frame, p2: &Frame) -> Frame {
+    (p0.0 - 2.0 * p1.0 + p2.0, p0.1 - 2.0 * p1.1 + p2.1)
+}
+
+/// F_2 of the refined sequence (old poses and inserted ones) on the feature points, in closed
+/// form in the poses (see [`crate::motion::Moments`]).
 pub fn refined_energy(body: &Homologous, old: &[Pose], new: &[Pose], closed: bool) -> f64 {
-    let (o, n) = (body.points(old), body.points(new));
-    Sequences {
-        k: body.k(),
-        weights: &body.features.weights,
-        old: &o,
-        new: &n,
-        closed,
+    let old: Vec<_> = old.iter().map(frame).collect();
+    let new: Vec<_> = new.iter().map(frame).collect();
+    let (n, n_old) = (new.len(), old.len());
+    let m = &body.moments;
+    let mut e = 0.0;
+    for i in 0..n {
+        let (a, b) = second_difference(&old[i], &new[i], &old[(i + 1) % n_old]);
+        e += m.squared_sum(&a, &b);
     }
-    .energy()
+    let (first, last) = if closed { (0, n_old) } else { (1, n_old - 1) };
+    for k in first..last {
+        let (a, b) = second_difference(&new[(k + n - 1) % n], &old[k], &new[k % n]);
+        e += m.squared_sum(&a, &b);
+    }
+    e
 }
 
 /// Halvings of the step tried before giving up on decreasing F_2.
@@ -141,7 +356,8 @@ pub const MAX_STEP_HALVINGS: usize = 12;
 
 /// Backtracking: the largest of `1, 1/2, 1/4, ...` at which `trial(scale)` (the energy after the
 /// scaled step, `None` if the step cannot be taken) does not exceed `e0`. `None` when no scale
-/// decreases the energy: the poses are at a minimum to working precision.
+/// decreases the energy: the poses are at a minimum to working precision. The last call of
+/// `trial` is at the returned scale, so whatever it left behind is the accepted step.
 pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f64> {
     let allowed = e0 + 1e-13 * e0.abs();
     let mut scale = 1.0;
@@ -173,17 +389,10 @@ pub fn optimisation_step<const D: usize>(
         apply_twists(body, new, &twists, scale);
         Some(refined_energy(body, old, new, closed))
     });
-    match accepted {
-        Some(scale) => {
-            new.copy_from_slice(&base);
-            apply_twists(body, new, &twists, scale);
-            Ok(true)
-        }
-        None => {
-            new.copy_from_slice(&base);
-            Ok(false)
-        }
+    if accepted.is_none() {
+        new.copy_from_slice(&base);
     }
+    Ok(accepted.is_some())
 }
 
 #[cfg(test)]
@@ -191,6 +400,29 @@ mod tests {
     use super::*;
     use crate::motion::FeatureSet;
     use nalgebra::{Isometry3, Point3, UnitQuaternion};
+
+    /// The Hessian in `xi = (c, cbar)` of `g . exp(xi) q` at `xi = 0`, i.e. of `g . (xi^2 q) / 2`
+    /// with `xi^2 q = c x (c x q) + c x cbar` (the helical displacement agrees with `exp` to
+    /// second order).
+    fn curvature(q: &Vector3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
+        let mut h = SMatrix::<f64, 6, 6>::zeros();
+        let cc = g * q.transpose() + q * g.transpose() - 2.0 * g.dot(q) * Matrix3::identity();
+        let gx = g.cross_matrix();
+        h.fixed_view_mut::<3, 3>(0, 0).copy_from(&(0.5 * cc));
+        h.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-0.5 * gx));
+        h.fixed_view_mut::<3, 3>(3, 0).copy_from(&(0.5 * gx));
+        h
+    }
+
+    /// The 3 x 6 Jacobian of `v(q) = cbar + c x q` with respect to `(c, cbar)`.
+    fn velocity_jacobian(q: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
+        let mut j = SMatrix::<f64, 3, 6>::zeros();
+        j.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(-q.cross_matrix()));
+        j.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&Matrix3::identity());
+        j
+    }
 
     /// The Jacobian reproduces the velocity field.
     /// The curvature term is the second derivative of the helical displacement.
@@ -228,6 +460,43 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The summed blocks are the sums of the per-point products they replace.
+    #[test]
+    fn closed_form_sums_match_the_pointwise_products() {
+        let pts = |s: f64| -> Vec<Vector3<f64>> {
+            (0..6)
+                .map(|j| {
+                    let t = j as f64 + s;
+                    Vector3::new(t.sin() * 2.0, (0.7 * t).cos(), 0.3 * t - 1.0)
+                })
+                .collect()
+        };
+        let (a, b) = (pts(0.0), pts(0.4));
+        let w = [0.5, 1.0, 1.5, 2.0, 0.25, 1.0];
+        let g: Vec<_> = b
+            .iter()
+            .map(|q| Vector3::new(q.y, -q.z, 0.5 * q.x))
+            .collect();
+        let mut pair = PairSums::ZERO;
+        let mut products = SMatrix::<f64, 6, 6>::zeros();
+        let mut curv = SMatrix::<f64, 6, 6>::zeros();
+        let (mut gq, mut gs) = (Matrix3::zeros(), Vector3::zeros());
+        for j in 0..6 {
+            pair.add(w[j], &a[j], &b[j]);
+            products += w[j] * velocity_jacobian(&a[j]).transpose() * velocity_jacobian(&b[j]);
+            curv += curvature(&b[j], &g[j]);
+            gq += g[j] * b[j].transpose();
+            gs += g[j];
+            let r = g[j];
+            assert!(
+                (velocity_gradient(&a[j], &r) - velocity_jacobian(&a[j]).transpose() * r).norm()
+                    < 1e-14
+            );
+        }
+        assert!((pair.block() - products).norm() < 1e-12);
+        assert!((summed_curvature(&gq, &gs) - curv).norm() < 1e-12);
     }
 
     #[test]
