@@ -90,6 +90,21 @@ def time_cli(cli, scene, tmp):
     return best, poses
 
 
+def peak_rss_mb(cli, scene, tmp):
+    """The CLI's peak resident memory (solve, result JSON and all) by /usr/bin/time -v, in MB."""
+    if not os.path.exists("/usr/bin/time"):
+        return None
+    path = os.path.join(tmp, "scene.json")
+    with open(path, "w") as f:
+        json.dump(scene, f)
+    out = subprocess.run(["/usr/bin/time", "-v", cli, "solve", path, "-o", os.path.join(tmp, "r.json")],
+                         check=True, capture_output=True, text=True).stderr
+    for line in out.splitlines():
+        if "Maximum resident set size" in line:
+            return int(line.split(":")[1]) / 1024
+    return None
+
+
 def time_peer(scene, samples):
     """scipy's answer to the same request: a smooth closed motion through the key poses."""
     import numpy as np
@@ -165,6 +180,8 @@ def cmd_time(args):
             rows.append((n, samples, ours, peer))
             print(f"N = {n:6d} -> {samples:6d} poses: glide {ours:9.3f} ms, scipy {peer:9.3f} ms, "
                   f"ratio {ours / peer:.2f}", flush=True)
+        largest = max(args.sizes)
+        rss = peak_rss_mb(args.cli, motion_scene(largest), tmp)
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     svg = os.path.join(os.path.dirname(args.out), "scaling.svg")
     with open(svg, "w") as f:
@@ -190,7 +207,13 @@ def cmd_time(args):
     ]
     for n, samples, ours, peer in rows:
         lines.append(f"| {n} | {samples} | {ours:.3g} ms | {peer:.3g} ms | {ours / peer:.2f} |")
+    # A pose in memory is a unit quaternion and a translation: 7 doubles.
+    poses_mb = sum(largest * 2 ** s for s in range(STEPS + 1)) * 56 / 2 ** 20
     lines += ["", "![time against key poses, log-log](scaling.svg)", ""]
+    if rss is not None:
+        lines += [f"Peak resident memory of `glide solve` at N = {largest}: {rss:.0f} MiB (/usr/bin/time -v;",
+                  f"parsing, solve and the result JSON text included). The result's poses, all levels, take",
+                  f"{poses_mb:.1f} MiB in memory ({rss / poses_mb:.1f}x).", ""]
     with open(args.out, "w") as f:
         f.write("\n".join(lines))
     print(f"wrote {args.out} and {svg}")
