@@ -49,13 +49,13 @@ export function jsonText(doc: unknown): string {
 
 /** A file name from the scene's name or its mode and surfaces. */
 export function baseName(scene: SceneJson): string {
-  const name = scene.name ?? [scene.mode, scene.moving?.preset, scene.fixed.preset].filter(Boolean).join('-');
+  const name = scene.name ?? [scene.mode, scene.moving?.preset, scene.fixed?.preset].filter(Boolean).join('-');
   return name.replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^-+|-+$/g, '') || 'scene';
 }
 
-/** Offers `text` as a download (browser only). */
-export function download(fileName: string, text: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+/** Offers text or binary data as a download (browser only). */
+export function download(fileName: string, data: string | Blob | ArrayBuffer, type: string): void {
+  const url = URL.createObjectURL(data instanceof Blob ? data : new Blob([data], { type }));
   const a = document.createElement('a');
   a.href = url;
   a.download = fileName;
