@@ -194,24 +194,24 @@ fn cholesky_in_place<const D: usize>(m: &mut SMatrix<f64, D, D>) -> bool {
     // Columns as arrays: indices the compiler can see are in bounds.
     let a = &mut m.data.0;
     for j in 0..D {
-        for k in 0..j {
-            let c = a[k][j];
-            for i in j..D {
-                a[j][i] -= a[k][i] * c;
+        let (done, rest) = a.split_at_mut(j);
+        let col = &mut rest[0];
+        for prev in done.iter() {
+            let c = prev[j];
+            for (x, p) in col[j..].iter_mut().zip(&prev[j..]) {
+                *x -= p * c;
             }
         }
-        let d = a[j][j];
-        if !(d > 0.0) {
+        let d = col[j];
+        if d.is_nan() || d <= 0.0 {
             return false;
         }
         let d = d.sqrt();
-        a[j][j] = d;
-        for i in j + 1..D {
-            a[j][i] /= d;
+        col[j] = d;
+        for x in &mut col[j + 1..] {
+            *x /= d;
         }
-        for i in 0..j {
-            a[j][i] = 0.0;
-        }
+        col[..j].fill(0.0);
     }
     true
 }
@@ -237,21 +237,24 @@ fn add_product_t<const D: usize>(
 
 /// `X L^{-T}`: each row of `X` through [`forward`], all rows at once (column by column).
 #[inline(always)]
+#[allow(clippy::needless_range_loop)] // `i` picks a row of `L` and a column of `X` alike
 fn right_solve<const D: usize>(
     l: &SMatrix<f64, D, D>,
     mut m: SMatrix<f64, D, D>,
 ) -> SMatrix<f64, D, D> {
     let (l, x) = (&l.data.0, &mut m.data.0);
     for i in 0..D {
-        for j in 0..i {
+        let (done, rest) = x.split_at_mut(i);
+        let col = &mut rest[0];
+        for (j, prev) in done.iter().enumerate() {
             let c = l[j][i];
-            for r in 0..D {
-                x[i][r] -= c * x[j][r];
+            for (v, p) in col.iter_mut().zip(prev) {
+                *v -= c * p;
             }
         }
         let d = l[i][i];
-        for r in 0..D {
-            x[i][r] /= d;
+        for v in col.iter_mut() {
+            *v /= d;
         }
     }
     m
