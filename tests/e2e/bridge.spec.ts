@@ -1,30 +1,17 @@
 // The postMessage bridge across origins: the example course page (public/embed-example.html)
 // on one server drives the app served by the other; a page on an origin the app does not list
 // gets no answer and changes nothing.
-import type { Frame, Page } from '@playwright/test';
 import { expect, test } from './helpers';
-import { CHROMIUM, CHROMIUM_ARGS } from '../chromium';
+import { ROUTED_PAGES, appFrame } from './frames';
 import { BUILD_URL, DEV_URL } from './servers';
 
-// The page of a disallowed origin is served by the test itself (a route), which Chromium counts
-// as a public site: its local-network checks would block the frame before the app could refuse.
-test.use({
-  launchOptions: { executablePath: CHROMIUM, args: [...CHROMIUM_ARGS, '--disable-features=LocalNetworkAccessChecks'] },
-});
+// The page of a disallowed origin is served by the test itself.
+test.use(ROUTED_PAGES);
 
 /** The app's URL for this project, and a course page's server on the other origin. */
 function origins(baseURL: string | undefined): { app: string; course: string } {
   const app = baseURL ?? DEV_URL;
   return { app, course: app === DEV_URL ? BUILD_URL : DEV_URL };
-}
-
-async function appFrame(page: Page, app: string): Promise<Frame> {
-  const origin = new URL(app).origin;
-  await expect.poll(() => page.frames().some((f) => f.url().startsWith(origin))).toBe(true);
-  const frame = page.frames().find((f) => f.url().startsWith(origin))!;
-  await frame.waitForFunction(() => window.glide !== undefined);
-  await frame.evaluate(() => window.glide.ready());
-  return frame;
 }
 
 declare global {
@@ -60,13 +47,27 @@ test('the example course page drives the app from another origin', async ({ page
   const solved = (await page.evaluate(() => window.call('solved'))) as { levels: unknown[] };
   expect(solved.levels.length).toBe(3);
   await expect(page.locator('#poses')).toHaveText(String((4 - 1) * 4 + 1));
-  const refusal = await page.evaluate((s) => window.call('setScene', s).then(() => 'accepted', (e: Error) => e.message), {
-    ...scene,
-    steps: 99,
-  });
+  const refusal = await page.evaluate(
+    (s) =>
+      window.call('setScene', s).then(
+        () => 'accepted',
+        (e: Error) => e.message,
+      ),
+    {
+      ...scene,
+      steps: 99,
+    },
+  );
   expect(refusal).toContain('steps');
   expect((await frame.evaluate(() => window.glide.getScene())).steps).toBe(2);
-  expect(await page.evaluate(() => window.call('debug').then(() => 'answered', (e: Error) => e.message))).toContain('no such call');
+  expect(
+    await page.evaluate(() =>
+      window.call('debug').then(
+        () => 'answered',
+        (e: Error) => e.message,
+      ),
+    ),
+  ).toContain('no such call');
 
   // The snapshot comes back as a PNG Blob of exactly the asked size.
   await page.getByRole('button', { name: 'snapshot' }).click();
@@ -96,7 +97,21 @@ test('a page on an origin the app does not allow gets no answer and changes noth
   const before = await frame.evaluate(() => window.glide.getScene());
   await page.evaluate(() => {
     const w = window as unknown as { send(m: unknown): void };
-    w.send({ glide: 1, id: 1, call: 'setScene', args: [{ mode: 'curve', fixed: { preset: 'torus' }, points: [[0, 0], [1, 1]] }] });
+    w.send({
+      glide: 1,
+      id: 1,
+      call: 'setScene',
+      args: [
+        {
+          mode: 'curve',
+          fixed: { preset: 'torus' },
+          points: [
+            [0, 0],
+            [1, 1],
+          ],
+        },
+      ],
+    });
     w.send({ glide: 1, id: 2, call: 'getScene', args: [] });
     w.send({ glide: 1, id: 3, call: 'on', args: ['solved'] });
     w.send({ glide: 1, id: 4, call: 'loadExample', args: ['gripper-open'] });

@@ -7,8 +7,9 @@
 // - double-click the fixed surface to add a key there;
 // - motion mode: the selected key pose gets a gizmo (move / turn), orbiting pauses while it drags.
 // Orbiting (OrbitControls) gets every pointer gesture these do not take. In an embedded page
-// on a touch device one finger scrolls the page and two fingers orbit (see `touchScrolls`).
-import { TOUCH } from 'three';
+// on a touch device one finger scrolls the page and two fingers orbit (see `touchScrolls`), and
+// the wheel scrolls the page unless the view has focus or Ctrl / Cmd is held (`wheelScrolls`).
+// A read-only page (`editable` false) takes none of the editing gestures: only orbit and zoom.
 import type { App } from '../app';
 import type { Viewport } from '../render/viewport';
 
@@ -23,6 +24,17 @@ const SHIFT_TURN = Math.PI / 240;
 const WHEEL_TURN = Math.PI / 36;
 const CLICK_SLOP = 5;
 
+export interface PointerOptions {
+  /** Embedded on a touch device: one finger scrolls the page, two orbit. */
+  touchScrolls: boolean;
+  /** Embedded: the wheel scrolls the page unless the view has focus or Ctrl / Cmd is held. */
+  wheelScrolls: boolean;
+  /** Whether pointer gestures may edit the scene (false: a read-only page). */
+  editable: boolean;
+  /** Called when a wheel turn went to the page instead of zooming (to say how to zoom). */
+  onWheelScrolled?: () => void;
+}
+
 export class PointerInput {
   private drag: Drag | null = null;
   private down: { x: number; y: number; onKey: boolean } | null = null;
@@ -33,10 +45,10 @@ export class PointerInput {
     private readonly app: App,
     private readonly view: Viewport,
     root: HTMLElement,
-    /** Embedded on a touch device: one finger scrolls the page, two orbit. */
-    private readonly touchScrolls: boolean,
+    private readonly opts: PointerOptions,
   ) {
     const canvas = view.canvas;
+    const touchScrolls = opts.touchScrolls;
     // Capture on the parent: runs before OrbitControls' listeners on the canvas, so a gesture
     // that starts on a key pose never orbits.
     root.addEventListener('pointerdown', (e) => this.onDown(e), { capture: true });
@@ -48,15 +60,17 @@ export class PointerInput {
     canvas.addEventListener('touchstart', (e) => this.onTouchStart(e), { passive: false });
     canvas.addEventListener('contextmenu', (e) => e.preventDefault());
 
-    if (touchScrolls) view.controls.touches = { ONE: null as never, TWO: TOUCH.DOLLY_ROTATE };
+    if (touchScrolls) view.setTwoFingerOrbit();
     canvas.style.touchAction = touchScrolls ? 'pan-x pan-y' : 'none';
 
-    view.gizmo.addEventListener('objectChange', () => {
-      const i = app.selected;
-      if (i === null || app.state.mode !== 'motion') return;
-      app.setKeyPose(i, view.gizmoPose(), { stamp: { time: performance.now(), frame: view.frames }, persist: false });
-    });
-    view.gizmo.addEventListener('mouseUp', () => app.dragEnd());
+    view.onGizmo(
+      () => {
+        const i = app.selected;
+        if (i === null || app.state.mode !== 'motion') return;
+        app.setKeyPose(i, view.gizmoPose(), { stamp: { time: performance.now(), frame: view.frames }, persist: false, group: 'gesture' });
+      },
+      () => app.dragEnd(),
+    );
   }
 
   /** Whether a drag of the app's is running (the benchmark and tests read it). */
@@ -65,6 +79,10 @@ export class PointerInput {
   }
 
   private onDown(e: PointerEvent): void {
+    // A click gives the view focus: from then on the wheel zooms it (an embedded page's wheel
+    // otherwise scrolls the page).
+    if (e.target === this.view.canvas) this.view.canvas.focus({ preventScroll: true });
+    if (!this.opts.editable) return;
     if (e.target !== this.view.canvas || e.button !== 0 || this.drag) return;
     const mode = this.app.state.mode;
     if (mode === 'motion' && this.view.overGizmo(e.clientX, e.clientY)) return; // the gizmo takes it
@@ -107,7 +125,7 @@ export class PointerInput {
     this.app.select(index);
     this.view.canvas.setPointerCapture(e.pointerId);
     // Grabbed off-centre, the point keeps its offset from the pointer.
-    const at = this.view.insetKeyScreenPoints().find((k) => k.index === index);
+    const at = this.view.insetKeyPoints().find((k) => k.index === index);
     const r = this.view.canvas.getBoundingClientRect();
     const dx = at ? e.clientX - (r.left + at.x) : 0;
     const dy = at ? e.clientY - (r.top + at.y) : 0;
@@ -126,7 +144,7 @@ export class PointerInput {
   private onMove(e: PointerEvent): void {
     const d = this.drag;
     if (!d) {
-      if (e.buttons === 0) this.queueHover(e);
+      if (e.buttons === 0 && this.opts.editable) this.queueHover(e);
       return;
     }
     if (e.pointerId !== d.pointerId) return;
@@ -152,11 +170,11 @@ export class PointerInput {
         const cos = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
         // The angle turns counter-clockwise about the fixed surface's normal (e2 = n x e1).
         d.angle += Math.atan2(sin, cos);
-        this.app.turnKey(d.index, d.angle, { stamp, persist: false });
+        this.app.turnKey(d.index, d.angle, { stamp, persist: false, group: 'gesture' });
       }
       d.last = { x: p.x, y: p.y, z: p.z };
     } else {
-      this.app.turnKey(d.index, d.angle0 + (e.clientX - d.x0) * SHIFT_TURN, { stamp, persist: false });
+      this.app.turnKey(d.index, d.angle0 + (e.clientX - d.x0) * SHIFT_TURN, { stamp, persist: false, group: 'gesture' });
     }
   }
 
@@ -175,11 +193,12 @@ export class PointerInput {
     this.down = null;
     if (down && !down.onKey && e.type === 'pointerup' && Math.hypot(e.clientX - down.x, e.clientY - down.y) < CLICK_SLOP) {
       // A click on empty space (not an orbit): nothing selected.
-      if (!(this.app.state.mode === 'motion' && this.view.gizmo.dragging)) this.app.select(null);
+      if (!(this.app.state.mode === 'motion' && this.view.gizmoDragging)) this.app.select(null);
     }
   }
 
   private onDoubleClick(e: MouseEvent): void {
+    if (!this.opts.editable) return;
     if (this.view.inInset(e.clientX, e.clientY) || this.view.pickKey(e.clientX, e.clientY)) return;
     const mode = this.app.state.mode;
     if (mode === 'motion') {
@@ -192,6 +211,13 @@ export class PointerInput {
 
   private onWheel(e: WheelEvent): void {
     if (e.target !== this.view.canvas) return;
+    if (this.opts.wheelScrolls && !e.ctrlKey && !e.metaKey && document.activeElement !== this.view.canvas) {
+      // The page scrolls (no preventDefault); OrbitControls must not zoom as well.
+      e.stopPropagation();
+      this.opts.onWheelScrolled?.();
+      return;
+    }
+    if (!this.opts.editable) return;
     const i = this.app.selected;
     const contact = i === null ? undefined : this.app.state.contacts?.[i];
     if (this.app.state.mode !== 'glide' || !contact) return;
@@ -200,11 +226,11 @@ export class PointerInput {
     e.preventDefault();
     e.stopPropagation();
     const notches = Math.sign(e.deltaY) * Math.max(1, Math.min(4, Math.round(Math.abs(e.deltaY) / 100)));
-    this.app.turnKey(i!, contact.angle - notches * WHEEL_TURN, { stamp: { time: e.timeStamp, frame: this.view.frames } });
+    this.app.turnKey(i!, contact.angle - notches * WHEEL_TURN, { stamp: { time: e.timeStamp, frame: this.view.frames }, group: 'run' });
   }
 
   private onTouchStart(e: TouchEvent): void {
-    if (!this.touchScrolls) return;
+    if (!this.opts.touchScrolls) return;
     // Two fingers orbit (not the page's pinch or scroll); one finger on a key pose (or on its
     // point in the inset) drags it; one finger elsewhere scrolls the page.
     if (e.touches.length >= 2) {
@@ -214,7 +240,7 @@ export class PointerInput {
     const t = e.touches[0];
     if (!t) return;
     const onInsetKey = this.app.state.mode === 'glide' && this.view.pickInsetKey(t.clientX, t.clientY) !== null;
-    if (onInsetKey || this.view.pickKey(t.clientX, t.clientY)) e.preventDefault();
+    if (this.opts.editable && (onInsetKey || this.view.pickKey(t.clientX, t.clientY))) e.preventDefault();
   }
 
   /** Hover feedback (cursor, ring highlight), at most once a frame. */
@@ -233,7 +259,13 @@ export class PointerInput {
       }
       const hit = this.view.pickKey(ev.clientX, ev.clientY);
       this.view.setRingHover(hit?.part === 'ring');
-      this.view.canvas.style.cursor = hit ? (hit.part === 'ring' ? 'ew-resize' : this.app.state.mode === 'motion' ? 'pointer' : 'grab') : '';
+      this.view.canvas.style.cursor = hit
+        ? hit.part === 'ring'
+          ? 'ew-resize'
+          : this.app.state.mode === 'motion'
+            ? 'pointer'
+            : 'grab'
+        : '';
     });
   }
 }
