@@ -1,9 +1,10 @@
 //! `glide`: solves Gliding Motion Designer scene files (`glide-scene/1`) from the command line.
 //!
-//! Exit status: 0 solved, 2 bad input (the message names the field), 3 a numeric failure,
-//! 1 an I/O error.
+//! Exit status: 0 solved, 2 bad input (the message names the field), 3 a numeric failure (or
+//! an export that does not reach its tolerance), 1 an I/O error.
 
 use clap::{Parser, Subcommand};
+use glide_solver::cam::export::{export_to, ExportError, ExportOptions, Format};
 use glide_solver::examples::{example, EXAMPLE_NAMES};
 use glide_solver::scene::{parse_scene, Scene};
 use glide_solver::{solve, SolveError};
@@ -11,7 +12,11 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "glide", version, about = "Solve gliding-motion, motion and surface-curve scenes")]
+#[command(
+    name = "glide",
+    version,
+    about = "Solve gliding-motion, motion and surface-curve scenes"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -36,14 +41,105 @@ enum Command {
     },
     /// Validate SCENE without solving it; print `ok` or the error.
     Validate { scene: String },
+    /// Export the gliding cutter path of SCENE for CAM software (see the README, *Using a path
+    /// in CAM*); exit 3 if 12 subdivision steps do not reach the tolerance.
+    Export {
+        #[command(subcommand)]
+        format: ExportFormat,
+    },
     /// Print the example scene NAME (after the paper's figures); without NAME, list them.
     Example { name: Option<String> },
+}
+
+#[derive(Subcommand)]
+enum ExportFormat {
+    /// APT (ISO 4343 CLDATA text): a GOTO with tip and unit axis per pose.
+    Apt {
+        scene: String,
+        #[command(flatten)]
+        common: ExportArgs,
+        /// Feed rate in scene units per minute (written as FEDRAT, MMPM or IPM).
+        #[arg(long, value_name = "F", value_parser = parse_positive)]
+        feed: Option<f64>,
+    },
+    /// CL data (CSV): index, arc length, tip, axis, contact point and normal per pose.
+    Cl {
+        scene: String,
+        #[command(flatten)]
+        common: ExportArgs,
+    },
+}
+
+#[derive(clap::Args)]
+struct ExportArgs {
+    /// Write to this file instead of standard output.
+    #[arg(short, long)]
+    output: Option<String>,
+    /// Chordal tolerance of the tip path in scene units: subdivision steps are added until the
+    /// next level's tips lie within it of the exported polyline.
+    #[arg(long, value_name = "TOL", default_value_t = glide_solver::cam::DEFAULT_EXPORT_TOLERANCE, value_parser = parse_positive)]
+    tolerance: f64,
+}
+
+/// A finite number > 0.
+fn parse_positive(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
+        _ => Err(format!("must be a finite number > 0, got `{s}`")),
+    }
+}
+
+struct SystemClock(std::time::Instant);
+
+impl glide_solver::Clock for SystemClock {
+    fn now_ms(&self) -> f64 {
+        self.0.elapsed().as_secs_f64() * 1e3
+    }
+}
+
+fn run_export(path: &str, format: Format, args: &ExportArgs, feed: Option<f64>) -> ExitCode {
+    let bytes = match read_input(path) {
+        Ok(t) => t,
+        Err(e) => return fail(1, &e),
+    };
+    let Ok(text) = std::str::from_utf8(&bytes) else {
+        return fail(
+            2,
+            "invalid scene: (document): malformed JSON: not UTF-8 text",
+        );
+    };
+    let opts = ExportOptions {
+        tolerance: args.tolerance,
+        feed,
+    };
+    let clock = SystemClock(std::time::Instant::now());
+    let mut out: Box<dyn Write> = match &args.output {
+        Some(file) => match std::fs::File::create(file) {
+            Ok(f) => Box::new(std::io::BufWriter::new(f)),
+            Err(e) => return fail(1, &format!("cannot write {file}: {e}")),
+        },
+        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
+    };
+    match export_to(text, format, &opts, &clock, &mut out) {
+        Ok(steps) => {
+            note(&format!(
+                "{steps} subdivision steps reach the tolerance {}",
+                args.tolerance
+            ));
+            ExitCode::SUCCESS
+        }
+        Err(e @ ExportError::Input(_)) => fail(2, &e.to_string()),
+        Err(e @ ExportError::Io(_)) => fail(1, &e.to_string()),
+        Err(e) => fail(3, &e.to_string()),
+    }
 }
 
 fn read_input(path: &str) -> Result<Vec<u8>, String> {
     if path == "-" {
         let mut s = Vec::new();
-        std::io::stdin().read_to_end(&mut s).map_err(|e| format!("cannot read standard input: {e}"))?;
+        std::io::stdin()
+            .read_to_end(&mut s)
+            .map_err(|e| format!("cannot read standard input: {e}"))?;
         Ok(s)
     } else {
         std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))
@@ -54,7 +150,10 @@ fn read_input(path: &str) -> Result<Vec<u8>, String> {
 /// that are not UTF-8 text are malformed JSON).
 fn scene_from_bytes(bytes: &[u8]) -> Result<Scene, String> {
     let text = std::str::from_utf8(bytes).map_err(|e| {
-        format!("invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset {})", e.valid_up_to())
+        format!(
+            "invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset {})",
+            e.valid_up_to()
+        )
     })?;
     parse_scene(text).map_err(|e| format!("invalid scene: {e}"))
 }
@@ -63,7 +162,9 @@ fn scene_from_bytes(bytes: &[u8]) -> Result<Scene, String> {
 fn parse_budget(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
-        _ => Err(format!("must be a finite number of milliseconds > 0, got `{s}`")),
+        _ => Err(format!(
+            "must be a finite number of milliseconds > 0, got `{s}`"
+        )),
     }
 }
 
@@ -87,7 +188,12 @@ fn print(text: &str) -> ExitCode {
     }
 }
 
-fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Option<f64>) -> ExitCode {
+fn run_solve(
+    path: &str,
+    pretty: bool,
+    output: Option<&str>,
+    time_budget_ms: Option<f64>,
+) -> ExitCode {
     let bytes = match read_input(path) {
         Ok(t) => t,
         Err(e) => return fail(1, &e),
@@ -125,13 +231,35 @@ fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Opt
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Solve { scene, pretty, output, time_budget_ms } => {
-            run_solve(&scene, pretty, output.as_deref(), time_budget_ms)
-        }
+        Command::Solve {
+            scene,
+            pretty,
+            output,
+            time_budget_ms,
+        } => run_solve(&scene, pretty, output.as_deref(), time_budget_ms),
+        Command::Export {
+            format:
+                ExportFormat::Apt {
+                    scene,
+                    common,
+                    feed,
+                },
+        } => run_export(&scene, Format::Apt, &common, feed),
+        Command::Export {
+            format: ExportFormat::Cl { scene, common },
+        } => run_export(&scene, Format::Cl, &common, None),
         Command::Example { name: None } => print(&EXAMPLE_NAMES.join("\n")),
         Command::Example { name: Some(name) } => match example(&name) {
-            Some(scene) => print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON")),
-            None => fail(2, &format!("no example named `{name}` (try: {})", EXAMPLE_NAMES.join(", "))),
+            Some(scene) => {
+                print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON"))
+            }
+            None => fail(
+                2,
+                &format!(
+                    "no example named `{name}` (try: {})",
+                    EXAMPLE_NAMES.join(", ")
+                ),
+            ),
         },
         Command::Validate { scene } => match read_input(&scene).map(|t| scene_from_bytes(&t)) {
             Err(e) => fail(1, &e),

@@ -3,6 +3,7 @@
 //! Hofer, Pottmann & Ravani, "Geometric design of motions constrained by a contacting surface
 //! pair". Plain Rust; the wasm and command-line crates are thin adapters over [`solve`].
 
+pub mod cam;
 pub mod curve;
 pub mod error;
 pub mod examples;

@@ -430,6 +430,11 @@ pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> 
     stats.max_contact_gap = Some(gap);
     stats.max_normal_angle = Some(angle);
     stats.notes.extend(gouging_notes(fixed, moving, &current));
+    let moving_spec = scene
+        .moving
+        .as_ref()
+        .expect("validated glide scenes have a moving surface");
+    stats.problems = crate::cam::problems(fixed, moving_spec, scene.tool, &current, closed);
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
     Ok(SolveResult {
         mode: scene.mode,

@@ -3,11 +3,15 @@
 
 mod limits;
 mod parse;
+mod problem;
 mod result;
+mod tool;
 
 pub use limits::*;
 pub use parse::{parse_scene, scene_from_value, surface_from_json, UNIT_QUATERNION_TOLERANCE};
+pub use problem::{describe_run, problem_runs, Problem, ProblemKind};
 pub use result::{ContactParams, Level, SolveResult, Stats};
+pub use tool::{cutter_radii, ToolSpec, Units, DEFAULT_STICKOUT_DIAMETERS};
 
 use crate::kinematics::Pose;
 use crate::surface::Preset;
@@ -127,6 +131,10 @@ pub struct Scene {
     pub options: Options,
     /// Things accepted but worth telling (unknown fields ignored).
     pub warnings: Vec<String>,
+    /// Glide with a cutter: the tool above the cutting end (extension `tool`, `cam.md`).
+    pub tool: Option<ToolSpec>,
+    /// The unit of every coordinate (extension `units`).
+    pub units: Units,
 }
 
 /// Scene format defaults.

@@ -8,7 +8,7 @@ use serde_json::{Map, Value};
 
 type R<T> = Result<T, InputError>;
 
-const TOP_FIELDS: [&str; 17] = [
+const TOP_FIELDS: [&str; 19] = [
     "format",
     "mode",
     "closed",
@@ -26,6 +26,8 @@ const TOP_FIELDS: [&str; 17] = [
     "constrained_from_step",
     "time_budget_ms",
     "name",
+    "tool",
+    "units",
 ];
 
 /// Tolerance on `|q| = 1` for input quaternions (they are normalised after the check).
@@ -526,6 +528,8 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
         contacts: Vec::new(),
         options,
         warnings,
+        tool: None,
+        units: Units::default(),
     };
     match mode {
         Mode::Curve => {
@@ -578,6 +582,7 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
             }
         }
     }
+    (scene.tool, scene.units) = super::tool::cam_extensions(m, scene.moving.as_ref())?;
     let out = level_len(scene.input_len(), steps, closed);
     if out > MAX_OUTPUT_ENTRIES {
         return Err(InputError::new(
@@ -589,5 +594,8 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
 }
 
 fn fixed_of(scene: &Scene) -> &SurfaceSpec {
-    scene.fixed.as_ref().expect("curve and glide scenes have a fixed surface")
+    scene
+        .fixed
+        .as_ref()
+        .expect("curve and glide scenes have a fixed surface")
 }

@@ -50,6 +50,8 @@ pub struct Stats {
     pub energy: f64,
     /// Whether the time budget cut the solve short (the levels then stop early).
     pub budget_exceeded: bool,
+    /// What is wrong with the final level, as runs of consecutive entries (extension `problems`).
+    pub problems: Vec<super::Problem>,
     /// Things the user should know: unknown fields ignored, levels that did not converge,
     /// poses where contact could not be restored.
     pub notes: Vec<String>,

@@ -1,0 +1,195 @@
+//! Whole-tool collision (`cam.md`, check `collision`): does any point of the tool body away
+//! from the contact lie below the fixed surface at a pose?
+//!
+//! **Method and bound.** Each part of the body is a surface of revolution over
+//! `(phi, t)` in `[0, 2 pi] x [0, 1]` (see [`Tool::parts`]). A cell `[phi0, phi1] x [t0, t1]`
+//! lies within `rho_max (phi1 - phi0) / 2 + len (t1 - t0) / 2` of the point at its centre
+//! (along the circle of latitude, then along the generatrix; a chord is never longer than
+//! its arc), `rho_max` bounding the radius over the cell and `len` the generatrix length. The
+//! signed distance `s` to the fixed surface (negative below it, the side its normal points
+//! away from) is 1-Lipschitz, so a cell whose centre has `s >= radius - MISS` holds no point
+//! deeper than `MISS` = [`MISSED_DEPTH`] `r`: it is cleared. Other cells are halved (the
+//! longer side) until their radius is at most [`LEAF_RADIUS`] `r`; such a leaf, not cleared,
+//! has `s < LEAF - MISS = -0.005 r` at its centre, a penetration that is reported. Hence no
+//! penetration deeper than `0.01 r` is missed; the reported depth is a lower bound of the
+//! deepest one, within `0.005 r` of it. The corner torus is not checked within [`CONTACT_ZONE`]
+//! `r` of the contact (cells entirely inside that ball are skipped, leaves centred in it are
+//! not reported).
+//!
+//! `s` is the distance to the foot point found by [`project`] (seeded from the contact, then
+//! from the parent cell), signed by the fixed surface's normal there: exact where the foot is
+//! the nearest point, as it is for the tool's neighbourhood of a height field or a convex
+//! surface.
+
+use super::tool::{Part, Tool};
+use crate::kinematics::Pose;
+use crate::projection::{project, ProjectionError};
+use crate::scene::ContactParams;
+use crate::surface::Surface;
+use nalgebra::{Vector2, Vector3};
+use std::f64::consts::TAU;
+
+/// A penetration deeper than this times `r` is never missed.
+pub const MISSED_DEPTH: f64 = 0.01;
+/// Cells are halved down to this radius, times `r`.
+pub const LEAF_RADIUS: f64 = 0.005;
+/// The corner torus within this distance, times `r`, of the contact is not checked.
+pub const CONTACT_ZONE: f64 = 0.1;
+/// Penetrations up to this times the cutter diameter are contact, not collision.
+pub const COLLISION_THRESHOLD: f64 = 1e-6;
+
+/// The deepest penetration found at one pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Penetration {
+    /// Depth below the fixed surface, along its normal, in scene units.
+    pub depth: f64,
+    /// The body part it is in.
+    pub part: &'static str,
+}
+
+struct Cell {
+    part: usize,
+    phi: (f64, f64),
+    t: (f64, f64),
+    seed: Vector2<f64>,
+}
+
+/// The signed distance of `x` from `fixed` and its foot's parameters, or `None` where no foot
+/// point was found. Where the foot lies beyond the domain's edge, `x` is over no part of the
+/// surface: its unsigned distance from the formula's extension (at most its distance from the
+/// surface itself, so the clearing bound stays valid) is returned, positive.
+fn signed_distance<F: Surface + ?Sized>(
+    fixed: &F,
+    x: &Vector3<f64>,
+    seed: Vector2<f64>,
+    tolerance: f64,
+) -> Option<(f64, Vector2<f64>)> {
+    let found = match project(fixed, x, seed, tolerance) {
+        Err(ProjectionError::NotConverged { .. } | ProjectionError::Singular { .. }) => {
+            project(fixed, x, fixed.seed(x), tolerance)
+        }
+        other => other,
+    };
+    match found {
+        Ok(p) => {
+            let jet = fixed.jet(p.uv);
+            let d = x - jet.p;
+            Some((d.norm().copysign(d.dot(&jet.normal()?)), p.uv))
+        }
+        Err(ProjectionError::LeftDomain { uv }) => Some(((x - fixed.point(uv)).norm(), seed)),
+        Err(_) => None,
+    }
+}
+
+/// The deepest penetration of `tool`'s body (away from the contact) into `fixed` at `pose`, if
+/// deeper than [`COLLISION_THRESHOLD`] `D`; never misses one deeper than [`MISSED_DEPTH`] `r`.
+pub fn collision<F: Surface + ?Sized>(
+    fixed: &F,
+    tool: &Tool,
+    pose: &Pose,
+    contact: &ContactParams,
+    contact_on_tool: &Vector3<f64>,
+) -> Option<Penetration> {
+    let r = tool.r;
+    let (miss, leaf, zone) = (MISSED_DEPTH * r, LEAF_RADIUS * r, CONTACT_ZONE * r);
+    let threshold = COLLISION_THRESHOLD * tool.diameter();
+    let tolerance = 1e-3 * threshold;
+    let parts = tool.parts();
+    let mut stack: Vec<Cell> = Vec::new();
+    for (i, part) in parts.iter().enumerate() {
+        // Start from cells about as long as they are wide.
+        let around = TAU * part.max_rho(tool, 0.0, 1.0).max(r);
+        let n_phi = 8usize;
+        let n_t = ((part.length(tool) * n_phi as f64 / around).ceil() as usize).max(1);
+        for a in 0..n_phi {
+            for b in 0..n_t {
+                stack.push(Cell {
+                    part: i,
+                    phi: (
+                        TAU * a as f64 / n_phi as f64,
+                        TAU * (a + 1) as f64 / n_phi as f64,
+                    ),
+                    t: (b as f64 / n_t as f64, (b + 1) as f64 / n_t as f64),
+                    seed: contact.fixed_uv,
+                });
+            }
+        }
+    }
+    let mut worst: Option<Penetration> = None;
+    while let Some(cell) = stack.pop() {
+        let part: &Part = &parts[cell.part];
+        let (phi, t) = ((cell.phi.0 + cell.phi.1) / 2.0, (cell.t.0 + cell.t.1) / 2.0);
+        let local = part.point(tool, phi, t);
+        let across = part.max_rho(tool, cell.t.0, cell.t.1) * (cell.phi.1 - cell.phi.0) / 2.0;
+        let along = part.length(tool) * (cell.t.1 - cell.t.0) / 2.0;
+        let radius = across + along;
+        let near_contact = part.name == "corner" && (local - contact_on_tool).norm() < zone;
+        if near_contact && (local - contact_on_tool).norm() + radius < zone {
+            continue;
+        }
+        let x = pose * nalgebra::Point3::from(local);
+        let (s, seed) = match signed_distance(fixed, &x.coords, cell.seed, tolerance) {
+            Some(found) => found,
+            None if radius <= leaf => continue,
+            None => (f64::NEG_INFINITY, cell.seed),
+        };
+        // Clear the cell if it holds no point deeper than MISS, nor (once a penetration is
+        // known) one deeper than 1.1 times the worst so far plus MISS.
+        let known = worst.map_or(0.0, |w| 1.1 * w.depth);
+        if s >= radius - miss - known {
+            continue;
+        }
+        if radius <= leaf {
+            if !near_contact && -s > threshold && worst.is_none_or(|w| -s > w.depth) {
+                worst = Some(Penetration {
+                    depth: -s,
+                    part: part.name,
+                });
+            }
+            continue;
+        }
+        let (p, q) = if across >= along {
+            let mid = (cell.phi.0 + cell.phi.1) / 2.0;
+            (((cell.phi.0, mid), cell.t), ((mid, cell.phi.1), cell.t))
+        } else {
+            let mid = (cell.t.0 + cell.t.1) / 2.0;
+            ((cell.phi, (cell.t.0, mid)), (cell.phi, (mid, cell.t.1)))
+        };
+        for (phi, t) in [p, q] {
+            stack.push(Cell {
+                part: cell.part,
+                phi,
+                t,
+                seed,
+            });
+        }
+    }
+    worst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::Plane;
+    use nalgebra::Translation3;
+
+    /// A vertical tool standing on a plane at its flat bottom, then lowered by `d`.
+    #[test]
+    fn a_tool_sunk_into_a_plane_collides_by_the_sinking() {
+        let tool = Tool::new(0.3, 0.1, None);
+        let contact = ContactParams {
+            fixed_uv: Vector2::new(0.0, 0.0),
+            moving_uv: Vector2::new(0.0, -std::f64::consts::FRAC_PI_2),
+        };
+        let on_tool = Vector3::new(0.3, 0.0, -0.1);
+        let at =
+            |d: f64| Pose::from_parts(Translation3::new(-0.3, 0.0, 0.1 - d), Default::default());
+        assert_eq!(
+            collision(&Plane, &tool, &at(-0.02), &contact, &on_tool),
+            None
+        );
+        let p = collision(&Plane, &tool, &at(0.05), &contact, &on_tool).unwrap();
+        assert!(p.depth <= 0.05 && p.depth > 0.05 / 1.1 - 0.001, "{p:?}");
+        assert_eq!(p.part, "flat bottom");
+    }
+}

@@ -1,0 +1,237 @@
+//! The exports of a gliding cutter path (`cam.md`, Exports): APT (ISO 4343 CLDATA text) and
+//! CL data (CSV), of the level the tolerance-driven refinement picks, streamed to a writer.
+
+mod apt;
+mod cl;
+
+pub use apt::write_apt;
+pub use cl::write_cl;
+
+use super::refine::{refine, tips};
+use super::tool::Tool;
+use crate::error::{InputError, NumericError, SolveError};
+use crate::scene::{cutter_radii, parse_scene, Mode, Problem, Units};
+use crate::surface::Surface;
+use crate::Clock;
+use nalgebra::Vector3;
+use std::io::Write;
+
+/// Decimals of lengths in the exports (the spec asks for at least 6).
+pub const LENGTH_DECIMALS: usize = 7;
+/// Decimals of unit vectors (at least 9; with 10 `|(i, j, k)| = 1` holds to `1e-9` after rounding).
+pub const DIRECTION_DECIMALS: usize = 10;
+
+/// Why an export failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    #[error("invalid scene: {0}")]
+    Input(#[from] InputError),
+    #[error(transparent)]
+    Numeric(#[from] NumericError),
+    #[error("the tool tips did not come within the tolerance {tolerance} of the exported polyline in {steps} subdivision steps (the next level deviates by {deviation:e}): raise --tolerance")]
+    NotWithinTolerance {
+        steps: usize,
+        tolerance: f64,
+        deviation: f64,
+    },
+    #[error("checking {steps} subdivision steps would need {entries} poses, more than the solver's limit: raise --tolerance")]
+    TooFine { steps: usize, entries: usize },
+    #[error("the time budget ran out before level {steps}: raise the scene's time_budget_ms or --tolerance")]
+    BudgetExceeded { steps: usize },
+    #[error("cannot write the export: {0}")]
+    Io(#[from] std::io::Error),
+}
+
+impl From<SolveError> for ExportError {
+    fn from(e: SolveError) -> Self {
+        match e {
+            SolveError::Input(e) => ExportError::Input(e),
+            SolveError::Numeric(e) => ExportError::Numeric(e),
+        }
+    }
+}
+
+/// Export settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExportOptions {
+    /// Chordal tolerance of the tip path, in scene units.
+    pub tolerance: f64,
+    /// Feed rate (scene units per minute), written as `FEDRAT` in APT.
+    pub feed: Option<f64>,
+}
+
+impl Default for ExportOptions {
+    fn default() -> Self {
+        ExportOptions {
+            tolerance: super::DEFAULT_EXPORT_TOLERANCE,
+            feed: None,
+        }
+    }
+}
+
+/// The export formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Apt,
+    Cl,
+}
+
+/// One exported pose: tip, unit axis, contact point and the fixed surface's normal there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClPoint {
+    pub tip: Vector3<f64>,
+    pub axis: Vector3<f64>,
+    pub contact: Vector3<f64>,
+    pub normal: Vector3<f64>,
+}
+
+/// A path ready to be written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ToolPath {
+    /// `PARTNO`: the scene's name, or `glide`.
+    pub name: String,
+    pub units: Units,
+    pub tool: Tool,
+    pub points: Vec<ClPoint>,
+    /// The problem runs of the exported level.
+    pub problems: Vec<Problem>,
+    /// Subdivision steps of the exported level.
+    pub steps: usize,
+    pub tolerance: f64,
+}
+
+/// `x` with `decimals` decimals (always with a decimal point).
+pub(crate) fn num(x: f64, decimals: usize) -> String {
+    format!("{x:.decimals$}")
+}
+
+/// Solves and refines the scene `text` and builds the path to export; refused (naming the
+/// field) unless it is a glide scene whose moving surface is a cutter.
+pub fn tool_path(
+    text: &str,
+    opts: &ExportOptions,
+    clock: &dyn Clock,
+) -> Result<ToolPath, ExportError> {
+    if !(opts.tolerance.is_finite() && opts.tolerance > 0.0) {
+        return Err(InputError::new(
+            "tolerance",
+            format!("must be a finite number > 0, got {}", opts.tolerance),
+        )
+        .into());
+    }
+    if let Some(f) = opts.feed {
+        if !(f.is_finite() && f > 0.0) {
+            return Err(
+                InputError::new("feed", format!("must be a finite number > 0, got {f}")).into(),
+            );
+        }
+    }
+    let scene = parse_scene(text)?;
+    let radii = scene.moving.as_ref().and_then(cutter_radii);
+    let (Mode::Glide, Some((big_r, r))) = (scene.mode, radii) else {
+        return Err(InputError::new(
+            "moving",
+            "the exports need a glide scene whose moving surface is the `cutter` or `torus` preset",
+        )
+        .into());
+    };
+    let name = serde_json::from_str::<serde_json::Value>(text)
+        .ok()
+        .and_then(|v| v.get("name").and_then(|n| n.as_str()).map(str::to_string))
+        .unwrap_or_else(|| "glide".to_string());
+    let tool = Tool::new(big_r, r, scene.tool);
+    let refined = refine(&scene, &tool, opts.tolerance, clock)?;
+    let level = &refined.result.levels[refined.steps];
+    let fixed = &scene
+        .fixed
+        .as_ref()
+        .expect("glide scenes have a fixed surface")
+        .surface;
+    let moving = scene.moving.as_ref().expect("checked above");
+    let motion = crate::glide::Gliding {
+        poses: level.poses.clone(),
+        contacts: level.contacts.clone(),
+    };
+    let problems = super::problems(fixed, moving, scene.tool, &motion, scene.closed);
+    let tip = tips(&tool, &refined.result, refined.steps);
+    let points = level
+        .poses
+        .iter()
+        .zip(&level.contacts)
+        .zip(tip)
+        .map(|((pose, c), tip)| {
+            let jet = fixed.jet(c.fixed_uv);
+            ClPoint {
+                tip,
+                axis: tool.axis(pose),
+                contact: jet.p,
+                normal: jet.normal().unwrap_or_default(),
+            }
+        })
+        .collect();
+    Ok(ToolPath {
+        name,
+        units: scene.units,
+        tool,
+        points,
+        problems,
+        steps: refined.steps,
+        tolerance: opts.tolerance,
+    })
+}
+
+/// Exports the scene `text` as `format` to `out`; returns the subdivision steps used.
+pub fn export_to(
+    text: &str,
+    format: Format,
+    opts: &ExportOptions,
+    clock: &dyn Clock,
+    out: &mut dyn Write,
+) -> Result<usize, ExportError> {
+    let path = tool_path(text, opts, clock)?;
+    match format {
+        Format::Apt => write_apt(out, &path, opts.feed)?,
+        Format::Cl => write_cl(out, &path)?,
+    }
+    out.flush()?;
+    Ok(path.steps)
+}
+
+/// An export as text and the subdivision steps it used.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Exported {
+    pub text: String,
+    pub steps: usize,
+}
+
+fn export_text(
+    text: &str,
+    format: Format,
+    opts: &ExportOptions,
+    clock: &dyn Clock,
+) -> Result<Exported, ExportError> {
+    let mut buf = Vec::new();
+    let steps = export_to(text, format, opts, clock, &mut buf)?;
+    Ok(Exported {
+        text: String::from_utf8(buf).expect("the exports write ASCII and the scene's UTF-8 name"),
+        steps,
+    })
+}
+
+/// The APT file of the scene `text` (for adapters such as the wasm crate).
+pub fn export_apt(
+    text: &str,
+    opts: &ExportOptions,
+    clock: &dyn Clock,
+) -> Result<Exported, ExportError> {
+    export_text(text, Format::Apt, opts, clock)
+}
+
+/// The CL data (CSV) of the scene `text`.
+pub fn export_cl(
+    text: &str,
+    opts: &ExportOptions,
+    clock: &dyn Clock,
+) -> Result<Exported, ExportError> {
+    export_text(text, Format::Cl, opts, clock)
+}
