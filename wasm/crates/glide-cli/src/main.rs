@@ -5,6 +5,7 @@
 
 use clap::{Parser, Subcommand};
 use glide_solver::cam::export::{export_to, ExportError, ExportOptions, Format};
+use glide_solver::cam::DEFAULT_EXPORT_TOLERANCE;
 use glide_solver::examples::{example, EXAMPLE_NAMES};
 use glide_solver::scene::{parse_scene, Scene};
 use glide_solver::{solve, SolveError};
@@ -12,11 +13,7 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(
-    name = "glide",
-    version,
-    about = "Solve gliding-motion, motion and surface-curve scenes"
-)]
+#[command(name = "glide", version, about = "Solve gliding-motion, motion and surface-curve scenes")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -77,7 +74,7 @@ struct ExportArgs {
     output: Option<String>,
     /// Chordal tolerance of the tip path in scene units: subdivision steps are added until the
     /// next level's tips lie within it of the exported polyline.
-    #[arg(long, value_name = "TOL", default_value_t = glide_solver::cam::DEFAULT_EXPORT_TOLERANCE, value_parser = parse_positive)]
+    #[arg(long, value_name = "TOL", default_value_t = DEFAULT_EXPORT_TOLERANCE, value_parser = parse_positive)]
     tolerance: f64,
 }
 
@@ -97,21 +94,16 @@ impl glide_solver::Clock for SystemClock {
     }
 }
 
+/// `glide export`: the solver writes the file; the steps it used go to standard error.
 fn run_export(path: &str, format: Format, args: &ExportArgs, feed: Option<f64>) -> ExitCode {
     let bytes = match read_input(path) {
         Ok(t) => t,
         Err(e) => return fail(1, &e),
     };
     let Ok(text) = std::str::from_utf8(&bytes) else {
-        return fail(
-            2,
-            "invalid scene: (document): malformed JSON: not UTF-8 text",
-        );
+        return fail(2, "invalid scene: (document): malformed JSON: not UTF-8 text");
     };
-    let opts = ExportOptions {
-        tolerance: args.tolerance,
-        feed,
-    };
+    let opts = ExportOptions { tolerance: args.tolerance, feed };
     let clock = SystemClock(std::time::Instant::now());
     let mut out: Box<dyn Write> = match &args.output {
         Some(file) => match std::fs::File::create(file) {
@@ -122,10 +114,7 @@ fn run_export(path: &str, format: Format, args: &ExportArgs, feed: Option<f64>) 
     };
     match export_to(text, format, &opts, &clock, &mut out) {
         Ok(steps) => {
-            note(&format!(
-                "{steps} subdivision steps reach the tolerance {}",
-                args.tolerance
-            ));
+            note(&format!("{steps} subdivision steps reach the tolerance {}", args.tolerance));
             ExitCode::SUCCESS
         }
         Err(e @ ExportError::Input(_)) => fail(2, &e.to_string()),
@@ -137,9 +126,7 @@ fn run_export(path: &str, format: Format, args: &ExportArgs, feed: Option<f64>) 
 fn read_input(path: &str) -> Result<Vec<u8>, String> {
     if path == "-" {
         let mut s = Vec::new();
-        std::io::stdin()
-            .read_to_end(&mut s)
-            .map_err(|e| format!("cannot read standard input: {e}"))?;
+        std::io::stdin().read_to_end(&mut s).map_err(|e| format!("cannot read standard input: {e}"))?;
         Ok(s)
     } else {
         std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))
@@ -150,10 +137,7 @@ fn read_input(path: &str) -> Result<Vec<u8>, String> {
 /// that are not UTF-8 text are malformed JSON).
 fn scene_from_bytes(bytes: &[u8]) -> Result<Scene, String> {
     let text = std::str::from_utf8(bytes).map_err(|e| {
-        format!(
-            "invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset {})",
-            e.valid_up_to()
-        )
+        format!("invalid scene: (document): malformed JSON: not UTF-8 text (invalid byte at offset {})", e.valid_up_to())
     })?;
     parse_scene(text).map_err(|e| format!("invalid scene: {e}"))
 }
@@ -162,9 +146,7 @@ fn scene_from_bytes(bytes: &[u8]) -> Result<Scene, String> {
 fn parse_budget(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
-        _ => Err(format!(
-            "must be a finite number of milliseconds > 0, got `{s}`"
-        )),
+        _ => Err(format!("must be a finite number of milliseconds > 0, got `{s}`")),
     }
 }
 
@@ -188,12 +170,7 @@ fn print(text: &str) -> ExitCode {
     }
 }
 
-fn run_solve(
-    path: &str,
-    pretty: bool,
-    output: Option<&str>,
-    time_budget_ms: Option<f64>,
-) -> ExitCode {
+fn run_solve(path: &str, pretty: bool, output: Option<&str>, time_budget_ms: Option<f64>) -> ExitCode {
     let bytes = match read_input(path) {
         Ok(t) => t,
         Err(e) => return fail(1, &e),
@@ -231,35 +208,19 @@ fn run_solve(
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Solve {
-            scene,
-            pretty,
-            output,
-            time_budget_ms,
-        } => run_solve(&scene, pretty, output.as_deref(), time_budget_ms),
-        Command::Export {
-            format:
-                ExportFormat::Apt {
-                    scene,
-                    common,
-                    feed,
-                },
-        } => run_export(&scene, Format::Apt, &common, feed),
-        Command::Export {
-            format: ExportFormat::Cl { scene, common },
-        } => run_export(&scene, Format::Cl, &common, None),
+        Command::Solve { scene, pretty, output, time_budget_ms } => {
+            run_solve(&scene, pretty, output.as_deref(), time_budget_ms)
+        }
+        Command::Export { format: ExportFormat::Apt { scene, common, feed } } => {
+            run_export(&scene, Format::Apt, &common, feed)
+        }
+        Command::Export { format: ExportFormat::Cl { scene, common } } => {
+            run_export(&scene, Format::Cl, &common, None)
+        }
         Command::Example { name: None } => print(&EXAMPLE_NAMES.join("\n")),
         Command::Example { name: Some(name) } => match example(&name) {
-            Some(scene) => {
-                print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON"))
-            }
-            None => fail(
-                2,
-                &format!(
-                    "no example named `{name}` (try: {})",
-                    EXAMPLE_NAMES.join(", ")
-                ),
-            ),
+            Some(scene) => print(&serde_json::to_string_pretty(&scene).expect("examples are plain JSON")),
+            None => fail(2, &format!("no example named `{name}` (try: {})", EXAMPLE_NAMES.join(", "))),
         },
         Command::Validate { scene } => match read_input(&scene).map(|t| scene_from_bytes(&t)) {
             Err(e) => fail(1, &e),

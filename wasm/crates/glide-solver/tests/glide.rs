@@ -41,10 +41,7 @@ fn surfaces(
     &glide_solver::surface::Preset,
     &glide_solver::surface::Preset,
 ) {
-    (
-        &s.fixed.as_ref().unwrap().surface,
-        &s.moving.as_ref().unwrap().surface,
-    )
+    (&s.fixed.as_ref().unwrap().surface, &s.moving.as_ref().unwrap().surface)
 }
 
 #[test]

@@ -1,0 +1,92 @@
+//! Benchmarks of the CAM side (issue 16): the whole-tool collision check of the Table 2 cutter
+//! path on the ruled surface (65 poses) and of a 1025-pose path (per pose), and writing the APT
+//! file of a 2^20-pose path. Results: docs/benchmarks/cam.md.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use glide_solver::cam::export::{write_apt, ClPoint, ToolPath};
+use glide_solver::cam::{collision, Tool};
+use glide_solver::examples::example;
+use glide_solver::scene::{cutter_radii, scene_from_value, Scene, SolveResult, Units};
+use glide_solver::solve;
+use nalgebra::Vector3;
+use serde_json::json;
+use std::hint::black_box;
+
+fn cutter_path(steps: usize) -> (Scene, SolveResult, Tool) {
+    let mut v = example("cutter-hypar").unwrap();
+    v["tool"] = json!({});
+    v["steps"] = json!(steps);
+    let scene = scene_from_value(&v).unwrap();
+    let result = solve(&scene).unwrap();
+    let (big_r, r) = cutter_radii(scene.moving.as_ref().unwrap()).unwrap();
+    let tool = Tool::new(big_r, r, scene.tool);
+    (scene, result, tool)
+}
+
+fn check_all(scene: &Scene, result: &SolveResult, tool: &Tool) -> usize {
+    let fixed = &scene.fixed.as_ref().unwrap().surface;
+    let moving = &scene.moving.as_ref().unwrap().surface;
+    let level = result.levels.last().unwrap();
+    level
+        .poses
+        .iter()
+        .zip(&level.contacts)
+        .filter(|(p, c)| {
+            let on_tool = glide_solver::surface::Surface::point(moving, c.moving_uv);
+            collision(fixed, tool, p, c, &on_tool).is_some()
+        })
+        .count()
+}
+
+fn collision_check(c: &mut Criterion) {
+    let mut group = c.benchmark_group("cam/collision");
+    for steps in [4, 8] {
+        let (scene, result, tool) = cutter_path(steps);
+        let n = result.levels.last().unwrap().poses.len();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(format!("hypar-{n}-poses"), |b| {
+            b.iter(|| assert_eq!(check_all(black_box(&scene), &result, &tool), 0))
+        });
+    }
+    group.finish();
+}
+
+/// A helical path of `n` poses (the writer does not care how the path was found).
+fn helix(n: usize) -> ToolPath {
+    let points = (0..n)
+        .map(|i| {
+            let t = i as f64 * 1e-4;
+            ClPoint {
+                tip: Vector3::new(t.cos(), t.sin(), 0.01 * t),
+                axis: Vector3::new(0.1 * t.cos(), 0.1 * t.sin(), 1.0).normalize(),
+                contact: Vector3::new(t.cos(), t.sin(), 0.01 * t - 0.1),
+                normal: Vector3::z(),
+            }
+        })
+        .collect();
+    ToolPath {
+        name: "helix".into(),
+        units: Units::Millimetre,
+        tool: Tool::new(0.3, 0.1, None),
+        points,
+        problems: Vec::new(),
+        steps: 18,
+        tolerance: 0.01,
+    }
+}
+
+fn export(c: &mut Criterion) {
+    let path = helix(1 << 20);
+    let mut group = c.benchmark_group("cam/export");
+    group.sample_size(10);
+    group.bench_function("apt-2^20-poses", |b| {
+        b.iter(|| {
+            let mut out = std::io::BufWriter::new(std::io::sink());
+            write_apt(&mut out, black_box(&path), Some(1000.0)).unwrap()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, collision_check, export);
+criterion_main!(benches);

@@ -1,0 +1,221 @@
+//! Tool paths for CAM (issue 16): the APT and CL exports parsed back (every GOTO a final pose's
+//! tip and axis, order and precision of the spec, inch units), the tolerance property, the
+//! whole-tool collision on a case with a known threshold and none on the example scenes, and
+//! `non_cutting_contact` on a key contact on the top of the torus.
+
+use glide_solver::cam::export::{export_apt, export_cl, ExportOptions};
+use glide_solver::cam::Tool;
+use glide_solver::examples::example;
+use glide_solver::scene::{cutter_radii, scene_from_value, ProblemKind, SolveResult};
+use glide_solver::{solve, Clock};
+use nalgebra::Vector3;
+use serde_json::{json, Value};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI};
+
+struct Now(std::time::Instant);
+impl Clock for Now {
+    fn now_ms(&self) -> f64 {
+        self.0.elapsed().as_secs_f64() * 1e3
+    }
+}
+fn clock() -> Now {
+    Now(std::time::Instant::now())
+}
+
+fn with_tool(name: &str, extra: Value) -> Value {
+    let mut s = example(name).unwrap();
+    s["tool"] = json!({});
+    for (k, v) in extra.as_object().unwrap() {
+        s[k] = v.clone();
+    }
+    s
+}
+
+/// The final poses' tips and axes of `scene` solved with `steps` steps.
+fn tips_and_axes(scene: &Value, steps: usize) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>, SolveResult) {
+    let mut s = scene_from_value(scene).unwrap();
+    s.steps = steps;
+    let (big_r, r) = cutter_radii(s.moving.as_ref().unwrap()).unwrap();
+    let tool = Tool::new(big_r, r, s.tool);
+    let result = solve(&s).unwrap();
+    let poses = &result.levels[steps].poses;
+    let tips = poses.iter().map(|p| tool.tip(p)).collect();
+    let axes = poses.iter().map(|p| tool.axis(p)).collect();
+    (tips, axes, result)
+}
+
+fn numbers(list: &str) -> Vec<(f64, usize)> {
+    list.split(',')
+        .map(|x| {
+            let x = x.trim();
+            let decimals = x.split_once('.').expect("every number has a decimal point").1.len();
+            (x.parse().unwrap(), decimals)
+        })
+        .collect()
+}
+
+#[test]
+fn apt_parsed_back_is_the_final_poses_in_the_spec_order_and_precision() {
+    let scene = with_tool("cutter-wave", json!({"units": "inch", "name": "wave's path"}));
+    let opts = ExportOptions { tolerance: 0.01, feed: Some(40.0) };
+    let out = export_apt(&scene.to_string(), &opts, &clock()).unwrap();
+    let lines: Vec<&str> = out.text.lines().collect();
+    assert_eq!(lines[0], "PARTNO/'wave\"s path'");
+    assert_eq!(lines[1], "UNITS/INCHES");
+    assert!(lines[2].starts_with("PPRINT/'glide-solver") && lines[2].contains(&format!("{} subdivision steps", out.steps)), "{}", lines[2]);
+    let mut i = 3;
+    while lines[i].starts_with("PPRINT/") {
+        i += 1;
+    }
+    assert_eq!(lines[i], "MULTAX/ON");
+    let cutter = numbers(lines[i + 1].strip_prefix("CUTTER/").unwrap());
+    let values: Vec<f64> = cutter.iter().map(|c| c.0).collect();
+    assert_eq!(values, vec![0.8, 0.1, 0.3, 0.1, 0.0, 0.0, 3.2]);
+    assert!(lines[i + 2].starts_with("FEDRAT/40.") && lines[i + 2].ends_with(", IPM"));
+    let gotos: Vec<_> = lines[i + 3..lines.len() - 2]
+        .iter()
+        .map(|l| numbers(l.strip_prefix("GOTO/").expect("only GOTOs between FEDRAT and END")))
+        .collect();
+    assert_eq!(&lines[lines.len() - 2..], ["END", "FINI"]);
+    let (tips, axes, _) = tips_and_axes(&scene, out.steps);
+    assert_eq!(gotos.len(), tips.len());
+    for (g, (t, a)) in gotos.iter().zip(tips.iter().zip(&axes)) {
+        assert!(g[..3].iter().all(|x| x.1 >= 6) && g[3..].iter().all(|x| x.1 >= 9));
+        let (gt, ga) = (Vector3::new(g[0].0, g[1].0, g[2].0), Vector3::new(g[3].0, g[4].0, g[5].0));
+        assert!((gt - t).norm() < 1e-6 && (ga - a).norm() < 1e-6, "{gt} {t}");
+        assert!((ga.norm() - 1.0).abs() < 1e-9, "{}", ga.norm());
+    }
+}
+
+#[test]
+fn cl_parsed_back_has_tips_axes_arc_length_and_contacts() {
+    let scene = with_tool("cutter-hypar", json!({}));
+    let out = export_cl(&scene.to_string(), &ExportOptions::default(), &clock()).unwrap();
+    let mut lines = out.text.lines();
+    assert_eq!(lines.next().unwrap(), "index,s,x,y,z,i,j,k,cc_x,cc_y,cc_z,nx,ny,nz");
+    let (tips, axes, result) = tips_and_axes(&scene, out.steps);
+    let contacts = &result.levels[out.steps].contacts;
+    let hypar = glide_solver::surface::Hypar { c: 0.25 };
+    let mut s = 0.0;
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), tips.len());
+    for (k, row) in rows.iter().enumerate() {
+        let (index, rest) = row.split_once(',').unwrap();
+        assert_eq!(index, k.to_string());
+        let v: Vec<f64> = numbers(rest).iter().map(|x| x.0).collect();
+        if k > 0 {
+            s += (tips[k] - tips[k - 1]).norm();
+        }
+        assert!((v[0] - s).abs() < 1e-6);
+        assert!((Vector3::new(v[1], v[2], v[3]) - tips[k]).norm() < 1e-6);
+        assert!((Vector3::new(v[4], v[5], v[6]) - axes[k]).norm() < 1e-6);
+        let cc = glide_solver::surface::Surface::point(&hypar, contacts[k].fixed_uv);
+        assert!((Vector3::new(v[7], v[8], v[9]) - cc).norm() < 1e-6);
+        assert!((Vector3::new(v[10], v[11], v[12]).norm() - 1.0).abs() < 1e-9);
+    }
+}
+
+fn polyline_distance(p: &Vector3<f64>, line: &[Vector3<f64>], closed: bool) -> f64 {
+    let n = line.len();
+    let segments = if closed { n } else { n - 1 };
+    (0..segments)
+        .map(|k| {
+            let (a, b) = (line[k], line[(k + 1) % n]);
+            let t = ((p - a).dot(&(b - a)) / (b - a).norm_squared()).clamp(0.0, 1.0);
+            (p - (a + t * (b - a))).norm()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn one_more_level_lies_within_the_tolerance_of_the_exported_polyline() {
+    for (name, tol) in [("cutter-wave", 0.004), ("cutter-ellipsoid", 0.01), ("cutter-torus-closed", 0.01)] {
+        let scene = with_tool(name, json!({}));
+        let out = export_cl(&scene.to_string(), &ExportOptions { tolerance: tol, feed: None }, &clock()).unwrap();
+        let closed = scene["closed"].as_bool().unwrap();
+        let (coarse, _, _) = tips_and_axes(&scene, out.steps);
+        let (fine, _, _) = tips_and_axes(&scene, out.steps + 1);
+        let worst = fine.iter().map(|p| polyline_distance(p, &coarse, closed)).fold(0.0, f64::max);
+        assert!(worst <= tol, "{name}: {worst} > {tol} after {} steps", out.steps);
+        assert_eq!(out.text.lines().count(), coarse.len() + 1);
+    }
+}
+
+/// Two key poses on a plane, turned against each other, one optimisation step per level: a
+/// curved tip path that is quick to refine to 13 steps.
+fn cheap_curved_path() -> Value {
+    json!({
+        "mode": "glide", "steps": 1, "max_iterations": 1,
+        "fixed": {"preset": "plane"}, "moving": {"preset": "cutter"},
+        "contacts": [
+            {"fixed_uv": [-1.0, 0.0], "moving_uv": [0.0, -1.0], "angle": 0.0},
+            {"fixed_uv": [1.0, 0.5], "moving_uv": [2.0, -0.5], "angle": 2.0}
+        ]
+    })
+}
+
+#[test]
+fn a_tolerance_out_of_reach_stops_with_an_error_saying_so() {
+    let scene = cheap_curved_path();
+    let e = export_apt(&scene.to_string(), &ExportOptions { tolerance: 1e-12, feed: None }, &clock()).unwrap_err();
+    assert!(e.to_string().contains("in 12 subdivision steps"), "{e}");
+}
+
+/// A vertical cutter touching a cylinder wall (radius 1, height `v` in [-2, 2]) from outside at
+/// height 1 with its equator, a holder 1.0 wide above the shank: the holder reaches into the
+/// wall iff its lower face, at height `1 + L - r`, is below the wall's top, i.e. iff the
+/// stickout `L < 2 - 1 + r = 1.1`.
+fn wall(stickout: f64) -> Value {
+    let c = |u: f64| json!({"fixed_uv": [u, 1.0], "moving_uv": [0.0, 0.0], "angle": PI});
+    json!({
+        "mode": "glide", "steps": 2,
+        "fixed": {"preset": "cylinder"}, "moving": {"preset": "cutter"},
+        "contacts": [c(0.0), c(0.4), c(0.8)],
+        "tool": {"shank_diameter": 0.5, "stickout": stickout, "holder_diameter": 1.0, "holder_length": 1.0}
+    })
+}
+
+fn problems(scene: &Value, kind: ProblemKind) -> Vec<glide_solver::scene::Problem> {
+    let r = solve(&scene_from_value(scene).unwrap()).unwrap();
+    r.stats.problems.into_iter().filter(|p| p.kind == kind).collect()
+}
+
+#[test]
+fn the_holder_hits_the_wall_exactly_below_the_threshold_stickout() {
+    let threshold = 1.1;
+    for (stickout, hits) in [(threshold - 0.002, true), (threshold - 0.2, true), (threshold + 0.002, false), (threshold + 0.3, false)] {
+        let p = problems(&wall(stickout), ProblemKind::Collision);
+        assert_eq!(!p.is_empty(), hits, "stickout {stickout}: {p:?}");
+        if hits {
+            // The holder's rim (radius 0.5) reaches 0.1 into the wall (the cutter's rim is at 0.4).
+            assert_eq!((p.len(), p[0].from, p[0].to), (1, 0, 8), "{p:?}");
+            assert!(p[0].worst > 0.1 / 1.1 - 0.001 && p[0].worst < 0.1 + 1e-9, "{p:?}");
+            assert!(p[0].message.contains("holder"), "{}", p[0].message);
+        }
+    }
+}
+
+#[test]
+fn the_example_cutter_paths_do_not_collide() {
+    for name in ["cutter-wave", "cutter-hypar", "cutter-ellipsoid", "cutter-torus-closed"] {
+        let p = problems(&with_tool(name, json!({})), ProblemKind::Collision);
+        assert!(p.is_empty(), "{name}: {p:?}");
+    }
+}
+
+#[test]
+fn a_key_contact_on_the_top_of_the_torus_does_not_cut() {
+    let c = |u: f64, v: f64| json!({"fixed_uv": [u, 0.0], "moving_uv": [0.0, v], "angle": 0.0});
+    let scene = json!({
+        "mode": "glide", "steps": 2,
+        "fixed": {"preset": "plane"}, "moving": {"preset": "cutter"},
+        "contacts": [c(-1.0, -FRAC_PI_3), c(0.0, FRAC_PI_2), c(1.0, -FRAC_PI_3)],
+    });
+    let p = problems(&scene, ProblemKind::NonCuttingContact);
+    assert_eq!(p.len(), 1, "{p:?}");
+    assert!(p[0].from <= 4 && 4 <= p[0].to && p[0].from > 0 && p[0].to < 8, "{p:?}");
+    assert!((p[0].worst - FRAC_PI_2).abs() < 1e-9, "{p:?}");
+    let rim = json!({"mode": "glide", "steps": 1, "fixed": {"preset": "plane"}, "moving": {"preset": "cutter"},
+        "contacts": [c(-1.0, -FRAC_PI_3), c(1.0, -FRAC_PI_3)]});
+    assert!(problems(&rim, ProblemKind::NonCuttingContact).is_empty());
+}
