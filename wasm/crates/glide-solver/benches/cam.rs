@@ -6,11 +6,20 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use glide_solver::cam::export::{write_apt, ClPoint, ToolPath};
 use glide_solver::cam::{collision, Tool};
 use glide_solver::examples::example;
-use glide_solver::scene::{cutter_radii, scene_from_value, Scene, SolveResult, Units};
+use glide_solver::scene::{
+    cutter_radii, scene_from_value, GlideInput, Input, Scene, SolveResult, Units,
+};
 use glide_solver::solve;
 use nalgebra::Vector3;
 use serde_json::json;
 use std::hint::black_box;
+
+fn glide(scene: &Scene) -> &GlideInput {
+    match &scene.input {
+        Input::Glide(g) => g,
+        _ => unreachable!("a glide example"),
+    }
+}
 
 fn cutter_path(steps: usize) -> (Scene, SolveResult, Tool) {
     let mut v = example("cutter-hypar").unwrap();
@@ -18,14 +27,14 @@ fn cutter_path(steps: usize) -> (Scene, SolveResult, Tool) {
     v["steps"] = json!(steps);
     let scene = scene_from_value(&v).unwrap();
     let result = solve(&scene).unwrap();
-    let (big_r, r) = cutter_radii(scene.moving.as_ref().unwrap()).unwrap();
-    let tool = Tool::new(big_r, r, scene.tool);
+    let g = glide(&scene);
+    let (big_r, r) = cutter_radii(&g.moving).unwrap();
+    let tool = Tool::new(big_r, r, g.tool);
     (scene, result, tool)
 }
 
 fn check_all(scene: &Scene, result: &SolveResult, tool: &Tool) -> usize {
-    let fixed = &scene.fixed.as_ref().unwrap().surface;
-    let moving = &scene.moving.as_ref().unwrap().surface;
+    let (fixed, moving) = (&glide(scene).fixed.surface, &glide(scene).moving.surface);
     let level = result.levels.last().unwrap();
     level
         .poses

@@ -3,7 +3,7 @@
 //! methods' energies, and bad input.
 
 use glide_solver::projection::{project, DEFAULT_PROJECTION_TOLERANCE};
-use glide_solver::scene::{level_len, parse_scene, SolveResult};
+use glide_solver::scene::{level_len, parse_scene, Input, SolveResult};
 use glide_solver::surface::{Preset, Surface};
 use glide_solver::variational::{interleave, polygon_energy, Sequences};
 use glide_solver::{solve_json, solve_with_clock, Clock, SolveError};
@@ -157,9 +157,13 @@ fn every_level_interpolates_the_previous_one() {
                     );
                 }
             }
-            let input = parse_scene(&scene_json(&case, method).to_string())
+            let Input::Curve(input) = parse_scene(&scene_json(&case, method).to_string())
                 .unwrap()
-                .points;
+                .input
+            else {
+                panic!("a curve scene")
+            };
+            let input = input.points;
             let last = r.levels.last().unwrap();
             for (i, uv) in input.iter().enumerate() {
                 assert_eq!(
@@ -334,6 +338,7 @@ fn tangential_and_parameter_domain_energies() {
                     method: glide_solver::scene::CurveMethod::ParameterDomain,
                 },
                 l,
+                None,
             )
             .unwrap();
             let pd_points: Vec<_> = interleave(&coarse.uv, &pd.inserted)
@@ -403,7 +408,10 @@ fn a_spent_time_budget_stops_refinement_with_a_note() {
     );
     assert!(r.stats.budget_exceeded && !r.stats.converged);
     assert!(
-        r.stats.notes.iter().any(|n| n.contains("time budget")),
+        r.stats
+            .notes
+            .iter()
+            .any(|n| n.to_string().contains("time budget")),
         "{:?}",
         r.stats.notes
     );
@@ -419,7 +427,10 @@ fn not_converging_within_m_steps_is_reported() {
         .iter()
         .all(|l| !l.converged && l.iterations == [1]));
     assert!(
-        r.stats.notes.iter().any(|n| n.starts_with("level 1:")),
+        r.stats
+            .notes
+            .iter()
+            .any(|n| n.to_string().starts_with("level 1:")),
         "{:?}",
         r.stats.notes
     );

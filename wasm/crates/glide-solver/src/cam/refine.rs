@@ -59,13 +59,14 @@ pub fn refine(
     clock: &dyn Clock,
 ) -> Result<Refined, ExportError> {
     let mut deviation_seen = f64::INFINITY;
-    for steps in scene.steps..=MAX_EXPORT_STEPS.max(scene.steps) {
-        let entries = level_len(scene.input_len(), steps + 1, scene.closed);
+    let (first, closed) = (scene.common.steps, scene.common.closed);
+    for steps in first..=MAX_EXPORT_STEPS.max(first) {
+        let entries = level_len(scene.input.len(), steps + 1, closed);
         if entries > MAX_OUTPUT_ENTRIES {
             return Err(ExportError::TooFine { steps, entries });
         }
         let mut finer = scene.clone();
-        finer.steps = steps + 1;
+        finer.common.steps = steps + 1;
         let result = crate::solve_with_clock(&finer, clock)?;
         if result.levels.len() < steps + 2 {
             return Err(ExportError::BudgetExceeded { steps: steps + 1 });
@@ -73,7 +74,7 @@ pub fn refine(
         let d = deviation(
             &tips(tool, &result, steps),
             &tips(tool, &result, steps + 1),
-            scene.closed,
+            closed,
         );
         if d <= tolerance {
             return Ok(Refined {
@@ -85,7 +86,7 @@ pub fn refine(
         deviation_seen = d;
     }
     Err(ExportError::NotWithinTolerance {
-        steps: MAX_EXPORT_STEPS.max(scene.steps),
+        steps: MAX_EXPORT_STEPS.max(first),
         tolerance,
         deviation: deviation_seen,
     })

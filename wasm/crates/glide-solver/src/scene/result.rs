@@ -54,7 +54,7 @@ pub struct Stats {
     pub problems: Vec<super::Problem>,
     /// Things the user should know: unknown fields ignored, levels that did not converge,
     /// poses where contact could not be restored.
-    pub notes: Vec<String>,
+    pub notes: Vec<super::Note>,
 }
 
 /// The solver's answer to a scene.

@@ -168,6 +168,9 @@ mod tests {
     #[test]
     fn defaults_follow_the_cutter() {
         let s = scene_from_value(&with(json!({"tool": {}, "units": "inch"}))).unwrap();
+        let crate::scene::Input::Glide(s) = s.input else {
+            panic!("a glide scene")
+        };
         let t = s.tool.unwrap();
         assert_eq!((t.shank_diameter, t.stickout, t.holder), (0.8, 3.2, None));
         assert_eq!(s.units, Units::Inch);

@@ -10,7 +10,7 @@ pub use cl::write_cl;
 use super::refine::{refine, tips};
 use super::tool::Tool;
 use crate::error::{InputError, NumericError, SolveError};
-use crate::scene::{cutter_radii, parse_scene, Mode, Problem, Units};
+use crate::scene::{cutter_radii, parse_scene, Input, Problem, Units};
 use crate::surface::Surface;
 use crate::Clock;
 use nalgebra::Vector3;
@@ -127,8 +127,12 @@ pub fn tool_path(
         }
     }
     let scene = parse_scene(text)?;
-    let radii = scene.moving.as_ref().and_then(cutter_radii);
-    let (Mode::Glide, Some((big_r, r))) = (scene.mode, radii) else {
+    let glide = match &scene.input {
+        Input::Glide(g) => Some(g),
+        _ => None,
+    };
+    let Some((g, (big_r, r))) = glide.and_then(|g| cutter_radii(&g.moving).map(|rr| (g, rr)))
+    else {
         return Err(InputError::new(
             "moving",
             "the exports need a glide scene whose moving surface is the `cutter` or `torus` preset",
@@ -139,20 +143,15 @@ pub fn tool_path(
         .ok()
         .and_then(|v| v.get("name").and_then(|n| n.as_str()).map(str::to_string))
         .unwrap_or_else(|| "glide".to_string());
-    let tool = Tool::new(big_r, r, scene.tool);
+    let tool = Tool::new(big_r, r, g.tool);
     let refined = refine(&scene, &tool, opts.tolerance, clock)?;
     let level = &refined.result.levels[refined.steps];
-    let fixed = &scene
-        .fixed
-        .as_ref()
-        .expect("glide scenes have a fixed surface")
-        .surface;
-    let moving = scene.moving.as_ref().expect("checked above");
+    let fixed = &g.fixed.surface;
     let motion = crate::glide::Gliding {
         poses: level.poses.clone(),
         contacts: level.contacts.clone(),
     };
-    let problems = super::problems(fixed, moving, scene.tool, &motion, scene.closed);
+    let problems = super::problems(fixed, &g.moving, g.tool, &motion, scene.common.closed);
     let tip = tips(&tool, &refined.result, refined.steps);
     let points = level
         .poses
@@ -171,7 +170,7 @@ pub fn tool_path(
         .collect();
     Ok(ToolPath {
         name,
-        units: scene.units,
+        units: g.units,
         tool,
         points,
         problems,
