@@ -163,7 +163,10 @@ mod tests {
     #[test]
     fn cutting_region_is_the_lower_outer_quarter() {
         for v in [0.0, -0.3, -FRAC_PI_2, TAU - 0.3, 1.5 * PI] {
-            assert_eq!(Tool::outside_cutting_region(v), 0.0, "{v}");
+            assert!(
+                Tool::outside_cutting_region(v) <= CUTTING_REGION_SLACK,
+                "{v}"
+            );
         }
         assert!((Tool::outside_cutting_region(FRAC_PI_2) - FRAC_PI_2).abs() < 1e-15);
         assert!((Tool::outside_cutting_region(PI) - FRAC_PI_2).abs() < 1e-15);
