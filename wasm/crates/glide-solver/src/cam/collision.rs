@@ -16,6 +16,16 @@
 //! `r` of the contact (cells entirely inside that ball are skipped, leaves centred in it are
 //! not reported).
 //!
+//! Cells that the Lipschitz bound does not clear may be cleared to second order: with `n` the
+//! fixed surface's normal at the centre's foot point and `kappa` its curvature bound
+//! ([`Surface::curvature_bound`]), `s(y) >= s(c) + n.(y - c) - kappa |y - c|^2` wherever the
+//! cell lies within `1 / (2 kappa)` of the surface (the Hessian of `s` is at most `2 kappa`
+//! there), and `n.(y - c)` is bounded below by the body's first derivatives at the centre times
+//! the cell's half-widths minus the second-derivative remainder (`rho_max` along the circle,
+//! the generatrix length for the mixed term, `len^2 / r` along the corner arc). Near the
+//! contact, where body and surface are tangent, this clears cells far larger than the
+//! Lipschitz bound does.
+//!
 //! `s` is the distance to the foot point found by [`project`] (seeded from the contact, then
 //! from the parent cell), signed by the fixed surface's normal there: exact where the foot is
 //! the nearest point, as it is for the tool's neighbourhood of a height field or a convex
@@ -63,7 +73,7 @@ fn signed_distance<F: Surface + ?Sized>(
     x: &Vector3<f64>,
     seed: Vector2<f64>,
     tolerance: f64,
-) -> Option<(f64, Vector2<f64>)> {
+) -> Option<(f64, Vector2<f64>, Option<Vector3<f64>>)> {
     let found = match project(fixed, x, seed, tolerance) {
         Err(ProjectionError::NotConverged { .. } | ProjectionError::Singular { .. }) => {
             project(fixed, x, fixed.seed(x), tolerance)
@@ -73,10 +83,10 @@ fn signed_distance<F: Surface + ?Sized>(
     match found {
         Ok(p) => {
             let jet = fixed.jet(p.uv);
-            let d = x - jet.p;
-            Some((d.norm().copysign(d.dot(&jet.normal()?)), p.uv))
+            let (d, n) = (x - jet.p, jet.normal()?);
+            Some((d.norm().copysign(d.dot(&n)), p.uv, Some(n)))
         }
-        Err(ProjectionError::LeftDomain { uv }) => Some(((x - fixed.point(uv)).norm(), seed)),
+        Err(ProjectionError::LeftDomain { uv }) => Some(((x - fixed.point(uv)).norm(), seed, None)),
         Err(_) => None,
     }
 }
@@ -95,6 +105,8 @@ pub fn collision<F: Surface + ?Sized>(
     let threshold = COLLISION_THRESHOLD * tool.diameter();
     let tolerance = 1e-3 * threshold;
     let parts = tool.parts();
+    // Where the bound is 0 (a plane) the tube is all of space.
+    let kappa = fixed.curvature_bound().max(f64::MIN_POSITIVE);
     let mut stack: Vec<Cell> = Vec::new();
     for (i, part) in parts.iter().enumerate() {
         // Start from cells about as long as they are wide.
@@ -128,16 +140,34 @@ pub fn collision<F: Surface + ?Sized>(
             continue;
         }
         let x = pose * nalgebra::Point3::from(local);
-        let (s, seed) = match signed_distance(fixed, &x.coords, cell.seed, tolerance) {
+        let (s, seed, normal) = match signed_distance(fixed, &x.coords, cell.seed, tolerance) {
             Some(found) => found,
             None if radius <= leaf => continue,
-            None => (f64::NEG_INFINITY, cell.seed),
+            None => (f64::NEG_INFINITY, cell.seed, None),
         };
         // Clear the cell if it holds no point deeper than MISS, nor (once a penetration is
         // known) one deeper than 1.1 times the worst so far plus MISS.
         let known = worst.map_or(0.0, |w| 1.1 * w.depth);
         if s >= radius - miss - known {
             continue;
+        }
+        // Second order: s(y) >= s(c) + n.(y - c) - kappa |y - c|^2 inside the fixed surface's
+        // tube of radius 1 / (2 kappa), with n.(y - c) bounded by the cell's Taylor expansion.
+        if let Some(n) = normal {
+            if s.abs() + radius <= 0.5 / kappa {
+                let nl = pose.rotation.inverse() * n;
+                let (p_phi, p_t) = part.derivatives(tool, phi, t);
+                let (h_phi, h_t) = ((cell.phi.1 - cell.phi.0) / 2.0, (cell.t.1 - cell.t.0) / 2.0);
+                let rho_max = part.max_rho(tool, cell.t.0, cell.t.1);
+                let linear = nl.dot(&p_phi).abs() * h_phi + nl.dot(&p_t).abs() * h_t;
+                let body = 0.5
+                    * (rho_max * h_phi * h_phi
+                        + 2.0 * part.length(tool) * h_phi * h_t
+                        + part.second_t_bound(tool) * h_t * h_t);
+                if s - linear - body - kappa * radius * radius >= -miss - known {
+                    continue;
+                }
+            }
         }
         if radius <= leaf {
             if !near_contact && -s > threshold && worst.is_none_or(|w| -s > w.depth) {

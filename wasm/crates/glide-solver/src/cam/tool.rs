@@ -139,6 +139,31 @@ impl Part {
         Vector3::new(rho * phi.cos(), rho * phi.sin(), z)
     }
 
+    /// The partial derivatives `(P_phi, P_t)` at `(phi, t)` in the moving frame.
+    pub fn derivatives(&self, tool: &Tool, phi: f64, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let (rho, _) = self.generatrix(tool, t);
+        let (drho, dz) = match self.profile {
+            Profile::Segment { from, to } => (to.0 - from.0, to.1 - from.1),
+            Profile::Corner { v0, v1 } => {
+                let v = v0 + t * (v1 - v0);
+                ((v1 - v0) * -tool.r * v.sin(), (v1 - v0) * tool.r * v.cos())
+            }
+        };
+        let (sp, cp) = phi.sin_cos();
+        (
+            Vector3::new(-rho * sp, rho * cp, 0.0),
+            Vector3::new(drho * cp, drho * sp, dz),
+        )
+    }
+
+    /// A bound of `|P_tt|` (the generatrix's curvature times its length squared).
+    pub fn second_t_bound(&self, tool: &Tool) -> f64 {
+        match self.profile {
+            Profile::Segment { .. } => 0.0,
+            Profile::Corner { .. } => self.length(tool).powi(2) / tool.r,
+        }
+    }
+
     /// The length of the generatrix (`t` from 0 to 1).
     pub fn length(&self, tool: &Tool) -> f64 {
         match self.profile {
