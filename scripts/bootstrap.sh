@@ -18,6 +18,15 @@ if command -v rustup >/dev/null; then
     step "adding the wasm32-unknown-unknown target"
     rustup target add wasm32-unknown-unknown || die "rustup target add wasm32-unknown-unknown"
   fi
+  # The test command's lint gates run rustfmt and clippy (a minimal Rust profile lacks them).
+  if [ "$purpose" = "test" ]; then
+    for c in rustfmt clippy; do
+      if ! rustup component list --installed | grep -q "^$c"; then
+        step "adding the Rust component $c"
+        rustup component add "$c" || die "rustup component add $c"
+      fi
+    done
+  fi
 fi
 
 # The wasm-bindgen CLI must be exactly the version of the crate in Cargo.lock.
@@ -54,5 +63,9 @@ if [ ! -f "$OUT/glide_wasm_bg.wasm" ] || [ "$WASM" -nt "$OUT/glide_wasm_bg.wasm"
   node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
     --enable-reference-types --enable-sign-ext --enable-mutable-globals --enable-simd \
     "$OUT/glide_wasm_bg.wasm" -o "$OUT/glide_wasm_bg.wasm" || die "wasm-opt"
+fi
+# The solver's defaults, limits and the gripper example, for the app to import (one source).
+if [ ! -f "$OUT/solver-facts.json" ] || [ "$OUT/glide_wasm_bg.wasm" -nt "$OUT/solver-facts.json" ]; then
+  node scripts/solver-facts.mjs || die "writing $OUT/solver-facts.json from the wasm"
 fi
 step "ready ($(du -k "$OUT/glide_wasm_bg.wasm" | cut -f1) KB of WebAssembly)"

@@ -1,9 +1,9 @@
 // `window.glide`: the automation interface for course pages, headless scripts and the tests
 // (documented in the README, "The automation interface").
-import type { App, AppEvent, Latency } from './app';
+import type { App, AppEvent, AppEvents } from './app';
+import { debugProbes, type GlideDebug } from './debug';
 import type { PointerInput } from './interact/pointer';
 import type { Timeline } from './panels/timeline';
-import type { ScreenBox } from './render/viewport';
 import type { Media } from './media';
 import { resultCsv } from './scene/export';
 import { shareLink } from './scene/share';
@@ -25,9 +25,15 @@ export interface GlideApi {
   /**
    * Subscribes to an event; returns the unsubscribe function. Events: `solved` (the result),
    * `solve-error` (the message), `change` (the scene), `select` (the key index or null),
-   * `crash` ({message, restarts}), `recovered`, `drawn`, `level`, `edit-error` (the message).
+   * `crash` ({message, restarts}), `recovered`, `drawn`, `level`, `edit-error` (the message),
+   * `history` ({canUndo, canRedo}, after every change of the edit history).
    */
-  on(event: AppEvent, fn: (detail: unknown) => void): () => void;
+  on<K extends AppEvent>(event: K, fn: (detail: AppEvents[K]) => void): () => void;
+  /** One step back / forward in the edit history (a drag is one step); false if there was none. */
+  undo(): boolean;
+  redo(): boolean;
+  canUndo(): boolean;
+  canRedo(): boolean;
   /** Opens one of the solver's example scenes by name (see `examples()`). */
   loadExample(name: string): Promise<void>;
   examples(): Promise<string[]>;
@@ -56,28 +62,7 @@ export interface GlideApi {
   /** Worker and solve state as the status line shows it. */
   status(): { worker: string; workerText: string; solve: string; solveText: string; initMs: number | null };
   /** For tests and benchmarks; not a stable interface. */
-  debug: {
-    keyScreenBoxes(): ScreenBox[];
-    keyScreenPoints(): { x: number; y: number }[];
-    ringScreen(): { x: number; y: number; r: number } | null;
-    /** Canvas points of the key contact points drawn in the inset (glide), with their key index. */
-    insetKeyPoints(): { index: number; x: number; y: number }[];
-    /** How many key labels a surface hides (drawn faded). */
-    occludedLabels(): number;
-    /** Whether WebGL runs in software, and the resolution of the last frame relative to the canvas'. */
-    software(): boolean;
-    resolutionScale(): number;
-    /** The fixed surface's mesh parameters under a canvas point, or null. */
-    surfaceAt(x: number, y: number): [number, number] | null;
-    /** A canvas point on the motion-mode gizmo's handle for an axis ('X', 'Y', 'Z', ...). */
-    gizmoHandle(axis: string): { x: number; y: number } | null;
-    frames(): number;
-    latencies(): Latency[];
-    dragging(): boolean;
-    /** Makes the solver's WebAssembly panic (the worker is then replaced). */
-    crashWorker(message?: string): void;
-    restarts(): number;
-  };
+  debug: GlideDebug;
 }
 
 declare global {
@@ -96,6 +81,10 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
     setScene: (scene) => app.setScene(scene),
     solved: () => app.solved(),
     on: (event, fn) => app.on(event, fn),
+    undo: () => app.undo(),
+    redo: () => app.redo(),
+    canUndo: () => app.history.canUndo,
+    canRedo: () => app.history.canRedo,
     loadExample: (name) => app.loadExample(name),
     examples: () => app.exampleNames(),
     select: (i) => app.select(i),
@@ -110,25 +99,7 @@ export function installApi(app: App, parts: { timeline: Timeline; pointer: Point
     record: (options) => m.record(options),
     gltf: (options) => m.gltf(options),
     status: () => ({ ...app.status.snapshot, initMs: app.service.initMs }),
-    debug: {
-      keyScreenBoxes: () => app.view.keyScreenBoxes(),
-      keyScreenPoints: () => app.view.keyScreenPoints(),
-      ringScreen: () => app.view.ringScreen(),
-      insetKeyPoints: () => app.view.insetKeyScreenPoints(),
-      occludedLabels: () => app.view.occludedLabels(),
-      software: () => app.view.software,
-      resolutionScale: () => app.view.resolutionScale,
-      surfaceAt: (x, y) => {
-        const r = app.view.canvas.getBoundingClientRect();
-        return app.view.raycastFixed(r.left + x, r.top + y)?.uv ?? null;
-      },
-      gizmoHandle: (axis) => app.view.gizmoHandle(axis),
-      frames: () => app.view.frames,
-      latencies: () => app.latencies.slice(),
-      dragging: () => parts.pointer.dragging,
-      crashWorker: (message) => app.crashWorker(message),
-      restarts: () => app.service.restarts,
-    },
+    debug: debugProbes(app, parts.pointer),
   };
   window.glide = api;
   return api;

@@ -1,29 +1,28 @@
-// The three.js view: renderer, camera, lights, orbit controls, and what the scene shows: the
-// fixed surface, the moving body at each key pose (solid; the selected one highlighted, with a
-// ring to turn it), the computed poses at a chosen level (faint), the contact curve, the tool
-// path or feature-point trajectories, a copy gliding along the motion, and the inset with the
-// contact curve on the moving surface. Renders on demand: nothing is drawn while nothing changes.
+// The three.js view: renderer, camera, lights, orbit controls, key labels, framing and the
+// inset with the contact curve on the moving surface; it puts together what the scene shows
+// (content.ts: surfaces, bodies, levels, curves, the gliding copy), the handles that turn and
+// move key poses (handles.ts) and picking (picking.ts), and draws on demand (frame-loop.ts).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
-import { apply, samplePoint, samplePose } from '../motion/poses';
 import type { PoseJson, Vec2, Vec3 } from '../scene/types';
-import type { ContactCurves, MeshData } from '../worker/protocol';
-import { type BodyGeometries, type BodyShape, bodyGeometries, disposeBody } from './body';
+import type { MeshData } from '../worker/protocol';
+import type { BodyShape } from './body';
+import { type FinalView, type KeyMode, type KeyView, SceneContent, type ViewOptions, Z_UP } from './content';
 import { isSoftwareRenderer, rendererName } from './capabilities';
-import { gridLines, surfaceGeometry } from './geometry';
+import { FrameLoop } from './frame-loop';
+import { type GizmoMode, Handles, type RingShape } from './handles';
 import { Inset, type InsetRect } from './inset';
 import { LabelOcclusion } from './occlusion';
+import { canvasNdc, insetNdc, keyHit, nearestInsetKey, nearestMarker } from './picking';
 import { PALETTE } from './palette';
-import { accelerate } from './raycast';
 import { type SnapshotSize, snapshot } from './snapshot';
 import { ReducedResolution } from './reduced-resolution';
 
 export type { BodyShape } from './body';
+export type { FinalView, KeyView, ViewOptions } from './content';
 
 export interface ScreenBox {
   x0: number;
@@ -32,46 +31,19 @@ export interface ScreenBox {
   y1: number;
 }
 
-/** What is drawn at one key entry. */
-export interface KeyView {
-  pose?: PoseJson;
-  /** The point on the fixed surface (contact point, curve point). */
-  point?: Vec3;
-  /** The fixed surface's normal there. */
-  normal?: Vec3;
-  /** Glide: the contact point on the moving surface, in its own frame. */
-  movingPoint?: Vec3;
-}
-
-/** The final level of a solved scene, as drawn. */
-export interface FinalView {
-  closed: boolean;
-  poses?: PoseJson[];
-  /** Curve mode: the curve's points. */
-  points?: Vec3[];
-  curves?: ContactCurves | null;
-}
-
-export interface ViewOptions {
-  /** The computed poses (or curve points) of the chosen level. */
-  faint: boolean;
-  /** The contact curve (glide) or the curve (curve mode). */
-  contactCurve: boolean;
-  /** Feature-point trajectories (motion) or the tool centre's path (glide). */
-  trajectories: boolean;
-  /** The inset with the contact curve on the moving surface (glide). */
-  inset: boolean;
-}
-
 export type KeyPart = 'ring' | 'body' | 'marker';
+
+/** A key's contact point drawn in the inset: canvas point (CSS pixels) and key index. */
+export interface InsetKeyPoint {
+  index: number;
+  x: number;
+  y: number;
+}
 
 /** What can be dragging the view: the camera's orbit, a drag of the app's, the motion gizmo. */
 export type Gesture = 'orbit' | 'drag' | 'gizmo';
 
-const Z_UP = new THREE.Vector3(0, 0, 1);
 const VIEW_DIRECTION = new THREE.Vector3(0.62, -1.0, 0.78).normalize();
-/** How close (CSS pixels) the pointer must be to a key's marker to pick it. */
-const PICK_PIXELS = 16;
 /**
  * The resolution (per axis) frames are drawn at while a drag or an orbit runs, when WebGL runs
  * in software: there every frame costs in proportion to its pixels, and a third of them keeps
@@ -79,37 +51,18 @@ const PICK_PIXELS = 16;
  */
 export const SOFTWARE_INTERACTION_SCALE = 0.6;
 
-function applyPose(o: THREE.Object3D, p: PoseJson): void {
-  o.quaternion.set(p.q[1], p.q[2], p.q[3], p.q[0]).normalize();
-  o.position.set(p.t[0], p.t[1], p.t[2]);
-}
-
-/** Frees the GPU buffers of a tree's geometries, except shared ones. */
-function disposeTree(o: THREE.Object3D, keep: Set<THREE.BufferGeometry | null>): void {
-  o.traverse((c) => {
-    const g = (c as THREE.Mesh).geometry as THREE.BufferGeometry | undefined;
-    if (g && !keep.has(g)) g.dispose();
-  });
-}
-
-function clear(group: THREE.Group, keep: Set<THREE.BufferGeometry | null>): void {
-  disposeTree(group, keep);
-  group.clear();
-}
-
 export class Viewport {
   readonly renderer: THREE.WebGLRenderer;
   readonly camera = new THREE.PerspectiveCamera(38, 1, 0.01, 500);
-  readonly controls: OrbitControls;
-  readonly gizmo: TransformControls;
+  private readonly controls: OrbitControls;
+  private readonly handles: Handles;
   readonly scene = new THREE.Scene();
   readonly inset = new Inset();
   /** Frames drawn so far. */
-  frames = 0;
   /** Whether WebGL runs in software (then without multisampling). */
   readonly software: boolean;
   /** Where the inset is drawn (CSS pixels from the canvas' bottom left), or null for none. */
-  insetRect: InsetRect | null = null;
+  private insetRect: InsetRect | null = null;
   options: ViewOptions = { faint: true, contactCurve: true, trajectories: true, inset: true };
 
   private readonly labels: CSS2DRenderer;
@@ -117,82 +70,14 @@ export class Viewport {
   /** What can hide a key's label: the fixed surface and the bodies at the key poses. */
   private occluders: THREE.Mesh[] = [];
   private readonly occlusion = new LabelOcclusion();
-  private readonly fixedGroup = new THREE.Group();
-  private readonly keyGroup = new THREE.Group();
-  private readonly markerGroup = new THREE.Group();
-  private readonly levelGroup = new THREE.Group();
-  private readonly finalGroup = new THREE.Group();
-  private readonly handleGroup = new THREE.Group();
-  private readonly glider = new THREE.Group();
-  private readonly gizmoProxy = new THREE.Object3D();
-  private pickMesh: THREE.Mesh | null = null;
-  /** The ground grid drawn instead of a fixed surface (motion mode), or null. */
-  private ground: THREE.GridHelper | null = null;
-  private body: BodyShape = { kind: 'none' };
-  private geo: BodyGeometries = { solid: null, faint: null, edges: null, radius: 0, style: 'none' };
-  private shared = new Set<THREE.BufferGeometry | null>();
-  private sceneRadius = 3;
+  private readonly content: SceneContent;
   private frameWanted = false;
   private keys: KeyView[] = [];
-  private keyMode: 'contact' | 'curve' | 'pose' = 'contact';
+  private keyMode: KeyMode = 'contact';
   private selected: number | null = null;
-  private final: FinalView | null = null;
   private playhead: number | null = null;
-  private ring: THREE.Mesh | null = null;
-  private ringHover = false;
   private readonly raycaster = new THREE.Raycaster();
-  private readonly frameListeners = new Set<(frame: number, time: number) => void>();
-
-  private readonly materials = {
-    fixed: new THREE.MeshStandardMaterial({
-      color: PALETTE.fixed,
-      roughness: 0.55,
-      metalness: 0.0,
-      side: THREE.DoubleSide,
-      polygonOffset: true,
-      polygonOffsetFactor: 1,
-      polygonOffsetUnits: 1,
-    }),
-    fixedLines: new THREE.LineBasicMaterial({ color: PALETTE.fixedLines, transparent: true, opacity: 0.2 }),
-    // No environment map: prefiltering one (PMREM) takes seconds in software rendering.
-    body: new THREE.MeshStandardMaterial({ color: PALETTE.body, roughness: 0.32, metalness: 0.3, side: THREE.DoubleSide }),
-    selected: new THREE.MeshStandardMaterial({
-      color: PALETTE.selected,
-      emissive: PALETTE.selectedEmissive,
-      roughness: 0.3,
-      metalness: 0.25,
-      side: THREE.DoubleSide,
-    }),
-    glider: new THREE.MeshStandardMaterial({
-      color: PALETTE.glider,
-      emissive: PALETTE.gliderEmissive,
-      roughness: 0.25,
-      metalness: 0.35,
-      side: THREE.DoubleSide,
-    }),
-    // Many faint copies overlap: a cheap material keeps software rendering usable.
-    bodyFaint: new THREE.MeshLambertMaterial({
-      color: PALETTE.bodyFaint,
-      transparent: true,
-      opacity: 0.16,
-      depthWrite: false,
-      side: THREE.DoubleSide,
-    }),
-    contact: new THREE.MeshBasicMaterial({ color: PALETTE.contact }),
-    markerSelected: new THREE.MeshBasicMaterial({ color: PALETTE.selected }),
-    curvePoint: new THREE.MeshBasicMaterial({ color: PALETTE.curve }),
-    levelPoint: new THREE.MeshBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.7 }),
-    levelLine: new THREE.LineBasicMaterial({ color: PALETTE.curve, transparent: true, opacity: 0.45 }),
-    curve: new LineMaterial({ color: PALETTE.curve, linewidth: 3 }),
-    contactCurve: new LineMaterial({ color: PALETTE.contactCurve, linewidth: 2.5 }),
-    toolPath: new LineMaterial({ color: PALETTE.toolPath, linewidth: 1.5, dashed: true, dashSize: 0.06, gapSize: 0.05, transparent: true, opacity: 0.8 }),
-    trajectory: new THREE.LineBasicMaterial({ color: PALETTE.trajectory, transparent: true, opacity: 0.5 }),
-    edges: new THREE.LineBasicMaterial({ color: 0x3a2606 }),
-    glyphLines: new THREE.LineBasicMaterial({ color: PALETTE.body }),
-    ring: new THREE.MeshBasicMaterial({ color: PALETTE.ring, transparent: true, opacity: 0.75, depthTest: false }),
-    ringHover: new THREE.MeshBasicMaterial({ color: PALETTE.ringHover, transparent: true, opacity: 0.95, depthTest: false }),
-  };
-  private readonly markerGeometry = new THREE.SphereGeometry(1, 20, 14);
+  private readonly loop = new FrameLoop(() => this.draw());
 
   /** Gestures running now (a drag of the app's, an orbit, a gizmo drag), and frames drawn since one began. */
   private readonly gestures = new Set<Gesture>();
@@ -201,10 +86,8 @@ export class Viewport {
   private readonly reducedResolution = new ReducedResolution();
   /** CSS pixels of the canvas' right side under the panel. */
   private coveredRight = 0;
-  private frameRequested = false;
   /** Objects the next frame draws once with the scene (their programs' first use; see warmUp). */
   private firstUse: THREE.Object3D | null = null;
-  private readonly waiters: (() => void)[] = [];
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -230,18 +113,7 @@ export class Viewport {
     const fill = new THREE.DirectionalLight(0xdfe8ff, 0.7);
     fill.position.set(5, -7, 1.5);
     this.scene.add(key, rim, fill);
-    this.glider.visible = false;
-    this.glider.name = 'glider';
-    this.scene.add(
-      this.fixedGroup,
-      this.levelGroup,
-      this.finalGroup,
-      this.keyGroup,
-      this.markerGroup,
-      this.glider,
-      this.handleGroup,
-      this.gizmoProxy,
-    );
+    this.content = new SceneContent(this.scene);
 
     // The solver's z axis is up.
     this.camera.up.copy(Z_UP);
@@ -253,17 +125,11 @@ export class Viewport {
     this.controls.addEventListener('start', () => this.gesture('orbit', true));
     this.controls.addEventListener('end', () => this.gesture('orbit', false));
 
-    // Motion mode: key poses are moved and turned with a gizmo; orbiting pauses while it drags.
-    this.gizmo = new TransformControls(this.camera, canvas);
-    this.gizmo.setSize(0.9);
-    this.gizmo.addEventListener('dragging-changed', (e) => {
-      const dragging = (e as unknown as { value: boolean }).value;
-      this.controls.enabled = !dragging;
-      this.gesture('gizmo', dragging);
+    // The ring of a selected glide key; motion mode's gizmo that moves and turns a key pose.
+    this.handles = new Handles(this.camera, canvas, this.scene, this.controls, this.content.markerGeometry, {
+      requestRender: () => this.requestRender(),
+      gesture: (on) => this.gesture('gizmo', on),
     });
-    this.gizmo.addEventListener('change', () => this.requestRender());
-    this.scene.add(this.gizmo.getHelper());
-    canvas.style.touchAction = ''; // TransformControls sets 'none'; the stylesheet decides
 
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement ?? canvas);
     this.resize();
@@ -315,7 +181,7 @@ export class Viewport {
     if (this.software && this.frames > 0) this.reducedResolution.prepare(this.renderer, SOFTWARE_INTERACTION_SCALE);
     this.labels.setSize(w, h);
     this.applyViewOffset(w, h);
-    for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) m.resolution.set(w, h);
+    for (const m of this.content.lineMaterials) m.resolution.set(w, h);
     this.requestRender();
   }
 
@@ -349,20 +215,8 @@ export class Viewport {
 
   /** Draws the fixed surface; `frame` also points the camera at it. `pick` is raycast for drags. */
   setFixed(mesh: MeshData, lines: [number, number], frame: boolean, pick?: MeshData): void {
-    clear(this.fixedGroup, new Set());
-    this.ground = null;
-    const g = surfaceGeometry(mesh);
-    const surface = new THREE.Mesh(g, this.materials.fixed);
-    surface.name = 'fixed';
-    const grid = new THREE.LineSegments(gridLines(mesh, g.getAttribute('position') as THREE.BufferAttribute, lines), this.materials.fixedLines);
-    this.fixedGroup.add(surface, grid);
-    this.pickMesh = accelerate(pick ? new THREE.Mesh(surfaceGeometry(pick), this.materials.fixed) : surface);
-    if (pick) {
-      this.pickMesh.visible = false;
-      this.fixedGroup.add(this.pickMesh);
-    }
+    this.content.setFixed(mesh, lines, pick);
     this.updateOccluders();
-    this.sceneRadius = g.boundingSphere!.radius;
     // Framed once the key poses are in place too (see setKeys).
     if (frame) this.frameWanted = true;
     this.requestRender();
@@ -373,39 +227,18 @@ export class Viewport {
    * poses whenever the scene is framed. Nothing to pick on.
    */
   setGround(frame: boolean): void {
-    clear(this.fixedGroup, new Set());
-    this.pickMesh = null;
-    this.ground = new THREE.GridHelper(1, 1, PALETTE.ground, PALETTE.ground);
-    this.ground.name = 'ground';
-    this.ground.rotation.x = Math.PI / 2;
-    const m = this.ground.material as THREE.LineBasicMaterial;
-    m.transparent = true;
-    m.opacity = 0.5;
-    this.fixedGroup.add(this.ground);
+    this.content.setGround();
     this.updateOccluders();
     if (frame) this.frameWanted = true;
     this.requestRender();
   }
 
-  /** The ground grid under the key poses' bounding box: whole units, a margin round them. */
-  private placeGround(): void {
-    const g = this.ground;
-    if (!g) return;
-    const box = new THREE.Box3().setFromObject(this.keyGroup);
-    if (box.isEmpty()) return;
-    const size = Math.max(2, Math.ceil(Math.max(box.max.x - box.min.x, box.max.y - box.min.y) + 2));
-    g.geometry.dispose();
-    g.geometry = new THREE.GridHelper(size, size, PALETTE.ground, PALETTE.ground).geometry;
-    g.position.set(Math.round((box.min.x + box.max.x) / 2), Math.round((box.min.y + box.max.y) / 2), box.min.z - 0.05);
-    this.sceneRadius = size / 2;
-  }
-
   /** Points the camera at the fixed surface (or the ground) and the key poses. */
   frameAll(): void {
     this.scene.updateMatrixWorld();
-    this.placeGround();
+    this.content.placeGround();
     this.scene.updateMatrixWorld();
-    const box = new THREE.Box3().setFromObject(this.fixedGroup).union(new THREE.Box3().setFromObject(this.keyGroup));
+    const box = this.content.bounds();
     if (!box.isEmpty()) this.frameSphere(box.getBoundingSphere(new THREE.Sphere()));
     this.frameWanted = false;
     this.requestRender();
@@ -425,71 +258,27 @@ export class Viewport {
 
   /** The body drawn at every pose (its own frame). */
   setBody(body: BodyShape): void {
-    for (const g of [this.keyGroup, this.levelGroup, this.finalGroup]) clear(g, this.shared);
-    this.glider.clear();
-    disposeBody(this.geo);
-    this.body = body;
-    this.geo = bodyGeometries(body);
-    // The faint copies of a closed body: one pass over the outer side (software rendering is
-    // vertex-bound, and a transparent double-sided mesh takes two passes).
-    const closed = body.kind === 'features' || (body.kind === 'mesh' && body.closed === true);
-    this.materials.bodyFaint.side = closed ? THREE.FrontSide : THREE.DoubleSide;
-    this.materials.bodyFaint.needsUpdate = true;
-    this.shared = new Set([this.geo.solid, this.geo.faint, this.geo.edges, this.markerGeometry]);
-    if (this.geo.solid) this.glider.add(this.makeBody(this.materials.glider));
-    this.inset.setSurface(body.kind === 'mesh' ? this.geo.solid : null);
-    this.final = null;
+    this.content.setBody(body);
+    this.inset.setSurface(body.kind === 'mesh' ? this.content.bodyGeometry : null);
     this.requestRender();
   }
 
-  private makeBody(material: THREE.Material): THREE.Object3D {
-    const o = new THREE.Group();
-    if (this.geo.solid) o.add(new THREE.Mesh(this.geo.solid, material));
-    if (this.geo.edges) {
-      // Boxes get dark edges; a star glyph of feature points is drawn in the body's colour.
-      const star = this.geo.style === 'balls';
-      o.add(new THREE.LineSegments(this.geo.edges, star ? this.materials.glyphLines : this.materials.edges));
-    }
-    return o;
-  }
-
-  /** Key entries: the body at each pose and a marker at each point on the fixed surface. */
-  setKeys(entries: KeyView[], mode: 'contact' | 'curve' | 'pose'): void {
+  /** Key entries: the body at each pose, a marker at each key's point, and its number. */
+  setKeys(entries: KeyView[], mode: KeyMode): void {
     this.keys = entries;
     this.keyMode = mode;
-    for (const g of [this.keyGroup, this.markerGroup]) clear(g, this.shared);
+    this.content.setKeys(entries, mode, this.selected);
     this.labelObjects = [];
     for (const [i, e] of entries.entries()) {
-      const selected = i === this.selected;
-      if (e.pose && this.geo.solid) {
-        const b = this.makeBody(selected ? this.materials.selected : this.materials.body);
-        b.name = `key-${i}`;
-        b.userData.key = i;
-        applyPose(b, e.pose);
-        this.keyGroup.add(b);
-      }
-      // The key's handle: its contact point or curve point, or (motion) its frame's origin.
-      const at = e.point ?? (mode === 'pose' ? e.pose?.t : undefined);
-      if (at) {
-        const m = new THREE.Mesh(
-          this.markerGeometry,
-          selected ? this.materials.markerSelected : mode === 'curve' ? this.materials.curvePoint : this.materials.contact,
-        );
-        m.scale.setScalar((mode === 'curve' ? 0.02 : 0.011) * this.sceneRadius * (selected ? 1.45 : 1));
-        m.position.set(...at);
-        m.userData.key = i;
-        this.markerGroup.add(m);
-      }
-      const anchor = this.labelAnchor(e);
-      if (anchor) {
-        const el = document.createElement('div');
-        el.className = `key-label${selected ? ' selected' : ''}`;
-        el.textContent = String(i + 1);
-        const label = new CSS2DObject(el);
-        label.position.copy(anchor);
-        this.markerGroup.add(label);
-        this.labelObjects.push(label);
-      }
+      const anchor = this.content.labelAnchor(e);
+      if (!anchor) continue;
+      const el = document.createElement('div');
+      el.className = `key-label${i === this.selected ? ' selected' : ''}`;
+      el.textContent = String(i + 1);
+      const label = new CSS2DObject(el);
+      label.position.copy(anchor);
+      this.content.markerGroup.add(label);
+      this.labelObjects.push(label);
     }
     this.updateOccluders();
     this.updateHandles();
@@ -499,22 +288,8 @@ export class Viewport {
   }
 
   private updateOccluders(): void {
-    const bodies: THREE.Mesh[] = [];
-    this.keyGroup.traverse((o) => {
-      if (o instanceof THREE.Mesh) bodies.push(accelerate(o));
-    });
-    this.occluders = this.pickMesh ? [this.pickMesh, ...bodies] : bodies;
+    this.occluders = this.content.occluders();
     this.occlusion.invalidate();
-  }
-
-  private labelAnchor(e: KeyView): THREE.Vector3 | null {
-    const lift = (this.geo.radius || 0.03 * this.sceneRadius) * 1.5;
-    if (e.point) {
-      const n = e.normal ? new THREE.Vector3(...e.normal) : Z_UP;
-      return new THREE.Vector3(...e.point).addScaledVector(n, e.pose ? lift * 1.6 : 0.06 * this.sceneRadius);
-    }
-    if (e.pose) return new THREE.Vector3(...e.pose.t).addScaledVector(Z_UP, lift);
-    return null;
   }
 
   /** Which key pose is selected (highlighted, with its ring or gizmo), or null. */
@@ -526,72 +301,13 @@ export class Viewport {
 
   /** The computed entries of the chosen level: faint bodies at its poses, or the curve's polygon. */
   setLevel(level: { poses?: PoseJson[]; points?: Vec3[] } | null): void {
-    clear(this.levelGroup, this.shared);
-    if (level?.poses && level.poses.length > 0 && this.geo.faint) {
-      const inst = new THREE.InstancedMesh(this.geo.faint, this.materials.bodyFaint, level.poses.length);
-      const o = new THREE.Object3D();
-      level.poses.forEach((p, i) => {
-        applyPose(o, p);
-        o.updateMatrix();
-        inst.setMatrixAt(i, o.matrix);
-      });
-      inst.computeBoundingSphere();
-      this.levelGroup.add(inst);
-    }
-    if (level?.points && level.points.length > 0) {
-      const pts = level.points.map((p) => new THREE.Vector3(...p));
-      this.levelGroup.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), this.materials.levelLine));
-      const r = 0.008 * this.sceneRadius;
-      for (const p of pts) {
-        const m = new THREE.Mesh(this.markerGeometry, this.materials.levelPoint);
-        m.scale.setScalar(r);
-        m.position.copy(p);
-        this.levelGroup.add(m);
-      }
-    }
-    this.levelGroup.visible = this.options.faint;
+    this.content.setLevel(level, this.options.faint);
     this.requestRender();
   }
 
   /** The final level: contact curve, tool path or trajectories, and the glider's path. */
   setFinal(f: FinalView | null): void {
-    clear(this.finalGroup, this.shared);
-    this.final = f;
-    const fat = (pts: Vec3[], material: LineMaterial, closed: boolean, name: string) => {
-      if (pts.length < 2) return;
-      const flat = pts.flat();
-      if (closed) flat.push(...pts[0]);
-      const g = new LineGeometry();
-      g.setPositions(flat);
-      const line = new Line2(g, material);
-      line.computeLineDistances();
-      line.name = name;
-      this.finalGroup.add(line);
-    };
-    if (f?.curves) fat(f.curves.fixed, this.materials.contactCurve, f.closed, 'contact-curve');
-    if (f?.points) fat(f.points, this.materials.curve, f.closed, 'curve');
-    if (f?.poses && this.options.trajectories) {
-      if (f.curves) {
-        // Glide: the path of the tool's centre (the moving frame's origin).
-        fat(f.poses.map((p) => p.t), this.materials.toolPath, f.closed, 'tool-path');
-      } else if (this.body.kind === 'features') {
-        const seg: number[] = [];
-        const n = f.poses.length;
-        for (const x of this.body.points) {
-          const path = f.poses.map((p) => apply(p, x));
-          const end = f.closed ? n : n - 1;
-          for (let j = 0; j < end; j++) seg.push(...path[j], ...path[(j + 1) % n]);
-        }
-        const g = new THREE.BufferGeometry();
-        g.setAttribute('position', new THREE.Float32BufferAttribute(seg, 3));
-        const lines = new THREE.LineSegments(g, this.materials.trajectory);
-        lines.name = 'trajectories';
-        this.finalGroup.add(lines);
-      }
-    }
-    for (const c of this.finalGroup.children) {
-      if (c.name === 'contact-curve' || c.name === 'curve') c.visible = this.options.contactCurve;
-    }
+    this.content.setFinal(f, this.options);
     this.updateInsetKeys();
     this.updateGlider();
     this.requestRender();
@@ -600,11 +316,8 @@ export class Viewport {
   setOptions(o: Partial<ViewOptions>): void {
     const before = this.options.trajectories;
     this.options = { ...this.options, ...o };
-    this.levelGroup.visible = this.options.faint;
-    if (before !== this.options.trajectories) this.setFinal(this.final);
-    for (const c of this.finalGroup.children) {
-      if (c.name === 'contact-curve' || c.name === 'curve') c.visible = this.options.contactCurve;
-    }
+    if (before !== this.options.trajectories) this.setFinal(this.content.final);
+    this.content.showCurves(this.options);
     this.requestRender();
   }
 
@@ -616,90 +329,55 @@ export class Viewport {
   }
 
   private updateGlider(): void {
-    const f = this.final;
-    const s = this.playhead;
-    let shown = false;
-    if (f && s !== null) {
-      if (f.poses && f.poses.length > 0 && this.geo.solid) {
-        const p = samplePose(f.poses, s, f.closed)!;
-        applyPose(this.glider, p);
-        this.glider.scale.setScalar(1);
-        shown = true;
-      } else if (f.points && f.points.length > 0) {
-        const p = samplePoint(f.points, s, f.closed)!;
-        this.glider.position.set(...p);
-        this.glider.quaternion.identity();
-        if (this.glider.children.length === 0) {
-          const ball = new THREE.Mesh(this.markerGeometry, this.materials.glider);
-          this.glider.add(ball);
-        }
-        this.glider.scale.setScalar(0.03 * this.sceneRadius);
-        shown = true;
-      }
-    }
-    this.glider.visible = shown;
-    this.inset.setPlayhead(shown && f?.curves ? samplePoint(f.curves.moving, s!, f.closed) : null);
+    this.inset.setPlayhead(this.content.placeGlider(this.playhead));
   }
 
   private updateInsetKeys(): void {
     const moving = this.keys.flatMap((k, index) => (k.movingPoint ? [{ index, point: k.movingPoint }] : []));
-    this.inset.setCurve(this.final?.curves?.moving ?? null, moving, this.selected, this.final?.closed ?? false);
+    const f = this.content.final;
+    this.inset.setCurve(f?.curves?.moving ?? null, moving, this.selected, f?.closed ?? false);
   }
 
   /** The ring of the selected glide key pose (turn about the common normal), or the gizmo. */
   private updateHandles(): void {
-    clear(this.handleGroup, this.shared);
-    this.ring = null;
     const i = this.selected;
-    const k = i === null ? undefined : this.keys[i];
-    if (k?.pose && k.point && k.normal && this.keyMode === 'contact') {
-      const radius = Math.max(this.geo.radius * 1.35, 0.04 * this.sceneRadius);
-      const ring = new THREE.Mesh(new THREE.TorusGeometry(radius, radius * 0.045, 8, 72), this.ringHover ? this.materials.ringHover : this.materials.ring);
-      ring.position.set(...k.point);
-      ring.quaternion.setFromUnitVectors(Z_UP, new THREE.Vector3(...k.normal));
-      ring.renderOrder = 10;
-      ring.name = 'ring';
-      // A knob where the body's own x axis points (turns with the key pose).
-      const n = new THREE.Vector3(...k.normal);
-      const x = new THREE.Vector3(1, 0, 0).applyQuaternion(new THREE.Quaternion(k.pose.q[1], k.pose.q[2], k.pose.q[3], k.pose.q[0]));
-      x.addScaledVector(n, -x.dot(n));
-      if (x.lengthSq() > 1e-12) {
-        const knob = new THREE.Mesh(this.markerGeometry, ring.material);
-        knob.scale.setScalar(radius * 0.12);
-        knob.position.copy(x.normalize().multiplyScalar(radius)).applyQuaternion(ring.quaternion.clone().invert());
-        knob.renderOrder = 10;
-        ring.add(knob);
-      }
-      this.handleGroup.add(ring);
-      this.ring = ring;
-    }
-    const gizmoOn = this.keyMode === 'pose' && k?.pose !== undefined;
-    // Off while nothing is attached (it would capture every pointer otherwise).
-    this.gizmo.enabled = gizmoOn;
-    if (gizmoOn) {
-      if (!this.gizmo.dragging) applyPose(this.gizmoProxy, k!.pose!);
-      if (this.gizmo.object !== this.gizmoProxy) this.gizmo.attach(this.gizmoProxy);
-    } else if (this.gizmo.object) {
-      this.gizmo.detach();
-    }
+    const radius = Math.max(this.content.bodyRadius * 1.35, 0.04 * this.content.sceneRadius);
+    this.handles.update(i === null ? undefined : this.keys[i], this.keyMode, radius);
   }
 
   /** The pose the gizmo is at (motion mode, while it drags). */
   gizmoPose(): PoseJson {
-    const q = this.gizmoProxy.quaternion;
-    const p = this.gizmoProxy.position;
-    return { q: [q.w, q.x, q.y, q.z], t: [p.x, p.y, p.z] };
+    return this.handles.gizmoPose();
+  }
+
+  /** Listens to the motion-mode gizmo: `change` while it moves the key pose, `end` when it lets go. */
+  onGizmo(change: () => void, end: () => void): void {
+    this.handles.onGizmo(change, end);
+  }
+
+  /** Whether the motion-mode gizmo is dragging. */
+  get gizmoDragging(): boolean {
+    return this.handles.gizmoDragging;
+  }
+
+  /** The gizmo moves (`translate`) or turns (`rotate`) the key pose. */
+  setGizmoMode(mode: GizmoMode): void {
+    this.handles.setGizmoMode(mode);
   }
 
   setRingHover(on: boolean): void {
-    if (on === this.ringHover) return;
-    this.ringHover = on;
-    if (this.ring) {
-      const m = on ? this.materials.ringHover : this.materials.ring;
-      this.ring.material = m;
-      for (const c of this.ring.children) (c as THREE.Mesh).material = m;
-      this.requestRender();
-    }
+    if (this.handles.setRingHover(on)) this.requestRender();
+  }
+
+  /** Embedded on a touch device: one finger scrolls the page, so only two fingers orbit and zoom. */
+  setTwoFingerOrbit(): void {
+    this.controls.touches = { ONE: null as never, TWO: THREE.TOUCH.DOLLY_ROTATE };
+  }
+
+  /** Where the inset is drawn on the canvas (its frame in the page), or null for none. */
+  setInsetRect(rect: InsetRect | null): void {
+    this.insetRect = rect;
+    this.requestRender();
   }
 
   /**
@@ -711,26 +389,13 @@ export class Viewport {
   warmUp(): Promise<void> {
     const box = new THREE.BoxGeometry(1e-3, 1e-3, 1e-3);
     const group = new THREE.Group();
-    const meshes = [
-      this.materials.fixed,
-      this.materials.body,
-      this.materials.selected,
-      this.materials.glider,
-      this.materials.contact,
-      this.materials.markerSelected,
-      this.materials.curvePoint,
-      this.materials.levelPoint,
-      this.materials.ring,
-      this.materials.ringHover,
-    ];
+    const meshes = [...this.content.meshMaterials, this.handles.materials.ring, this.handles.materials.ringHover];
     for (const m of meshes) group.add(new THREE.Mesh(box, m));
-    group.add(new THREE.InstancedMesh(box, this.materials.bodyFaint, 1));
-    for (const m of [this.materials.fixedLines, this.materials.levelLine, this.materials.trajectory, this.materials.edges, this.materials.glyphLines]) {
-      group.add(new THREE.LineSegments(box, m));
-    }
+    group.add(new THREE.InstancedMesh(box, this.content.materials.bodyFaint, 1));
+    for (const m of this.content.plainLineMaterials) group.add(new THREE.LineSegments(box, m));
     const lineGeometry = new LineGeometry();
     lineGeometry.setPositions([0, 0, 0, 1e-3, 0, 0]);
-    for (const m of [this.materials.curve, this.materials.contactCurve, this.materials.toolPath]) group.add(new Line2(lineGeometry, m));
+    for (const m of this.content.lineMaterials) group.add(new Line2(lineGeometry, m));
     group.position.copy(this.controls.target);
     this.scene.add(group);
     // compileAsync lets the driver link the programs in parallel (KHR_parallel_shader_compile)
@@ -758,8 +423,7 @@ export class Viewport {
   // ---- picking ----
 
   private ndc(clientX: number, clientY: number): THREE.Vector2 {
-    const r = this.canvas.getBoundingClientRect();
-    return new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    return canvasNdc(this.canvas, clientX, clientY);
   }
 
   private ray(clientX: number, clientY: number): THREE.Raycaster {
@@ -775,11 +439,7 @@ export class Viewport {
   /** The inset's normalised coordinates of a client point, or null outside the shown inset. */
   private insetNdc(clientX: number, clientY: number): THREE.Vector2 | null {
     const rect = this.insetRect;
-    if (!rect || !this.insetShown()) return null;
-    const r = this.canvas.getBoundingClientRect();
-    const x = (clientX - r.left - rect.left) / rect.width;
-    const y = (r.bottom - clientY - rect.bottom) / rect.height;
-    return x >= 0 && x <= 1 && y >= 0 && y <= 1 ? new THREE.Vector2(2 * x - 1, 2 * y - 1) : null;
+    return rect && this.insetShown() ? insetNdc(this.canvas, rect, clientX, clientY) : null;
   }
 
   /** Inset: where the pointer meets the moving surface (its own frame), with the mesh's parameters there. */
@@ -792,18 +452,11 @@ export class Viewport {
   pickInsetKey(clientX: number, clientY: number): number | null {
     const ndc = this.insetNdc(clientX, clientY);
     const rect = this.insetRect;
-    if (!ndc || !rect) return null;
-    let best: { index: number; d: number } | null = null;
-    for (const k of this.inset.keyPoints()) {
-      // Keys often touch at the same point of the tool: the selected one wins a tie.
-      const d = Math.hypot(((k.ndc.x - ndc.x) / 2) * rect.width, ((k.ndc.y - ndc.y) / 2) * rect.height) - (k.index === this.selected ? 0.5 : 0);
-      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: k.index, d };
-    }
-    return best?.index ?? null;
+    return ndc && rect ? nearestInsetKey(this.inset.keyPoints(), ndc, rect, this.selected) : null;
   }
 
-  /** Screen points (CSS pixels, relative to the canvas) of the key points in the inset. For tests. */
-  insetKeyScreenPoints(): { index: number; x: number; y: number }[] {
+  /** Canvas points (CSS pixels) of the key points drawn in the inset, with their key index; none while it is hidden. */
+  insetKeyPoints(): InsetKeyPoint[] {
     const rect = this.insetRect;
     if (!rect || !this.insetShown()) return [];
     const h = this.canvas.getBoundingClientRect().height;
@@ -827,9 +480,9 @@ export class Viewport {
 
   /** Where the pointer meets the fixed surface (the drawn or pick mesh), with the mesh's parameters there. */
   raycastFixed(clientX: number, clientY: number): { point: Vec3; uv: Vec2 } | null {
-    if (!this.pickMesh) return null;
-    const hit = this.ray(clientX, clientY).intersectObject(this.pickMesh, false)[0];
-    if (!hit || !hit.uv) return null;
+    if (!this.content.pickMesh) return null;
+    const hit = this.ray(clientX, clientY).intersectObject(this.content.pickMesh, false)[0];
+    if (!hit?.uv) return null;
     return { point: [hit.point.x, hit.point.y, hit.point.z], uv: [hit.uv.x, hit.uv.y] };
   }
 
@@ -837,57 +490,34 @@ export class Viewport {
   pickKey(clientX: number, clientY: number): { index: number; part: KeyPart } | null {
     if (this.inInset(clientX, clientY)) return null;
     const ray = this.ray(clientX, clientY);
-    if (this.ring && ray.intersectObject(this.ring, true).length > 0) return { index: this.selected!, part: 'ring' };
-    const r = this.canvas.getBoundingClientRect();
-    let best: { index: number; d: number } | null = null;
-    for (const m of this.markerGroup.children) {
-      if (!(m instanceof THREE.Mesh)) continue;
-      const s = m.position.clone().project(this.camera);
-      const d = Math.hypot(((s.x + 1) / 2) * r.width - (clientX - r.left), ((1 - s.y) / 2) * r.height - (clientY - r.top));
-      if (d < PICK_PIXELS && (!best || d < best.d)) best = { index: m.userData.key as number, d };
-    }
-    if (best) return { index: best.index, part: 'marker' };
-    const hit = ray.intersectObjects(this.keyGroup.children, true)[0];
-    if (hit) {
-      let o: THREE.Object3D | null = hit.object;
-      while (o && o.userData.key === undefined) o = o.parent;
-      if (o) return { index: o.userData.key as number, part: 'body' };
-    }
-    return null;
+    if (this.handles.hitsRing(ray)) return { index: this.selected!, part: 'ring' };
+    const marker = nearestMarker(this.content.markerGroup.children, this.camera, this.canvas, clientX, clientY);
+    if (marker !== null) return { index: marker, part: 'marker' };
+    const body = keyHit(ray, this.content.keyGroup.children);
+    return body === null ? null : { index: body, part: 'body' };
   }
 
   /** Whether the pointer is over the motion-mode gizmo (so that it, not the app, takes the drag). */
   overGizmo(clientX: number, clientY: number): boolean {
-    if (!this.gizmo.object) return false;
-    const p = this.ndc(clientX, clientY);
-    this.gizmo.pointerHover({ x: p.x, y: p.y, button: 0 } as never);
-    return this.gizmo.axis !== null;
+    return this.gizmoAxisAt(clientX, clientY) !== null;
   }
 
-  /**
-   * A screen point (relative to the canvas) on the gizmo's handle for `axis` ('X', 'Y', 'Z':
-   * move along; 'XY', ...: move in a plane), found by probing along the handle's direction;
-   * null without a gizmo. For tests.
-   */
-  gizmoHandle(axis: string): { x: number; y: number } | null {
-    if (!this.gizmo.object) return null;
-    const r = this.canvas.getBoundingClientRect();
+  /** The gizmo's axis under a client point ('X', 'XY', ...: see TransformControls), or null. */
+  gizmoAxisAt(clientX: number, clientY: number): string | null {
+    const axis = this.handles.gizmoAxisAt(this.ndc(clientX, clientY));
+    this.handles.clearGizmoHover();
+    return axis;
+  }
+
+  /** Where the gizmo is (its key pose's origin), or null without one; brings the scene's matrices up to date for probing it. */
+  gizmoCentre(): Vec3 | null {
     this.scene.updateMatrixWorld();
-    const o = this.gizmoProxy.position.clone();
-    const c = this.toClient(o.toArray() as Vec3);
-    for (let radius = 4; radius < 260; radius += 3) {
-      for (let k = 0; k < 48; k++) {
-        const a = (k / 48) * Math.PI * 2;
-        const x = c.x + radius * Math.cos(a);
-        const y = c.y + radius * Math.sin(a);
-        if (this.overGizmo(x, y) && this.gizmo.axis === axis) {
-          this.gizmo.axis = null;
-          return { x: x - r.left, y: y - r.top };
-        }
-      }
-    }
-    this.gizmo.axis = null;
-    return null;
+    return this.handles.gizmoCentre;
+  }
+
+  /** The selected key's ring as drawn, or null. */
+  get ring(): RingShape | null {
+    return this.selected === null ? null : this.handles.ringGeometry;
   }
 
   /** Where the pointer ray meets the tangent plane of key `i`'s contact point. */
@@ -910,27 +540,22 @@ export class Viewport {
     return { x: r.left + ((s.x + 1) / 2) * r.width, y: r.top + ((1 - s.y) / 2) * r.height };
   }
 
-  /** Screen rectangles (CSS pixels, relative to the canvas) of the bodies at the key poses. */
-  keyScreenBoxes(): ScreenBox[] {
+  /** Bounding boxes (scene coordinates) of the bodies drawn at the key poses. */
+  keyBounds(): THREE.Box3[] {
     this.scene.updateMatrixWorld();
-    return this.keyGroup.children.map((o) => this.screenBox(new THREE.Box3().setFromObject(o)));
+    return this.content.keyGroup.children.map((o) => new THREE.Box3().setFromObject(o));
   }
 
-  private screenBox(box: THREE.Box3): ScreenBox {
-    const out: ScreenBox = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
-    const w = this.canvas.clientWidth;
-    const h = this.canvas.clientHeight;
-    for (let c = 0; c < 8; c++) {
-      const v = new THREE.Vector3(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
-      v.project(this.camera);
-      const x = ((v.x + 1) / 2) * w;
-      const y = ((1 - v.y) / 2) * h;
-      out.x0 = Math.min(out.x0, x);
-      out.y0 = Math.min(out.y0, y);
-      out.x1 = Math.max(out.x1, x);
-      out.y1 = Math.max(out.y1, y);
-    }
-    return out;
+  /** Screen point (CSS pixels, relative to the canvas) of a point in the scene. */
+  toCanvas(p: Vec3): { x: number; y: number } {
+    const r = this.canvas.getBoundingClientRect();
+    const c = this.toClient(p);
+    return { x: c.x - r.left, y: c.y - r.top };
+  }
+
+  /** The camera's right direction (unit, scene coordinates). */
+  screenRight(): Vec3 {
+    return new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion).toArray() as Vec3;
   }
 
   /** Screen points (CSS pixels, relative to the canvas) of each key's handle: its contact point, or its pose's origin. */
@@ -943,29 +568,13 @@ export class Viewport {
     });
   }
 
-  /** Screen points (relative to the canvas) on the selected key's ring: its centre and radius along the screen's x. */
-  ringScreen(): { x: number; y: number; r: number } | null {
-    if (!this.ring || this.selected === null) return null;
-    const r = this.canvas.getBoundingClientRect();
-    const k = this.keys[this.selected];
-    const c = this.toClient(k.point!);
-    const radius = (this.ring.geometry as THREE.TorusGeometry).parameters.radius;
-    const n = new THREE.Vector3(...k.normal!);
-    // A point on the ring on the side facing the camera's right.
-    const right = new THREE.Vector3(1, 0, 0).applyQuaternion(this.camera.quaternion);
-    right.addScaledVector(n, -right.dot(n)).normalize();
-    const e = this.toClient(new THREE.Vector3(...k.point!).addScaledVector(right, radius).toArray() as Vec3);
-    return { x: c.x - r.left, y: c.y - r.top, r: Math.hypot(e.x - c.x, e.y - c.y) };
-  }
-
   private insetShown(): boolean {
     return this.options.inset && this.insetRect !== null && !this.inset.empty && this.keyMode === 'contact';
   }
 
   /** The drawn fixed surface's and moving body's geometries, for export (the view's own: not to be changed). */
   meshes(): { fixed: THREE.BufferGeometry | null; body: THREE.BufferGeometry | null } {
-    const fixed = this.fixedGroup.getObjectByName('fixed');
-    return { fixed: fixed instanceof THREE.Mesh ? (fixed.geometry as THREE.BufferGeometry) : null, body: this.geo.solid };
+    return { fixed: this.content.fixedGeometry, body: this.content.bodyGeometry };
   }
 
   /** A PNG of the view at exactly `size` pixels, drawn off screen (the canvas stays as it is). */
@@ -976,37 +585,36 @@ export class Viewport {
         scene: this.scene,
         camera: this.camera,
         renderer: this.renderer,
-        lines: [this.materials.curve, this.materials.contactCurve, this.materials.toolPath],
+        lines: this.content.lineMaterials,
         viewHeight: this.size.h,
       },
       size,
     );
   }
 
-  // ---- frames ----
+  // ---- frames (drawn on demand by the frame loop) ----
+
+  /** Frames drawn so far. */
+  get frames(): number {
+    return this.loop.frames;
+  }
 
   requestRender(): void {
-    if (this.frameRequested) return;
-    this.frameRequested = true;
-    requestAnimationFrame(() => this.frame());
+    this.loop.request();
   }
 
   /** Resolves once a frame with everything set so far has been drawn. */
   rendered(): Promise<void> {
-    return new Promise((resolve) => {
-      this.waiters.push(resolve);
-      this.requestRender();
-    });
+    return this.loop.rendered();
   }
 
   /** Called after each drawn frame with its number and time. */
   onFrame(fn: (frame: number, time: number) => void): () => void {
-    this.frameListeners.add(fn);
-    return () => this.frameListeners.delete(fn);
+    return this.loop.onFrame(fn);
   }
 
-  private frame(): void {
-    this.frameRequested = false;
+  /** Draws one frame; true while the camera still moves (damping), so that another follows. */
+  private draw(): boolean {
     const moving = this.controls.update();
     const { w, h } = this.size;
     this.renderer.setViewport(0, 0, w, h);
@@ -1020,12 +628,8 @@ export class Viewport {
     if (!this.reduced) this.renderer.render(this.scene, this.camera);
     if (firstUse) this.scene.remove(firstUse);
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
-    this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.sceneRadius);
+    this.occlusion.update(this.camera, this.labelObjects, this.occluders, 0.01 * this.content.sceneRadius);
     this.labels.render(this.scene, this.camera);
-    this.frames++;
-    const now = performance.now();
-    for (const fn of this.frameListeners) fn(this.frames, now);
-    if (moving) this.requestRender();
-    for (const wtr of this.waiters.splice(0)) wtr();
+    return moving;
   }
 }

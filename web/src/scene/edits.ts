@@ -1,7 +1,8 @@
 // Edits of a scene's key entries (glide: contact poses, motion: poses, curve: points) that the
 // direct manipulation, the key list and the automation interface make. Pure functions on the
 // scene document; positions on surfaces come from the worker (projection, solved motion).
-import type { SceneState } from './state';
+import { SOLVER } from './solver';
+import { OPEN_INSET, type SceneState } from './state';
 import type { ContactPoseJson, DomainJson, LevelJson, ParamRangeJson, PoseJson, ResultJson, Vec2, Vec3 } from './types';
 import { KEY_WORDS } from './words';
 
@@ -13,9 +14,9 @@ export function keys(s: SceneState): KeyEntryJson[] {
   return (s.mode === 'glide' ? s.contacts : s.mode === 'curve' ? s.points : s.poses) ?? [];
 }
 
-/** The fewest key entries the scene format allows: 2 open, 3 closed. */
+/** The fewest key entries the scene format allows (the solver's: 2 open, 3 closed). */
 export function minKeys(s: SceneState): number {
-  return s.closed ? 3 : 2;
+  return s.closed ? SOLVER.min_closed_entries : SOLVER.min_open_entries;
 }
 
 function withKeys(s: SceneState, list: KeyEntryJson[]): SceneState {
@@ -73,7 +74,9 @@ export function deleteKey(s: SceneState, i: number): SceneState {
   const list = keys(s).slice();
   if (i < 0 || i >= list.length) throw new RangeError(`no key pose ${i + 1}`);
   if (list.length <= minKeys(s)) {
-    throw new Error(`a${s.closed ? ' closed' : 'n open'} ${s.mode === 'curve' ? 'curve' : 'motion'} needs at least ${minKeys(s)} ${KEY_WORDS[s.mode].many}`);
+    throw new Error(
+      `a${s.closed ? ' closed' : 'n open'} ${s.mode === 'curve' ? 'curve' : 'motion'} needs at least ${minKeys(s)} ${KEY_WORDS[s.mode].many}`,
+    );
   }
   list.splice(i, 1);
   return withKeys(s, list);
@@ -86,7 +89,7 @@ export function levelIndex(i: number, level: number): number {
 
 function clampTo(r: ParamRangeJson, x: number): number {
   if (r.kind === 'periodic') return x;
-  const inset = r.open ? (r.max - r.min) * 0.02 : 0;
+  const inset = r.open ? (r.max - r.min) * OPEN_INSET : 0;
   return Math.min(r.max - inset, Math.max(r.min + inset, x));
 }
 
@@ -152,6 +155,20 @@ export function entryAfter(s: SceneState, i: number, result: ResultJson | null, 
   }
   if (fits && level > 0 && final.poses) return structuredClone(final.poses[mid]);
   return { q: [...p[i].q], t: p[i].t.map((x, k) => lerp(x, p[next].t[k], 0.5)) as Vec3 };
+}
+
+/**
+ * Glide or curve: the key entry for a new key at index `at` whose point on the fixed surface is
+ * `uv`. Glide: it touches with the moving contact of the key before it, turned halfway between
+ * its neighbours' angles. Null in motion mode (no point on a surface).
+ */
+export function entryAt(s: SceneState, at: number, uv: Vec2): KeyEntryJson | null {
+  if (s.mode === 'curve') return [uv[0], uv[1]];
+  if (s.mode !== 'glide' || !s.contacts?.length) return null;
+  const c = s.contacts;
+  const near = c[Math.min(c.length - 1, Math.max(0, at - 1))];
+  const next = c[Math.min(c.length - 1, at)];
+  return { fixed_uv: [uv[0], uv[1]], moving_uv: [...near.moving_uv], angle: (near.angle + next.angle) / 2 };
 }
 
 /** Entries of level `level` for `n` inputs (scene format, "Result"). */

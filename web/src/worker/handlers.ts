@@ -2,8 +2,9 @@
 // the same package loaded in Node by the unit tests). Routing only: all geometry is wasm's.
 import type * as Wasm from '../../pkg/glide_wasm.js';
 import { apply, distance } from '../motion/poses';
+import { dragKey } from '../scene/commands';
 import type { ResultJson, SceneJson, Vec2, Vec3 } from '../scene/types';
-import type { ContactCurves, KeyEntry, Params, RequestKind, Result, SolverLimits } from './protocol';
+import type { ContactCurves, KeyEntry, Params, RequestKind, Result } from './protocol';
 
 export type GlideWasm = Pick<
   typeof Wasm,
@@ -17,7 +18,6 @@ export type GlideWasm = Pick<
   | 'project'
   | 'example'
   | 'example_names'
-  | 'limits'
   | 'debug_panic'
 >;
 
@@ -41,8 +41,18 @@ export function contactCurves(wasm: GlideWasm, scene: SceneJson, result: ResultJ
   const level = result.levels[result.levels.length - 1];
   if (result.mode !== 'glide' || !level?.contacts || !level.poses || !scene.moving) return null;
   const flat = (pick: (c: { fixed_uv: Vec2; moving_uv: Vec2 }) => Vec2) => level.contacts!.flatMap(pick);
-  const fixed = points(wasm.surface_points(json(scene.fixed), flat((c) => c.fixed_uv)));
-  const moving = points(wasm.surface_points(json(scene.moving), flat((c) => c.moving_uv)));
+  const fixed = points(
+    wasm.surface_points(
+      json(scene.fixed),
+      flat((c) => c.fixed_uv),
+    ),
+  );
+  const moving = points(
+    wasm.surface_points(
+      json(scene.moving),
+      flat((c) => c.moving_uv),
+    ),
+  );
   const gaps = level.poses.map((p, i) => distance(fixed[i], apply(p, moving[i])));
   return { fixed, moving, gaps };
 }
@@ -57,17 +67,14 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
         return { ok: false, error: errorMessage(e) };
       }
     };
-    const onFixed = (u: number, v: number) => {
-      const s = wasm.surface_point(fixed, u, v);
-      return { point: vec3(s, 0), normal: vec3(s, 3) };
-    };
+    const onFixed = (u: number, v: number) => wasm.surface_point(fixed, u, v);
     if (scene.mode === 'glide') {
       const moving = json(scene.moving);
       return (scene.contacts ?? []).map((c) =>
         entry(() => {
-          const p = wasm.contact_pose(fixed, moving, ...c.fixed_uv, ...c.moving_uv, c.angle);
-          const movingPoint = vec3(wasm.surface_point(moving, ...c.moving_uv), 0);
-          return { ok: true, pose: { q: [p[0], p[1], p[2], p[3]], t: vec3(p, 4) }, ...onFixed(...c.fixed_uv), movingPoint };
+          const pose = wasm.contact_pose(fixed, moving, ...c.fixed_uv, ...c.moving_uv, c.angle);
+          const movingPoint = wasm.surface_point(moving, ...c.moving_uv).point;
+          return { ok: true, pose, ...onFixed(...c.fixed_uv), movingPoint };
         }),
       );
     }
@@ -78,8 +85,7 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
   }
 
   function project({ surface, point, seed }: Params<'project'>): Result<'project'> {
-    const r = wasm.project(json(surface), ...point, ...seed);
-    return { uv: [r[0], r[1]], point: vec3(r, 2), distance: r[5], clamped: r[6] === 1 };
+    return wasm.project(json(surface), ...point, ...seed);
   }
 
   function solve(scene: SceneJson): Result<'solve'> {
@@ -105,20 +111,13 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
     solve: ({ scene }) => solve(scene),
     drag: ({ scene, index, point, seed, on = 'fixed' }) => {
-      const next: SceneJson = structuredClone(scene);
-      const contact = next.mode === 'glide' ? next.contacts?.[index] : undefined;
-      let uv: Vec2;
-      if (on === 'moving') {
-        if (!contact || !next.moving) throw new Error(`no contact ${index + 1} to move on the moving surface`);
-        uv = project({ surface: next.moving, point, seed }).uv;
-        contact.moving_uv = uv;
-      } else {
-        if (!next.fixed) throw new Error(`a ${next.mode} scene has no fixed surface to drag on`);
-        uv = project({ surface: next.fixed, point, seed }).uv;
-        if (contact) contact.fixed_uv = uv;
-        else if (next.mode === 'curve' && next.points?.[index]) next.points[index] = uv;
-        else throw new Error(`no key entry ${index + 1} to drag`);
-      }
+      const { fixed } = scene;
+      if (!fixed) throw new Error(`a ${scene.mode} scene has no fixed surface to drag on`);
+      const surface = on === 'moving' ? (scene.mode === 'glide' ? scene.moving : undefined) : fixed;
+      if (!surface) throw new Error(`no contact ${index + 1} to move on the moving surface`);
+      const { uv } = project({ surface, point, seed });
+      // The app's own edit, so that the scene solved here is the one the app commits.
+      const next = dragKey(scene.mode, index, uv, on).apply({ ...scene, fixed });
       const entries = keys(next);
       try {
         return { uv, scene: next, entries, solve: { ok: true, ...solve(next) } };
@@ -132,7 +131,6 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
       const text = name === null ? undefined : wasm.example(name);
       return { names: JSON.parse(wasm.example_names()) as string[], scene: text ? (JSON.parse(text) as SceneJson) : null };
     },
-    limits: () => JSON.parse(wasm.limits()) as SolverLimits,
     crash: ({ message }) => {
       wasm.debug_panic(message);
       throw new Error('the solver did not stop');
