@@ -96,6 +96,11 @@ pub enum Note {
     },
     /// Glide: gouging at `poses` more final poses in `runs` more runs than are noted one by one.
     MoreGouging { poses: usize, runs: usize },
+    /// The baseline the scene asked for could not be built (`reason`); the result has none.
+    NoBaseline {
+        kind: crate::baseline::BaselineKind,
+        reason: String,
+    },
 }
 
 impl fmt::Display for Note {
@@ -200,6 +205,7 @@ impl fmt::Display for Note {
                 f,
                 "local gouging at {poses} more final poses in {runs} more runs"
             ),
+            Note::NoBaseline { kind, reason } => write!(f, "no {} baseline: {reason}", kind.name()),
         }
     }
 }
