@@ -4,6 +4,7 @@
 //! pair". Plain Rust; the wasm and command-line crates are thin adapters over [`solve`].
 
 pub mod baseline;
+pub mod cam;
 pub mod curve;
 pub mod error;
 pub mod examples;

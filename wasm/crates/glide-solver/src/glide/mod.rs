@@ -322,6 +322,8 @@ struct GlideLevels<'a, F: ?Sized, M: ?Sized> {
     moving: &'a M,
     features: FeatureSet,
     common: &'a Common,
+    /// The moving surface's spec and the tool, for the problem checks.
+    input: &'a GlideInput,
 }
 
 impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F, M> {
@@ -400,6 +402,8 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
         stats
             .notes
             .extend(gouging_notes(self.fixed, self.moving, m));
+        let (moving, tool) = (&self.input.moving, self.input.tool);
+        stats.problems = crate::cam::problems(self.fixed, moving, tool, m, self.common.closed);
     }
 }
 
@@ -414,6 +418,7 @@ pub fn solve(
         moving: &input.moving.surface,
         features: glide_features(input, &common.options),
         common,
+        input,
     };
     Ok(subdivide_levels(&mode, key_motion(input)?, common, budget)?)
 }

@@ -4,12 +4,16 @@
 mod limits;
 mod note;
 mod parse;
+mod problem;
 mod result;
+mod tool;
 
 pub use limits::*;
 pub use note::{Note, Side};
 pub use parse::{parse_scene, scene_from_value, surface_from_json, UNIT_QUATERNION_TOLERANCE};
+pub use problem::{describe_run, problem_runs, Problem, ProblemKind};
 pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
+pub use tool::{cutter_radii, ToolSpec, Units, DEFAULT_STICKOUT_DIAMETERS};
 
 use crate::baseline::BaselineKind;
 use crate::kinematics::Pose;
@@ -169,6 +173,10 @@ pub struct GlideInput {
     pub contacts: Vec<ContactPose>,
     /// The feature points fairness is measured on; by default Phi's inertia points.
     pub features: Option<Vec<Point3<f64>>>,
+    /// With a cutter: the tool above the cutting end (extension `tool`, `cam.md`).
+    pub tool: Option<ToolSpec>,
+    /// The unit of every coordinate (extension `units`).
+    pub units: Units,
 }
 
 impl Input {

@@ -9,7 +9,7 @@ use serde_json::{Map, Value};
 
 type R<T> = Result<T, InputError>;
 
-const TOP_FIELDS: [&str; 19] = [
+const TOP_FIELDS: [&str; 21] = [
     "format",
     "mode",
     "closed",
@@ -29,6 +29,8 @@ const TOP_FIELDS: [&str; 19] = [
     "name",
     "description",
     "baseline",
+    "tool",
+    "units",
 ];
 
 /// Tolerance on `|q| = 1` for input quaternions (they are normalised after the check).
@@ -530,6 +532,9 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
             (options(m)?, Input::Glide(glide_input(m, closed, fixed)?))
         }
     };
+    if mode != Mode::Glide {
+        super::tool::cam_extensions(m, None)?;
+    }
     if let (Some(BaselineKind::Spline), Input::Motion(motion)) = (options.baseline, &input) {
         if closed && !crate::baseline::rotations_close(&motion.poses) {
             return Err(InputError::new(
@@ -612,10 +617,13 @@ fn glide_input(m: &Map<String, Value>, closed: bool, fixed: SurfaceSpec) -> R<Gl
         .map(|(i, c)| contact(c, &format!("contacts[{i}]"), &fixed, &moving))
         .collect::<R<_>>()?;
     let features = m.get("features").map(features).transpose()?;
+    let (tool, units) = super::tool::cam_extensions(m, Some(&moving))?;
     Ok(GlideInput {
         fixed,
         moving,
         contacts,
         features,
+        tool,
+        units,
     })
 }
