@@ -1,6 +1,7 @@
 //! Any bytes as a scene: parsing and validation answer Ok or a clean error; a valid scene
 //! solves (with a short time budget) to Ok or a clean numeric error, within a time bound, and
-//! a result holds only finite numbers.
+//! a result holds only finite numbers. The same bytes as a lone SURFACE (preset, formula or
+//! B-spline patch): Ok or a clean error, and a valid surface tessellates to finite numbers.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -23,6 +24,10 @@ fn finite(v: &Value) -> bool {
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
+    if let Ok(spec) = glide_solver::scene::surface_from_json(text) {
+        let mesh = glide_solver::surface::tessellate(&spec.surface, 8, 8);
+        assert!(mesh.positions.iter().all(|x| x.is_finite()), "a non-finite mesh vertex");
+    }
     let Ok(mut scene) = glide_solver::scene::parse_scene(text) else { return };
     scene.options.time_budget_ms = scene.options.time_budget_ms.min(BUDGET_MS);
     let start = Instant::now();

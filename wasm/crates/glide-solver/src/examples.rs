@@ -1,11 +1,13 @@
 //! Example scenes after the paper's figures, used by the tests, the benchmarks, the command
 //! line (`glide example NAME`) and the app: the surface curves of Fig. 2 (Table 1), the gripper
-//! of Fig. 7 and the gliding cutter of Figs. 10-13 (Table 2).
+//! of Fig. 7 and the gliding cutter of Figs. 10-13 (Table 2); and user-defined surfaces (a
+//! formula saddle with a bump, a bicubic B-spline blade flank, a formula body gliding on a
+//! plane), each with a name and a description.
 
 use serde_json::{json, Value};
 
 /// Names of the example scenes.
-pub const EXAMPLE_NAMES: [&str; 10] = [
+pub const EXAMPLE_NAMES: [&str; 13] = [
     "curve-moebius",
     "curve-torus",
     "curve-wave",
@@ -16,6 +18,9 @@ pub const EXAMPLE_NAMES: [&str; 10] = [
     "cutter-hypar",
     "cutter-ellipsoid",
     "cutter-torus-closed",
+    "cutter-saddle-bump",
+    "cutter-blade-flank",
+    "formula-body-on-plane",
 ];
 
 /// A closed curve of `n` points winding once around the torus's axis and twice around its tube.
@@ -157,6 +162,64 @@ fn glide(fixed: Value, closed: bool, contacts: Vec<Value>) -> Value {
     })
 }
 
+/// A saddle `s (u^2 - v^2)` with a Gaussian bump of height `h` and width `w` in its middle.
+fn saddle_bump() -> Value {
+    json!({
+        "formula": { "x": "u", "y": "v", "z": "s*(u^2 - v^2) + h*exp(-(u^2 + v^2)/w)" },
+        "params": { "s": 0.08, "h": 0.4, "w": 0.5 },
+        "u": [-2, 2],
+        "v": [-2, 2],
+    })
+}
+
+/// A bicubic 6 x 6 B-spline patch shaped like the flank of a turbine blade: a curved profile
+/// (u, chordwise) that twists and thins along the span (v), over `[0, 1]^2`.
+pub fn blade_flank() -> Value {
+    let n = 6;
+    let knots = [0.0, 0.0, 0.0, 0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0, 1.0, 1.0, 1.0];
+    let control: Vec<Value> = (0..n)
+        .map(|i| {
+            let s = i as f64 / (n - 1) as f64;
+            let chord = -1.5 + 3.0 * s;
+            json!((0..n)
+                .map(|j| {
+                    let t = j as f64 / (n - 1) as f64;
+                    let span = -1.5 + 3.0 * t;
+                    let twist = 0.35 * t;
+                    let camber = 0.6 * (1.0 - 0.3 * t) * (1.0 - (chord / 1.5).powi(2));
+                    let (x, z) = (
+                        chord * twist.cos() - camber * twist.sin(),
+                        chord * twist.sin() + camber * twist.cos(),
+                    );
+                    json!([x, span, z])
+                })
+                .collect::<Vec<_>>())
+        })
+        .collect();
+    json!({ "bspline": { "degree": [3, 3], "knots_u": knots, "knots_v": knots, "control": control } })
+}
+
+/// A squashed, slightly lobed ovoid body as a formula (the moving surface).
+fn lobed_body() -> Value {
+    json!({
+        "formula": {
+            "x": "a*cos(u)*cos(v)",
+            "y": "b*sin(u)*cos(v)",
+            "z": "c*sin(v) + d*sin(3*u)*cos(v)"
+        },
+        "params": { "a": 0.5, "b": 0.3, "c": 0.2, "d": 0.05 },
+        "u": [0, std::f64::consts::TAU],
+        "v": [-1.3, 1.3],
+        "periodic": [true, false],
+    })
+}
+
+fn described(mut scene: Value, name: &str, description: &str) -> Value {
+    scene["name"] = json!(name);
+    scene["description"] = json!(description);
+    scene
+}
+
 /// An example scene by name.
 pub fn example(name: &str) -> Option<Value> {
     if let Some((preset, closed, steps, points)) = fig2(name) {
@@ -215,6 +278,51 @@ pub fn example(name: &str) -> Option<Value> {
                 contact(4.7, 1.1, 4.5, RIM, 1.5),
             ],
         ),
+        "cutter-saddle-bump" => described(
+            glide(
+                saddle_bump(),
+                false,
+                vec![
+                    contact(-1.5, -1.0, 0.0, RIM, 0.0),
+                    contact(-0.5, 0.2, 0.8, RIM, 0.3),
+                    contact(0.6, 0.4, 1.6, RIM, 0.5),
+                    contact(1.4, 1.2, 2.4, RIM, 0.2),
+                ],
+            ),
+            "Cutter over a saddle with a bump",
+            "A formula surface: the saddle s (u^2 - v^2) with a Gaussian bump h exp(-(u^2 + v^2)/w) in its middle; the toroidal cutter glides over the bump's flank.",
+        ),
+        "cutter-blade-flank" => described(
+            glide(
+                blade_flank(),
+                false,
+                vec![
+                    contact(0.15, 0.1, 0.0, RIM, 0.0),
+                    contact(0.35, 0.35, 1.0, RIM, 0.4),
+                    contact(0.6, 0.6, 2.0, RIM, 0.6),
+                    contact(0.85, 0.9, 3.0, RIM, 0.9),
+                ],
+            ),
+            "Cutter on a turbine-blade flank",
+            "A bicubic B-spline patch (6 x 6 control points) curved along the chord and twisted along the span, like the flank of a turbine blade; the cutter glides across it diagonally.",
+        ),
+        "formula-body-on-plane" => described(
+            json!({
+                "format": "glide-scene/1",
+                "mode": "glide",
+                "steps": 4,
+                "fixed": { "preset": "plane" },
+                "moving": lobed_body(),
+                "contacts": [
+                    contact(-1.0, -1.0, 1.0, -1.0, 0.0),
+                    contact(0.0, -0.5, 1.3, -1.0, 0.4),
+                    contact(1.0, 0.0, 1.6, -1.0, 0.8),
+                    contact(1.5, 1.0, 2.0, -1.0, 1.2),
+                ],
+            }),
+            "A formula body rolling on a plane",
+            "The moving surface is a formula: a squashed ovoid with three lobes, periodic in u; it rolls and turns on the plane through four contact poses.",
+        ),
         _ => return None,
     })
 }
@@ -228,7 +336,8 @@ mod tests {
     fn every_example_is_a_valid_scene() {
         for name in EXAMPLE_NAMES {
             let scene = example(name).unwrap();
-            scene_from_value(&scene).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let s = scene_from_value(&scene).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(s.warnings.is_empty(), "{name}: {:?}", s.warnings);
         }
         assert!(example("nope").is_none());
     }

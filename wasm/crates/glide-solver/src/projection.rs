@@ -236,7 +236,7 @@ mod tests {
     fn sample(d: &Domain, rng: &mut Lcg, margin: f64) -> Vector2<f64> {
         let pick = |r: ParamRange, rng: &mut Lcg| match r {
             ParamRange::Bounded { min, max, .. } => rng.range(min + margin, max - margin),
-            ParamRange::Periodic { period } => rng.range(0.0, period),
+            ParamRange::Periodic { start, period } => rng.range(start, start + period),
         };
         Vector2::new(pick(d.u, rng), pick(d.v, rng))
     }

@@ -89,6 +89,22 @@ const EXTREMES: [&str; 22] = [
     "6.283185307179586",
     "1e-9",
 ];
+/// Expressions for a formula surface's coordinates: good ones, syntax errors, unknown names,
+/// singular and overflowing ones.
+const EXPRESSIONS: [&str; 12] = [
+    "u",
+    "0.3*sin(2*u)*cos(v)",
+    "u^2 - v^2",
+    "a*exp(u)",
+    "sin(",
+    "u + * v",
+    "w*u",
+    "foo(u)",
+    "log(u)",
+    "1/(u - v)",
+    "exp(exp(exp(u*100)))",
+    "sqrt(-1)",
+];
 /// Names that are not presets, beside the real ones.
 const NOT_PRESETS: [&str; 2] = ["klein", ""];
 const SPECIAL_BYTES: &[u8] = b"{}[]:,\"-+0123456789.eE \\nu";
@@ -255,6 +271,11 @@ fn mutate_value(rng: &mut Rng, doc: &mut Value) {
         (4, Value::Object(m), _) if m.contains_key("preset") => {
             let names: Vec<&str> = PRESET_NAMES.iter().chain(&NOT_PRESETS).copied().collect();
             m.insert("preset".into(), json!(*rng.pick(&names)));
+        }
+        // Another expression for a coordinate of a formula surface.
+        (4, Value::Object(m), _) if m.contains_key("z") && m.contains_key("x") => {
+            let k = *rng.pick(&["x", "y", "z"]);
+            m.insert(k.into(), json!(*rng.pick(&EXPRESSIONS)));
         }
         // An unknown field.
         (5, Value::Object(m), _) => {

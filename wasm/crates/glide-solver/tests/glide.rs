@@ -38,8 +38,8 @@ fn solved(name: &str) -> (Scene, SolveResult) {
 fn surfaces(
     s: &Scene,
 ) -> (
-    &glide_solver::surface::Preset,
-    &glide_solver::surface::Preset,
+    &glide_solver::surface::AnySurface,
+    &glide_solver::surface::AnySurface,
 ) {
     (&s.fixed.surface, &s.moving.as_ref().unwrap().surface)
 }

@@ -72,7 +72,7 @@ fn in_domain(domain: &Domain, (s, t): (f64, f64)) -> [f64; 2] {
             max,
             open: true,
         } => (min + 0.05) + f * (max - min - 0.1),
-        ParamRange::Periodic { period } => -period + 3.0 * period * f,
+        ParamRange::Periodic { start, period } => start - period + 3.0 * period * f,
     };
     [map(domain.u, s), map(domain.v, t)]
 }

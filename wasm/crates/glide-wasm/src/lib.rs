@@ -173,7 +173,9 @@ fn range_json(r: ParamRange) -> serde_json::Value {
         ParamRange::Bounded { min, max, open } => {
             serde_json::json!({ "kind": "bounded", "min": min, "max": max, "open": open })
         }
-        ParamRange::Periodic { period } => serde_json::json!({ "kind": "periodic", "period": period }),
+        ParamRange::Periodic { start, period } => {
+            serde_json::json!({ "kind": "periodic", "start": start, "period": period })
+        }
     }
 }
 

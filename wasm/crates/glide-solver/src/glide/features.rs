@@ -13,7 +13,7 @@ pub fn surface_features<S: Surface + ?Sized>(surface: &S) -> FeatureSet {
     let d = surface.domain();
     let span = |r: ParamRange| match r {
         ParamRange::Bounded { min, max, .. } => (min, max),
-        ParamRange::Periodic { period } => (0.0, period),
+        ParamRange::Periodic { start, period } => (start, start + period),
     };
     let (u0, u1) = span(d.u);
     let (v0, v1) = span(d.v);

@@ -34,7 +34,7 @@ use crate::motion::{
 use crate::scene::{
     ContactParams, CurveMethod, Level, Scene, SolveResult, Stats, PAPER_CONSTRAINED_FROM_STEP,
 };
-use crate::surface::{Preset, Surface};
+use crate::surface::{AnySurface, Surface};
 use crate::variational::interleave;
 use crate::Budget;
 
@@ -294,7 +294,7 @@ pub fn contact_quality<F: Surface + ?Sized, M: Surface + ?Sized>(
 }
 
 /// The key poses of a scene.
-pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError> {
+pub fn key_motion(scene: &Scene, moving: &AnySurface) -> Result<Gliding, SolveError> {
     let mut m = Gliding {
         poses: Vec::new(),
         contacts: Vec::new(),
@@ -318,7 +318,7 @@ pub fn key_motion(scene: &Scene, moving: &Preset) -> Result<Gliding, SolveError>
 }
 
 /// The feature points a gliding scene measures fairness on.
-pub fn glide_features(scene: &Scene, moving: &Preset) -> FeatureSet {
+pub fn glide_features(scene: &Scene, moving: &AnySurface) -> FeatureSet {
     match &scene.features {
         Some(f) => scene_features(&FeatureSet::uniform(f), scene.options.feature_points),
         None => surface_features(moving),

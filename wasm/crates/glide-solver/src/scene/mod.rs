@@ -4,13 +4,15 @@
 mod limits;
 mod parse;
 mod result;
+mod surface_spec;
 
 pub use limits::*;
-pub use parse::{parse_scene, scene_from_value, surface_from_json, UNIT_QUATERNION_TOLERANCE};
+pub use parse::{parse_scene, scene_from_value, UNIT_QUATERNION_TOLERANCE};
+pub use surface_spec::surface_from_json;
 pub use result::{ContactParams, Level, SolveResult, Stats};
 
 use crate::kinematics::Pose;
-use crate::surface::Preset;
+use crate::surface::AnySurface;
 use nalgebra::{Point3, Vector2};
 use std::collections::BTreeMap;
 
@@ -59,9 +61,12 @@ pub enum FeatureChoice {
 /// A surface named in a scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SurfaceSpec {
+    /// The preset's name, or `formula` or `bspline` for a user-defined surface (messages
+    /// name the surface by it).
     pub preset: String,
+    /// The preset's or the formula's parameters (none for a B-spline patch).
     pub params: BTreeMap<String, f64>,
-    pub surface: Preset,
+    pub surface: AnySurface,
 }
 
 /// A key pose of the gliding motion given by its contact (scene format "Contact poses").

@@ -6,9 +6,11 @@ use crate::surface::Surface;
 use nalgebra::{Quaternion, Translation3, UnitQuaternion};
 use serde_json::{Map, Value};
 
-type R<T> = Result<T, InputError>;
+pub(super) type R<T> = Result<T, InputError>;
 
-const TOP_FIELDS: [&str; 17] = [
+use super::surface_spec::surface;
+
+const TOP_FIELDS: [&str; 18] = [
     "format",
     "mode",
     "closed",
@@ -26,6 +28,7 @@ const TOP_FIELDS: [&str; 17] = [
     "constrained_from_step",
     "time_budget_ms",
     "name",
+    "description",
 ];
 
 /// Tolerance on `|q| = 1` for input quaternions (they are normalised after the check).
@@ -39,7 +42,7 @@ pub fn parse_scene(text: &str) -> R<Scene> {
 
 /// A JSON syntax error; a number too large for a double (JSON has no NaN or infinity, so
 /// `1e999` is how a non-finite number arrives) is named by its field like any other.
-fn json_error(text: &str, root: &str, e: serde_json::Error) -> InputError {
+pub(super) fn json_error(text: &str, root: &str, e: serde_json::Error) -> InputError {
     if e.to_string().starts_with("number out of range") {
         if let Some((path, literal)) = out_of_range_number(text) {
             let path = if path.is_empty() {
@@ -120,7 +123,7 @@ fn out_of_range_number(text: &str) -> Option<(String, String)> {
     None
 }
 
-fn describe(v: &Value) -> &'static str {
+pub(super) fn describe(v: &Value) -> &'static str {
     match v {
         Value::Null => "null",
         Value::Bool(_) => "a boolean",
@@ -131,7 +134,7 @@ fn describe(v: &Value) -> &'static str {
     }
 }
 
-fn number(v: &Value, path: &str) -> R<f64> {
+pub(super) fn number(v: &Value, path: &str) -> R<f64> {
     match v.as_f64() {
         Some(x) if x.is_finite() => Ok(x),
         Some(_) => Err(InputError::new(path, "must be a finite number")),
@@ -152,7 +155,7 @@ fn shown(x: f64) -> String {
 }
 
 /// A finite number at most [`MAX_MAGNITUDE`] in magnitude: a coordinate, parameter or angle.
-fn coordinate(v: &Value, path: &str) -> R<f64> {
+pub(super) fn coordinate(v: &Value, path: &str) -> R<f64> {
     let x = number(v, path)?;
     if x.abs() > MAX_MAGNITUDE {
         return Err(InputError::new(
@@ -166,17 +169,17 @@ fn coordinate(v: &Value, path: &str) -> R<f64> {
     Ok(x)
 }
 
-fn array<'a>(v: &'a Value, path: &str) -> R<&'a Vec<Value>> {
+pub(super) fn array<'a>(v: &'a Value, path: &str) -> R<&'a Vec<Value>> {
     v.as_array()
         .ok_or_else(|| InputError::new(path, format!("must be an array, got {}", describe(v))))
 }
 
-fn object<'a>(v: &'a Value, path: &str) -> R<&'a Map<String, Value>> {
+pub(super) fn object<'a>(v: &'a Value, path: &str) -> R<&'a Map<String, Value>> {
     v.as_object()
         .ok_or_else(|| InputError::new(path, format!("must be an object, got {}", describe(v))))
 }
 
-fn vector<const N: usize>(v: &Value, path: &str) -> R<[f64; N]> {
+pub(super) fn vector<const N: usize>(v: &Value, path: &str) -> R<[f64; N]> {
     let a = array(v, path)?;
     if a.len() != N {
         return Err(InputError::new(
@@ -211,54 +214,6 @@ fn integer(v: &Value, path: &str, max: usize) -> R<usize> {
 fn required<'a>(m: &'a Map<String, Value>, key: &str, why: &str) -> R<&'a Value> {
     m.get(key)
         .ok_or_else(|| InputError::new(key, format!("missing field ({why})")))
-}
-
-/// Parses and validates one surface (`{"preset": ..., "params": {...}}`) given alone; errors
-/// name the field below `surface`.
-pub fn surface_from_json(text: &str) -> R<SurfaceSpec> {
-    let value: Value = serde_json::from_str(text).map_err(|e| json_error(text, "surface", e))?;
-    surface(&value, "surface")
-}
-
-fn surface(v: &Value, path: &str) -> R<SurfaceSpec> {
-    let m = object(v, path)?;
-    for k in m.keys() {
-        if k != "preset" && k != "params" {
-            return Err(InputError::new(
-                format!("{path}.{k}"),
-                "unknown field (expected `preset` and `params`)",
-            ));
-        }
-    }
-    let name = m
-        .get("preset")
-        .ok_or_else(|| InputError::new(format!("{path}.preset"), "missing field"))?;
-    let name = name.as_str().ok_or_else(|| {
-        InputError::new(
-            format!("{path}.preset"),
-            format!("must be a string, got {}", describe(name)),
-        )
-    })?;
-    let mut params = BTreeMap::new();
-    if let Some(p) = m.get("params") {
-        for (k, x) in object(p, &format!("{path}.params"))? {
-            params.insert(k.clone(), coordinate(x, &format!("{path}.params.{k}"))?);
-        }
-    }
-    let surface = Preset::new(name, &params).map_err(|e| {
-        use crate::surface::PresetError::*;
-        let at = match &e {
-            UnknownPreset(_) => format!("{path}.preset"),
-            UnknownParam { name, .. } => format!("{path}.params.{name}"),
-            Degenerate { param, .. } => format!("{path}.params.{param}"),
-        };
-        InputError::new(at, e.to_string())
-    })?;
-    Ok(SurfaceSpec {
-        preset: name.to_string(),
-        params,
-        surface,
-    })
 }
 
 /// A parameter pair on `s`, checked against its domain and canonicalised.

@@ -30,7 +30,10 @@ impl Surface for Cylinder {
     }
     fn domain(&self) -> Domain {
         Domain {
-            u: ParamRange::Periodic { period: TAU },
+            u: ParamRange::Periodic {
+                start: 0.0,
+                period: TAU,
+            },
             v: ParamRange::Bounded {
                 min: -2.0,
                 max: 2.0,

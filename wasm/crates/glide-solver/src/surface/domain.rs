@@ -9,8 +9,9 @@ use std::f64::consts::{PI, TAU};
 pub enum ParamRange {
     /// `[min, max]`, or `(min, max)` when `open` (the endpoints are singular, e.g. poles).
     Bounded { min: f64, max: f64, open: bool },
-    /// Any real value, identified modulo `period`.
-    Periodic { period: f64 },
+    /// Any real value, identified modulo `period`; canonical values lie in
+    /// `[start, start + period)`.
+    Periodic { start: f64, period: f64 },
 }
 
 /// How parameter pairs outside the canonical range are identified with pairs inside it.
@@ -70,7 +71,12 @@ impl ParamRange {
                 max,
                 open: true,
             } => format!("({min}, {max})"),
-            ParamRange::Periodic { period } => format!("periodic with period {period}"),
+            ParamRange::Periodic { start, period } if start == 0.0 => {
+                format!("periodic with period {period}")
+            }
+            ParamRange::Periodic { start, period } => {
+                format!("periodic with period {period} from {start}")
+            }
         }
     }
 }
@@ -101,7 +107,8 @@ impl Domain {
         }
     }
 
-    /// Maps `uv` to its canonical representative: periodic parameters into `[0, period)`,
+    /// Maps `uv` to its canonical representative: periodic parameters into
+    /// `[start, start + period)`,
     /// the Moebius seam and the ellipsoid poles resolved. Bounded parameters are left as they
     /// are (use [`Domain::contains`] to check them).
     pub fn canonicalize(&self, uv: Vector2<f64>) -> Vector2<f64> {
@@ -118,15 +125,15 @@ impl Domain {
                 u += PI;
             }
         }
-        if let ParamRange::Periodic { period } = self.u {
-            let (w, k) = wrap(u, period);
-            u = w;
+        if let ParamRange::Periodic { start, period } = self.u {
+            let (w, k) = wrap(u - start, period);
+            u = w + start;
             if self.seam == Seam::MoebiusFlip && k.rem_euclid(2) == 1 {
                 v = -v;
             }
         }
-        if let ParamRange::Periodic { period } = self.v {
-            v = wrap(v, period).0;
+        if let ParamRange::Periodic { start, period } = self.v {
+            v = wrap(v - start, period).0 + start;
         }
         Vector2::new(u, v)
     }
@@ -171,7 +178,7 @@ impl Domain {
         let uv = self.canonicalize(uv);
         let shifts = |range: ParamRange, x: f64, r: f64| -> Vec<(f64, i64)> {
             match range {
-                ParamRange::Periodic { period } => {
+                ParamRange::Periodic { period, .. } => {
                     let k0 = ((r - x) / period).round() as i64;
                     (k0 - 1..=k0 + 1)
                         .map(|k| (x + k as f64 * period, k))
@@ -182,7 +189,7 @@ impl Domain {
         };
         match self.seam {
             Seam::MoebiusFlip => {
-                if let ParamRange::Periodic { period } = self.u {
+                if let ParamRange::Periodic { period, .. } = self.u {
                     let k0 = ((reference.x - uv.x) / period).round() as i64;
                     for k in k0 - 1..=k0 + 1 {
                         let v = if k.rem_euclid(2) == 1 { -uv.y } else { uv.y };
@@ -208,7 +215,10 @@ mod tests {
 
     fn moebius() -> Domain {
         Domain {
-            u: ParamRange::Periodic { period: TAU },
+            u: ParamRange::Periodic {
+                start: 0.0,
+                period: TAU,
+            },
             v: ParamRange::Bounded {
                 min: -1.0,
                 max: 1.0,
@@ -239,7 +249,10 @@ mod tests {
     #[test]
     fn pole_reflection_brings_v_back() {
         let d = Domain {
-            u: ParamRange::Periodic { period: TAU },
+            u: ParamRange::Periodic {
+                start: 0.0,
+                period: TAU,
+            },
             v: ParamRange::Bounded {
                 min: -PI / 2.0,
                 max: PI / 2.0,

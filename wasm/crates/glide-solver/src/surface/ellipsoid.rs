@@ -44,7 +44,10 @@ impl Surface for Ellipsoid {
     }
     fn domain(&self) -> Domain {
         Domain {
-            u: ParamRange::Periodic { period: TAU },
+            u: ParamRange::Periodic {
+                start: 0.0,
+                period: TAU,
+            },
             v: ParamRange::Bounded {
                 min: -FRAC_PI_2,
                 max: FRAC_PI_2,

@@ -1,21 +1,31 @@
 //! Parametric surfaces: local evaluation (point and derivatives up to second order) per
 //! surface, and everything derived from it (normals, tangent frames) written once.
-//! Paper Sect. 2.1 (surfaces Phi(u, v)) and the scene format's preset table.
+//! Paper Sect. 2.1 (surfaces Phi(u, v)), the scene format's preset table and its user-defined
+//! surfaces (formulas, B-spline / NURBS patches).
 
+mod any;
+pub mod bspline;
 mod cylinder;
+mod definition_error;
 mod domain;
 mod ellipsoid;
+pub mod formula;
 mod hypar;
 mod moebius;
 mod plane;
 mod preset;
+pub mod sample_grid;
 mod tessellation;
 mod torus;
 mod wave;
 
+pub use any::AnySurface;
+pub use bspline::{BSpline, BSplineDef};
 pub use cylinder::Cylinder;
+pub use definition_error::DefinitionError;
 pub use domain::{Domain, ParamRange, Seam, DOMAIN_SLACK, POLE_MARGIN};
 pub use ellipsoid::Ellipsoid;
+pub use formula::{Formula, FormulaDef};
 pub use hypar::Hypar;
 pub use moebius::Moebius;
 pub use plane::Plane;
@@ -164,7 +174,7 @@ pub(crate) mod testing {
     pub fn samples(d: &Domain) -> Vec<Vector2<f64>> {
         let range = |r: ParamRange| match r {
             ParamRange::Bounded { min, max, .. } => (min, max),
-            ParamRange::Periodic { period } => (0.0, period),
+            ParamRange::Periodic { start, period } => (start, start + period),
         };
         let (u0, u1) = range(d.u);
         let (v0, v1) = range(d.v);

@@ -34,7 +34,10 @@ impl Surface for Moebius {
     }
     fn domain(&self) -> Domain {
         Domain {
-            u: ParamRange::Periodic { period: TAU },
+            u: ParamRange::Periodic {
+                start: 0.0,
+                period: TAU,
+            },
             v: ParamRange::Bounded {
                 min: -1.0,
                 max: 1.0,

@@ -205,7 +205,7 @@ mod tests {
                     "{name}: normal {n:?} at {uv:?} points the wrong way"
                 );
                 for (k, range) in [d.u, d.v].into_iter().enumerate() {
-                    if let ParamRange::Periodic { period } = range {
+                    if let ParamRange::Periodic { period, .. } = range {
                         let mut shifted = uv;
                         shifted[k] += period;
                         let q = s.point(shifted);

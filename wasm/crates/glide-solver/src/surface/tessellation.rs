@@ -27,7 +27,7 @@ fn range(r: ParamRange) -> (f64, f64) {
             max,
             open: true,
         } => (min + POLE_INSET, max - POLE_INSET),
-        ParamRange::Periodic { period } => (0.0, period),
+        ParamRange::Periodic { start, period } => (start, start + period),
     }
 }
 

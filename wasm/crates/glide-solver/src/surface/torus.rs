@@ -37,8 +37,14 @@ impl Surface for Torus {
     }
     fn domain(&self) -> Domain {
         Domain {
-            u: ParamRange::Periodic { period: TAU },
-            v: ParamRange::Periodic { period: TAU },
+            u: ParamRange::Periodic {
+                start: 0.0,
+                period: TAU,
+            },
+            v: ParamRange::Periodic {
+                start: 0.0,
+                period: TAU,
+            },
             seam: Seam::None,
         }
     }

@@ -1,0 +1,48 @@
+//! A surface of any kind a scene can name: a preset, a formula or a B-spline / NURBS patch.
+//! The generic code (projection, curves, gliding contact, tessellation) sees only [`Surface`].
+
+use super::{BSpline, Domain, Formula, Jet, Preset, Surface};
+use nalgebra::{Vector2, Vector3};
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnySurface {
+    Preset(Preset),
+    Formula(Box<Formula>),
+    BSpline(Box<BSpline>),
+}
+
+impl AnySurface {
+    fn inner(&self) -> &dyn Surface {
+        match self {
+            AnySurface::Preset(s) => s,
+            AnySurface::Formula(s) => s.as_ref(),
+            AnySurface::BSpline(s) => s.as_ref(),
+        }
+    }
+}
+
+impl From<Preset> for AnySurface {
+    fn from(p: Preset) -> Self {
+        AnySurface::Preset(p)
+    }
+}
+
+impl Surface for AnySurface {
+    #[inline]
+    fn jet(&self, uv: Vector2<f64>) -> Jet {
+        match self {
+            AnySurface::Preset(s) => s.jet(uv),
+            AnySurface::Formula(s) => s.jet(uv),
+            AnySurface::BSpline(s) => s.jet(uv),
+        }
+    }
+    fn domain(&self) -> Domain {
+        self.inner().domain()
+    }
+    fn seed(&self, x: &Vector3<f64>) -> Vector2<f64> {
+        self.inner().seed(x)
+    }
+    fn curvature_bound(&self) -> f64 {
+        self.inner().curvature_bound()
+    }
+}

@@ -1,0 +1,433 @@
+//! Tensor-product B-spline and NURBS patches (surfaces.md, "B-spline / NURBS patch"):
+//! `S = sum N_ip(u) N_jq(v) w_ij P_ij / sum N_ip(u) N_jq(v) w_ij`, evaluated with the basis
+//! functions and their derivatives by Cox-de Boor (Piegl & Tiller, The NURBS Book, A2.1 and
+//! A2.3) and, for weights, the quotient rule to second order.
+//!
+//! Own code rather than `curvo`: a jet needs the basis derivatives of one span only, and the
+//! rational quotient rule on top is a few lines; evaluated on fixed-size arrays (degree at most
+//! 5) it allocates nothing, which keeps a glide's thousands of jets cheap and the wasm small.
+
+use super::sample_grid::{check_grid, SampleGrid};
+use super::{DefinitionError, Domain, Jet, ParamRange, Seam, Surface};
+use nalgebra::{Vector2, Vector3};
+
+/// Degrees accepted per parameter.
+pub const MAX_DEGREE: usize = 5;
+/// Most control points per parameter.
+pub const MAX_CONTROL_POINTS: usize = 256;
+
+/// A patch as written in a scene, before validation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BSplineDef {
+    pub degree: [usize; 2],
+    pub knots_u: Vec<f64>,
+    pub knots_v: Vec<f64>,
+    /// `control[i][j]` is `P_ij`, `i` along u.
+    pub control: Vec<Vec<[f64; 3]>>,
+    pub weights: Option<Vec<Vec<f64>>>,
+}
+
+/// A validated patch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BSpline {
+    def: BSplineDef,
+    /// `(w P, w)` per control point, row-major (`i * n_v + j`).
+    homogeneous: Vec<[f64; 4]>,
+    n: [usize; 2],
+    domain: Domain,
+    grid: SampleGrid,
+}
+
+/// The basis functions `N_{span-p+k, p}` and their first and second derivatives at `x`
+/// (`out[d][k]`), Piegl & Tiller A2.3.
+fn basis_derivatives(knots: &[f64], p: usize, span: usize, x: f64) -> [[f64; MAX_DEGREE + 1]; 3] {
+    let mut ndu = [[0.0; MAX_DEGREE + 1]; MAX_DEGREE + 1];
+    let mut left = [0.0; MAX_DEGREE + 1];
+    let mut right = [0.0; MAX_DEGREE + 1];
+    ndu[0][0] = 1.0;
+    for j in 1..=p {
+        left[j] = x - knots[span + 1 - j];
+        right[j] = knots[span + j] - x;
+        let mut saved = 0.0;
+        for r in 0..j {
+            ndu[j][r] = right[r + 1] + left[j - r];
+            let temp = ndu[r][j - 1] / ndu[j][r];
+            ndu[r][j] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        ndu[j][j] = saved;
+    }
+    let mut ders = [[0.0; MAX_DEGREE + 1]; 3];
+    for j in 0..=p {
+        ders[0][j] = ndu[j][p];
+    }
+    let nd = p.min(2);
+    let mut a = [[0.0; MAX_DEGREE + 1]; 2];
+    for r in 0..=p {
+        let (mut s1, mut s2) = (0usize, 1usize);
+        a[0][0] = 1.0;
+        for k in 1..=nd {
+            let mut d = 0.0;
+            let rk = r as isize - k as isize;
+            let pk = p - k;
+            if r >= k {
+                a[s2][0] = a[s1][0] / ndu[pk + 1][rk as usize];
+                d = a[s2][0] * ndu[rk as usize][pk];
+            }
+            let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
+            let j2 = if r as isize - 1 <= pk as isize {
+                k - 1
+            } else {
+                p - r
+            };
+            for j in j1..=j2 {
+                let idx = (rk + j as isize) as usize;
+                a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][idx];
+                d += a[s2][j] * ndu[idx][pk];
+            }
+            if r <= pk {
+                a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+                d += a[s2][k] * ndu[r][pk];
+            }
+            ders[k][r] = d;
+            std::mem::swap(&mut s1, &mut s2);
+        }
+    }
+    let mut factor = p as f64;
+    for (k, row) in ders.iter_mut().enumerate().skip(1).take(nd) {
+        for x in row.iter_mut().take(p + 1) {
+            *x *= factor;
+        }
+        factor *= (p - k) as f64;
+    }
+    ders
+}
+
+/// The knot span `i` (`knots[i] <= x < knots[i + 1]`, `p <= i < n`) whose piece is evaluated
+/// at `x`: the one to its right at a knot, the last one at and past the upper end, the first
+/// one before the lower end.
+fn span(knots: &[f64], p: usize, n: usize, x: f64) -> usize {
+    let mut i = knots.partition_point(|&k| k <= x).saturating_sub(1).clamp(p, n - 1);
+    if x >= knots[n] {
+        while knots[i] == knots[i + 1] {
+            i -= 1;
+        }
+    } else {
+        while knots[i] == knots[i + 1] {
+            i += 1;
+        }
+    }
+    i
+}
+
+fn check_knots(knots: &[f64], p: usize, field: &str) -> Result<usize, DefinitionError> {
+    let err = |reason: String| Err(DefinitionError::new(field, reason));
+    if knots.len() < 2 * (p + 1) {
+        return err(format!(
+            "has {} knots, but degree {p} needs at least {} (2 (p + 1))",
+            knots.len(),
+            2 * (p + 1)
+        ));
+    }
+    let n = knots.len() - p - 1;
+    if n > MAX_CONTROL_POINTS {
+        return err(format!(
+            "gives {n} control points (len - degree - 1), more than the limit of {MAX_CONTROL_POINTS}"
+        ));
+    }
+    if let Some(k) = (1..knots.len()).find(|&k| knots[k] < knots[k - 1]) {
+        return err(format!(
+            "must be non-decreasing, but knot {k} ({}) is less than knot {} ({})",
+            knots[k],
+            k - 1,
+            knots[k - 1]
+        ));
+    }
+    let (lo, hi) = (knots[p], knots[n]);
+    if lo >= hi {
+        return err(format!(
+            "the domain [knot {p}, knot {n}] = [{lo}, {hi}] is empty"
+        ));
+    }
+    let mut k = 0;
+    while k < knots.len() {
+        let m = knots[k..].iter().take_while(|&&x| x == knots[k]).count();
+        if knots[k] > lo && knots[k] < hi && m > p {
+            return err(format!(
+                "the interior knot {} has multiplicity {m}, more than the degree {p}",
+                knots[k]
+            ));
+        }
+        k += m;
+    }
+    Ok(n)
+}
+
+impl BSpline {
+    /// Validates `def`; errors name the field below the surface (`bspline.knots_u`,
+    /// `bspline.control[2][3]`, `bspline.weights[0][1]`, ...).
+    pub fn new(def: BSplineDef) -> Result<BSpline, DefinitionError> {
+        for (k, &p) in def.degree.iter().enumerate() {
+            if !(1..=MAX_DEGREE).contains(&p) {
+                return Err(DefinitionError::new(
+                    format!("bspline.degree[{k}]"),
+                    format!("must be from 1 to {MAX_DEGREE}, got {p}"),
+                ));
+            }
+        }
+        let [p, q] = def.degree;
+        let nu = check_knots(&def.knots_u, p, "bspline.knots_u")?;
+        let nv = check_knots(&def.knots_v, q, "bspline.knots_v")?;
+        let shape = |rows: usize, len: &dyn Fn(usize) -> usize, what: &str| {
+            if rows != nu {
+                return Err(DefinitionError::new(
+                    format!("bspline.{what}"),
+                    format!("must have {nu} rows (len(knots_u) - degree[0] - 1), got {rows}"),
+                ));
+            }
+            for i in 0..rows {
+                if len(i) != nv {
+                    return Err(DefinitionError::new(
+                        format!("bspline.{what}[{i}]"),
+                        format!(
+                            "must have {nv} entries (len(knots_v) - degree[1] - 1), got {}",
+                            len(i)
+                        ),
+                    ));
+                }
+            }
+            Ok(())
+        };
+        shape(def.control.len(), &|i| def.control[i].len(), "control")?;
+        for (i, row) in def.control.iter().enumerate() {
+            for (j, c) in row.iter().enumerate() {
+                if let Some(k) = c.iter().position(|x| !x.is_finite()) {
+                    return Err(DefinitionError::new(
+                        format!("bspline.control[{i}][{j}][{k}]"),
+                        "must be a finite number",
+                    ));
+                }
+            }
+        }
+        if let Some(w) = &def.weights {
+            shape(w.len(), &|i| w[i].len(), "weights")?;
+            for (i, row) in w.iter().enumerate() {
+                for (j, &x) in row.iter().enumerate() {
+                    if !(x > 0.0 && x.is_finite()) {
+                        return Err(DefinitionError::new(
+                            format!("bspline.weights[{i}][{j}]"),
+                            format!("must be a finite number > 0, got {x}"),
+                        ));
+                    }
+                }
+            }
+        }
+        let mut homogeneous = Vec::with_capacity(nu * nv);
+        for i in 0..nu {
+            for j in 0..nv {
+                let w = def.weights.as_ref().map_or(1.0, |w| w[i][j]);
+                let c = def.control[i][j];
+                homogeneous.push([w * c[0], w * c[1], w * c[2], w]);
+            }
+        }
+        let range = |knots: &[f64], p: usize, n: usize| ParamRange::Bounded {
+            min: knots[p],
+            max: knots[n],
+            open: false,
+        };
+        let domain = Domain {
+            u: range(&def.knots_u, p, nu),
+            v: range(&def.knots_v, q, nv),
+            seam: Seam::None,
+        };
+        let mut patch = BSpline {
+            def,
+            homogeneous,
+            n: [nu, nv],
+            domain,
+            grid: SampleGrid {
+                uv: Vec::new(),
+                points: Vec::new(),
+                curvature_bound: 0.0,
+            },
+        };
+        patch.grid = check_grid(|uv| patch.jet(uv), &domain)
+            .map_err(|f| DefinitionError::new("bspline.control", f.message()))?;
+        Ok(patch)
+    }
+
+    /// The definition it was built from.
+    pub fn def(&self) -> &BSplineDef {
+        &self.def
+    }
+
+    /// Whether the patch has weights (is a NURBS patch).
+    pub fn is_rational(&self) -> bool {
+        self.def.weights.is_some()
+    }
+}
+
+impl Surface for BSpline {
+    fn jet(&self, uv: Vector2<f64>) -> Jet {
+        let [p, q] = self.def.degree;
+        let [nu, nv] = self.n;
+        let su = span(&self.def.knots_u, p, nu, uv.x);
+        let sv = span(&self.def.knots_v, q, nv, uv.y);
+        let bu = basis_derivatives(&self.def.knots_u, p, su, uv.x);
+        let bv = basis_derivatives(&self.def.knots_v, q, sv, uv.y);
+        // Homogeneous derivatives h[a][b] = d^(a+b) / du^a dv^b of (w P, w), a + b <= 2.
+        let mut h = [[[0.0; 4]; 3]; 3];
+        for k in 0..=p {
+            let row = (su - p + k) * nv + sv - q;
+            // Derivatives along v of the row's curve first, then combine along u.
+            let mut col = [[0.0; 4]; 3];
+            for l in 0..=q {
+                let c = &self.homogeneous[row + l];
+                for (b, cb) in col.iter_mut().enumerate() {
+                    let n = bv[b][l];
+                    for t in 0..4 {
+                        cb[t] += n * c[t];
+                    }
+                }
+            }
+            for a in 0..3 {
+                let n = bu[a][k];
+                for b in 0..3 - a {
+                    for t in 0..4 {
+                        h[a][b][t] += n * col[b][t];
+                    }
+                }
+            }
+        }
+        let vec = |x: &[f64; 4]| Vector3::new(x[0], x[1], x[2]);
+        let w = |a: usize, b: usize| h[a][b][3];
+        let w0 = w(0, 0);
+        let s = vec(&h[0][0]) / w0;
+        let s_u = (vec(&h[1][0]) - w(1, 0) * s) / w0;
+        let s_v = (vec(&h[0][1]) - w(0, 1) * s) / w0;
+        Jet {
+            p: s,
+            su: s_u,
+            sv: s_v,
+            suu: (vec(&h[2][0]) - 2.0 * w(1, 0) * s_u - w(2, 0) * s) / w0,
+            suv: (vec(&h[1][1]) - w(1, 0) * s_v - w(0, 1) * s_u - w(1, 1) * s) / w0,
+            svv: (vec(&h[0][2]) - 2.0 * w(0, 1) * s_v - w(0, 2) * s) / w0,
+        }
+    }
+    fn domain(&self) -> Domain {
+        self.domain
+    }
+    fn seed(&self, x: &Vector3<f64>) -> Vector2<f64> {
+        self.grid.nearest(x)
+    }
+    fn curvature_bound(&self) -> f64 {
+        self.grid.curvature_bound
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::testing::{check_derivatives, samples};
+
+    /// A bicubic patch over two spans in u (one interior knot) and one in v, with weights
+    /// (the interior knot is off the sample grid: differences across it are only O(h)).
+    fn patch(weights: bool) -> BSplineDef {
+        let control: Vec<Vec<[f64; 3]>> = (0..5)
+            .map(|i| {
+                (0..4)
+                    .map(|j| {
+                        let (x, y) = (i as f64, j as f64);
+                        [x, y, 0.3 * ((x * 1.3).sin() + (y * 0.7).cos())]
+                    })
+                    .collect()
+            })
+            .collect();
+        BSplineDef {
+            degree: [3, 3],
+            knots_u: vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.5, 2.5, 2.5, 2.5],
+            knots_v: vec![0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0],
+            weights: weights.then(|| {
+                (0..5)
+                    .map(|i| (0..4).map(|j| 1.0 + 0.2 * ((i + j) % 3) as f64).collect())
+                    .collect()
+            }),
+            control,
+        }
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        for w in [false, true] {
+            let s = BSpline::new(patch(w)).unwrap();
+            check_derivatives(&s, &samples(&s.domain()));
+        }
+    }
+
+    #[test]
+    fn basis_functions_partition_unity_with_vanishing_derivative_sums() {
+        let knots = [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0];
+        for &x in &[0.0, 0.2, 0.5, 0.7, 1.0] {
+            let i = span(&knots, 2, 4, x);
+            let d = basis_derivatives(&knots, 2, i, x);
+            for (k, want) in [1.0, 0.0, 0.0].into_iter().enumerate() {
+                let sum: f64 = d[k][..3].iter().sum();
+                assert!((sum - want).abs() < 1e-12, "order {k} at {x}: {sum}");
+            }
+        }
+        assert_eq!(span(&knots, 2, 4, 0.5), 3);
+        assert_eq!(span(&knots, 2, 4, 1.0), 3);
+        assert_eq!(span(&knots, 2, 4, -1.0), 2);
+    }
+
+    #[test]
+    fn endpoint_interpolation_of_a_clamped_patch() {
+        let d = patch(true);
+        let s = BSpline::new(d.clone()).unwrap();
+        assert!((s.point(Vector2::new(0.0, 0.0)) - Vector3::from(d.control[0][0])).norm() < 1e-14);
+        assert!((s.point(Vector2::new(2.5, 1.0)) - Vector3::from(d.control[4][3])).norm() < 1e-14);
+    }
+
+    #[test]
+    fn every_kind_of_bad_input_names_its_field() {
+        let refused = |f: &dyn Fn(&mut BSplineDef)| {
+            let mut d = patch(true);
+            f(&mut d);
+            BSpline::new(d).unwrap_err().to_string()
+        };
+        assert_eq!(refused(&|d| d.degree[1] = 6), "bspline.degree[1]: must be from 1 to 5, got 6");
+        assert_eq!(
+            refused(&|d| d.knots_u[5] = 0.5),
+            "bspline.knots_u: must be non-decreasing, but knot 5 (0.5) is less than knot 4 (1)"
+        );
+        assert_eq!(
+            refused(&|d| d.knots_u = vec![0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0]),
+            "bspline.knots_u: the interior knot 1 has multiplicity 4, more than the degree 3"
+        );
+        assert_eq!(
+            refused(&|d| d.knots_v = vec![1.0; 8]),
+            "bspline.knots_v: the domain [knot 3, knot 4] = [1, 1] is empty"
+        );
+        assert_eq!(
+            refused(&|d| { d.control.pop(); }),
+            "bspline.control: must have 5 rows (len(knots_u) - degree[0] - 1), got 4"
+        );
+        assert_eq!(
+            refused(&|d| { d.control[2].pop(); }),
+            "bspline.control[2]: must have 4 entries (len(knots_v) - degree[1] - 1), got 3"
+        );
+        assert_eq!(
+            refused(&|d| d.weights.as_mut().unwrap()[0][1] = 0.0),
+            "bspline.weights[0][1]: must be a finite number > 0, got 0"
+        );
+        assert!(refused(&|d| {
+            for row in &mut d.control {
+                for c in row {
+                    c[1] = 0.0;
+                    c[2] = 0.0;
+                }
+            }
+        })
+        .starts_with("bspline.control: the normal is degenerate at grid point (0, 0)"));
+    }
+}

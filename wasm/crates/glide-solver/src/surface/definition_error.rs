@@ -1,0 +1,18 @@
+//! Why a user-defined surface (formula or B-spline patch) was refused: the field below the
+//! surface (`formula.z`, `bspline.knots_u`, ...) and the reason; the scene adds its own path.
+
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field}: {reason}")]
+pub struct DefinitionError {
+    pub field: String,
+    pub reason: String,
+}
+
+impl DefinitionError {
+    pub fn new(field: impl Into<String>, reason: impl Into<String>) -> Self {
+        DefinitionError {
+            field: field.into(),
+            reason: reason.into(),
+        }
+    }
+}
