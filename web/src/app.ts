@@ -16,6 +16,7 @@ import {
   setPose,
 } from './scene/edits';
 import { PRESETS, surfaceKey } from './scene/presets';
+import { USER_SURFACE } from './scene/user-surface';
 import {
   type SceneState,
   defaultScene,
@@ -205,15 +206,14 @@ export class App {
    * `faint` (a quarter) for the many faint copies of the moving body.
    */
   grid(preset: PresetName, detail: 'full' | 'coarse' | 'faint'): [number, number] {
-    const [gu, gv] = PRESETS[preset].grid;
+    const [gu, gv] = (PRESETS[preset] ?? USER_SURFACE).grid;
     const f = detail === 'full' ? (this.view.software ? 2 / 3 : 1) : detail === 'coarse' ? 1 / 2 : 1 / 4;
     return [Math.max(8, Math.round(gu * f)), Math.max(4, Math.round(gv * f))];
   }
 
   /** Grid lines of the drawn surface: about as many lines as the preset asks for. */
   gridLines(preset: PresetName): [number, number] {
-    const [gu, gv] = PRESETS[preset].grid;
-    const [lu, lv] = PRESETS[preset].lines;
+    const { grid: [gu, gv], lines: [lu, lv] } = PRESETS[preset] ?? USER_SURFACE;
     const [nu, nv] = this.grid(preset, 'full');
     return [Math.max(1, Math.round(nu / (gu / lu))), Math.max(1, Math.round(nv / (gv / lv)))];
   }

@@ -1,6 +1,7 @@
 // What the app needs to know about each preset beyond the solver: a label, how finely to
 // tessellate it for drawing, and where a moving copy of it touches by default.
 import type { PresetName, SurfaceJson, Vec2 } from './types';
+import { isUserSurface, userSurfaceKey } from './user-surface';
 
 export interface PresetInfo {
   label: string;
@@ -31,6 +32,7 @@ export function surface(preset: PresetName): SurfaceJson {
 
 /** A stable key of a surface (preset and its parameters) for caches. */
 export function surfaceKey(s: SurfaceJson): string {
+  if (isUserSurface(s)) return userSurfaceKey(s);
   const params = s.params ? Object.keys(s.params).sort().map((k) => `${k}=${s.params![k]}`) : [];
   return [s.preset, ...params].join(';');
 }

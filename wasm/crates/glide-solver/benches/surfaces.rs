@@ -50,7 +50,9 @@ fn points() -> Vec<Vector2<f64>> {
 
 fn jets(c: &mut Criterion) {
     let preset = surface_from_json(r#"{"preset": "wave"}"#).unwrap().surface;
-    let formula = surface_from_json(&wave_formula().to_string()).unwrap().surface;
+    let formula = surface_from_json(&wave_formula().to_string())
+        .unwrap()
+        .surface;
     let uv = points();
     let mut group = c.benchmark_group("surfaces/jet-64");
     for (name, s) in [("wave-preset", &preset), ("wave-formula", &formula)] {
@@ -69,9 +71,7 @@ fn glides(c: &mut Criterion) {
     let preset = example("cutter-wave").unwrap();
     let mut formula = preset.clone();
     formula["fixed"] = wave_formula();
-    let contact = |fu: f64, fv: f64, angle: f64| {
-        json!({"fixed_uv": [fu, fv], "moving_uv": [0.0, -std::f64::consts::FRAC_PI_3], "angle": angle})
-    };
+    let contact = |fu: f64, fv: f64, angle: f64| json!({"fixed_uv": [fu, fv], "moving_uv": [0.0, -std::f64::consts::FRAC_PI_3], "angle": angle});
     let bspline = json!({"mode": "glide", "steps": 4, "fixed": bicubic_patch(8), "moving": {"preset": "cutter"},
         "contacts": [contact(0.1, 0.15, 0.0), contact(0.4, 0.3, 0.3), contact(0.6, 0.6, 0.1), contact(0.9, 0.8, -0.2)]});
     let mut group = c.benchmark_group("surfaces/glide");

@@ -44,15 +44,141 @@ fn presets_as_formulas() -> Vec<(&'static str, Value, [f64; 2], [f64; 2])> {
                "u": u, "v": v, "periodic": [pu, pv]})
     };
     vec![
-        ("plane", periodic([-2.0, 2.0], [-2.0, 2.0], "u", "v", "0", json!({}), false, false), [-2.0, 2.0], [-2.0, 2.0]),
-        ("wave", periodic([-3.0, 3.0], [-3.0, 3.0], "u", "v", "a*sin(k*u)*cos(k*v)", json!({"a": 0.3, "k": 1.2}), false, false), [-3.0, 3.0], [-3.0, 3.0]),
-        ("hypar", periodic([-2.0, 2.0], [-2.0, 2.0], "u", "v", "c*u*v", json!({"c": 0.25}), false, false), [-2.0, 2.0], [-2.0, 2.0]),
-        ("ellipsoid", periodic([0.0, TAU], open, "a*cos(u)*cos(v)", "b*sin(u)*cos(v)", "c*sin(v)", json!({"a": 2, "b": 1.5, "c": 1}), true, false), [0.0, TAU], open),
-        ("sphere", periodic([0.0, TAU], open, "r*cos(u)*cos(v)", "r*sin(u)*cos(v)", "r*sin(v)", json!({"r": 1}), true, false), [0.0, TAU], open),
-        ("cylinder", periodic([0.0, TAU], [-2.0, 2.0], "r*cos(u)", "r*sin(u)", "v", json!({"r": 1}), true, false), [0.0, TAU], [-2.0, 2.0]),
-        ("torus", periodic([0.0, TAU], [0.0, TAU], "(R + r*cos(v))*cos(u)", "(R + r*cos(v))*sin(u)", "r*sin(v)", json!({"R": 1, "r": 0.4}), true, true), [0.0, TAU], [0.0, TAU]),
-        ("cutter", periodic([0.0, TAU], [0.0, TAU], "(R + r*cos(v))*cos(u)", "(R + r*cos(v))*sin(u)", "r*sin(v)", json!({"R": 0.3, "r": 0.1}), true, true), [0.0, TAU], [0.0, TAU]),
-        ("moebius", periodic([0.0, TAU], [-1.0, 1.0], "(1 + (v/2)*cos(u/2))*cos(u)", "(1 + (v/2)*cos(u/2))*sin(u)", "(v/2)*sin(u/2)", json!({}), false, false), [0.0, TAU], [-1.0, 1.0]),
+        (
+            "plane",
+            periodic(
+                [-2.0, 2.0],
+                [-2.0, 2.0],
+                "u",
+                "v",
+                "0",
+                json!({}),
+                false,
+                false,
+            ),
+            [-2.0, 2.0],
+            [-2.0, 2.0],
+        ),
+        (
+            "wave",
+            periodic(
+                [-3.0, 3.0],
+                [-3.0, 3.0],
+                "u",
+                "v",
+                "a*sin(k*u)*cos(k*v)",
+                json!({"a": 0.3, "k": 1.2}),
+                false,
+                false,
+            ),
+            [-3.0, 3.0],
+            [-3.0, 3.0],
+        ),
+        (
+            "hypar",
+            periodic(
+                [-2.0, 2.0],
+                [-2.0, 2.0],
+                "u",
+                "v",
+                "c*u*v",
+                json!({"c": 0.25}),
+                false,
+                false,
+            ),
+            [-2.0, 2.0],
+            [-2.0, 2.0],
+        ),
+        (
+            "ellipsoid",
+            periodic(
+                [0.0, TAU],
+                open,
+                "a*cos(u)*cos(v)",
+                "b*sin(u)*cos(v)",
+                "c*sin(v)",
+                json!({"a": 2, "b": 1.5, "c": 1}),
+                true,
+                false,
+            ),
+            [0.0, TAU],
+            open,
+        ),
+        (
+            "sphere",
+            periodic(
+                [0.0, TAU],
+                open,
+                "r*cos(u)*cos(v)",
+                "r*sin(u)*cos(v)",
+                "r*sin(v)",
+                json!({"r": 1}),
+                true,
+                false,
+            ),
+            [0.0, TAU],
+            open,
+        ),
+        (
+            "cylinder",
+            periodic(
+                [0.0, TAU],
+                [-2.0, 2.0],
+                "r*cos(u)",
+                "r*sin(u)",
+                "v",
+                json!({"r": 1}),
+                true,
+                false,
+            ),
+            [0.0, TAU],
+            [-2.0, 2.0],
+        ),
+        (
+            "torus",
+            periodic(
+                [0.0, TAU],
+                [0.0, TAU],
+                "(R + r*cos(v))*cos(u)",
+                "(R + r*cos(v))*sin(u)",
+                "r*sin(v)",
+                json!({"R": 1, "r": 0.4}),
+                true,
+                true,
+            ),
+            [0.0, TAU],
+            [0.0, TAU],
+        ),
+        (
+            "cutter",
+            periodic(
+                [0.0, TAU],
+                [0.0, TAU],
+                "(R + r*cos(v))*cos(u)",
+                "(R + r*cos(v))*sin(u)",
+                "r*sin(v)",
+                json!({"R": 0.3, "r": 0.1}),
+                true,
+                true,
+            ),
+            [0.0, TAU],
+            [0.0, TAU],
+        ),
+        (
+            "moebius",
+            periodic(
+                [0.0, TAU],
+                [-1.0, 1.0],
+                "(1 + (v/2)*cos(u/2))*cos(u)",
+                "(1 + (v/2)*cos(u/2))*sin(u)",
+                "(v/2)*sin(u/2)",
+                json!({}),
+                false,
+                false,
+            ),
+            [0.0, TAU],
+            [-1.0, 1.0],
+        ),
     ]
 }
 
@@ -72,7 +198,10 @@ fn every_preset_as_a_formula_has_the_same_jets() {
                 (a.suv, b.suv, "S_uv"),
                 (a.svv, b.svv, "S_vv"),
             ] {
-                assert!((x - y).norm() < 1e-12, "{name} {what} at {uv:?}: {x:?} vs {y:?}");
+                assert!(
+                    (x - y).norm() < 1e-12,
+                    "{name} {what} at {uv:?}: {x:?} vs {y:?}"
+                );
             }
         }
     }
@@ -120,16 +249,34 @@ fn curves_and_glides_on_presets_written_as_formulas_are_the_same() {
         for method in ["tangential", "parameter_domain"] {
             let mut scene = base.clone();
             scene["method"] = json!(method);
-            let a = solve(&with_surfaces(scene.clone(), &json!({"preset": preset}), None)).unwrap();
+            let a = solve(&with_surfaces(
+                scene.clone(),
+                &json!({"preset": preset}),
+                None,
+            ))
+            .unwrap();
             let b = solve(&with_surfaces(scene, &formula_of(preset), None)).unwrap();
             let d = max_difference(&a, &b);
             assert!(d < 1e-9, "{name} {method}: results differ by {d:e}");
         }
     }
-    for (name, fixed, moving) in [("cutter-wave", "wave", "cutter"), ("cutter-hypar", "hypar", "cutter")] {
+    for (name, fixed, moving) in [
+        ("cutter-wave", "wave", "cutter"),
+        ("cutter-hypar", "hypar", "cutter"),
+    ] {
         let scene = example(name).unwrap();
-        let a = solve(&with_surfaces(scene.clone(), &json!({"preset": fixed}), Some(&json!({"preset": moving})))).unwrap();
-        let b = solve(&with_surfaces(scene, &formula_of(fixed), Some(&formula_of(moving)))).unwrap();
+        let a = solve(&with_surfaces(
+            scene.clone(),
+            &json!({"preset": fixed}),
+            Some(&json!({"preset": moving})),
+        ))
+        .unwrap();
+        let b = solve(&with_surfaces(
+            scene,
+            &formula_of(fixed),
+            Some(&formula_of(moving)),
+        ))
+        .unwrap();
         let d = max_difference(&a, &b);
         assert!(d < 1e-9, "{name}: results differ by {d:e}");
     }
@@ -144,13 +291,23 @@ fn hypar_patch(c: f64) -> Value {
 
 #[test]
 fn a_degree_one_bspline_reproduces_the_hypar() {
-    let (p, b) = (surface(json!({"preset": "hypar"})), surface(hypar_patch(0.25)));
+    let (p, b) = (
+        surface(json!({"preset": "hypar"})),
+        surface(hypar_patch(0.25)),
+    );
     assert_eq!(p.domain(), b.domain());
     let mut rng = Lcg(5);
     for _ in 0..500 {
         let uv = Vector2::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0));
         let (x, y) = (p.jet(uv), b.jet(uv));
-        for (a, b) in [(x.p, y.p), (x.su, y.su), (x.sv, y.sv), (x.suu, y.suu), (x.suv, y.suv), (x.svv, y.svv)] {
+        for (a, b) in [
+            (x.p, y.p),
+            (x.su, y.su),
+            (x.sv, y.sv),
+            (x.suu, y.suu),
+            (x.suv, y.suv),
+            (x.svv, y.svv),
+        ] {
             assert!((a - b).norm() < 1e-15, "at {uv:?}: {a:?} vs {b:?}");
         }
     }
@@ -180,14 +337,21 @@ fn a_nurbs_quarter_circle_patch_is_a_cylinder() {
         let uv = Vector2::new(rng.range(0.0, 1.0), rng.range(0.0, 1.0));
         let j = s.jet(uv);
         let radial = Vector3::new(j.p.x, j.p.y, 0.0);
-        assert!((radial.norm() - r).abs() < 1e-12, "radius {} at {uv:?}", radial.norm());
+        assert!(
+            (radial.norm() - r).abs() < 1e-12,
+            "radius {} at {uv:?}",
+            radial.norm()
+        );
         assert!((j.p.z - 2.0 * uv.y).abs() < 1e-12);
         // The normal is radial (outward, as u runs counter-clockwise and v up) and the
         // curvature along the arc is 1 / r: the second derivatives are exact too.
         let n = j.normal().unwrap();
         assert!((n - radial / r).norm() < 1e-12, "normal {n:?} at {uv:?}");
         let kappa = -j.suu.dot(&n) / j.su.norm_squared();
-        assert!((kappa - 1.0 / r).abs() < 1e-12, "curvature {kappa} at {uv:?}");
+        assert!(
+            (kappa - 1.0 / r).abs() < 1e-12,
+            "curvature {kappa} at {uv:?}"
+        );
         assert!(j.svv.norm() < 1e-12 && j.suv.dot(&n).abs() < 1e-12);
     }
 }
@@ -221,7 +385,10 @@ fn assert_contact_everywhere(scene: &Scene, r: &SolveResult, what: &str) {
         assert!(!level.poses.is_empty());
         for (i, (p, c)) in level.poses.iter().zip(&level.contacts).enumerate() {
             let (gap, angle) = contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv);
-            assert!(gap < 1e-9 && angle < 1e-9, "{what}: level {l} pose {i}: gap {gap:e}, angle {angle:e}");
+            assert!(
+                gap < 1e-9 && angle < 1e-9,
+                "{what}: level {l} pose {i}: gap {gap:e}, angle {angle:e}"
+            );
         }
     }
 }
@@ -242,20 +409,34 @@ fn glides_on_a_formula_and_a_bspline_surface_keep_contact() {
             "formula fixed",
             saddle_bump.clone(),
             cutter.clone(),
-            contacts(&[[-1.5, -1.0, 0.0, -1.2, 0.0], [-0.5, 0.2, 0.0, -1.2, 0.3], [0.6, 0.4, 0.0, -1.2, 0.5], [1.4, 1.2, 0.0, -1.2, 0.2]]),
+            contacts(&[
+                [-1.5, -1.0, 0.0, -1.2, 0.0],
+                [-0.5, 0.2, 0.0, -1.2, 0.3],
+                [0.6, 0.4, 0.0, -1.2, 0.5],
+                [1.4, 1.2, 0.0, -1.2, 0.2],
+            ]),
         ),
         (
             "bspline fixed",
             bicubic_patch(8),
             cutter.clone(),
-            contacts(&[[0.1, 0.15, 0.0, -1.2, 0.0], [0.4, 0.3, 0.0, -1.2, 0.3], [0.6, 0.6, 0.0, -1.2, 0.1], [0.9, 0.8, 0.0, -1.2, -0.2]]),
+            contacts(&[
+                [0.1, 0.15, 0.0, -1.2, 0.0],
+                [0.4, 0.3, 0.0, -1.2, 0.3],
+                [0.6, 0.6, 0.0, -1.2, 0.1],
+                [0.9, 0.8, 0.0, -1.2, -0.2],
+            ]),
         ),
         (
             "formula moving",
             json!({"preset": "plane"}),
             json!({"formula": {"x": "0.5*cos(u)*cos(v)", "y": "0.3*sin(u)*cos(v)", "z": "0.2*sin(v) + 0.05*sin(3*u)*cos(v)"},
                    "u": [0, TAU], "v": [-1.3, 1.3], "periodic": [true, false]}),
-            contacts(&[[-1.0, -1.0, 1.0, -1.0, 0.0], [0.0, -0.5, 1.3, -1.0, 0.4], [1.0, 0.0, 1.6, -1.0, 0.8]]),
+            contacts(&[
+                [-1.0, -1.0, 1.0, -1.0, 0.0],
+                [0.0, -0.5, 1.3, -1.0, 0.4],
+                [1.0, 0.0, 1.6, -1.0, 0.8],
+            ]),
         ),
     ];
     for (what, fixed, moving, contacts) in cases {
@@ -280,8 +461,18 @@ fn expression() -> impl Strategy<Value = String> {
     ];
     leaf.prop_recursive(4, 24, 2, |inner| {
         let f = prop_oneof![
-            Just("sin"), Just("cos"), Just("tan"), Just("asin"), Just("acos"), Just("atan"),
-            Just("sinh"), Just("cosh"), Just("tanh"), Just("exp"), Just("log"), Just("sqrt")
+            Just("sin"),
+            Just("cos"),
+            Just("tan"),
+            Just("asin"),
+            Just("acos"),
+            Just("atan"),
+            Just("sinh"),
+            Just("cosh"),
+            Just("tanh"),
+            Just("exp"),
+            Just("log"),
+            Just("sqrt")
         ];
         let op = prop_oneof![Just("+"), Just("-"), Just("*"), Just("/"), Just("^")];
         prop_oneof![
@@ -335,5 +526,11 @@ fn periodic_formula_parameters_are_canonicalised_into_their_range() {
     assert!((s.points[1].x - (TAU - 3.5)).abs() < 1e-12);
     assert!(s.points.iter().all(|p| (-PI..PI).contains(&p.x)));
     let r = solve(&s).unwrap();
-    assert!(r.levels.last().unwrap().uv.iter().all(|p| (-PI..PI).contains(&p.x)));
+    assert!(r
+        .levels
+        .last()
+        .unwrap()
+        .uv
+        .iter()
+        .all(|p| (-PI..PI).contains(&p.x)));
 }

@@ -8,8 +8,8 @@ mod surface_spec;
 
 pub use limits::*;
 pub use parse::{parse_scene, scene_from_value, UNIT_QUATERNION_TOLERANCE};
-pub use surface_spec::surface_from_json;
 pub use result::{ContactParams, Level, SolveResult, Stats};
+pub use surface_spec::surface_from_json;
 
 use crate::kinematics::Pose;
 use crate::surface::AnySurface;

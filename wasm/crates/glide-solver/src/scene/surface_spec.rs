@@ -106,7 +106,10 @@ fn formula(m: &Map<String, Value>, path: &str) -> R<SurfaceSpec> {
         e.as_str().map(str::to_string).ok_or_else(|| {
             InputError::new(
                 &at,
-                format!("must be a string (an expression in u and v), got {}", describe(e)),
+                format!(
+                    "must be a string (an expression in u and v), got {}",
+                    describe(e)
+                ),
             )
         })
     };
@@ -196,7 +199,10 @@ fn bspline(m: &Map<String, Value>, path: &str) -> R<SurfaceSpec> {
     if d.len() != 2 {
         return Err(InputError::new(
             &dpath,
-            format!("must have 2 integers (the degrees in u and v), got {}", d.len()),
+            format!(
+                "must have 2 integers (the degrees in u and v), got {}",
+                d.len()
+            ),
         ));
     }
     let mut degree = [0; 2];

@@ -107,7 +107,10 @@ fn basis_derivatives(knots: &[f64], p: usize, span: usize, x: f64) -> [[f64; MAX
 /// at `x`: the one to its right at a knot, the last one at and past the upper end, the first
 /// one before the lower end.
 fn span(knots: &[f64], p: usize, n: usize, x: f64) -> usize {
-    let mut i = knots.partition_point(|&k| k <= x).saturating_sub(1).clamp(p, n - 1);
+    let mut i = knots
+        .partition_point(|&k| k <= x)
+        .saturating_sub(1)
+        .clamp(p, n - 1);
     if x >= knots[n] {
         while knots[i] == knots[i + 1] {
             i -= 1;
@@ -395,13 +398,18 @@ mod tests {
             f(&mut d);
             BSpline::new(d).unwrap_err().to_string()
         };
-        assert_eq!(refused(&|d| d.degree[1] = 6), "bspline.degree[1]: must be from 1 to 5, got 6");
+        assert_eq!(
+            refused(&|d| d.degree[1] = 6),
+            "bspline.degree[1]: must be from 1 to 5, got 6"
+        );
         assert_eq!(
             refused(&|d| d.knots_u[5] = 0.5),
             "bspline.knots_u: must be non-decreasing, but knot 5 (0.5) is less than knot 4 (1)"
         );
         assert_eq!(
-            refused(&|d| d.knots_u = vec![0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0]),
+            refused(
+                &|d| d.knots_u = vec![0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0]
+            ),
             "bspline.knots_u: the interior knot 1 has multiplicity 4, more than the degree 3"
         );
         assert_eq!(
@@ -409,11 +417,15 @@ mod tests {
             "bspline.knots_v: the domain [knot 3, knot 4] = [1, 1] is empty"
         );
         assert_eq!(
-            refused(&|d| { d.control.pop(); }),
+            refused(&|d| {
+                d.control.pop();
+            }),
             "bspline.control: must have 5 rows (len(knots_u) - degree[0] - 1), got 4"
         );
         assert_eq!(
-            refused(&|d| { d.control[2].pop(); }),
+            refused(&|d| {
+                d.control[2].pop();
+            }),
             "bspline.control[2]: must have 4 entries (len(knots_v) - degree[1] - 1), got 3"
         );
         assert_eq!(

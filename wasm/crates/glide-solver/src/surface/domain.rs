@@ -274,6 +274,27 @@ mod tests {
     }
 
     #[test]
+    fn periodic_ranges_wrap_into_start_plus_one_period() {
+        let r = ParamRange::Periodic {
+            start: -PI,
+            period: TAU,
+        };
+        let d = Domain {
+            u: r,
+            v: r,
+            seam: Seam::None,
+        };
+        let c = d.canonicalize(Vector2::new(PI, -PI - 0.5));
+        assert!((c - Vector2::new(-PI, PI - 0.5)).norm() < 1e-12);
+        assert_eq!(
+            r.describe(),
+            format!("periodic with period {TAU} from {}", -PI)
+        );
+        let lifted = d.unwrap_near(Vector2::new(PI - 0.1, 0.0), Vector2::new(-PI + 0.1, 0.0));
+        assert!((lifted - Vector2::new(PI + 0.1, 0.0)).norm() < 1e-12);
+    }
+
+    #[test]
     fn bounded_ranges_are_not_wrapped() {
         let d = Domain::square(2.0);
         assert_eq!(

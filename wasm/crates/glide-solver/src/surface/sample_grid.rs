@@ -49,7 +49,7 @@ impl GridFault {
         match &self.kind {
             GridFaultKind::NonFinite { what, .. } => format!("{what} is not finite {at}"),
             GridFaultKind::Degenerate { area, size } => format!(
-                "the normal is degenerate {at}: |S_u x S_v| = {area:e} <= 1e-12 size^2 (size {size:e}, the grid's bounding-box diagonal)"
+                "the normal is degenerate {at}: |S_u x S_v| = {area:.3e} <= 1e-12 size^2 (size {size:.3}, the grid's bounding-box diagonal)"
             ),
         }
     }

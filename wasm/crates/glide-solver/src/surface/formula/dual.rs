@@ -91,7 +91,13 @@ impl Dual2 {
         };
         // x^(k-2) is infinite at x = 0 for k < 2 although x^k and its derivatives may not be.
         if x == 0.0 && n > 0.0 {
-            let d1 = if n == 1.0 { 1.0 } else if n > 1.0 { 0.0 } else { f64::INFINITY };
+            let d1 = if n == 1.0 {
+                1.0
+            } else if n > 1.0 {
+                0.0
+            } else {
+                f64::INFINITY
+            };
             let d2 = if n == 2.0 {
                 2.0
             } else if n == 1.0 || n > 2.0 {

@@ -166,44 +166,38 @@ fn compile_expr(e: &Expr, params: &[f64]) -> Compiled {
                 Code(c)
             }
         },
-        Expr::Bin(op, a, b) => {
-            match (compile_expr(a, params), compile_expr(b, params)) {
-                (Const(x), Const(y)) if *op == BinOp::Pow => {
-                    Const(Dual2::constant(x).powf(y).f)
-                }
-                (Const(x), Const(y)) => {
-                    Const(op.apply(Dual2::constant(x), Dual2::constant(y)).f)
-                }
-                (Code(mut c), Const(y)) => {
-                    c.push(match op {
-                        BinOp::Add => Op::AddConst(y),
-                        BinOp::Sub => Op::AddConst(-y),
-                        BinOp::Mul => Op::MulConst(y),
-                        BinOp::Div => Op::DivConst(y),
-                        BinOp::Pow => Op::PowConst(y),
-                    });
-                    Code(c)
-                }
-                (Const(x), Code(mut c)) => {
-                    match op {
-                        BinOp::Add => c.push(Op::AddConst(x)),
-                        BinOp::Sub => c.push(Op::ConstSub(x)),
-                        BinOp::Mul => c.push(Op::MulConst(x)),
-                        BinOp::Div => c.push(Op::ConstDiv(x)),
-                        BinOp::Pow => {
-                            c.insert(0, Op::Const(x));
-                            c.push(Op::Bin(BinOp::Pow));
-                        }
-                    }
-                    Code(c)
-                }
-                (Code(mut c), Code(d)) => {
-                    c.extend(d);
-                    c.push(Op::Bin(*op));
-                    Code(c)
-                }
+        Expr::Bin(op, a, b) => match (compile_expr(a, params), compile_expr(b, params)) {
+            (Const(x), Const(y)) if *op == BinOp::Pow => Const(Dual2::constant(x).powf(y).f),
+            (Const(x), Const(y)) => Const(op.apply(Dual2::constant(x), Dual2::constant(y)).f),
+            (Code(mut c), Const(y)) => {
+                c.push(match op {
+                    BinOp::Add => Op::AddConst(y),
+                    BinOp::Sub => Op::AddConst(-y),
+                    BinOp::Mul => Op::MulConst(y),
+                    BinOp::Div => Op::DivConst(y),
+                    BinOp::Pow => Op::PowConst(y),
+                });
+                Code(c)
             }
-        }
+            (Const(x), Code(mut c)) => {
+                match op {
+                    BinOp::Add => c.push(Op::AddConst(x)),
+                    BinOp::Sub => c.push(Op::ConstSub(x)),
+                    BinOp::Mul => c.push(Op::MulConst(x)),
+                    BinOp::Div => c.push(Op::ConstDiv(x)),
+                    BinOp::Pow => {
+                        c.insert(0, Op::Const(x));
+                        c.push(Op::Bin(BinOp::Pow));
+                    }
+                }
+                Code(c)
+            }
+            (Code(mut c), Code(d)) => {
+                c.extend(d);
+                c.push(Op::Bin(*op));
+                Code(c)
+            }
+        },
     }
 }
 
@@ -301,7 +295,10 @@ mod tests {
     fn constants_and_parameters_are_folded() {
         let p = program("a*sin(k*u)*cos(k*v) + 2*pi", &["a", "k"], &[0.3, 1.2]);
         assert!(!p.ops.iter().any(|o| matches!(o, Op::Const(_))));
-        assert_eq!(program("2^3 + sqrt(4)", &[], &[]).ops, vec![Op::Const(10.0)]);
+        assert_eq!(
+            program("2^3 + sqrt(4)", &[], &[]).ops,
+            vec![Op::Const(10.0)]
+        );
     }
 
     #[test]

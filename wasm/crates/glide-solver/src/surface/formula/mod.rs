@@ -55,7 +55,10 @@ const COORDINATES: [&str; 3] = ["x", "y", "z"];
 fn range(lo_hi: [f64; 2], periodic: bool, field: &str) -> Result<ParamRange, DefinitionError> {
     let [lo, hi] = lo_hi;
     if !(lo.is_finite() && hi.is_finite()) {
-        return Err(DefinitionError::new(field, "must be two finite numbers [lo, hi]"));
+        return Err(DefinitionError::new(
+            field,
+            "must be two finite numbers [lo, hi]",
+        ));
     }
     if lo >= hi {
         return Err(DefinitionError::new(
@@ -180,7 +183,7 @@ impl Formula {
                     return Err(DefinitionError::new(
                         format!("periodic[{k}]"),
                         format!(
-                            "{name} is periodic but the formula does not repeat with period {}: at {other} = {w} the points at {name} = {lo} and {name} = {hi} are {gap:e} apart",
+                            "{name} is periodic but the formula does not repeat with period {}: at {other} = {w} the points at {name} = {lo} and {name} = {hi} are {gap:.3e} apart",
                             hi - lo
                         ),
                     ));
@@ -258,25 +261,42 @@ mod tests {
             refused(def("u", "v", "a*sin(k*u", &[("a", 1.0), ("k", 1.0)])),
             "formula.z: syntax error at column 10: expected `)` to close the `(` at column 6, got the end of the expression"
         );
-        assert!(refused(def("u", "w", "0", &[])).starts_with("formula.y: unknown name `w` at column 1"));
-        assert!(refused(def("sec(u)", "v", "0", &[])).starts_with("formula.x: unknown function `sec`"));
-        assert!(refused(def("u", "v", "0", &[("pi", 1.0)])).starts_with("params.pi: `pi` cannot be a parameter name"));
-        assert_eq!(refused(def("u", "v", "0", &[("k", f64::NAN)])), "params.k: must be a finite number");
+        assert!(
+            refused(def("u", "w", "0", &[])).starts_with("formula.y: unknown name `w` at column 1")
+        );
+        assert!(
+            refused(def("sec(u)", "v", "0", &[])).starts_with("formula.x: unknown function `sec`")
+        );
+        assert!(refused(def("u", "v", "0", &[("pi", 1.0)]))
+            .starts_with("params.pi: `pi` cannot be a parameter name"));
+        assert_eq!(
+            refused(def("u", "v", "0", &[("k", f64::NAN)])),
+            "params.k: must be a finite number"
+        );
         let mut d = wave();
         d.u = [1.0, 1.0];
-        assert_eq!(refused(d), "u: must be a range [lo, hi] with lo < hi, got [1, 1]");
+        assert_eq!(
+            refused(d),
+            "u: must be a range [lo, hi] with lo < hi, got [1, 1]"
+        );
         assert_eq!(
             refused(def("u", "v", "log(u)", &[])),
             "formula.z: the value is not finite at grid point (0, 0) of the 17 x 17 check grid, (u, v) = (-3, -3)"
         );
-        assert!(refused(def("u+v", "u+v", "0", &[])).starts_with("formula: the normal is degenerate at grid point (0, 0)"));
+        assert!(refused(def("u+v", "u+v", "0", &[]))
+            .starts_with("formula: the normal is degenerate at grid point (0, 0)"));
         let mut d = wave();
         d.periodic = [true, false];
-        assert!(refused(d).starts_with("periodic[0]: u is periodic but the formula does not repeat with period 6"));
+        assert!(refused(d).starts_with(
+            "periodic[0]: u is periodic but the formula does not repeat with period 6"
+        ));
         let many: Vec<(String, f64)> = (0..33).map(|i| (format!("p{i}"), 1.0)).collect();
         let mut d = wave();
         d.params = many;
-        assert_eq!(refused(d), "params: has 33 parameters, more than the limit of 32");
+        assert_eq!(
+            refused(d),
+            "params: has 33 parameters, more than the limit of 32"
+        );
     }
 
     #[test]

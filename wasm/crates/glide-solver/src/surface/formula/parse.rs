@@ -195,9 +195,7 @@ impl Parser<'_> {
             self.next();
             return Ok(());
         }
-        Err(self.expected(&format!(
-            "`)` to close the `(` at column {open_column}"
-        )))
+        Err(self.expected(&format!("`)` to close the `(` at column {open_column}")))
     }
 
     fn primary(&mut self) -> Result<Expr, ParseError> {
@@ -293,22 +291,24 @@ mod tests {
         let p = |t: &str| parse(t, &[]).unwrap();
         let neg = |e| Expr::Neg(Box::new(e));
         let bin = |op, a, b| Expr::Bin(op, Box::new(a), Box::new(b));
-        assert_eq!(
-            p("-u^2"),
-            neg(bin(BinOp::Pow, Expr::U, Expr::Num(2.0)))
-        );
+        assert_eq!(p("-u^2"), neg(bin(BinOp::Pow, Expr::U, Expr::Num(2.0))));
         assert_eq!(
             p("u^v^2"),
-            bin(BinOp::Pow, Expr::U, bin(BinOp::Pow, Expr::V, Expr::Num(2.0)))
+            bin(
+                BinOp::Pow,
+                Expr::U,
+                bin(BinOp::Pow, Expr::V, Expr::Num(2.0))
+            )
         );
         assert_eq!(
             p("u-v-1"),
-            bin(BinOp::Sub, bin(BinOp::Sub, Expr::U, Expr::V), Expr::Num(1.0))
+            bin(
+                BinOp::Sub,
+                bin(BinOp::Sub, Expr::U, Expr::V),
+                Expr::Num(1.0)
+            )
         );
-        assert_eq!(
-            p("2^-u"),
-            bin(BinOp::Pow, Expr::Num(2.0), neg(Expr::U))
-        );
+        assert_eq!(p("2^-u"), bin(BinOp::Pow, Expr::Num(2.0), neg(Expr::U)));
         assert_eq!(
             p("1 + 2*u"),
             bin(
@@ -335,7 +335,10 @@ mod tests {
             err("u v"),
             "syntax error at column 3: expected an operator (`+ - * / ^`) or the end, got `v`"
         );
-        assert_eq!(err("u # 2"), "syntax error at column 3: unexpected character `#`");
+        assert_eq!(
+            err("u # 2"),
+            "syntax error at column 3: unexpected character `#`"
+        );
         assert_eq!(
             err(""),
             "syntax error at column 1: expected a number, a name or `(`, got the end of the expression"
