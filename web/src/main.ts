@@ -1,12 +1,16 @@
 // Entry point: wires the solver worker, the view, the pointer input, the panels, the timeline,
 // the scene's place in the URL and local storage, and `window.glide` together.
 // `?embed=1` shows the canvas and the timeline only (for course pages).
+import type GUI from 'lil-gui';
 import './style.css';
 import { installApi } from './api';
 import { App } from './app';
+import { installBridge, parseOrigins } from './bridge';
+import { media } from './media';
 import { PointerInput } from './interact/pointer';
 import { Diagnostics } from './panels/diagnostics';
 import { KeysPanel } from './panels/keys';
+import { MediaPanel } from './panels/media';
 import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
 import { SharePanel } from './panels/share';
@@ -15,13 +19,15 @@ import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
 import { type SceneState, defaultScene, withDefaults } from './scene/state';
 import { appBase, localStore, parseHash, sceneHash } from './scene/share';
-import type { SceneJson } from './scene/types';
+import type { ResultJson, SceneJson } from './scene/types';
+import { KEY_WORDS } from './scene/words';
 import { StatusLine } from './status';
 import { SolverService } from './worker/service';
 
 const $ = <T extends HTMLElement>(sel: string) => document.querySelector<T>(sel)!;
 
-const embed = new URLSearchParams(location.search).get('embed') === '1';
+const params = new URLSearchParams(location.search);
+const embed = params.get('embed') === '1';
 const framed = (() => {
   try {
     return window.self !== window.top;
@@ -128,6 +134,7 @@ async function initialScene(): Promise<{ scene: SceneState; write: boolean }> {
 // ---- panels (the full app) ----
 
 let diagnostics: Diagnostics | null = null;
+let shareFolder: GUI | null = null;
 if (!embed) {
   const panel = new Panel(
     $('#panel'),
@@ -144,16 +151,21 @@ if (!embed) {
     app.state,
   );
   app.on('change', () => panel.sync(app.state));
+  app.on('solved', (r) => panel.showResult(r as ResultJson, app.state.mode));
   void service
     .ready()
-    .then(() => app.exampleNames())
-    .then((names) => panel.setExamples(names))
+    .then(() => Promise.all([app.exampleNames(), app.limits()]))
+    .then(([names, limits]) => {
+      panel.setExamples(names);
+      panel.setLimits(limits);
+    })
     .catch(() => {});
   const narrow = window.innerWidth < 720;
-  new KeysPanel(panel.gui.addFolder('key poses'), app);
+  new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
   diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
-  new SharePanel(panel.gui.addFolder('share & export').close(), app, base);
+  shareFolder = panel.gui.addFolder('share & export').close();
+  new SharePanel(shareFolder, app, base);
   if (narrow) panel.gui.close();
   // The open panel covers the view's right side: the scene is centred in the rest.
   const guiRoot = panel.gui.domElement;
@@ -171,6 +183,8 @@ if (!embed) {
 document.body.classList.toggle('inset-off', embed || window.innerWidth < 720);
 
 const timeline = new Timeline($('#timeline'), app, view);
+const takeaway = media(app, timeline);
+if (shareFolder) new MediaPanel(shareFolder, app, takeaway);
 timeline.onChange((s) => diagnostics?.setPlayhead(s));
 const pointer = new PointerInput(app, view, $('#app'), embed || framed);
 
@@ -280,7 +294,9 @@ window.addEventListener('hashchange', () => {
   else if (req.kind === 'bad') fail(req.error);
 });
 
-installApi(app, { timeline, pointer, base });
+const api = installApi(app, { timeline, pointer, base, media: takeaway });
+// A course page that embeds the app drives it by messages (its origin listed in `?origin=`).
+if (framed) installBridge(api, { parent: window.parent, origins: parseOrigins(params.get('origin')), own: location.origin });
 
 void initialScene().then(async ({ scene, write }) => {
   await app.start(scene);
