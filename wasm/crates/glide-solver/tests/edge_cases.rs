@@ -51,7 +51,10 @@ fn check(s: &Scene, r: &SolveResult) {
         }
     }
     if s.mode == Mode::Glide {
-        let (f, m) = (&s.fixed.as_ref().unwrap().surface, &s.moving.as_ref().unwrap().surface);
+        let (f, m) = (
+            &s.fixed.as_ref().unwrap().surface,
+            &s.moving.as_ref().unwrap().surface,
+        );
         let last = r.levels.last().unwrap();
         for (p, c) in last.poses.iter().zip(&last.contacts) {
             let (gap, angle) = contact_error(f, m, p, c.fixed_uv, c.moving_uv);

@@ -41,7 +41,10 @@ fn surfaces(
     &glide_solver::surface::AnySurface,
     &glide_solver::surface::AnySurface,
 ) {
-    (&s.fixed.as_ref().unwrap().surface, &s.moving.as_ref().unwrap().surface)
+    (
+        &s.fixed.as_ref().unwrap().surface,
+        &s.moving.as_ref().unwrap().surface,
+    )
 }
 
 #[test]

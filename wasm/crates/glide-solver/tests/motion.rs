@@ -241,7 +241,11 @@ fn a_motion_scene_needs_no_fixed_surface_and_ignores_one_given() {
     let mut bogus = with.clone();
     bogus["fixed"] = serde_json::json!({ "preset": "klein", "params": { "r": -1 } });
     let reference = solved(&scene_from_value(&with).unwrap());
-    assert!(reference.stats.notes.is_empty(), "{:?}", reference.stats.notes);
+    assert!(
+        reference.stats.notes.is_empty(),
+        "{:?}",
+        reference.stats.notes
+    );
     for v in [without, bogus] {
         let s = scene_from_value(&v).unwrap_or_else(|e| panic!("refused: {e}"));
         assert!(s.warnings.is_empty(), "{:?}", s.warnings);

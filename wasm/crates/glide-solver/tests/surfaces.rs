@@ -379,7 +379,7 @@ pub fn bicubic_patch(n: usize) -> Value {
 }
 
 fn assert_contact_everywhere(scene: &Scene, r: &SolveResult, what: &str) {
-    let fixed = &scene.fixed.surface;
+    let fixed = &scene.fixed.as_ref().unwrap().surface;
     let moving = &scene.moving.as_ref().unwrap().surface;
     for (l, level) in r.levels.iter().enumerate() {
         assert!(!level.poses.is_empty());

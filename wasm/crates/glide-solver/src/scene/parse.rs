@@ -544,5 +544,8 @@ pub fn scene_from_value(v: &Value) -> R<Scene> {
 }
 
 fn fixed_of(scene: &Scene) -> &SurfaceSpec {
-    scene.fixed.as_ref().expect("curve and glide scenes have a fixed surface")
+    scene
+        .fixed
+        .as_ref()
+        .expect("curve and glide scenes have a fixed surface")
 }
