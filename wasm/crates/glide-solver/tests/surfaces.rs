@@ -518,7 +518,7 @@ proptest! {
 #[test]
 fn periodic_formula_parameters_are_canonicalised_into_their_range() {
     let s = scene_from_value(&json!({"mode": "curve",
-        "fixed": {"formula": {"x": "cos(u)", "y": "sin(u)", "z": "v"}, "u": [-3.141592653589793, 3.141592653589793],
+        "fixed": {"formula": {"x": "cos(u)", "y": "sin(u)", "z": "v"}, "u": [-PI, PI],
                   "v": [0, 1], "periodic": [true, false]},
         "points": [[3.5, 0.2], [-3.5, 0.8]]}))
     .unwrap();

@@ -284,8 +284,7 @@ impl Surface for BSpline {
             let row = (su - p + k) * nv + sv - q;
             // Derivatives along v of the row's curve first, then combine along u.
             let mut col = [[0.0; 4]; 3];
-            for l in 0..=q {
-                let c = &self.homogeneous[row + l];
+            for (l, c) in self.homogeneous[row..=row + q].iter().enumerate() {
                 for (b, cb) in col.iter_mut().enumerate() {
                     let n = bv[b][l];
                     for t in 0..4 {
@@ -293,8 +292,8 @@ impl Surface for BSpline {
                     }
                 }
             }
-            for a in 0..3 {
-                let n = bu[a][k];
+            for (a, bua) in bu.iter().enumerate() {
+                let n = bua[k];
                 for b in 0..3 - a {
                     for t in 0..4 {
                         h[a][b][t] += n * col[b][t];

@@ -71,7 +71,7 @@ impl ParamRange {
                 max,
                 open: true,
             } => format!("({min}, {max})"),
-            ParamRange::Periodic { start, period } if start == 0.0 => {
+            ParamRange::Periodic { start: 0.0, period } => {
                 format!("periodic with period {period}")
             }
             ParamRange::Periodic { start, period } => {

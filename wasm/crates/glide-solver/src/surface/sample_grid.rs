@@ -131,7 +131,7 @@ pub fn check_grid(
     let mut curvature: f64 = 0.0;
     for &(i, j, uv, jet) in &jets {
         let area = jet.normal_raw().norm();
-        if area <= DEGENERATE_AREA * size * size || !(area > 0.0) {
+        if area <= DEGENERATE_AREA * size * size || area.is_nan() {
             return Err(GridFault {
                 i,
                 j,

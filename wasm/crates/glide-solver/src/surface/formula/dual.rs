@@ -115,10 +115,12 @@ impl Dual2 {
         (e * self.ln()).exp()
     }
 
+    #[inline]
     pub fn sin(self) -> Dual2 {
         let (s, c) = self.f.sin_cos();
         self.chain(s, c, -s)
     }
+    #[inline]
     pub fn cos(self) -> Dual2 {
         let (s, c) = self.f.sin_cos();
         self.chain(c, -s, -c)
@@ -222,7 +224,9 @@ impl Mul for Dual2 {
 
 impl Div for Dual2 {
     type Output = Dual2;
+    /// `a / b = a * (1 / b)`: the reciprocal's chain rule, then the product rule.
     #[inline]
+    #[allow(clippy::suspicious_arithmetic_impl)]
     fn div(self, b: Dual2) -> Dual2 {
         self * b.recip()
     }
@@ -249,7 +253,8 @@ mod tests {
 
     #[test]
     fn every_function_has_exact_second_derivatives() {
-        let fs: Vec<(&str, Box<dyn Fn(Dual2, Dual2) -> Dual2>)> = vec![
+        type F = Box<dyn Fn(Dual2, Dual2) -> Dual2>;
+        let fs: Vec<(&str, F)> = vec![
             ("sin", Box::new(|u, v| (u * v).sin())),
             ("cos", Box::new(|u, v| (u + v).cos())),
             ("tan", Box::new(|u, v| (u * v.scale(0.5)).tan())),

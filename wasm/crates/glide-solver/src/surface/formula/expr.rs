@@ -126,8 +126,9 @@ enum Op {
     PowConst(f64),
 }
 
-/// Stack depth evaluated without a heap allocation.
-const INLINE_STACK: usize = 16;
+/// Stack depth evaluated without a heap allocation (kept small: the stack is initialised on
+/// every evaluation).
+const INLINE_STACK: usize = 8;
 
 /// An expression compiled for fast evaluation of its value and derivatives.
 #[derive(Clone, Debug, PartialEq)]
@@ -224,6 +225,15 @@ impl Program {
     /// The value and its derivatives at `(u, v)`.
     #[inline]
     pub fn eval(&self, u: f64, v: f64) -> Dual2 {
+        // Coordinates that are a variable or a constant (height fields' `x = u`) need no stack.
+        if let [op] = self.ops.as_slice() {
+            match *op {
+                Op::U => return Dual2::var_u(u),
+                Op::V => return Dual2::var_v(v),
+                Op::Const(x) => return Dual2::constant(x),
+                _ => {}
+            }
+        }
         if self.depth <= INLINE_STACK {
             let mut stack = [Dual2::default(); INLINE_STACK];
             self.run(&mut stack, u, v)

@@ -178,7 +178,7 @@ impl Formula {
                     (Vector2::new(w, lo), Vector2::new(w, hi))
                 };
                 let gap = (jet_of(&self.programs, a).p - jet_of(&self.programs, b).p).norm();
-                if !(gap <= PERIODICITY_TOLERANCE * size.max(1.0)) {
+                if gap.is_nan() || gap > PERIODICITY_TOLERANCE * size.max(1.0) {
                     let (name, other) = if k == 0 { ("u", "v") } else { ("v", "u") };
                     return Err(DefinitionError::new(
                         format!("periodic[{k}]"),
