@@ -19,7 +19,7 @@ test('a bad formula is refused with its column and the scene stays', async ({ pa
   await page.evaluate(() => window.glide.loadExample('cutter-saddle-bump'));
   await page.evaluate(() => window.glide.solved());
   const before = await page.evaluate(() => window.glide.getScene());
-  const bad = structuredClone(before) as { fixed: { formula: { z: string } } };
+  const bad = structuredClone(before) as unknown as { fixed: { formula: { z: string } } };
   bad.fixed.formula.z = 's*(u^2 - v^2) + h*exp(-(u^2 + v^2)/w';
   await page.getByText('share & export').click();
   await page.getByTestId('import-text').fill(JSON.stringify(bad));

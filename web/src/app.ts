@@ -251,7 +251,10 @@ export class App {
 
   /** Grid lines of the drawn surface: about as many lines as the preset asks for. */
   gridLines(preset: PresetName): [number, number] {
-    const { grid: [gu, gv], lines: [lu, lv] } = PRESETS[preset] ?? USER_SURFACE;
+    const {
+      grid: [gu, gv],
+      lines: [lu, lv],
+    } = PRESETS[preset] ?? USER_SURFACE;
     const [nu, nv] = this.grid(preset, 'full');
     return [Math.max(1, Math.round(nu / (gu / lu))), Math.max(1, Math.round(nv / (gv / lv)))];
   }
