@@ -3,11 +3,13 @@
 //! Hofer, Pottmann & Ravani, "Geometric design of motions constrained by a contacting surface
 //! pair". Plain Rust; the wasm and command-line crates are thin adapters over [`solve`].
 
+pub mod baseline;
 pub mod curve;
 pub mod error;
 pub mod examples;
 pub mod glide;
 pub mod kinematics;
+pub mod levels;
 pub mod linalg;
 pub mod motion;
 pub mod projection;

@@ -3,7 +3,7 @@
 //! are either accepted with finite results or refused with a field-named error.
 
 use glide_solver::glide::contact_error;
-use glide_solver::scene::{scene_from_value, surface_from_json, Scene, SolveResult};
+use glide_solver::scene::{scene_from_value, surface_from_json, Input, Scene, SolveResult};
 use glide_solver::solve;
 use glide_solver::surface::{AnySurface, Surface};
 use nalgebra::{Vector2, Vector3};
@@ -379,8 +379,10 @@ pub fn bicubic_patch(n: usize) -> Value {
 }
 
 fn assert_contact_everywhere(scene: &Scene, r: &SolveResult, what: &str) {
-    let fixed = &scene.fixed.as_ref().unwrap().surface;
-    let moving = &scene.moving.as_ref().unwrap().surface;
+    let Input::Glide(g) = &scene.input else {
+        panic!("{what}: not a glide scene");
+    };
+    let (fixed, moving) = (&g.fixed.surface, &g.moving.surface);
     for (l, level) in r.levels.iter().enumerate() {
         assert!(!level.poses.is_empty());
         for (i, (p, c)) in level.poses.iter().zip(&level.contacts).enumerate() {
@@ -522,9 +524,12 @@ fn periodic_formula_parameters_are_canonicalised_into_their_range() {
                   "v": [0, 1], "periodic": [true, false]},
         "points": [[3.5, 0.2], [-3.5, 0.8]]}))
     .unwrap();
-    assert!((s.points[0].x - (3.5 - TAU)).abs() < 1e-12);
-    assert!((s.points[1].x - (TAU - 3.5)).abs() < 1e-12);
-    assert!(s.points.iter().all(|p| (-PI..PI).contains(&p.x)));
+    let Input::Curve(c) = &s.input else {
+        panic!("a curve scene");
+    };
+    assert!((c.points[0].x - (3.5 - TAU)).abs() < 1e-12);
+    assert!((c.points[1].x - (TAU - 3.5)).abs() < 1e-12);
+    assert!(c.points.iter().all(|p| (-PI..PI).contains(&p.x)));
     let r = solve(&s).unwrap();
     assert!(r
         .levels

@@ -7,18 +7,19 @@ mod homologous;
 mod insertion;
 mod optimization;
 
-pub use features::FeatureSet;
+pub use features::{FeatureSet, Moments};
 pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses, subdivide_points};
 pub use optimization::{
-    apply_twists, backtrack, optimisation_step, refined_energy, solve_twists, ExtraCurvature, Step,
-    TwistVector,
+    apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
+    solve_twists, ExtraCurvature, Frame, Step, TwistVector,
 };
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
-use crate::scene::{FeatureChoice, Level, Scene, SolveResult, Stats};
-use crate::variational::{interleave, polygon_energy};
+use crate::levels::{subdivide_levels, Refined, Subdivision};
+use crate::scene::{Common, FeatureChoice, Level, Mode, MotionInput, Note, SolveResult};
+use crate::variational::interleave;
 use crate::Budget;
 use nalgebra::SMatrix;
 
@@ -31,15 +32,20 @@ pub struct MotionStep {
 }
 
 /// Fairness energy of a motion: the weighted sum over feature points of the squared second
-/// differences of their trajectories.
+/// differences of their trajectories, in closed form in the poses (see [`Moments`]).
 pub fn motion_energy(features: &FeatureSet, poses: &[Pose], closed: bool) -> f64 {
-    features
-        .points
-        .iter()
-        .zip(&features.weights)
-        .map(|(x, w)| {
-            let traj: Vec<_> = poses.iter().map(|p| (p * x).coords).collect();
-            w * polygon_energy(&traj, closed)
+    let n = poses.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let moments = features.moments();
+    let frames: Vec<_> = poses.iter().map(frame).collect();
+    let range = if closed { 0..n } else { 1..n - 1 };
+    range
+        .map(|i| {
+            let (a, b) =
+                second_difference(&frames[(i + n - 1) % n], &frames[i], &frames[(i + 1) % n]);
+            moments.squared_sum(&a, &b)
         })
         .sum()
 }
@@ -54,29 +60,9 @@ pub fn scene_features(given: &FeatureSet, choice: FeatureChoice) -> FeatureSet {
     }
 }
 
-/// One step of Alg. 2.
+/// One step of Alg. 2; with a `budget`, the optimisation also stops (not converged, with the
+/// poses so far) once it is spent.
 pub fn subdivide_motion(
-    poses: &[Pose],
-    features: &FeatureSet,
-    closed: bool,
-    max_iterations: usize,
-    tolerance: f64,
-    step: usize,
-) -> Result<MotionStep, NumericError> {
-    subdivide_motion_within(
-        poses,
-        features,
-        closed,
-        max_iterations,
-        tolerance,
-        step,
-        None,
-    )
-}
-
-/// [`subdivide_motion`], whose optimisation also stops (not converged, with the poses so far)
-/// once `budget` is spent.
-pub fn subdivide_motion_within(
     poses: &[Pose],
     features: &FeatureSet,
     closed: bool,
@@ -124,62 +110,75 @@ pub fn subdivide_motion_within(
     })
 }
 
-/// Mode `motion`.
-pub fn solve(scene: &Scene, budget: &Budget) -> Result<SolveResult, SolveError> {
-    let given = FeatureSet::uniform(scene.features.as_deref().unwrap_or_default());
-    let features = scene_features(&given, scene.options.feature_points);
-    let closed = scene.closed;
-    let level = |poses: Vec<Pose>, iterations: Vec<usize>, converged: bool| Level {
-        energy: motion_energy(&features, &poses, closed),
-        poses,
-        iterations,
-        converged,
-        ..Level::default()
-    };
-    let mut levels = vec![level(scene.poses.clone(), Vec::new(), true)];
-    let mut stats = Stats {
-        converged: true,
-        ..Stats::default()
-    };
-    for step in 1..=scene.steps {
-        if budget.spent_before(step, scene.steps, &mut stats) {
-            break;
-        }
-        let prev = &levels.last().expect("level 0 exists").poses;
-        let out = subdivide_motion_within(
-            prev,
-            &features,
-            closed,
-            scene.max_iterations,
-            scene.tolerance,
+/// Alg. 2 as the level loop runs it.
+struct MotionLevels {
+    features: FeatureSet,
+    closed: bool,
+    max_iterations: usize,
+    tolerance: f64,
+}
+
+impl Subdivision for MotionLevels {
+    const MODE: Mode = Mode::Motion;
+
+    type Entries = Vec<Pose>;
+
+    fn step(
+        &self,
+        poses: &Self::Entries,
+        step: usize,
+        budget: &Budget,
+    ) -> Result<Refined<Self::Entries>, NumericError> {
+        let out = subdivide_motion(
+            poses,
+            &self.features,
+            self.closed,
+            self.max_iterations,
+            self.tolerance,
             step,
             Some(budget),
         )?;
-        // The optimisation stops short of M unconverged only when the budget ran out.
-        let cut = !out.converged && out.iterations < scene.max_iterations;
-        if cut {
-            stats.converged = false;
-            budget.spent_during(step, scene.steps, out.iterations, &mut stats);
-        } else if !out.converged {
-            stats.converged = false;
-            stats.notes.push(format!(
-                "subdivision step {step}: the optimisation did not reach the tolerance in {} steps",
-                scene.max_iterations
-            ));
-        }
-        levels.push(Level {
-            time_ms: budget.elapsed_ms(),
-            ..level(out.poses, vec![out.iterations], out.converged)
-        });
-        if cut {
-            break;
+        Ok(Refined::optimised(
+            out.poses,
+            out.iterations,
+            out.converged,
+            self.max_iterations,
+        ))
+    }
+
+    fn level(&self, poses: &Self::Entries) -> Level {
+        Level {
+            energy: motion_energy(&self.features, poses, self.closed),
+            poses: poses.clone(),
+            ..Level::default()
         }
     }
-    stats.energy = levels.last().map_or(0.0, |l| l.energy);
-    Ok(SolveResult {
-        mode: scene.mode,
-        closed,
-        levels,
-        stats,
-    })
+
+    fn not_converged(&self, step: usize, _iterations: &[usize]) -> Note {
+        Note::NotConverged {
+            step,
+            max_iterations: self.max_iterations,
+        }
+    }
+}
+
+/// Mode `motion`.
+pub fn solve(
+    common: &Common,
+    input: &MotionInput,
+    budget: &Budget,
+) -> Result<SolveResult, SolveError> {
+    let given = FeatureSet::uniform(&input.features);
+    let mode = MotionLevels {
+        features: scene_features(&given, common.options.feature_points),
+        closed: common.closed,
+        max_iterations: common.max_iterations,
+        tolerance: common.tolerance,
+    };
+    Ok(subdivide_levels(
+        &mode,
+        input.poses.clone(),
+        common,
+        budget,
+    )?)
 }
