@@ -12,6 +12,7 @@ import type { Command } from './scene/commands';
 import { entryAfter, entryAt, insertionIndex, keys as keysOf } from './scene/edits';
 import { History, type Merge, RUN_WINDOW_MS } from './scene/history';
 import { PRESETS, surfaceKey } from './scene/presets';
+import { USER_SURFACE } from './scene/user-surface';
 import { SOLVER } from './scene/solver';
 import { type SceneState, defaultScene, sameState, toScene } from './scene/state';
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
@@ -243,15 +244,17 @@ export class App {
    * `faint` (a quarter) for the many faint copies of the moving body.
    */
   grid(preset: PresetName, detail: 'full' | 'coarse' | 'faint'): [number, number] {
-    const [gu, gv] = PRESETS[preset].grid;
+    const [gu, gv] = (PRESETS[preset] ?? USER_SURFACE).grid;
     const f = detail === 'full' ? (this.view.software ? 2 / 3 : 1) : detail === 'coarse' ? 1 / 2 : 1 / 4;
     return [Math.max(8, Math.round(gu * f)), Math.max(4, Math.round(gv * f))];
   }
 
   /** Grid lines of the drawn surface: about as many lines as the preset asks for. */
   gridLines(preset: PresetName): [number, number] {
-    const [gu, gv] = PRESETS[preset].grid;
-    const [lu, lv] = PRESETS[preset].lines;
+    const {
+      grid: [gu, gv],
+      lines: [lu, lv],
+    } = PRESETS[preset] ?? USER_SURFACE;
     const [nu, nv] = this.grid(preset, 'full');
     return [Math.max(1, Math.round(nu / (gu / lu))), Math.max(1, Math.round(nv / (gv / lv)))];
   }

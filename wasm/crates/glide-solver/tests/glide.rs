@@ -47,8 +47,8 @@ fn input(s: &Scene) -> &GlideInput {
 fn surfaces(
     s: &Scene,
 ) -> (
-    &glide_solver::surface::Preset,
-    &glide_solver::surface::Preset,
+    &glide_solver::surface::AnySurface,
+    &glide_solver::surface::AnySurface,
 ) {
     let g = input(s);
     (&g.fixed.surface, &g.moving.surface)

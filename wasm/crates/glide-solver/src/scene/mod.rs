@@ -6,18 +6,20 @@ mod note;
 mod parse;
 mod problem;
 mod result;
+mod surface_spec;
 mod tool;
 
 pub use limits::*;
 pub use note::{Note, Side};
-pub use parse::{parse_scene, scene_from_value, surface_from_json, UNIT_QUATERNION_TOLERANCE};
+pub use parse::{parse_scene, scene_from_value, UNIT_QUATERNION_TOLERANCE};
 pub use problem::{describe_run, problem_runs, Problem, ProblemKind};
 pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
+pub use surface_spec::surface_from_json;
 pub use tool::{cutter_radii, ToolSpec, Units, DEFAULT_STICKOUT_DIAMETERS};
 
 use crate::baseline::BaselineKind;
 use crate::kinematics::Pose;
-use crate::surface::Preset;
+use crate::surface::AnySurface;
 use nalgebra::{Point3, Vector2};
 use std::collections::BTreeMap;
 
@@ -66,9 +68,12 @@ pub enum FeatureChoice {
 /// A surface named in a scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SurfaceSpec {
+    /// The preset's name, or `formula` or `bspline` for a user-defined surface (messages
+    /// name the surface by it).
     pub preset: String,
+    /// The preset's or the formula's parameters (none for a B-spline patch).
     pub params: BTreeMap<String, f64>,
-    pub surface: Preset,
+    pub surface: AnySurface,
 }
 
 /// A key pose of the gliding motion given by its contact (scene format "Contact poses").

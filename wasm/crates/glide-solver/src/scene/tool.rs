@@ -4,7 +4,7 @@
 
 use super::SurfaceSpec;
 use crate::error::InputError;
-use crate::surface::Preset;
+use crate::surface::{AnySurface, Preset};
 use serde_json::{Map, Value};
 
 /// The unit of every coordinate of a scene, used by the exports.
@@ -51,7 +51,7 @@ type R<T> = Result<T, InputError>;
 /// The cutter's `(R, r)` if `moving` is the `cutter` or `torus` preset.
 pub fn cutter_radii(moving: &SurfaceSpec) -> Option<(f64, f64)> {
     match (&moving.surface, moving.preset.as_str()) {
-        (Preset::Torus(t), "cutter" | "torus") => Some((t.big_r, t.r)),
+        (AnySurface::Preset(Preset::Torus(t)), "cutter" | "torus") => Some((t.big_r, t.r)),
         _ => None,
     }
 }
