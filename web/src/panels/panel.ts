@@ -7,6 +7,7 @@ import { PRESETS } from '../scene/presets';
 import { SOLVER } from '../scene/solver';
 import type { SceneState } from '../scene/state';
 import { MODES, PRESET_NAMES, type Mode, type PresetName, type ResultJson } from '../scene/types';
+import { MODE_NAMES } from '../scene/words';
 
 export interface PanelHandlers {
   mode(mode: Mode): void;
@@ -18,12 +19,6 @@ export interface PanelHandlers {
   tolerance(t: number): void;
   example(name: string): void;
 }
-
-export const MODE_LABELS: Record<Mode, string> = {
-  glide: 'gliding motion',
-  motion: 'rigid-body motion',
-  curve: 'curve on surface',
-};
 
 const EXAMPLE_LABELS: Record<string, string> = {
   'curve-moebius': 'curve round a Moebius strip (Fig. 2a)',
@@ -94,7 +89,7 @@ export class Panel {
         .add(
           this.params,
           'mode',
-          options(MODES, (m) => MODE_LABELS[m]),
+          options(MODES, (m) => MODE_NAMES[m]),
         )
         .name('mode'),
       'mode',

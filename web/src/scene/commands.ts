@@ -5,6 +5,7 @@
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
 import { PRESETS } from './presets';
 import { type SceneState, withDefaults, withFixed, withMode, withMoving } from './state';
+import { KEY_WORDS, MODE_NAMES } from './words';
 import type { DomainJson, Mode, PoseJson, PresetName, SceneJson, Vec2 } from './types';
 
 export interface Command {
@@ -13,11 +14,9 @@ export interface Command {
   apply(s: SceneState): SceneState;
 }
 
-const MODE_NAMES: Record<Mode, string> = { glide: 'gliding motion', motion: 'rigid-body motion', curve: 'curve on surface' };
-
 /** "key pose 2" or, on a curve, "point 2" (1-based, as the key list shows them). */
 export function keyName(mode: Mode, i: number): string {
-  return `${mode === 'curve' ? 'point' : 'key pose'} ${i + 1}`;
+  return `${KEY_WORDS[mode].one} ${i + 1}`;
 }
 
 /** Glide: key `i`'s contact point on the fixed surface to `uv`; curve: point `i` to `uv`. */

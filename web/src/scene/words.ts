@@ -1,4 +1,5 @@
-// What the app calls a mode's key entries: key poses of a motion, points of a curve.
+// The words the app uses for a mode and for its key entries (key poses of a motion, points of
+// a curve): one source for the panel, the history's step names and the messages.
 import type { Mode } from '../scene/types';
 
 export interface KeyWords {
@@ -12,4 +13,11 @@ export const KEY_WORDS: Record<Mode, KeyWords> = {
   glide: { one: 'key pose', many: 'key poses' },
   motion: { one: 'key pose', many: 'key poses' },
   curve: { one: 'point', many: 'points' },
+};
+
+/** The modes' names, as the panel's mode menu and the history's steps say them. */
+export const MODE_NAMES: Record<Mode, string> = {
+  glide: 'gliding motion',
+  motion: 'rigid-body motion',
+  curve: 'curve on surface',
 };
