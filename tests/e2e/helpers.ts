@@ -13,6 +13,9 @@ export interface Box {
   y1: number;
 }
 
+/** The files of public/ the browser itself asks for (favicon, manifest and its icons). */
+const SITE_FILES = /\/(favicon\.svg|manifest\.webmanifest|icon-\d+\.png)$/;
+
 /** A test whose page must not throw, log errors, or fail to load anything. */
 export const test = base.extend<{ problems: string[] }>({
   problems: [
@@ -25,7 +28,12 @@ export const test = base.extend<{ problems: string[] }>({
       page.on('response', (r) => {
         if (r.status() >= 400) problems.push(`HTTP ${r.status()} for ${r.url()}`);
       });
-      page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} (${r.failure()?.errorText})`));
+      page.on('requestfailed', (r) => {
+        // The browser fetches the page's icon and manifest on its own; a test that navigates
+        // away meanwhile cancels that fetch, which is no problem of the page.
+        if (r.failure()?.errorText === 'net::ERR_ABORTED' && SITE_FILES.test(new URL(r.url()).pathname)) return;
+        problems.push(`request failed: ${r.url()} (${r.failure()?.errorText})`);
+      });
       await use(problems);
       expect(problems, 'the page reported problems').toEqual([]);
     },
