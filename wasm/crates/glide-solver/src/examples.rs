@@ -7,7 +7,7 @@
 use serde_json::{json, Value};
 
 /// Names of the example scenes.
-pub const EXAMPLE_NAMES: [&str; 13] = [
+pub const EXAMPLE_NAMES: [&str; 14] = [
     "curve-moebius",
     "curve-torus",
     "curve-wave",
@@ -21,6 +21,7 @@ pub const EXAMPLE_NAMES: [&str; 13] = [
     "cutter-saddle-bump",
     "cutter-blade-flank",
     "formula-body-on-plane",
+    "problem-big-cutter",
 ];
 
 /// A closed curve of `n` points winding once around the torus's axis and twice around its tube.
@@ -323,6 +324,24 @@ pub fn example(name: &str) -> Option<Value> {
             "A formula body rolling on a plane",
             "The moving surface is a formula: a squashed ovoid with three lobes, periodic in u; it rolls and turns on the plane through four contact poses.",
         ),
+        "problem-big-cutter" => {
+            let mut scene = glide(
+                json!({ "preset": "wave", "params": { "a": 0.5, "k": 1.6 } }),
+                false,
+                vec![
+                    contact(-2.0, -0.4, 0.0, RIM, 0.0),
+                    contact(-0.98, 0.0, 1.0, RIM, 0.4),
+                    contact(0.0, 0.3, 2.0, RIM, 0.8),
+                    contact(0.98, 0.0, 3.0, RIM, 1.2),
+                ],
+            );
+            scene["moving"] = json!({ "preset": "cutter", "params": { "R": 0.6, "r": 0.45 } });
+            described(
+                scene,
+                "A problem on purpose: a big cutter on a steep wave",
+                "The cutter's corner radius r = 0.45 is larger than the curvature radius of the steep wave's troughs: the motion converges and stays in exact contact, but the cutter cuts into the surface beside the contact there (local gouging, drawn in red). Try a smaller r, or move the key poses out of the troughs.",
+            )
+        }
         _ => return None,
     })
 }

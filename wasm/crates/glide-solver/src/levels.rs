@@ -1,10 +1,10 @@
 //! The level loop of variational subdivision, written once for the three modes (Algs. 1-3 all
 //! refine level by level): level 0 is the input, subdivision step `l` makes level `l` from level
 //! `l - 1`, under the solve's time budget; a step the budget cuts short is kept and ends the
-//! solve, with a note.
+//! solve, with a note. A final level that did not converge is a `not_converged` problem.
 
 use crate::error::NumericError;
-use crate::scene::{Common, Level, Mode, Note, SolveResult, Stats};
+use crate::scene::{not_converged_problem, Common, Level, Mode, Note, SolveResult, Stats};
 use crate::Budget;
 
 /// One mode's subdivision step, as the level loop runs it.
@@ -114,6 +114,14 @@ pub fn subdivide_levels<S: Subdivision>(
         }
     }
     mode.finish(&current, &mut stats);
+    let last = levels.len() - 1;
+    if !levels[last].converged {
+        let entries = levels[last].uv.len().max(levels[last].poses.len());
+        let iterations = levels[last].iterations.iter().sum();
+        stats
+            .problems
+            .push(not_converged_problem(last, entries, iterations));
+    }
     stats.converged = levels.iter().all(|l| l.converged);
     stats.energy = levels.last().map_or(0.0, |l| l.energy);
     Ok(SolveResult {

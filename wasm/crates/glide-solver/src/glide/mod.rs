@@ -7,6 +7,7 @@
 mod common_normal;
 mod constraint;
 mod contact;
+mod contact_problems;
 mod features;
 mod gouging;
 mod insertion;
@@ -17,6 +18,7 @@ pub use common_normal::{
 };
 pub use constraint::{gliding_basis, rotation_basis};
 pub use contact::{contact_error, contact_pose, ContactError};
+pub use contact_problems::{contact_problems, CONTACT_GAP_TOLERANCE, DOMAIN_EDGE_TOLERANCE};
 pub use features::{surface_features, SURFACE_SAMPLES};
 pub use gouging::{
     gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES,
@@ -404,6 +406,10 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
             .extend(gouging_notes(self.fixed, self.moving, m));
         let (moving, tool) = (&self.input.moving, self.input.tool);
         stats.problems = crate::cam::problems(self.fixed, moving, tool, m, self.common.closed);
+        let closed = self.common.closed;
+        stats
+            .problems
+            .extend(contact_problems(self.fixed, self.moving, m, closed));
     }
 }
 

@@ -12,7 +12,9 @@ mod tool;
 pub use limits::*;
 pub use note::{Note, Side};
 pub use parse::{parse_scene, scene_from_value, UNIT_QUATERNION_TOLERANCE};
-pub use problem::{describe_run, problem_runs, Problem, ProblemKind};
+pub use problem::{
+    describe_run, not_converged_problem, problem_list, problem_runs, Problem, ProblemKind,
+};
 pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
 pub use surface_spec::surface_from_json;
 pub use tool::{cutter_radii, ToolSpec, Units, DEFAULT_STICKOUT_DIAMETERS};

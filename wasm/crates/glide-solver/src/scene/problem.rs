@@ -69,6 +69,51 @@ pub fn problem_runs(
     runs
 }
 
+/// The problems of kind `kind` over the final level: one per maximal run of the entries where
+/// `measure` is `Some` (see [`problem_runs`]), its message the run's description followed by
+/// `message(index of the worst, worst)`.
+pub fn problem_list(
+    kind: ProblemKind,
+    measure: &[Option<f64>],
+    closed: bool,
+    lower_is_worse: bool,
+    message: impl Fn(usize, f64) -> String,
+) -> Vec<Problem> {
+    problem_runs(measure, closed, lower_is_worse)
+        .into_iter()
+        .map(|(from, to, at, worst)| Problem {
+            kind,
+            from,
+            to,
+            worst,
+            message: format!(
+                "{}: {}",
+                describe_run(from, to, measure.len()),
+                message(at, worst)
+            ),
+        })
+        .collect()
+}
+
+/// `not_converged` for a final level of `entries` entries whose optimisation stopped after
+/// `iterations` steps short of the tolerance: the whole level, since its inserted entries are
+/// optimised together (one system over all of them), so no part of it is known to be fine;
+/// `worst` = those optimisation steps.
+pub fn not_converged_problem(level: usize, entries: usize, iterations: usize) -> Problem {
+    let worst = iterations as f64;
+    Problem {
+        kind: ProblemKind::NotConverged,
+        from: 0,
+        to: entries.saturating_sub(1),
+        worst,
+        message: format!(
+            "{}: not converged: the optimisation of level {level} stopped after {iterations} \
+             steps without reaching the tolerance T (all its entries are optimised together)",
+            describe_run(0, entries.saturating_sub(1), entries)
+        ),
+    }
+}
+
 /// `"final pose i"` or `"final poses i to j"` for a run.
 pub fn describe_run(from: usize, to: usize, n: usize) -> String {
     if from == to {
@@ -95,6 +140,29 @@ mod tests {
         );
         let all = [Some(1.0), Some(2.0)];
         assert_eq!(problem_runs(&all, true, false), vec![(0, 1, 1, 2.0)]);
+    }
+
+    #[test]
+    fn a_problem_list_names_each_run_and_its_worst_entry() {
+        let m = [None, Some(3.0), Some(5.0), None, Some(4.0)];
+        let p = problem_list(ProblemKind::ContactLost, &m, true, false, |at, x| {
+            format!("worst {x} at {at}")
+        });
+        assert_eq!(p.len(), 2);
+        assert_eq!((p[0].from, p[0].to, p[0].worst), (1, 2, 5.0));
+        assert_eq!(p[0].message, "final poses 1 to 2 (of 5): worst 5 at 2");
+        assert_eq!((p[1].from, p[1].to, p[1].worst), (4, 4, 4.0));
+        assert_eq!(p[1].message, "final pose 4 (of 5): worst 4 at 4");
+    }
+
+    #[test]
+    fn not_converged_covers_the_whole_final_level() {
+        let p = not_converged_problem(3, 25, 50);
+        assert_eq!(p.kind, ProblemKind::NotConverged);
+        assert_eq!((p.from, p.to, p.worst), (0, 24, 50.0));
+        assert!(p
+            .message
+            .starts_with("final poses 0 to 24 (of 25): not converged"));
     }
 
     #[test]
