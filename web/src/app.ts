@@ -15,7 +15,7 @@ import { PRESETS, surfaceKey } from './scene/presets';
 import { USER_SURFACE } from './scene/user-surface';
 import { SOLVER } from './scene/solver';
 import { type SceneState, defaultScene, sameState, toScene } from './scene/state';
-import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
+import type { BaselineKind, Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
 import { SolverError, Superseded } from './worker/client';
 import type { ContactCurves, DragSurface, Result, SurfaceInfo } from './worker/protocol';
@@ -354,6 +354,11 @@ export class App {
     this.edit(commands.setTolerance(t));
   }
 
+  /** Compare with a naive interpolation (the scene's `baseline`), or none. */
+  setBaseline(kind: BaselineKind | null): void {
+    this.edit(commands.setBaseline(kind));
+  }
+
   /** Glide or curve: key `i` to the fixed surface's parameters `uv`. */
   moveKey(i: number, uv: Vec2, opts: CommitOptions = {}): void {
     this.edit(commands.moveKey(this.state.mode, i, uv), opts);
@@ -563,6 +568,9 @@ export class App {
     this.drawLevel();
     const last = r?.levels[r.levels.length - 1];
     this.view.setFinal(last ? { closed: r!.closed, poses: last.poses, points: last.points, curves: this.lastCurves } : null);
+    const along = this.lastCurves?.fixed ?? last?.points;
+    this.view.setProblems(last ? { problems: r!.stats.problems ?? [], closed: r!.closed, poses: last.poses, along } : null);
+    this.view.setBaseline(r?.baseline ? { baseline: r.baseline, closed: r.closed, contactCurve: this.lastCurves?.baseline } : null);
   }
 
   /** Brings the view up to date with `s`: surfaces if they changed, key poses, then the solve. */

@@ -3,6 +3,7 @@
 // app itself.
 import type { App, Latency } from './app';
 import type { PointerInput } from './interact/pointer';
+import type { DrawnRun } from './render/problems';
 import type { InsetKeyPoint, ScreenBox, Viewport } from './render/viewport';
 import type { Vec3 } from './scene/types';
 
@@ -27,6 +28,10 @@ export interface GlideDebug {
   /** Makes the solver's WebAssembly panic (the worker is then replaced). */
   crashWorker(message?: string): void;
   restarts(): number;
+  /** The problem runs drawn tinted: kind, run, tinted copies and markers. */
+  problemRuns(): DrawnRun[];
+  /** What the baseline's ghost draws (names; empty without a baseline). */
+  baselineDrawn(): string[];
 }
 
 /** Screen rectangles (CSS pixels, relative to the canvas) of the bodies at the key poses. */
@@ -99,5 +104,7 @@ export function debugProbes(app: App, pointer: PointerInput): GlideDebug {
     dragging: () => pointer.dragging,
     crashWorker: (message) => app.crashWorker(message),
     restarts: () => app.service.restarts,
+    problemRuns: () => view.problems.runs(),
+    baselineDrawn: () => view.baseline.drawn(),
   };
 }

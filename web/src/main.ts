@@ -8,12 +8,14 @@ import { App } from './app';
 import { installBridge, parseOrigins } from './bridge';
 import { media } from './media';
 import { PointerInput } from './interact/pointer';
+import { ComparePanel } from './panels/compare';
 import { Diagnostics } from './panels/diagnostics';
 import { HistoryButtons } from './panels/history';
 import { KeysPanel } from './panels/keys';
 import { MediaPanel } from './panels/media';
 import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
+import { ProblemsList, ProblemsStatus } from './panels/problems';
 import { SharePanel } from './panels/share';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
@@ -55,6 +57,7 @@ const view = new Viewport(canvas, $('#labels'));
 performance.measure('glide:viewport', 'glide:viewport-start');
 document.body.classList.toggle('software', view.software);
 const app = new App(service, view, status);
+new ProblemsStatus(status.el, app);
 const base = appBase(location);
 const store = localStore();
 
@@ -139,6 +142,7 @@ async function initialScene(): Promise<{ scene: SceneState; write: boolean }> {
 // ---- panels (the full app) ----
 
 let diagnostics: Diagnostics | null = null;
+let diagnosticsFolder: GUI | null = null;
 let shareFolder: GUI | null = null;
 // A read-only page has no panel: every control there edits the scene.
 if (!embed && !readonly) {
@@ -170,7 +174,9 @@ if (!embed && !readonly) {
   const narrow = window.innerWidth < 720;
   new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
-  diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
+  diagnosticsFolder = panel.gui.addFolder('diagnostics');
+  diagnostics = new Diagnostics(diagnosticsFolder, app);
+  new ComparePanel(diagnosticsFolder, app);
   shareFolder = panel.gui.addFolder('share & export').close();
   new SharePanel(shareFolder, app, base);
   if (narrow) panel.gui.close();
@@ -193,6 +199,7 @@ const timeline = new Timeline($('#timeline'), app, view);
 const takeaway = media(app, timeline);
 if (shareFolder) new MediaPanel(shareFolder, app, takeaway);
 timeline.onChange((s) => diagnostics?.setPlayhead(s));
+if (diagnosticsFolder) new ProblemsList(diagnosticsFolder, app, timeline);
 if (!readonly) timeline.el.append(new HistoryButtons(app).el);
 /** The scene the page opened with (set once it has), for `reset=1`. */
 let openedScene: SceneJson | null = null;

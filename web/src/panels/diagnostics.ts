@@ -7,6 +7,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { App } from '../app';
 import { distance, entryParameter, rotationAngle } from '../motion/poses';
+import { BASELINE_COLOR } from '../render/palette';
 import type { ResultJson } from '../scene/types';
 import type { ContactCurves } from '../worker/protocol';
 
@@ -17,6 +18,9 @@ const SERIES_LABELS: Record<Series, string> = {
   turning: 'turning rate (° per unit of motion)',
   gap: 'contact gap per pose (log)',
 };
+
+/** The baseline's series in the plot: the ghost's colour. */
+const BASELINE_CSS = `#${BASELINE_COLOR.toString(16).padStart(6, '0')}`;
 
 const fmtMs = (x: number) => (x < 10 ? x.toFixed(2) : x.toFixed(1));
 const fmtE = (x: number | undefined) => (x === undefined ? '–' : x === 0 ? '0' : x.toExponential(2));
@@ -51,6 +55,14 @@ export function seriesData(result: ResultJson, curves: ContactCurves | null, whi
   return [xs, ys];
 }
 
+/** The same series measured on the result's baseline (same entries, same x), or null without one. */
+export function baselineSeries(result: ResultJson, curves: ContactCurves | null, which: Series): number[] | null {
+  const b = result.baseline;
+  if (!b || which === 'gap' || (result.mode === 'glide' && !curves?.baseline)) return null;
+  const ghost = curves?.baseline ? { ...curves, fixed: curves.baseline } : null;
+  return seriesData({ ...result, levels: [{ points: b.points, poses: b.poses, iterations: [] }] }, ghost, which)[1];
+}
+
 export class Diagnostics {
   private readonly table: HTMLTableElement;
   private readonly stats: HTMLElement;
@@ -59,6 +71,7 @@ export class Diagnostics {
   private readonly select: HTMLSelectElement;
   private plot: uPlot | null = null;
   private plotKind: Series | null = null;
+  private plotGhost = false;
   private marker: HTMLElement | null = null;
   private queued = false;
 
@@ -202,12 +215,15 @@ export class Diagnostics {
     }
     this.select.value = current;
     const data = seriesData(r, this.app.lastCurves, current);
-    if (this.plot && this.plotKind === current) {
-      this.plot.setData([data[0], data[1]]);
+    const ghost = baselineSeries(r, this.app.lastCurves, current);
+    const columns: uPlot.AlignedData = ghost ? [data[0], data[1], ghost] : [data[0], data[1]];
+    if (this.plot && this.plotKind === current && this.plotGhost === (ghost !== null)) {
+      this.plot.setData(columns);
       return;
     }
     this.plot?.destroy();
     this.plotKind = current;
+    this.plotGhost = ghost !== null;
     const width = Math.max(200, this.plotBox.clientWidth || 250);
     this.plot = new uPlot(
       {
@@ -235,9 +251,10 @@ export class Diagnostics {
             fill: current === 'gap' ? undefined : 'rgba(127,198,255,0.12)',
             points: { show: false },
           },
+          ...(ghost ? [{ stroke: BASELINE_CSS, width: 1.25, dash: [4, 3], points: { show: false } }] : []),
         ],
       },
-      [data[0], data[1]],
+      columns,
       this.plotBox,
     );
     this.marker = document.createElement('div');

@@ -163,6 +163,11 @@ export class SceneContent {
     return this.geo.solid;
   }
 
+  /** The moving body's light mesh for many copies (its own frame), or null. */
+  get bodyFaintGeometry(): THREE.BufferGeometry | null {
+    return this.geo.faint;
+  }
+
   /** The body's size (for the ring round a key pose). */
   get bodyRadius(): number {
     return this.geo.radius;

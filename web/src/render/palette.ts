@@ -30,3 +30,8 @@ export const PALETTE = {
 
 /** The background as CSS, for the page around the canvas. */
 export const BACKGROUND_CSS = `#${PALETTE.background.toString(16).padStart(6, '0')}`;
+
+/** The base of the problems' red family (render/problems.ts tints each kind from it). */
+export const PROBLEM_COLOR = 0xd62828;
+/** The baseline's ghost (render/baseline.ts). */
+export const BASELINE_COLOR = 0x8e7cc3;

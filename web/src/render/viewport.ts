@@ -20,6 +20,8 @@ import { canvasNdc, insetNdc, keyHit, nearestInsetKey, nearestMarker } from './p
 import { PALETTE } from './palette';
 import { type SnapshotSize, snapshot } from './snapshot';
 import { ReducedResolution } from './reduced-resolution';
+import { type BaselineDrawing, BaselineLayer } from './baseline';
+import { type ProblemDrawing, ProblemLayer } from './problems';
 
 export type { BodyShape } from './body';
 export type { FinalView, KeyView, ViewOptions } from './content';
@@ -71,6 +73,10 @@ export class Viewport {
   private occluders: THREE.Mesh[] = [];
   private readonly occlusion = new LabelOcclusion();
   private readonly content: SceneContent;
+  /** The final level's problem runs, tinted (render/problems.ts). */
+  readonly problems: ProblemLayer;
+  /** The baseline compared with, as a ghost (render/baseline.ts). */
+  readonly baseline: BaselineLayer;
   private frameWanted = false;
   private keys: KeyView[] = [];
   private keyMode: KeyMode = 'contact';
@@ -114,6 +120,8 @@ export class Viewport {
     fill.position.set(5, -7, 1.5);
     this.scene.add(key, rim, fill);
     this.content = new SceneContent(this.scene);
+    this.problems = new ProblemLayer(this.scene);
+    this.baseline = new BaselineLayer(this.scene);
 
     // The solver's z axis is up.
     this.camera.up.copy(Z_UP);
@@ -181,7 +189,7 @@ export class Viewport {
     if (this.software && this.frames > 0) this.reducedResolution.prepare(this.renderer, SOFTWARE_INTERACTION_SCALE);
     this.labels.setSize(w, h);
     this.applyViewOffset(w, h);
-    for (const m of this.content.lineMaterials) m.resolution.set(w, h);
+    for (const m of this.lineMaterials) m.resolution.set(w, h);
     this.requestRender();
   }
 
@@ -258,6 +266,8 @@ export class Viewport {
 
   /** The body drawn at every pose (its own frame). */
   setBody(body: BodyShape): void {
+    this.problems.clear();
+    this.baseline.clear();
     this.content.setBody(body);
     this.inset.setSurface(body.kind === 'mesh' ? this.content.bodyGeometry : null);
     this.requestRender();
@@ -310,6 +320,23 @@ export class Viewport {
     this.content.setFinal(f, this.options);
     this.updateInsetKeys();
     this.updateGlider();
+    this.requestRender();
+  }
+
+  /** Every fat line's material (widths in pixels of the drawing). */
+  private get lineMaterials() {
+    return [...this.content.lineMaterials, ...this.problems.lineMaterials, ...this.baseline.lineMaterials];
+  }
+
+  /** The final level's problem runs (null: none). */
+  setProblems(d: ProblemDrawing | null): void {
+    this.problems.set(d, this.content.bodyFaintGeometry, this.content.sceneRadius);
+    this.requestRender();
+  }
+
+  /** The baseline's ghost (null: none). */
+  setBaseline(d: BaselineDrawing | null): void {
+    this.baseline.set(d, this.content.bodyFaintGeometry);
     this.requestRender();
   }
 
@@ -585,7 +612,7 @@ export class Viewport {
         scene: this.scene,
         camera: this.camera,
         renderer: this.renderer,
-        lines: this.content.lineMaterials,
+        lines: this.lineMaterials,
         viewHeight: this.size.h,
       },
       size,

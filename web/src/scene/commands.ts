@@ -6,7 +6,7 @@ import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovi
 import { PRESETS } from './presets';
 import { type SceneState, withDefaults, withFixed, withMode, withMoving } from './state';
 import { KEY_WORDS, MODE_NAMES } from './words';
-import type { DomainJson, Mode, PoseJson, PresetName, SceneJson, Vec2 } from './types';
+import type { BaselineKind, DomainJson, Mode, PoseJson, PresetName, SceneJson, Vec2 } from './types';
 
 export interface Command {
   /** What the step does, in words (the undo button's tooltip says "Undo: <label>"). */
@@ -89,4 +89,13 @@ export function setClosed(closed: boolean): Command {
 export function replaceScene(scene: SceneJson, label: string): Command {
   const next = withDefaults(scene);
   return { label, apply: () => next };
+}
+
+/** Compare with a naive interpolation (the scene's `baseline`), or with none (`null`). */
+export function setBaseline(kind: BaselineKind | null): Command {
+  return {
+    label: `compare with: ${kind ?? 'none'}`,
+    apply: (s) =>
+      kind === null ? (Object.fromEntries(Object.entries(s).filter(([k]) => k !== 'baseline')) as SceneState) : { ...s, baseline: kind },
+  };
 }

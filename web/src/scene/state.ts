@@ -140,6 +140,7 @@ export function toScene(s: SceneState): SceneJson {
   if (s.mode !== 'motion') out.fixed = structuredClone(s.fixed);
   if (s.name !== undefined) out.name = s.name;
   if (s.time_budget_ms !== undefined) out.time_budget_ms = s.time_budget_ms;
+  if (s.baseline !== undefined) out.baseline = s.baseline;
   for (const k of MODE_FIELDS[s.mode]) {
     if (s[k] !== undefined) (out as unknown as Record<string, unknown>)[k] = structuredClone(s[k]);
   }

@@ -48,6 +48,8 @@ export interface SceneJson {
   feature_points?: 'given' | 'inertia';
   constrained_from_step?: number;
   time_budget_ms?: number;
+  /** Extension `baseline`: also compute this naive interpolation, for comparison. */
+  baseline?: BaselineKind;
 }
 
 export interface LevelJson {
@@ -75,7 +77,9 @@ export interface ResultJson {
     energy?: number;
     budget_exceeded?: boolean;
     notes?: string[];
+    problems?: ProblemJson[];
   };
+  baseline?: BaselineJson;
 }
 
 /** One parameter's range, as the wasm `surface_domain` reports it. */
@@ -85,4 +89,30 @@ export interface DomainJson {
   u: ParamRangeJson;
   v: ParamRangeJson;
   seam: 'none' | 'moebius_flip' | 'pole_reflection';
+}
+
+/** The kinds of `stats.problems` (scene format, Extensions: Problems). */
+export const PROBLEM_KINDS = ['gouging', 'collision', 'contact_lost', 'not_converged', 'domain_edge', 'non_cutting_contact'] as const;
+export type ProblemKind = (typeof PROBLEM_KINDS)[number];
+
+/** A maximal run of final-level entries `from` to `to` (inclusive; `from > to` wraps on a closed path). */
+export interface ProblemJson {
+  kind: ProblemKind;
+  from: number;
+  to: number;
+  worst: number;
+  message: string;
+}
+
+export const BASELINE_KINDS = ['linear', 'spline'] as const;
+export type BaselineKind = (typeof BASELINE_KINDS)[number];
+
+/** The result's `baseline`: as many entries as the final level, in its format, and their energy. */
+export interface BaselineJson {
+  kind: BaselineKind;
+  energy: number;
+  points?: Vec3[];
+  uv?: Vec2[];
+  poses?: PoseJson[];
+  contacts?: { fixed_uv: Vec2; moving_uv: Vec2 }[];
 }

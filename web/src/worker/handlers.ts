@@ -36,7 +36,7 @@ function points(flat: ArrayLike<number>): Vec3[] {
   return out;
 }
 
-/** The final level's contact points on both surfaces and the gap of each pose. */
+/** The final level's contact points on both surfaces and the gap of each pose; the baseline's contact points. */
 export function contactCurves(wasm: GlideWasm, scene: SceneJson, result: ResultJson): ContactCurves | null {
   const level = result.levels[result.levels.length - 1];
   if (result.mode !== 'glide' || !level?.contacts || !level.poses || !scene.moving) return null;
@@ -54,7 +54,15 @@ export function contactCurves(wasm: GlideWasm, scene: SceneJson, result: ResultJ
     ),
   );
   const gaps = level.poses.map((p, i) => distance(fixed[i], apply(p, moving[i])));
-  return { fixed, moving, gaps };
+  const ghost = result.baseline?.contacts;
+  if (!ghost) return { fixed, moving, gaps };
+  const baseline = points(
+    wasm.surface_points(
+      json(scene.fixed),
+      ghost.flatMap((c) => c.fixed_uv),
+    ),
+  );
+  return { fixed, moving, gaps, baseline };
 }
 
 export function makeHandlers(wasm: GlideWasm, now: () => number = () => performance.now()): Handlers {

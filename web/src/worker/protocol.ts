@@ -44,6 +44,8 @@ export interface ContactCurves {
   moving: Vec3[];
   /** The gap `|Psi(a_j) - (R_j Phi(b_j) + t_j)|` of each pose. */
   gaps: number[];
+  /** The result's baseline (if any): its contact points on the fixed surface. */
+  baseline?: Vec3[];
 }
 
 /** Each request kind with its parameters and its answer. */

@@ -1,0 +1,103 @@
+// The problems of the last solve on screen: a note in the status line that names the runs even
+// when the solve converged (`data-testid="problems"`, `data-count` the number of runs), and a
+// list in the diagnostics where clicking a run seeks the timeline to it and selects the key pose
+// nearest to it, each with one line of advice for its kind.
+import type GUI from 'lil-gui';
+import type { App } from '../app';
+import { entryParameter } from '../motion/poses';
+import { nearestKey, runMiddle } from '../scene/problem-runs';
+import { PROBLEM_WORDS, problemsSummary, runText } from '../scene/problem-words';
+import type { ProblemJson, ResultJson } from '../scene/types';
+import type { Timeline } from './timeline';
+
+const problemsOf = (r: ResultJson | null): ProblemJson[] => r?.stats.problems ?? [];
+
+/** The status line's note of the problems. */
+export class ProblemsStatus {
+  readonly el = document.createElement('span');
+
+  constructor(status: HTMLElement, app: App) {
+    this.el.className = 'problems';
+    this.el.dataset.testid = 'problems';
+    status.append(this.el);
+    this.show(null, 'glide');
+    app.on('solved', (r) => this.show(r, r.mode));
+  }
+
+  private show(r: ResultJson | null, mode: ResultJson['mode']): void {
+    const problems = problemsOf(r);
+    this.el.dataset.count = String(problems.length);
+    this.el.hidden = problems.length === 0;
+    this.el.textContent = problemsSummary(problems, mode);
+    this.el.title = problems.map((p) => p.message).join('\n');
+  }
+}
+
+/** Where a run lies: the timeline's parameter at its middle entry, and the nearest key entry. */
+export function runPlace(r: ResultJson, p: ProblemJson): { s: number; key: number } {
+  const last = r.levels[r.levels.length - 1];
+  const first = r.levels[0];
+  const n = (last?.poses ?? last?.points ?? []).length;
+  const keys = (first?.poses ?? first?.points ?? []).length;
+  const mid = runMiddle(p, n);
+  return { s: entryParameter(mid, n, r.closed), key: nearestKey(mid, n, keys, r.closed) };
+}
+
+/** The diagnostics' list of the problem runs. */
+export class ProblemsList {
+  private readonly box = document.createElement('div');
+  private readonly list = document.createElement('ul');
+
+  constructor(
+    folder: GUI,
+    private readonly app: App,
+    private readonly timeline: Timeline,
+  ) {
+    this.box.className = 'problems-list';
+    this.box.dataset.testid = 'problem-list';
+    const head = document.createElement('div');
+    head.className = 'problems-head';
+    head.textContent = 'problems (click one to go there)';
+    this.box.append(head, this.list);
+    folder.$children.append(this.box);
+    app.on('solved', (r) => this.show(r));
+  }
+
+  private show(r: ResultJson): void {
+    const problems = problemsOf(r);
+    this.box.hidden = problems.length === 0;
+    this.list.replaceChildren(
+      ...problems.map((p) => {
+        const words = PROBLEM_WORDS[p.kind];
+        const li = document.createElement('li');
+        li.className = `problem ${p.kind}`;
+        const go = document.createElement('button');
+        go.type = 'button';
+        go.dataset.testid = 'problem-item';
+        go.dataset.kind = p.kind;
+        go.textContent = `${words.name} at ${runText(p, r.mode)} (${words.measure} ${formatWorst(p)})`;
+        go.title = p.message;
+        go.addEventListener('click', () => this.go(r, p));
+        const advice = document.createElement('div');
+        advice.className = 'advice';
+        advice.dataset.testid = 'problem-advice';
+        advice.textContent = words.advice;
+        li.append(go, advice);
+        return li;
+      }),
+    );
+  }
+
+  /** Seeks the timeline to the run and selects the key entry nearest to it. */
+  private go(r: ResultJson, p: ProblemJson): void {
+    const { s, key } = runPlace(r, p);
+    this.timeline.pause();
+    this.timeline.seek(s);
+    this.app.select(key);
+  }
+}
+
+function formatWorst(p: ProblemJson): string {
+  if (p.kind === 'not_converged') return String(p.worst);
+  return Math.abs(p.worst) >= 1e-3 && Math.abs(p.worst) < 1e4 ? p.worst.toPrecision(3) : p.worst.toExponential(2);
+}
