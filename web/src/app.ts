@@ -17,6 +17,7 @@ import { SOLVER } from './scene/solver';
 import { type SceneState, defaultScene, sameState, toScene } from './scene/state';
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
 import type { StatusLine } from './status';
+import type { ToolSettings } from './scene/tool';
 import { SolverError, Superseded } from './worker/client';
 import type { ContactCurves, DragSurface, Result, SurfaceInfo } from './worker/protocol';
 import type { ServiceEvent, SolverService } from './worker/service';
@@ -472,6 +473,21 @@ export class App {
     }
   }
 
+  /**
+   * The tool panel's edit (the cutter's R, r, the tool block, the units), checked by the solver
+   * first: rejects with its message (naming the field) and keeps the scene as it was.
+   */
+  setTool(settings: ToolSettings, label: string): Promise<void> {
+    return this.track(
+      (async () => {
+        const command = commands.setTool(settings, label);
+        const { error } = await this.service.request('validate', { scene: toScene(command.apply(this.state)) });
+        if (error) throw new Error(error);
+        this.edit(command);
+      })(),
+    );
+  }
+
   /** Opens one of the solver's example scenes. */
   async loadExample(name: string): Promise<void> {
     const { scene } = await this.track(this.service.request('example', { name }));
@@ -581,7 +597,9 @@ export class App {
     this.currentSolve = solve.then((r) => r.result);
     this.currentSolve.catch(() => {});
     if (!answered) this.status.setSolve('running', 'solving…');
-    const keys = answered ? Promise.resolve({ entries: answered.entries }) : this.service.request('keys', { scene }, { channel: 'keys' });
+    const keys: Promise<Result<'keys'>> = answered
+      ? Promise.resolve({ entries: answered.entries })
+      : this.service.request('keys', { scene }, { channel: 'keys' });
     try {
       const key = drawnKey(s);
       if (key !== this.drawn) {
@@ -612,8 +630,10 @@ export class App {
         this.drawnFixed = fixedKey;
         this.drawnMode = s.mode;
       }
-      const { entries } = await keys;
+      const { entries, tool } = await keys;
       if (stale()) return;
+      // A drag's answer leaves the tool as it was (undefined); keys of other scenes say null.
+      if (tool !== undefined) this.view.setTool(s.mode === 'glide' && s.tool ? tool : null);
       this.keyViews = entries.map((e) => (e.ok ? e : {}));
       this.view.setKeys(this.keyViews, s.mode === 'curve' ? 'curve' : s.mode === 'motion' ? 'pose' : 'contact');
       const bad = entries.findIndex((e) => !e.ok);

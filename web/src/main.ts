@@ -15,6 +15,7 @@ import { MediaPanel } from './panels/media';
 import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
 import { SharePanel } from './panels/share';
+import { ToolPanel } from './panels/tool';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
@@ -169,6 +170,7 @@ if (!embed && !readonly) {
     .catch(() => {});
   const narrow = window.innerWidth < 720;
   new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
+  new ToolPanel(panel.gui.addFolder('tool').close(), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
   diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
   shareFolder = panel.gui.addFolder('share & export').close();

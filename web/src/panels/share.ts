@@ -1,10 +1,11 @@
 // The share & export folder: the link to this scene and an iframe snippet for course pages
 // (copy buttons), import of a scene file or pasted scene/link (the solver's message shown
 // beside it on bad input, the current scene kept), and exports of the scene, the result and
-// the final poses as CSV.
+// the final poses as CSV, and for a cutter the tool path as APT and CL data (cam-export.ts).
 import type GUI from 'lil-gui';
 import type { App } from '../app';
 import { baseName, download, jsonText, resultCsv } from '../scene/export';
+import { camExportRows } from './cam-export';
 import { embedSnippet, parseHash, shareLink } from '../scene/share';
 
 /** Copies text: the Clipboard API where allowed, else a selected field and execCommand. */
@@ -105,6 +106,7 @@ export class SharePanel {
       this.importError,
       label('export'),
       row(exportScene, exportResult, exportCsv),
+      ...camExportRows(app, row),
     );
     folder.$children.append(box);
     app.on('change', () => this.refresh());

@@ -146,6 +146,8 @@ export class SceneContent {
   private body: BodyShape = { kind: 'none' };
   private geo: BodyGeometries = { solid: null, faint: null, edges: null, radius: 0, style: 'none' };
   private shared = new Set<THREE.BufferGeometry | null>();
+  /** The tool's shank and holder (a cutter with a tool block), drawn with the body, or null. */
+  private toolBody: THREE.BufferGeometry | null = null;
 
   constructor(scene: THREE.Scene) {
     this.glider.visible = false;
@@ -237,7 +239,7 @@ export class SceneContent {
     const closed = body.kind === 'features' || (body.kind === 'mesh' && body.closed === true);
     this.materials.bodyFaint.side = closed ? THREE.FrontSide : THREE.DoubleSide;
     this.materials.bodyFaint.needsUpdate = true;
-    this.shared = new Set([this.geo.solid, this.geo.faint, this.geo.edges, this.markerGeometry]);
+    this.shared = new Set([this.geo.solid, this.geo.faint, this.geo.edges, this.markerGeometry, this.toolBody]);
     if (this.geo.solid) this.glider.add(this.makeBody(this.materials.glider));
     this.final = null;
   }
@@ -245,12 +247,25 @@ export class SceneContent {
   private makeBody(material: THREE.Material): THREE.Object3D {
     const o = new THREE.Group();
     if (this.geo.solid) o.add(new THREE.Mesh(this.geo.solid, material));
+    if (this.geo.solid && this.toolBody) o.add(new THREE.Mesh(this.toolBody, material));
     if (this.geo.edges) {
       // Boxes get dark edges; a star glyph of feature points is drawn in the body's colour.
       const star = this.geo.style === 'balls';
       o.add(new THREE.LineSegments(this.geo.edges, star ? this.materials.glyphLines : this.materials.edges));
     }
     return o;
+  }
+
+  /** The tool's shank and holder on the body (null: none); the key poses take it at their next setKeys. */
+  setToolBody(geometry: THREE.BufferGeometry | null): void {
+    this.shared.delete(this.toolBody);
+    this.toolBody?.dispose();
+    this.toolBody = geometry;
+    this.shared.add(geometry);
+    if (this.geo.solid) {
+      this.glider.clear();
+      this.glider.add(this.makeBody(this.materials.glider));
+    }
   }
 
   /** Key entries: the body at each pose and a marker at each key's point (`selected` highlighted). */

@@ -11,6 +11,8 @@ import type { PoseJson, Vec2, Vec3 } from '../scene/types';
 import type { MeshData } from '../worker/protocol';
 import type { BodyShape } from './body';
 import { type FinalView, type KeyMode, type KeyView, SceneContent, type ViewOptions, Z_UP } from './content';
+import { toolBodyGeometry } from './tool-body';
+import type { CamTool } from '../worker/protocol';
 import { isSoftwareRenderer, rendererName } from './capabilities';
 import { FrameLoop } from './frame-loop';
 import { type GizmoMode, Handles, type RingShape } from './handles';
@@ -262,6 +264,16 @@ export class Viewport {
     this.inset.setSurface(body.kind === 'mesh' ? this.content.bodyGeometry : null);
     this.requestRender();
   }
+
+  /** The tool's shank and holder drawn on the cutter (null: none), from the next setKeys on. */
+  setTool(tool: CamTool | null): void {
+    const key = tool ? JSON.stringify(tool) : null;
+    if (key === this.toolKey) return;
+    this.toolKey = key;
+    this.content.setToolBody(tool ? toolBodyGeometry(tool) : null);
+    this.requestRender();
+  }
+  private toolKey: string | null = null;
 
   /** Key entries: the body at each pose, a marker at each key's point, and its number. */
   setKeys(entries: KeyView[], mode: KeyMode): void {

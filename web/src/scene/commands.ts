@@ -5,6 +5,7 @@
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
 import { PRESETS } from './presets';
 import { type SceneState, withDefaults, withFixed, withMode, withMoving } from './state';
+import { type ToolSettings, withTool } from './tool';
 import { KEY_WORDS, MODE_NAMES } from './words';
 import type { DomainJson, Mode, PoseJson, PresetName, SceneJson, Vec2 } from './types';
 
@@ -89,4 +90,9 @@ export function setClosed(closed: boolean): Command {
 export function replaceScene(scene: SceneJson, label: string): Command {
   const next = withDefaults(scene);
   return { label, apply: () => next };
+}
+
+/** The tool panel's settings: the cutter's R, r, the scene's tool block and units. */
+export function setTool(settings: ToolSettings, label: string): Command {
+  return { label: `tool: ${label}`, apply: (s) => withTool(s, settings) };
 }

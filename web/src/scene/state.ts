@@ -121,7 +121,7 @@ export function defaultScene(): SceneState {
 }
 
 const MODE_FIELDS: Record<Mode, (keyof SceneJson)[]> = {
-  glide: ['moving', 'contacts', 'features', 'feature_points', 'constrained_from_step'],
+  glide: ['moving', 'contacts', 'features', 'feature_points', 'constrained_from_step', 'tool', 'units'],
   motion: ['poses', 'features', 'feature_points'],
   curve: ['points', 'method'],
 };
@@ -141,6 +141,8 @@ export function toScene(s: SceneState): SceneJson {
   if (s.name !== undefined) out.name = s.name;
   if (s.time_budget_ms !== undefined) out.time_budget_ms = s.time_budget_ms;
   for (const k of MODE_FIELDS[s.mode]) {
+    // The tool and its units belong to a cutter: kept in the state, left out for other bodies.
+    if ((k === 'tool' || k === 'units') && !SOLVER.cutter_presets.includes(s.moving?.preset ?? '')) continue;
     if (s[k] !== undefined) (out as unknown as Record<string, unknown>)[k] = structuredClone(s[k]);
   }
   return out;

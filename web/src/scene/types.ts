@@ -48,7 +48,20 @@ export interface SceneJson {
   feature_points?: 'given' | 'inertia';
   constrained_from_step?: number;
   time_budget_ms?: number;
+  /** CAM extensions (glide with a cutter; README, "Using a path in CAM"). */
+  tool?: ToolJson;
+  units?: Units;
 }
+
+/** The scene's `tool` block: the shank and the holder above the cutter, in scene units. */
+export interface ToolJson {
+  shank_diameter?: number;
+  stickout?: number;
+  holder_diameter?: number;
+  holder_length?: number;
+}
+
+export type Units = 'mm' | 'inch';
 
 export interface LevelJson {
   points?: Vec3[];

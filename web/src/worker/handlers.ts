@@ -3,6 +3,7 @@
 import type * as Wasm from '../../pkg/glide_wasm.js';
 import { apply, distance } from '../motion/poses';
 import { dragKey } from '../scene/commands';
+import { isCutterScene } from '../scene/tool';
 import type { ResultJson, SceneJson, Vec2, Vec3 } from '../scene/types';
 import type { ContactCurves, KeyEntry, Params, RequestKind, Result } from './protocol';
 
@@ -19,6 +20,9 @@ export type GlideWasm = Pick<
   | 'example'
   | 'example_names'
   | 'debug_panic'
+  | 'cam_tool'
+  | 'export_apt'
+  | 'export_cl'
 >;
 
 export type Handlers = { [K in RequestKind]: (p: Params<K>) => Result<K> };
@@ -95,6 +99,16 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     return { result, ms, curves: contactCurves(wasm, scene, result) };
   }
 
+  /** The scene's tool (null, with the solver's reason, where it has none). */
+  function tool(scene: SceneJson): Result<'tool'> {
+    try {
+      return { tool: wasm.cam_tool(json(scene)), error: null };
+    } catch (e) {
+      if (e instanceof WebAssembly.RuntimeError) throw e;
+      return { tool: null, error: errorMessage(e) };
+    }
+  }
+
   return {
     surface: ({ surface, nu, nv }) => {
       const text = json(surface);
@@ -106,7 +120,7 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
         m.free();
       }
     },
-    keys: ({ scene }) => ({ entries: keys(scene) }),
+    keys: ({ scene }) => ({ entries: keys(scene), tool: isCutterScene(scene) && scene.tool ? tool(scene).tool : null }),
     validate: ({ scene }) => ({ error: wasm.validate(json(scene)) ?? null }),
     validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
     solve: ({ scene }) => solve(scene),
@@ -131,6 +145,9 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
       const text = name === null ? undefined : wasm.example(name);
       return { names: JSON.parse(wasm.example_names()) as string[], scene: text ? (JSON.parse(text) as SceneJson) : null };
     },
+    tool: ({ scene }) => tool(scene),
+    exportApt: ({ scene, tolerance, feed }) => wasm.export_apt(json(scene), tolerance, feed ?? undefined),
+    exportCl: ({ scene, tolerance }) => wasm.export_cl(json(scene), tolerance),
     crash: ({ message }) => {
       wasm.debug_panic(message);
       throw new Error('the solver did not stop');

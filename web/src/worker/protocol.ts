@@ -2,6 +2,7 @@
 // answer carries the same id. A request may name a `channel`: of several requests queued on
 // one channel only the latest runs, the others are answered `dropped` (latest wins), so a
 // drag that sends a solve per pointer move never queues up work.
+import type { ExportOut, ToolOut as CamTool } from '../../pkg/glide_wasm.js';
 import type { DomainJson, PoseJson, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from '../scene/types';
 
 /** A triangle mesh in three.js BufferGeometry layout (flat arrays). */
@@ -51,7 +52,7 @@ export interface Requests {
   /** Tessellation and parameter domain of a surface. */
   surface: { params: { surface: SurfaceJson; nu: number; nv: number }; result: SurfaceInfo };
   /** Poses and contact points of a scene's key entries (no solve). */
-  keys: { params: { scene: SceneJson }; result: { entries: KeyEntry[] } };
+  keys: { params: { scene: SceneJson }; result: { entries: KeyEntry[]; tool?: CamTool | null } };
   /** Validation only: `error` is the solver's message, or null for a good scene. */
   validate: { params: { scene: SceneJson }; result: { error: string | null } };
   /** Validation of a scene document given as text (an imported file, a link). */
@@ -83,9 +84,20 @@ export interface Requests {
   };
   /** The solver's example scenes: their names, and the one asked for (null if unknown). */
   example: { params: { name: string | null }; result: { names: string[]; scene: SceneJson | null } };
+  /** The tool of a glide scene with a cutter, defaults resolved (the tool panel, the drawn shank). */
+  tool: { params: { scene: SceneJson }; result: { tool: CamTool | null; error: string | null } };
+  /** The APT file of a cutter path, refined to `tolerance` (scene units); `feed` writes FEDRAT. */
+  exportApt: { params: { scene: SceneJson; tolerance: number; feed: number | null }; result: CamExport };
+  /** The CL data (CSV) of a cutter path, refined to `tolerance`. */
+  exportCl: { params: { scene: SceneJson; tolerance: number }; result: CamExport };
   /** Makes the wasm panic (tests of the crash recovery). Never answers: the worker stops. */
   crash: { params: { message: string }; result: never };
 }
+/** A CAM export's text and the subdivision steps of the exported level. */
+export type CamExport = ExportOut;
+
+export type { CamTool };
+
 /** Which surface a drag moves a key's contact point on. */
 export type DragSurface = 'fixed' | 'moving';
 export type RequestKind = keyof Requests;

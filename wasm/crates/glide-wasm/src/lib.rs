@@ -19,6 +19,11 @@ use glide_solver::scene::{
     MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS, MIN_CLOSED_ENTRIES,
     MIN_OPEN_ENTRIES,
 };
+use glide_solver::cam::export::{
+    export_apt as solver_export_apt, export_cl as solver_export_cl, ExportOptions, Exported,
+};
+use glide_solver::cam::{Tool as CamTool, DEFAULT_EXPORT_TOLERANCE};
+use glide_solver::scene::{cutter_radii, Input, CUTTER_PRESETS, DEFAULT_STICKOUT_DIAMETERS};
 use glide_solver::surface::{
     tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface, POLE_MARGIN,
 };
@@ -320,6 +325,11 @@ pub struct SolverFacts {
     pub min_open_entries: usize,
     pub min_closed_entries: usize,
     pub pole_margin: f64,
+    /// CAM (`cam.md`): the default stickout in cutter diameters, the exports' default
+    /// tolerance (scene units), the moving presets that are a cutter (take `tool`, `units`).
+    pub default_stickout_diameters: f64,
+    pub default_export_tolerance: f64,
+    pub cutter_presets: Vec<String>,
 }
 
 /// The solver's defaults and limits.
@@ -336,6 +346,9 @@ pub fn facts() -> Result<Ts<SolverFacts>, JsError> {
         min_open_entries: MIN_OPEN_ENTRIES,
         min_closed_entries: MIN_CLOSED_ENTRIES,
         pole_margin: POLE_MARGIN,
+        default_stickout_diameters: DEFAULT_STICKOUT_DIAMETERS,
+        default_export_tolerance: DEFAULT_EXPORT_TOLERANCE,
+        cutter_presets: CUTTER_PRESETS.iter().map(|p| p.to_string()).collect(),
     }
     .into_ts()?)
 }
@@ -350,4 +363,83 @@ pub fn example_names() -> String {
 #[wasm_bindgen]
 pub fn example(name: &str) -> Option<String> {
     solver_example(name).map(|v| v.to_string())
+}
+
+/// An export's text and the subdivision steps of the exported level.
+#[derive(Serialize, Tsify)]
+pub struct ExportOut {
+    pub text: String,
+    pub steps: usize,
+}
+
+fn export_out(e: Exported) -> Result<Ts<ExportOut>, JsError> {
+    Ok(ExportOut {
+        text: e.text,
+        steps: e.steps,
+    }
+    .into_ts()?)
+}
+
+/// The APT file (`cam.md`, Exports) of a glide scene with a cutter: solved and refined until
+/// its tool tips lie within `tolerance` (scene units); `feed` writes a `FEDRAT`. Throws the
+/// solver's message (naming the field) on a bad scene, tolerance or feed.
+#[wasm_bindgen]
+pub fn export_apt(
+    scene_json: &str,
+    tolerance: f64,
+    feed: Option<f64>,
+) -> Result<Ts<ExportOut>, JsError> {
+    let opts = ExportOptions { tolerance, feed };
+    export_out(solver_export_apt(scene_json, &opts, &JsClock::new()).map_err(to_js)?)
+}
+
+/// The CL data (CSV, `cam.md`) of a glide scene with a cutter, refined as for [`export_apt`].
+#[wasm_bindgen]
+pub fn export_cl(scene_json: &str, tolerance: f64) -> Result<Ts<ExportOut>, JsError> {
+    let opts = ExportOptions {
+        tolerance,
+        feed: None,
+    };
+    export_out(solver_export_cl(scene_json, &opts, &JsClock::new()).map_err(to_js)?)
+}
+
+/// The tool of a glide scene with a cutter (`cam.md`, The tool), its defaults resolved, in
+/// scene units: what the app's tool panel shows and draws.
+#[derive(Serialize, Tsify)]
+pub struct ToolOut {
+    /// The corner torus `(R, r)`, the cutter diameter `D = 2 (R + r)`.
+    pub big_r: f64,
+    pub r: f64,
+    pub diameter: f64,
+    pub shank_diameter: f64,
+    /// `L`, from the tip.
+    pub stickout: f64,
+    pub holder_diameter: Option<f64>,
+    pub holder_length: Option<f64>,
+    /// `"mm"` or `"inch"`.
+    pub units: String,
+}
+
+/// The tool of the scene `scene_json`; throws the solver's message on a bad scene, and where
+/// the scene is not a glide of the `cutter` or `torus` preset.
+#[wasm_bindgen]
+pub fn cam_tool(scene_json: &str) -> Result<Ts<ToolOut>, JsError> {
+    let scene = parse_scene(scene_json).map_err(to_js)?;
+    let not_cutter = || JsError::new("moving: the scene's moving surface is not a cutter");
+    let Input::Glide(g) = &scene.input else {
+        return Err(not_cutter());
+    };
+    let (big_r, r) = cutter_radii(&g.moving).ok_or_else(not_cutter)?;
+    let tool = CamTool::new(big_r, r, g.tool);
+    Ok(ToolOut {
+        big_r,
+        r,
+        diameter: tool.diameter(),
+        shank_diameter: tool.spec.shank_diameter,
+        stickout: tool.spec.stickout,
+        holder_diameter: tool.spec.holder.map(|h| h.0),
+        holder_length: tool.spec.holder.map(|h| h.1),
+        units: g.units.name().to_string(),
+    }
+    .into_ts()?)
 }

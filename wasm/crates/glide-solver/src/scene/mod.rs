@@ -15,7 +15,7 @@ pub use parse::{parse_scene, scene_from_value, UNIT_QUATERNION_TOLERANCE};
 pub use problem::{describe_run, problem_runs, Problem, ProblemKind};
 pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
 pub use surface_spec::surface_from_json;
-pub use tool::{cutter_radii, ToolSpec, Units, DEFAULT_STICKOUT_DIAMETERS};
+pub use tool::{cutter_radii, ToolSpec, Units, CUTTER_PRESETS, DEFAULT_STICKOUT_DIAMETERS};
 
 use crate::baseline::BaselineKind;
 use crate::kinematics::Pose;

@@ -48,10 +48,15 @@ const TOOL_FIELDS: [&str; 4] = [
 
 type R<T> = Result<T, InputError>;
 
+/// The moving presets that are a bull-nose end mill (take the `tool` and `units` fields).
+pub const CUTTER_PRESETS: [&str; 2] = ["cutter", "torus"];
+
 /// The cutter's `(R, r)` if `moving` is the `cutter` or `torus` preset.
 pub fn cutter_radii(moving: &SurfaceSpec) -> Option<(f64, f64)> {
-    match (&moving.surface, moving.preset.as_str()) {
-        (AnySurface::Preset(Preset::Torus(t)), "cutter" | "torus") => Some((t.big_r, t.r)),
+    match &moving.surface {
+        AnySurface::Preset(Preset::Torus(t)) if CUTTER_PRESETS.contains(&moving.preset.as_str()) => {
+            Some((t.big_r, t.r))
+        }
         _ => None,
     }
 }

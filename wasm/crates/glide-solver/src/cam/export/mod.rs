@@ -92,6 +92,7 @@ pub struct ToolPath {
     pub name: String,
     pub units: Units,
     pub tool: Tool,
+    /// One per pose of the exported level; a closed motion's first pose once more at the end.
     pub points: Vec<ClPoint>,
     /// The problem runs of the exported level.
     pub problems: Vec<Problem>,
@@ -153,7 +154,7 @@ pub fn tool_path(
     };
     let problems = super::problems(fixed, &g.moving, g.tool, &motion, scene.common.closed);
     let tip = tips(&tool, &refined.result, refined.steps);
-    let points = level
+    let mut points: Vec<ClPoint> = level
         .poses
         .iter()
         .zip(&level.contacts)
@@ -168,6 +169,10 @@ pub fn tool_path(
             }
         })
         .collect();
+    // A closed motion ends where it began: the first pose again closes the loop on the machine.
+    if scene.common.closed {
+        points.push(points[0]);
+    }
     Ok(ToolPath {
         name,
         units: g.units,

@@ -1,0 +1,72 @@
+// The tool panel's settings and the CAM requests against the real solver (the wasm package in
+// Node): the settings write the cutter's radii and the tool block the solver reads back, its
+// defaults come from the solver, a bad holder is refused naming the field, and the worker's
+// exports are the spec's APT and CL data of the scene.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadWasm } from '../testing/load-wasm';
+import { makeHandlers } from '../worker/handlers';
+import { settingsOf } from '../panels/tool';
+import { SOLVER } from './solver';
+import { defaultScene, toScene, withMoving } from './state';
+import { isCutterScene, withTool } from './tool';
+
+let handlers: ReturnType<typeof makeHandlers>;
+beforeAll(() => {
+  handlers = makeHandlers(loadWasm());
+});
+
+describe('the tool of a cutter scene', () => {
+  it('defaults come from the solver and the settings read back as set', () => {
+    const scene = toScene(defaultScene());
+    const { tool } = handlers.tool({ scene });
+    expect(tool).not.toBeNull();
+    const t = settingsOf(tool!);
+    expect(t.diameter).toBeCloseTo(2 * (tool!.big_r + tool!.r), 15);
+    expect(t.stickout).toBeCloseTo(SOLVER.default_stickout_diameters * t.diameter, 12);
+    const next = withTool(defaultScene(), { ...t, units: 'inch', diameter: 1, cornerRadius: 0.15, holderDiameter: 1.2, holderLength: 1 });
+    const back = handlers.tool({ scene: toScene(next) });
+    expect(back.error).toBeNull();
+    expect(back.tool).toMatchObject({ big_r: 0.35, r: 0.15, diameter: 1, holder_diameter: 1.2, holder_length: 1, units: 'inch' });
+  });
+
+  it('a holder narrower than the shank is refused, naming the field', () => {
+    const t = settingsOf(handlers.tool({ scene: toScene(defaultScene()) }).tool!);
+    const bad = toScene(withTool(defaultScene(), { ...t, holderDiameter: 0.5, holderLength: 1 }));
+    expect(handlers.validate({ scene: bad }).error).toMatch(/tool\.holder_diameter/);
+  });
+
+  it('another moving surface drops the tool from the document', () => {
+    const t = settingsOf(handlers.tool({ scene: toScene(defaultScene()) }).tool!);
+    const sphere = withMoving(withTool(defaultScene(), t), { preset: 'sphere' });
+    expect(isCutterScene(sphere)).toBe(false);
+    const doc = toScene(sphere);
+    expect(doc.tool).toBeUndefined();
+    expect(handlers.validate({ scene: doc }).error).toBeNull();
+    expect(handlers.tool({ scene: doc }).tool).toBeNull();
+  });
+});
+
+describe('the CAM exports in the worker', () => {
+  const scene = () => toScene(defaultScene());
+
+  it('APT: the spec order, one GOTO per exported pose, the feed', () => {
+    const out = handlers.exportApt({ scene: scene(), tolerance: 0.05, feed: 500 });
+    const lines = out.text.trim().split('\n');
+    expect(lines.slice(0, 2)).toEqual(["PARTNO/'glide'", 'UNITS/MM']);
+    expect(lines[2]).toContain(`${out.steps} subdivision steps`);
+    expect(lines).toContain('MULTAX/ON');
+    expect(lines).toContain('FEDRAT/500.0000000, MMPM');
+    const gotos = lines.filter((l) => l.startsWith('GOTO/'));
+    const keys = scene().contacts!.length;
+    expect(gotos).toHaveLength((keys - 1) * 2 ** out.steps + 1);
+    expect(lines.slice(-2)).toEqual(['END', 'FINI']);
+  });
+
+  it('CL data: the header and a row per pose; a bad tolerance names the field', () => {
+    const out = handlers.exportCl({ scene: scene(), tolerance: 0.05 });
+    const rows = out.text.trim().split('\n');
+    expect(rows[0]).toBe('index,s,x,y,z,i,j,k,cc_x,cc_y,cc_z,nx,ny,nz');
+    expect(rows).toHaveLength((scene().contacts!.length - 1) * 2 ** out.steps + 2);
+    expect(() => handlers.exportCl({ scene: scene(), tolerance: -1 })).toThrow(/tolerance/);
+  });
+});

@@ -1,0 +1,48 @@
+// The tool panel's settings (README, "Using a path in CAM"): a bull-nose end mill given as a
+// machinist does (diameter D, corner radius r, stickout, shank and holder), written into the
+// scene as the cutter's radii R = D / 2 - r and r, the `tool` block and the `units`. The
+// solver checks the values and resolves the defaults.
+import { SOLVER } from './solver';
+import type { SceneState } from './state';
+import type { SceneJson, ToolJson, Units } from './types';
+
+/** What the tool panel edits, in scene units. */
+export interface ToolSettings {
+  units: Units;
+  /** D = 2 (R + r). */
+  diameter: number;
+  /** r. */
+  cornerRadius: number;
+  stickout: number;
+  shankDiameter: number;
+  /** Both 0: no holder. */
+  holderDiameter: number;
+  holderLength: number;
+}
+
+/** Whether a scene glides a cutter (the moving presets the solver takes a tool for). */
+export function isCutterScene(scene: Pick<SceneJson, 'mode' | 'moving'>): boolean {
+  return scene.mode === 'glide' && scene.moving !== undefined && SOLVER.cutter_presets.includes(scene.moving.preset);
+}
+
+/** The scene's `tool` block for `t` (a holder only where either of its values is set). */
+export function toolBlock(t: ToolSettings): ToolJson {
+  const block: ToolJson = { shank_diameter: t.shankDiameter, stickout: t.stickout };
+  if (t.holderDiameter !== 0 || t.holderLength !== 0) {
+    block.holder_diameter = t.holderDiameter;
+    block.holder_length = t.holderLength;
+  }
+  return block;
+}
+
+/** The state with the tool `t`: the cutter's radii, the tool block and the units. */
+export function withTool(s: SceneState, t: ToolSettings): SceneState {
+  const moving = s.moving ?? { preset: 'cutter' };
+  const big_r = t.diameter / 2 - t.cornerRadius;
+  return {
+    ...s,
+    moving: { ...moving, params: { ...moving.params, R: big_r, r: t.cornerRadius } },
+    tool: toolBlock(t),
+    units: t.units,
+  };
+}
