@@ -147,6 +147,34 @@ fn cl_parsed_back_has_tips_axes_arc_length_and_contacts() {
     }
 }
 
+#[test]
+fn a_closed_path_ends_with_its_first_pose_again() {
+    let scene = with_tool("cutter-torus-closed", json!({}));
+    let text = scene.to_string();
+    let apt = export_apt(&text, &ExportOptions::default(), &clock()).unwrap();
+    let gotos: Vec<Vec<f64>> = apt
+        .text
+        .lines()
+        .filter_map(|l| l.strip_prefix("GOTO/"))
+        .map(|l| numbers(l).iter().map(|x| x.0).collect())
+        .collect();
+    let (tips, axes, _) = tips_and_axes(&scene, apt.steps);
+    assert_eq!(gotos.len(), tips.len() + 1);
+    assert_eq!(gotos[0], gotos[tips.len()]);
+    let last = &gotos[tips.len()];
+    assert!((Vector3::new(last[0], last[1], last[2]) - tips[0]).norm() < 1e-6);
+    assert!((Vector3::new(last[3], last[4], last[5]) - axes[0]).norm() < 1e-6);
+    // The CL data's last row: the first pose at the length of the whole loop.
+    let cl = export_cl(&text, &ExportOptions::default(), &clock()).unwrap();
+    let (index, row) = cl.text.lines().last().unwrap().split_once(',').unwrap();
+    let v: Vec<f64> = numbers(row).iter().map(|x| x.0).collect();
+    let n = tips.len();
+    let loop_length: f64 = (0..n).map(|k| (tips[(k + 1) % n] - tips[k]).norm()).sum();
+    assert_eq!(index, n.to_string());
+    assert!((v[0] - loop_length).abs() < 1e-6, "{} {loop_length}", v[0]);
+    assert!((Vector3::new(v[1], v[2], v[3]) - tips[0]).norm() < 1e-6);
+}
+
 fn polyline_distance(p: &Vector3<f64>, line: &[Vector3<f64>], closed: bool) -> f64 {
     let n = line.len();
     let segments = if closed { n } else { n - 1 };
@@ -188,7 +216,11 @@ fn one_more_level_lies_within_the_tolerance_of_the_exported_polyline() {
             "{name}: {worst} > {tol} after {} steps",
             out.steps
         );
-        assert_eq!(out.text.lines().count(), coarse.len() + 1);
+        // The header, a row per pose and, closed, the first pose again.
+        assert_eq!(
+            out.text.lines().count(),
+            coarse.len() + 1 + usize::from(closed)
+        );
     }
 }
 

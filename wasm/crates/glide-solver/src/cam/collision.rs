@@ -26,12 +26,23 @@
 //! contact, where body and surface are tangent, this clears cells far larger than the
 //! Lipschitz bound does.
 //!
+//! **Spines.** Before the cells, two parts are cleared in one dimension: the corner torus is the
+//! tube of radius `r` about its core circle, and the shank the solid cylinder within `d_s / 2`
+//! of its axis, so every point of them lies within that radius of a point of the spine (core
+//! circle, axis segment) and `s >= s(spine) - radius` there. An arc of the spine around `m`
+//! whose points are all farther than `radius - MISS` from the surface (the same first and
+//! second order bounds, with the spine's speed and curvature) clears the whole slice of the part
+//! over it at the cost of one projection; only slices it does not clear (next to the contact,
+//! where the tube touches the surface, or at the shank's foot beside the cutting end) are
+//! handed to the cells, once their half-length is at most [`CONTACT_ZONE`] `r` (the corner) or
+//! the shank's radius.
+//!
 //! `s` is the distance to the foot point found by [`project`] (seeded from the contact, then
 //! from the parent cell), signed by the fixed surface's normal there: exact where the foot is
 //! the nearest point, as it is for the tool's neighbourhood of a height field or a convex
 //! surface.
 
-use super::tool::{Part, Tool};
+use super::tool::{Part, Profile, Tool};
 use crate::kinematics::Pose;
 use crate::projection::{project, ProjectionError};
 use crate::scene::ContactParams;
@@ -91,6 +102,123 @@ fn signed_distance<F: Surface + ?Sized>(
     }
 }
 
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum SpineKind {
+    /// The corner's core circle of radius `R` in the plane `z = 0`, `w` in turns.
+    Circle,
+    /// The shank's axis from `z0` to `z1`.
+    Axis { z0: f64, z1: f64 },
+}
+
+/// A curve every point of a part lies within `radius` of (see the module's *Spines*), over
+/// `w` in `[0, 1]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Spine {
+    kind: SpineKind,
+    /// The core circle's radius (`Circle`).
+    big_r: f64,
+    radius: f64,
+    /// Slices no longer than twice this are handed to the cells.
+    handoff: f64,
+}
+
+impl Spine {
+    /// The spine of `part` of `tool`: the corner's core circle, the shank's axis; else none.
+    fn of(tool: &Tool, part: &Part) -> Option<Spine> {
+        match (part.name, part.profile) {
+            ("corner", _) => Some(Spine {
+                kind: SpineKind::Circle,
+                big_r: tool.big_r,
+                radius: tool.r,
+                handoff: CONTACT_ZONE * tool.r,
+            }),
+            ("shank", Profile::Segment { from, to }) => Some(Spine {
+                kind: SpineKind::Axis {
+                    z0: from.1,
+                    z1: to.1,
+                },
+                big_r: 0.0,
+                radius: from.0,
+                handoff: from.0.max(CONTACT_ZONE * tool.r),
+            }),
+            _ => None,
+        }
+    }
+
+    /// The point at `w`, its derivative in `w`, the speed `|p'|` and a bound of `|p''|`.
+    fn jet(&self, w: f64) -> (Vector3<f64>, Vector3<f64>, f64, f64) {
+        match self.kind {
+            SpineKind::Circle => {
+                let (sp, cp) = (TAU * w).sin_cos();
+                let speed = TAU * self.big_r;
+                (
+                    Vector3::new(self.big_r * cp, self.big_r * sp, 0.0),
+                    Vector3::new(-speed * sp, speed * cp, 0.0),
+                    speed,
+                    speed * TAU,
+                )
+            }
+            SpineKind::Axis { z0, z1 } => (
+                Vector3::new(0.0, 0.0, z0 + w * (z1 - z0)),
+                Vector3::new(0.0, 0.0, z1 - z0),
+                (z1 - z0).abs(),
+                0.0,
+            ),
+        }
+    }
+}
+
+/// What the spine pass needs of the pose.
+struct SpineContext<'a, F: Surface + ?Sized> {
+    fixed: &'a F,
+    pose: &'a Pose,
+    kappa: f64,
+    tolerance: f64,
+    /// A slice is cleared where no point of it is below this signed distance.
+    clear_to: f64,
+}
+
+impl<F: Surface + ?Sized> SpineContext<'_, F> {
+    /// The slices `[w0, w1]` of `spine` it does not clear, for the cells.
+    fn uncleared(&self, spine: &Spine, seed: Vector2<f64>) -> Vec<(f64, f64)> {
+        let mut out = Vec::new();
+        let mut stack = vec![(0.0, 1.0, seed)];
+        while let Some((w0, w1, seed)) = stack.pop() {
+            let m = (w0 + w1) / 2.0;
+            let h = (w1 - w0) / 2.0;
+            let (p, dp, speed, curve) = spine.jet(m);
+            let half = speed * h;
+            let x = self.pose * nalgebra::Point3::from(p);
+            let found = signed_distance(self.fixed, &x.coords, seed, self.tolerance);
+            let cleared = found.is_some_and(|(s, _, normal)| {
+                let s = s - spine.radius;
+                if s >= half + self.clear_to {
+                    return true;
+                }
+                // Second order, as for the cells (the tube of radius 1 / (2 kappa)).
+                normal.is_some_and(|n| {
+                    s.abs() + spine.radius + half <= 0.5 / self.kappa && {
+                        let nl = self.pose.rotation.inverse() * n;
+                        let linear = nl.dot(&dp).abs() * h;
+                        s - linear - 0.5 * curve * h * h - self.kappa * half * half >= self.clear_to
+                    }
+                })
+            });
+            if cleared {
+                continue;
+            }
+            if half <= spine.handoff {
+                out.push((w0, w1));
+                continue;
+            }
+            let next = found.map_or(seed, |f| f.1);
+            stack.push((w0, m, next));
+            stack.push((m, w1, next));
+        }
+        out
+    }
+}
+
 /// The deepest penetration of `tool`'s body (away from the contact) into `fixed` at `pose`, if
 /// deeper than [`COLLISION_THRESHOLD`] `D`; never misses one deeper than [`MISSED_DEPTH`] `r`.
 pub fn collision<F: Surface + ?Sized>(
@@ -108,22 +236,55 @@ pub fn collision<F: Surface + ?Sized>(
     // Where the bound is 0 (a plane) the tube is all of space.
     let kappa = fixed.curvature_bound().max(f64::MIN_POSITIVE);
     let mut stack: Vec<Cell> = Vec::new();
+    let ctx = SpineContext {
+        fixed,
+        pose,
+        kappa,
+        tolerance,
+        clear_to: -miss,
+    };
     for (i, part) in parts.iter().enumerate() {
         // Start from cells about as long as they are wide.
         let around = TAU * part.max_rho(tool, 0.0, 1.0).max(r);
         let n_phi = 8usize;
         let n_t = ((part.length(tool) * n_phi as f64 / around).ceil() as usize).max(1);
-        for a in 0..n_phi {
-            for b in 0..n_t {
+        let spine = Spine::of(tool, part);
+        let slices = match &spine {
+            Some(sp) => ctx.uncleared(sp, contact.fixed_uv),
+            None => vec![(0.0, 1.0)],
+        };
+        for (w0, w1) in slices {
+            let mut push = |phi: (f64, f64), t: (f64, f64)| {
                 stack.push(Cell {
                     part: i,
-                    phi: (
-                        TAU * a as f64 / n_phi as f64,
-                        TAU * (a + 1) as f64 / n_phi as f64,
-                    ),
-                    t: (b as f64 / n_t as f64, (b + 1) as f64 / n_t as f64),
+                    phi,
+                    t,
                     seed: contact.fixed_uv,
-                });
+                })
+            };
+            match spine {
+                // A slice of the corner: phi in [w0, w1] turns, all of the generatrix.
+                Some(Spine {
+                    kind: SpineKind::Circle,
+                    ..
+                }) => {
+                    push((TAU * w0, TAU * w1), (0.0, 1.0));
+                }
+                _ => {
+                    let n_t = ((w1 - w0) * n_t as f64).ceil().max(1.0) as usize;
+                    for a in 0..n_phi {
+                        for b in 0..n_t {
+                            let t = |k: usize| w0 + (w1 - w0) * k as f64 / n_t as f64;
+                            push(
+                                (
+                                    TAU * a as f64 / n_phi as f64,
+                                    TAU * (a + 1) as f64 / n_phi as f64,
+                                ),
+                                (t(b), t(b + 1)),
+                            );
+                        }
+                    }
+                }
             }
         }
     }

@@ -54,7 +54,9 @@ pub const CUTTER_PRESETS: [&str; 2] = ["cutter", "torus"];
 /// The cutter's `(R, r)` if `moving` is the `cutter` or `torus` preset.
 pub fn cutter_radii(moving: &SurfaceSpec) -> Option<(f64, f64)> {
     match &moving.surface {
-        AnySurface::Preset(Preset::Torus(t)) if CUTTER_PRESETS.contains(&moving.preset.as_str()) => {
+        AnySurface::Preset(Preset::Torus(t))
+            if CUTTER_PRESETS.contains(&moving.preset.as_str()) =>
+        {
             Some((t.big_r, t.r))
         }
         _ => None,
