@@ -17,6 +17,7 @@ import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
 import { ProblemsList, ProblemsStatus } from './panels/problems';
 import { SharePanel } from './panels/share';
+import { ToolPanel } from './panels/tool';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
@@ -173,6 +174,7 @@ if (!embed && !readonly) {
     .catch(() => {});
   const narrow = window.innerWidth < 720;
   new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
+  new ToolPanel(panel.gui.addFolder('tool').close(), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
   diagnosticsFolder = panel.gui.addFolder('diagnostics');
   diagnostics = new Diagnostics(diagnosticsFolder, app);

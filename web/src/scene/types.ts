@@ -50,7 +50,20 @@ export interface SceneJson {
   time_budget_ms?: number;
   /** Extension `baseline`: also compute this naive interpolation, for comparison. */
   baseline?: BaselineKind;
+  /** CAM extensions (glide with a cutter; README, "Using a path in CAM"). */
+  tool?: ToolJson;
+  units?: Units;
 }
+
+/** The scene's `tool` block: the shank and the holder above the cutter, in scene units. */
+export interface ToolJson {
+  shank_diameter?: number;
+  stickout?: number;
+  holder_diameter?: number;
+  holder_length?: number;
+}
+
+export type Units = 'mm' | 'inch';
 
 export interface LevelJson {
   points?: Vec3[];

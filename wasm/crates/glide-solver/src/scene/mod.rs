@@ -17,7 +17,7 @@ pub use problem::{
 };
 pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
 pub use surface_spec::surface_from_json;
-pub use tool::{cutter_radii, ToolSpec, Units, DEFAULT_STICKOUT_DIAMETERS};
+pub use tool::{cutter_radii, ToolSpec, Units, CUTTER_PRESETS, DEFAULT_STICKOUT_DIAMETERS};
 
 use crate::baseline::BaselineKind;
 use crate::kinematics::Pose;
