@@ -64,6 +64,7 @@ export async function capture(page: Page): Promise<PNG> {
       page.locator('#timeline'),
       page.locator('#notice'),
       page.locator('#inset'),
+      page.locator('.caption'),
       page.locator('.key-label'),
     ],
     maskColor: BACKGROUND_CSS,

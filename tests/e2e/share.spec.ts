@@ -140,7 +140,7 @@ test('importing a scene file opens it; an example opens from the panel', async (
   expect((await result(page)).levels[3].poses).toHaveLength(24);
   await expect(page.getByTestId('import-error')).toBeEmpty();
 
-  await page.getByTestId('example').locator('select').selectOption({ label: 'gripper, closed motion (Fig. 7)' });
+  await page.getByTestId('example').locator('select').selectOption({ label: 'Robot gripper, closed motion (Fig. 7b)' });
   await expect.poll(() => page.evaluate(() => window.glide.getScene().mode)).toBe('motion');
   await page.evaluate(() => window.glide.idle());
   const r = await result(page);

@@ -413,6 +413,22 @@ export class App {
     this.edit(commands.turnKey(i, angle), opts);
   }
 
+  /**
+   * Key `i` moved by arrow-key presses (`steps` along u, v, or x, y for a motion), `scale` times
+   * 1 % of the domain; presses on one pose less than half a second apart are one step.
+   */
+  nudgeKey(i: number, steps: Vec2, scale: number): Promise<void> {
+    return this.track(
+      (async () => {
+        const { mode, fixed: surface } = this.state;
+        const fixed = await this.surfaceInfo(surface);
+        // Another mode, surface or key list meanwhile: this press no longer applies.
+        if (this.state.mode !== mode || surfaceKey(this.state.fixed) !== surfaceKey(surface) || i >= keysOf(this.state).length) return;
+        this.edit(commands.nudgeKey(mode, i, steps, scale, fixed.domain), { group: 'run' });
+      })(),
+    );
+  }
+
   /** Glide: key `i` touching with the moving surface's point `uv`. */
   setMovingContact(i: number, uv: Vec2, opts: CommitOptions = {}): void {
     this.edit(commands.moveContact(i, uv), opts);

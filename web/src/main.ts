@@ -8,9 +8,12 @@ import { App } from './app';
 import { installBridge, parseOrigins } from './bridge';
 import { media } from './media';
 import { PointerInput } from './interact/pointer';
+import { installViewKeys } from './interact/keyboard';
+import { Caption } from './panels/caption';
 import { Diagnostics } from './panels/diagnostics';
 import { HistoryButtons } from './panels/history';
 import { KeysPanel } from './panels/keys';
+import { Legend } from './panels/legend';
 import { MediaPanel } from './panels/media';
 import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
@@ -162,14 +165,10 @@ if (!embed && !readonly) {
   historyRow.className = 'panel-history';
   historyRow.append(new HistoryButtons(app).el);
   panel.gui.$children.prepend(historyRow);
-  void service
-    .ready()
-    .then(() => app.exampleNames())
-    .then((names) => panel.setExamples(names))
-    .catch(() => {});
   const narrow = window.innerWidth < 720;
   new KeysPanel(panel.gui.addFolder(KEY_WORDS[app.state.mode].many), app);
   new ViewPanel(panel.gui.addFolder('view'), app, view, { inset: !narrow });
+  new Legend(panel.gui.addFolder('legend'), app);
   diagnostics = new Diagnostics(panel.gui.addFolder('diagnostics'), app);
   shareFolder = panel.gui.addFolder('share & export').close();
   new SharePanel(shareFolder, app, base);
@@ -189,6 +188,7 @@ if (!embed && !readonly) {
 }
 document.body.classList.toggle('inset-off', embed || window.innerWidth < 720);
 
+$('#app').append(new Caption(app, [$('#hint'), $('#status')], { open: !embed && window.innerWidth >= 720 }).el);
 const timeline = new Timeline($('#timeline'), app, view);
 const takeaway = media(app, timeline);
 if (shareFolder) new MediaPanel(shareFolder, app, takeaway);
@@ -221,6 +221,8 @@ const pointer = new PointerInput(app, view, $('#app'), {
     wheelHintTimer = window.setTimeout(() => wheelHint.classList.remove('shown'), 1500);
   },
 });
+
+installViewKeys(app, view, canvas, { editable: !readonly });
 
 // The inset's place on the canvas follows its frame in the page.
 const insetEl = $('#inset');

@@ -1,14 +1,19 @@
 // The diagnostics folder: per subdivision level the optimisation steps (glide: the rotation
 // phase and the constrained phase, as in the paper's Table 2), the solver's time to reach the
 // level and the fairness energy; the largest contact gap and normal angle; and a plot along the
-// motion (speed of the contact point, turning rate, or contact gap per pose) with uPlot.
+// motion (speed of the contact point, turning rate, or contact gap per pose) with uPlot, with
+// axis titles and units and the key poses marked on its x axis. Columns and rows say what they
+// mean (panels/help.ts).
 import type GUI from 'lil-gui';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import './diagnostics.css';
 import type { App } from '../app';
 import { distance, entryParameter, rotationAngle } from '../motion/poses';
+import { PALETTE, cssColor } from '../render/palette';
 import type { ResultJson } from '../scene/types';
 import type { ContactCurves } from '../worker/protocol';
+import { COLUMN_HELP, STAT_HELP, describe } from './help';
 
 type Series = 'speed' | 'turning' | 'gap';
 
@@ -17,6 +22,24 @@ const SERIES_LABELS: Record<Series, string> = {
   turning: 'turning rate (° per unit of motion)',
   gap: 'contact gap per pose (log)',
 };
+
+/** The y axis' title and unit for each series (x is the parameter s along the motion). */
+const Y_TITLES: Record<Series, string> = {
+  speed: 'speed (length per unit s)',
+  turning: 'turning (° per unit s)',
+  gap: 'gap (length, log)',
+};
+
+/** Where the input entries (the key poses) lie along the final level: s of entry i · 2^S. */
+export function keyParameters(result: ResultJson): number[] {
+  const first = result.levels[0];
+  const last = result.levels[result.levels.length - 1];
+  if (!first || !last) return [];
+  const keys = (first.poses ?? first.points ?? []).length;
+  const n = (last.poses ?? last.points ?? []).length;
+  const stride = 2 ** (result.levels.length - 1);
+  return Array.from({ length: keys }, (_, i) => entryParameter(i * stride, n, result.closed));
+}
 
 const fmtMs = (x: number) => (x < 10 ? x.toFixed(2) : x.toFixed(1));
 const fmtE = (x: number | undefined) => (x === undefined ? '–' : x === 0 ? '0' : x.toExponential(2));
@@ -60,6 +83,10 @@ export class Diagnostics {
   private plot: uPlot | null = null;
   private plotKind: Series | null = null;
   private marker: HTMLElement | null = null;
+  /** The key poses' marks on the plot's x axis. */
+  private keyMarks: HTMLElement | null = null;
+  /** Under the contact-gap plot: what its values mean. */
+  private readonly gapNote: HTMLElement;
   private queued = false;
 
   constructor(
@@ -84,7 +111,13 @@ export class Diagnostics {
     this.plotBox = document.createElement('div');
     this.plotBox.className = 'plot';
     this.plotBox.dataset.testid = 'diag-plot';
-    box.append(this.table, this.stats, this.notes, this.select, this.plotBox);
+    this.gapNote = document.createElement('p');
+    this.gapNote.className = 'plot-note';
+    this.gapNote.dataset.testid = 'plot-note';
+    this.gapNote.textContent = 'Values near 1e-16 (the rounding of double precision) mean the contact is exact.';
+    this.gapNote.hidden = true;
+    describe(this.select, 'What the plot shows along the motion s ∈ [0, 1] of the final level; the marks on its x axis are the key poses');
+    box.append(this.table, this.stats, this.notes, this.select, this.plotBox, this.gapNote);
     folder.$children.append(box);
     folder.onOpenClose(() => this.update());
     app.on('solved', () => this.update());
@@ -132,7 +165,15 @@ export class Diagnostics {
       );
     });
     const thead = document.createElement('thead');
-    thead.innerHTML = `<tr>${head.map((h) => `<th>${h}</th>`).join('')}</tr>`;
+    const headRow = document.createElement('tr');
+    for (const h of head) {
+      const th = document.createElement('th');
+      th.textContent = h;
+      th.scope = 'col';
+      if (COLUMN_HELP[h]) describe(th, COLUMN_HELP[h]);
+      headRow.append(th);
+    }
+    thead.append(headRow);
     const tbody = document.createElement('tbody');
     for (const row of rows) {
       const tr = document.createElement('tr');
@@ -168,6 +209,7 @@ export class Diagnostics {
         const dd = document.createElement('dd');
         dd.textContent = v;
         dd.dataset.testid = id;
+        if (STAT_HELP[id]) describe(dt, STAT_HELP[id]);
         return [dt, dd];
       }),
     );
@@ -202,8 +244,10 @@ export class Diagnostics {
     }
     this.select.value = current;
     const data = seriesData(r, this.app.lastCurves, current);
+    this.gapNote.hidden = current !== 'gap';
     if (this.plot && this.plotKind === current) {
       this.plot.setData([data[0], data[1]]);
+      this.markKeys(r);
       return;
     }
     this.plot?.destroy();
@@ -217,13 +261,25 @@ export class Diagnostics {
         cursor: { y: false, points: { size: 6 } },
         scales: { x: { time: false, range: [0, 1] }, y: current === 'gap' ? { distr: 3 } : { range: (_u, _a, b) => [0, b * 1.1 || 1] } },
         axes: [
-          { stroke: '#8796ab', grid: { stroke: 'rgba(135,150,171,0.12)' }, ticks: { show: false }, size: 26, font: '10px system-ui' },
+          {
+            stroke: '#8796ab',
+            grid: { stroke: 'rgba(135,150,171,0.12)' },
+            ticks: { show: false },
+            size: 26,
+            font: '10px system-ui',
+            label: 's along the motion (0 to 1) · ▲ key poses',
+            labelSize: 14,
+            labelFont: '10px system-ui',
+          },
           {
             stroke: '#8796ab',
             grid: { stroke: 'rgba(135,150,171,0.12)' },
             ticks: { show: false },
             size: 44,
             font: '10px system-ui',
+            label: Y_TITLES[current],
+            labelSize: 14,
+            labelFont: '10px system-ui',
             values: current === 'gap' ? (_u, v) => v.map((x) => (x == null ? '' : Number(x).toExponential(0))) : undefined,
           },
         ],
@@ -242,6 +298,34 @@ export class Diagnostics {
     );
     this.marker = document.createElement('div');
     this.marker.className = 'plot-marker';
-    this.plot.over.append(this.marker);
+    this.plotBox.setAttribute('role', 'img');
+    this.plotBox.setAttribute('aria-label', `${Y_TITLES[current]} against s along the motion (0 to 1); ▲ marks the key poses`);
+    this.keyMarks = document.createElement('div');
+    this.keyMarks.className = 'plot-keys';
+    this.keyMarks.setAttribute('aria-hidden', 'true');
+    this.plot.over.append(this.marker, this.keyMarks);
+    this.markKeys(r);
+  }
+
+  /** A mark on the x axis at each key pose, numbered as in the key list. */
+  private markKeys(r: ResultJson): void {
+    const plot = this.plot;
+    const box = this.keyMarks;
+    if (!plot || !box) return;
+    const at = keyParameters(r);
+    while (box.children.length > at.length) box.lastElementChild!.remove();
+    while (box.children.length < at.length) {
+      const mark = document.createElement('span');
+      mark.className = 'plot-key';
+      mark.dataset.testid = 'plot-key';
+      mark.textContent = '▲';
+      mark.style.color = cssColor(PALETTE.body);
+      box.append(mark);
+    }
+    at.forEach((s, i) => {
+      const mark = box.children[i] as HTMLElement;
+      mark.style.left = `${plot.valToPos(s, 'x').toFixed(1)}px`;
+      mark.title = `key ${i + 1} at s = ${s.toFixed(3)}`;
+    });
   }
 }

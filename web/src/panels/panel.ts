@@ -4,10 +4,11 @@
 // app decides what that does to the scene.
 import GUI, { type Controller, type NumberController } from 'lil-gui';
 import { PRESETS } from '../scene/presets';
-import { SOLVER } from '../scene/solver';
+import { EXAMPLES, SOLVER } from '../scene/solver';
 import type { SceneState } from '../scene/state';
 import { MODES, PRESET_NAMES, type Mode, type PresetName, type ResultJson } from '../scene/types';
 import { MODE_NAMES } from '../scene/words';
+import { describeControl } from './help';
 
 export interface PanelHandlers {
   mode(mode: Mode): void;
@@ -17,21 +18,9 @@ export interface PanelHandlers {
   closed(closed: boolean): void;
   maxIterations(m: number): void;
   tolerance(t: number): void;
-  example(name: string): void;
+  /** Opens the example; settles when it is open (or failed to open). */
+  example(name: string): Promise<void>;
 }
-
-const EXAMPLE_LABELS: Record<string, string> = {
-  'curve-moebius': 'curve round a Moebius strip (Fig. 2a)',
-  'curve-torus': 'curve round a torus (Fig. 2b)',
-  'curve-wave': 'curve over the wave (Fig. 2c)',
-  'curve-ellipsoid': 'curve over an ellipsoid (Fig. 2d)',
-  'gripper-open': 'gripper, open motion (Fig. 7)',
-  'gripper-closed': 'gripper, closed motion (Fig. 7)',
-  'cutter-wave': 'cutter on the wave (Figs. 10–11)',
-  'cutter-hypar': 'cutter on a ruled surface (Fig. 13)',
-  'cutter-ellipsoid': 'cutter on an ellipsoid (Fig. 12)',
-  'cutter-torus-closed': 'cutter round a torus, closed',
-};
 
 const TOLERANCES = [1e-6, 1e-8, 1e-10, 1e-12, 1e-14];
 /** The M slider's range; M itself goes to the solver's limit (a typed value beyond is refused, not clamped). */
@@ -41,8 +30,10 @@ function options<T extends string>(names: readonly T[], label: (n: T) => string)
   return Object.fromEntries(names.map((n) => [label(n), n]));
 }
 
+/** Gives a controller its test id and its one-line help (tooltip and `aria-description`). */
 export function testId(c: Controller, id: string): Controller {
   c.domElement.dataset.testid = id;
+  describeControl(c.domElement, id);
   return c;
 }
 
@@ -61,6 +52,8 @@ export class Panel {
   private readonly fixedController: Controller;
   private readonly movingController: Controller;
   private readonly exampleController: Controller;
+  /** The example picked in the menu and the state it opened: the menu names it until the first edit. */
+  private opened: { id: string; state: SceneState | null } | null = null;
   private readonly stepsController: NumberController;
   private readonly iterationsController: NumberController;
   /** The scene's values of the guarded controls (restored when a typed value is refused). */
@@ -94,11 +87,20 @@ export class Panel {
         .name('mode'),
       'mode',
     ).onChange((m: Mode) => handlers.mode(m));
-    this.exampleController = testId(scene.add(this.params, 'example', { '(choose an example)': '' }).name('example'), 'example');
-    this.exampleController.onChange((name: string) => {
-      if (name) handlers.example(name);
-      this.params.example = '';
-      this.exampleController.updateDisplay();
+    this.exampleController = testId(
+      scene
+        .add(this.params, 'example', { '(choose an example)': '', ...Object.fromEntries(EXAMPLES.map((e) => [e.name, e.id])) })
+        .name('example'),
+      'example',
+    );
+    this.exampleController.onChange((id: string) => {
+      const opened = id ? { id, state: null } : null;
+      this.opened = opened;
+      if (!opened) return;
+      void handlers.example(id).then(() => {
+        // Not opened (a failure, or overtaken by another scene): the menu stops naming it.
+        if (this.opened === opened && opened.state === null) this.showExample(null);
+      });
     });
     this.fixedController = testId(
       scene
@@ -141,12 +143,14 @@ export class Panel {
     this.sync(initial);
   }
 
-  /** The solver's example scenes, for the example menu. */
-  setExamples(names: string[]): void {
-    this.exampleController.options({
-      '(choose an example)': '',
-      ...Object.fromEntries(names.map((n) => [EXAMPLE_LABELS[n] ?? n, n])),
-    });
+  /** The menu names the example while the scene is the state it opened (and while it opens). */
+  private showExample(s: SceneState | null): void {
+    const o = this.opened;
+    if (o && o.state === null && s && s.name === EXAMPLES.find((e) => e.id === o.id)?.name) o.state = s;
+    const shown = o !== null && (o.state === null ? s !== null : o.state === s) ? o : null;
+    this.opened = shown;
+    this.params.example = shown?.id ?? '';
+    this.exampleController.updateDisplay();
   }
 
   /** Shows the state's values without reporting them as changes. */
@@ -159,6 +163,7 @@ export class Panel {
     this.synced = { steps: s.steps, maxIterations: s.max_iterations };
     this.params.tolerance = s.tolerance;
     this.params.closed = s.closed;
+    this.showExample(s);
     // A rigid-body motion has no fixed surface; only a glide has a moving one.
     this.fixedController.show(s.mode !== 'motion');
     this.movingController.show(s.mode === 'glide');

@@ -28,5 +28,14 @@ export const PALETTE = {
   hemisphereGround: 0x2b2f38,
 } as const;
 
+/** A palette colour as CSS (the legend, the page around the canvas). */
+export const cssColor = (c: number): string => `#${c.toString(16).padStart(6, '0')}`;
+
 /** The background as CSS, for the page around the canvas. */
-export const BACKGROUND_CSS = `#${PALETTE.background.toString(16).padStart(6, '0')}`;
+export const BACKGROUND_CSS = cssColor(PALETTE.background);
+
+/** The base of the problems' red family (poses and contact-curve segments of a problem run). */
+export const PROBLEM_COLOR = 0xd62828;
+
+/** The baseline (a naive interpolation to compare with), drawn as a ghost. */
+export const BASELINE_COLOR = 0x8e7cc3;

@@ -10,6 +10,7 @@ import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer
 import type { PoseJson, Vec2, Vec3 } from '../scene/types';
 import type { MeshData } from '../worker/protocol';
 import type { BodyShape } from './body';
+import { orbitCamera, zoomCamera } from './camera-keys';
 import { type FinalView, type KeyMode, type KeyView, SceneContent, type ViewOptions, Z_UP } from './content';
 import { isSoftwareRenderer, rendererName } from './capabilities';
 import { FrameLoop } from './frame-loop';
@@ -254,6 +255,20 @@ export class Viewport {
     this.camera.far = distance * 20;
     this.camera.updateProjectionMatrix();
     this.controls.update();
+  }
+
+  /** Keyboard orbit (interact/keyboard.ts): the camera turned about the target (radians). */
+  orbitBy(azimuth: number, elevation: number): void {
+    orbitCamera(this.camera, this.controls.target, azimuth, elevation);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  /** Keyboard zoom: the camera moved towards the target (factor > 1) or away from it. */
+  zoomBy(factor: number): void {
+    zoomCamera(this.camera, this.controls.target, factor);
+    this.controls.update();
+    this.requestRender();
   }
 
   /** The body drawn at every pose (its own frame). */

@@ -3,6 +3,7 @@
 // in its History; the worker runs a drag step's command on its copy of the scene, so both
 // apply the same edit. States are immutable: a command never changes the state it is given.
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
+import { nudgeTranslation, nudgeUv } from './nudge';
 import { PRESETS } from './presets';
 import { type SceneState, withDefaults, withFixed, withMode, withMoving } from './state';
 import { KEY_WORDS, MODE_NAMES } from './words';
@@ -37,6 +38,33 @@ export function dragKey(mode: Mode, i: number, uv: Vec2, on: 'fixed' | 'moving')
 /** Glide: key `i` turned to `angle` (radians) about the common normal. */
 export function turnKey(i: number, angle: number): Command {
   return { label: `turn key pose ${i + 1}`, apply: (s) => setAngle(s, i, angle) };
+}
+
+/**
+ * Key `i` moved by arrow-key presses (`steps` along u and v, or x and y for a motion; `scale`
+ * from the modifier keys): 1 % of the fixed surface's domain `fixed` per press (scene/nudge.ts).
+ */
+export function nudgeKey(mode: Mode, i: number, steps: Vec2, scale: number, fixed: DomainJson): Command {
+  return {
+    label: `move ${keyName(mode, i)} with the arrow keys`,
+    apply: (s) => {
+      if (s.mode !== 'motion') {
+        const uv = s.mode === 'glide' ? s.contacts![i].fixed_uv : s.points![i];
+        return moveOnFixed(s, i, nudgeUv(uv, steps, scale, fixed));
+      }
+      const poses = s.poses ?? [];
+      const p = poses[i];
+      return setPose(s, i, {
+        q: p.q,
+        t: nudgeTranslation(
+          p.t,
+          steps,
+          scale,
+          poses.map((x) => x.t),
+        ),
+      });
+    },
+  };
 }
 
 /** Motion: key `i` to `pose`. */

@@ -139,6 +139,7 @@ export function toScene(s: SceneState): SceneJson {
   // A rigid-body motion needs no surface: its document has none.
   if (s.mode !== 'motion') out.fixed = structuredClone(s.fixed);
   if (s.name !== undefined) out.name = s.name;
+  if (s.description !== undefined) out.description = s.description;
   if (s.time_budget_ms !== undefined) out.time_budget_ms = s.time_budget_ms;
   for (const k of MODE_FIELDS[s.mode]) {
     if (s[k] !== undefined) (out as unknown as Record<string, unknown>)[k] = structuredClone(s[k]);

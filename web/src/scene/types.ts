@@ -43,6 +43,8 @@ export interface SceneJson {
   features?: Vec3[];
   contacts?: ContactPoseJson[];
   name?: string;
+  /** What the scene shows (the app's caption, with `name`). */
+  description?: string;
   /** Extensions of this solver (README, "Extensions"). */
   method?: 'tangential' | 'parameter_domain';
   feature_points?: 'given' | 'inertia';

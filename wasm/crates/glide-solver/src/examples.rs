@@ -2,7 +2,8 @@
 //! line (`glide example NAME`) and the app: the surface curves of Fig. 2 (Table 1), the gripper
 //! of Fig. 7 and the gliding cutter of Figs. 10-13 (Table 2); and user-defined surfaces (a
 //! formula saddle with a bump, a bicubic B-spline blade flank, a formula body gliding on a
-//! plane), each with a name and a description.
+//! plane). Every example carries a name and a description (which figure or table, what it
+//! shows, what to try), which the app shows as its caption.
 
 use serde_json::{json, Value};
 
@@ -220,8 +221,65 @@ fn described(mut scene: Value, name: &str, description: &str) -> Value {
     scene
 }
 
-/// An example scene by name.
+/// The title and the caption of each example after the paper's figures and tables: which
+/// figure or table it is, what it shows, and one or two things to try.
+fn paper_caption(name: &str) -> Option<(&'static str, &'static str)> {
+    Some(match name {
+        "curve-moebius" => (
+            "Curve round a Moebius strip (Fig. 2a)",
+            "Fig. 2a and Table 1: a closed curve through six points on a Moebius strip, made by variational subdivision on the surface (Alg. 1, the tangential method); it closes across the strip's seam, where the side flips. Try: step the view's level from 0 to 4 to watch the subdivision; compare the steps per level in the diagnostics with Table 1.",
+        ),
+        "curve-torus" => (
+            "Curve round a torus (Fig. 2b)",
+            "Fig. 2b and Table 1: a closed curve through 19 points that winds once round the torus' axis and twice round its tube (Alg. 1). Try: drag one point and see the whole loop stay fair; raise the steps S and read the fairness energy per level.",
+        ),
+        "curve-wave" => (
+            "Curve over the wave (Fig. 2c)",
+            "Fig. 2c and Table 1: an open curve snaking through 12 points over the wave patch (Alg. 1). Try: drag a point over a crest; plot the speed along the curve in the diagnostics.",
+        ),
+        "curve-ellipsoid" => (
+            "Curve over an ellipsoid (Fig. 2d)",
+            "Fig. 2d and Table 1: an open curve through seven points rising over an ellipsoid near its pole and down again (Alg. 1). Try: drag the middle point over the pole; switch the fixed surface to the sphere.",
+        ),
+        "gripper-open" => (
+            "Robot gripper, open motion (Fig. 7a)",
+            "Fig. 7a: a rigid-body motion of a robot gripper through five key poses (Alg. 2), three subdivision steps; the faint copies are the computed poses, the lines the paths of its corners. Try: click a pose and move it with the gizmo (R turns it); step the view's level from 0 to 3.",
+        ),
+        "gripper-closed" => (
+            "Robot gripper, closed motion (Fig. 7b)",
+            "Fig. 7b: the same five gripper poses as a closed motion that comes back to its first pose (Alg. 2). Try: untick closed under subdivision to compare with Fig. 7a; play the timeline.",
+        ),
+        "cutter-wave" => (
+            "Toroidal cutter on the wave (Figs. 10-11)",
+            "Figs. 10-11 and Table 2: a toroidal cutter gliding over the wave in exact point contact through four key poses (Alg. 3); the inset shows the contact curve on the cutter (Fig. 11). Try: step the view's level from 1 to 4 for Fig. 10 a-d; drag a contact point and watch the contact gap stay near 1e-16.",
+        ),
+        "cutter-hypar" => (
+            "Toroidal cutter on a ruled surface (Fig. 13)",
+            "Fig. 13 and Table 2: the cutter gliding over a ruled surface (a hyperbolic paraboloid) through five key poses (Alg. 3). Try: turn a key pose with its ring; compare the rotation and constrained steps per level with Table 2.",
+        ),
+        "cutter-ellipsoid" => (
+            "Toroidal cutter on an ellipsoid (Fig. 12)",
+            "Fig. 12 and Table 2: the cutter gliding round an ellipsoid through four key poses far apart (Alg. 3). Try: drag a key pose over the top; plot the turning rate in the diagnostics.",
+        ),
+        "cutter-torus-closed" => (
+            "Toroidal cutter round a torus, closed",
+            "Not in the paper: a closed gliding motion of the cutter round a torus through four key poses (Alg. 3), back to where it started. Try: play the timeline; add a key pose with n and see the loop stay closed.",
+        ),
+        _ => return None,
+    })
+}
+
+/// An example scene by name, with its name and description.
 pub fn example(name: &str) -> Option<Value> {
+    let scene = example_scene(name)?;
+    Some(match paper_caption(name) {
+        Some((title, text)) => described(scene, title, text),
+        None => scene,
+    })
+}
+
+/// An example scene by name (the paper's without their captions).
+fn example_scene(name: &str) -> Option<Value> {
     if let Some((preset, closed, steps, points)) = fig2(name) {
         return Some(json!({
             "format": "glide-scene/1",
@@ -340,6 +398,21 @@ mod tests {
             assert!(s.warnings.is_empty(), "{name}: {:?}", s.warnings);
         }
         assert!(example("nope").is_none());
+    }
+
+    #[test]
+    fn every_example_has_a_name_and_a_description() {
+        for name in EXAMPLE_NAMES {
+            let scene = example(name).unwrap();
+            for field in ["name", "description"] {
+                let text = scene[field].as_str().unwrap_or_default();
+                assert!(
+                    text.split_whitespace().count() >= 3,
+                    "{name}: {field} {:?}",
+                    scene[field]
+                );
+            }
+        }
     }
 
     #[test]

@@ -1,0 +1,70 @@
+// What every control and every diagnostics column means, one line each with the paper's symbol
+// or equation (Hofer, Pottmann & Ravani: Alg. 1 curves, Alg. 2 motions, Alg. 3 gliding
+// motions); shown as a tooltip and read out as the control's `aria-description`.
+
+/** Help of the panel's controls, by their `data-testid`. */
+export const CONTROL_HELP: Readonly<Record<string, string>> = {
+  mode: 'What is designed: a curve on a surface (Alg. 1), a rigid-body motion (Alg. 2) or a gliding motion of Φ on Ψ (Alg. 3)',
+  example: "One of the solver's example scenes, after the paper's figures and tables; its caption says what to look at",
+  'fixed-preset': 'The fixed surface Ψ(u, v) that the moving surface glides on (for a curve: the surface it lies on)',
+  'moving-preset': 'The moving surface Φ(u′, v′), kept in point contact with Ψ along the whole motion',
+  steps: 'S: subdivision steps; each doubles the entries, N = 2^S (N₀ − 1) + 1 open, 2^S N₀ closed',
+  'max-iterations': 'M: the most optimisation steps per subdivision level (each step solves the linearised problem once)',
+  tolerance: 'T: the threshold that ends a level’s optimisation (the change of F₂ for a curve, the squared feature-point moves, eq. 28)',
+  closed: 'Closed: the last entry joins the first (second differences taken cyclically)',
+  'key-u': 'u: the parameter u of the contact point on the fixed surface Ψ(u, v)',
+  'key-v': 'v: the parameter v of the contact point on the fixed surface Ψ(u, v)',
+  'key-angle': 'θ: the key pose’s turn about the common normal n at the contact point',
+  'key-moving-u': 'u′: where Φ touches, its parameter u′ on Φ(u′, v′) (a cutter: the angle round its axis)',
+  'key-moving-v': 'v′: where Φ touches, its parameter v′ on Φ(u′, v′) (a cutter: the latitude on its corner, −π/2 at the tip)',
+  'key-tx': 't_x: the x component of the key pose’s translation t in x ↦ R(q) x + t',
+  'key-ty': 't_y: the y component of the key pose’s translation t in x ↦ R(q) x + t',
+  'key-tz': 't_z: the z component of the key pose’s translation t in x ↦ R(q) x + t',
+  'key-rx': 'R(q): the key pose’s rotation, its turn about x (Euler angles x, y, z, in degrees)',
+  'key-ry': 'R(q): the key pose’s rotation, its turn about y (Euler angles x, y, z, in degrees)',
+  'key-rz': 'R(q): the key pose’s rotation, its turn about z (Euler angles x, y, z, in degrees)',
+  level: 'l: the subdivision level (0 … S) whose computed poses are drawn faint, as in Fig. 10 a–d',
+  'show-faint': 'Draw the computed poses (or points) of the level shown',
+  'show-curve': 'Draw the contact curve on Ψ (and on Φ in the inset, Fig. 11), or the curve itself',
+  'show-paths': 'Draw the path of the tool centre (glide) or of the feature points (motion)',
+  'show-inset': 'Show the moving surface Φ in its own frame with the contact curve it traces (Fig. 11)',
+  'frame-all': 'Point the camera at the whole scene (key F)',
+};
+
+/** Help of the diagnostics' level columns, by their heading. */
+export const COLUMN_HELP: Readonly<Record<string, string>> = {
+  level: 'l: the subdivision level (0: the input entries)',
+  poses: 'N_l: the poses at this level',
+  points: 'N_l: the points at this level',
+  'rot.': 'Optimisation steps of the rotation phase: the angles θ only, eq. (37)',
+  'constr.': 'Optimisation steps of the constrained phase: the Lagrange system (46)–(50), contact kept exact',
+  steps: 'Optimisation steps at this level (Alg. 1 for a curve, Alg. 2 for a motion)',
+  ms: 'The solver’s time from the start to the end of this level, in milliseconds',
+  energy: 'F₂: the fairness energy, the sum of squared second differences of the points or feature-point paths',
+};
+
+/** Help of the diagnostics' summary rows, by their `data-testid`. */
+export const STAT_HELP: Readonly<Record<string, string>> = {
+  'stat-time': 'The solver’s time for the whole solve, in the worker',
+  'stat-roundtrip': 'From sending the scene to the worker to having its answer back, in milliseconds',
+  'stat-gap': 'max |Φ − Ψ|: the largest distance between the surfaces at the contact over the final poses (near 1e-16: exact)',
+  'stat-angle': 'The largest angle between the normals of Φ and Ψ at the contact, in radians (near 1e-16: exact)',
+  'stat-energy': 'F₂ of the final level: the sum of squared second differences',
+  'stat-converged': 'Whether every level stopped below the tolerance T within M steps',
+  'stat-budget': 'The scene’s time budget ran out, so the last levels were cut short',
+};
+
+/** Sets `text` as the tooltip of `el` and as the `aria-description` of what in it takes focus. */
+export function describe(el: HTMLElement, text: string): void {
+  el.title = text;
+  const targets = el.matches('input, select, button, textarea, [tabindex]')
+    ? [el]
+    : [...el.querySelectorAll('input, select, button, textarea')];
+  for (const t of targets.length > 0 ? targets : [el]) t.setAttribute('aria-description', text);
+}
+
+/** The help of the control with this test id, if it has one. */
+export function describeControl(el: HTMLElement, id: string): void {
+  const text = CONTROL_HELP[id];
+  if (text) describe(el, text);
+}
