@@ -1,6 +1,6 @@
 // The README's pictures of the app: the default scene, each mode, a problem shown (a big
 // cutter on a steep wave), and a baseline compared (a spline through the key poses of the
-// ellipsoid glide). Each opens the app on a link, waits for the solve and the drawn frame, puts
+// ellipsoid glide), and the app on a phone. Each opens the app on a link, waits for the solve and the drawn frame, puts
 // the gliding copy part-way along and writes docs/images/NAME.png.
 import { fileURLToPath } from 'node:url';
 import { expect, type Page, test } from '@playwright/test';
@@ -60,4 +60,12 @@ test('a problem shown: a cutter too big for a steep wave', async ({ page }) => {
 test('a baseline compared: a spline through the key poses of the ellipsoid glide', async ({ page }) => {
   const scene = await example(page, 'cutter-ellipsoid');
   await shoot(page, sceneLink({ ...scene, baseline: 'spline' }), 'baseline');
+});
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+
+  test('the ellipsoid glide on a phone: the hint at the top, the caption folded, the scene in the free part', async ({ page }) => {
+    await shoot(page, sceneLink(await example(page, 'cutter-ellipsoid')), 'phone');
+  });
 });
