@@ -22,7 +22,7 @@ test('key labels hidden by the surface are faded, and come back when seen from a
   };
   await orbit(-420);
   await expect(page.locator('.key-label.occluded')).toHaveCount(4);
-  await expect(page.locator('.key-label.occluded').first()).toHaveCSS('opacity', '0.3');
+  await expect(page.locator('.key-label.occluded').first()).toHaveCSS('outline-style', 'dashed');
   // And back over it.
   await orbit(420);
   await expect(page.locator('.key-label.occluded')).toHaveCount(0);
