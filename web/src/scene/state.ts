@@ -139,6 +139,7 @@ export function toScene(s: SceneState): SceneJson {
   // A rigid-body motion needs no surface: its document has none.
   if (s.mode !== 'motion') out.fixed = structuredClone(s.fixed);
   if (s.name !== undefined) out.name = s.name;
+  if (s.description !== undefined) out.description = s.description;
   if (s.time_budget_ms !== undefined) out.time_budget_ms = s.time_budget_ms;
   if (s.baseline !== undefined) out.baseline = s.baseline;
   for (const k of MODE_FIELDS[s.mode]) {
