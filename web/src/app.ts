@@ -11,8 +11,10 @@ import * as commands from './scene/commands';
 import type { Command } from './scene/commands';
 import { entryAfter, entryAt, insertionIndex, keys as keysOf } from './scene/edits';
 import { History, type Merge, RUN_WINDOW_MS } from './scene/history';
-import { PRESETS, surfaceKey } from './scene/presets';
-import { USER_SURFACE } from './scene/user-surface';
+import { surfaceInfoOf, surfaceKey } from './scene/presets';
+import { STARTERS } from './scene/starter-surfaces';
+import { presetName, surfaceKind } from './scene/user-surface';
+import type { SurfaceChoice } from './panels/panel';
 import { SOLVER } from './scene/solver';
 import { type SceneState, defaultScene, sameState, toScene } from './scene/state';
 import type { Mode, PoseJson, PresetName, ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './scene/types';
@@ -70,6 +72,12 @@ export interface Latency {
 /** What the view draws from tessellations: a rigid-body motion has no fixed surface. */
 function fixedKeyOf(s: SceneState): string | null {
   return s.mode === 'motion' ? null : surfaceKey(s.fixed);
+}
+
+/** What changes the camera's framing: the kinds of surface drawn (not their parameters), and a B-spline patch itself. */
+function frameKey(s: SceneState): string {
+  const k = (x: SurfaceJson) => (surfaceKind(x) === 'bspline' ? surfaceKey(x) : (presetName(x) ?? surfaceKind(x)));
+  return JSON.stringify([s.mode, s.mode === 'motion' ? null : k(s.fixed), s.mode === 'glide' && s.moving ? k(s.moving) : null]);
 }
 
 function drawnKey(s: SceneState): string {
@@ -243,19 +251,19 @@ export class App {
    * preset's grid in software rendering, which is vertex-bound), `coarse` (half) for ray casts,
    * `faint` (a quarter) for the many faint copies of the moving body.
    */
-  grid(preset: PresetName, detail: 'full' | 'coarse' | 'faint'): [number, number] {
-    const [gu, gv] = (PRESETS[preset] ?? USER_SURFACE).grid;
+  grid(s: SurfaceJson, detail: 'full' | 'coarse' | 'faint'): [number, number] {
+    const [gu, gv] = surfaceInfoOf(s).grid;
     const f = detail === 'full' ? (this.view.software ? 2 / 3 : 1) : detail === 'coarse' ? 1 / 2 : 1 / 4;
     return [Math.max(8, Math.round(gu * f)), Math.max(4, Math.round(gv * f))];
   }
 
   /** Grid lines of the drawn surface: about as many lines as the preset asks for. */
-  gridLines(preset: PresetName): [number, number] {
+  gridLines(s: SurfaceJson): [number, number] {
     const {
       grid: [gu, gv],
       lines: [lu, lv],
-    } = PRESETS[preset] ?? USER_SURFACE;
-    const [nu, nv] = this.grid(preset, 'full');
+    } = surfaceInfoOf(s);
+    const [nu, nv] = this.grid(s, 'full');
     return [Math.max(1, Math.round(nu / (gu / lu))), Math.max(1, Math.round(nv / (gv / lv)))];
   }
 
@@ -264,7 +272,7 @@ export class App {
     const key = `${surfaceKey(s)}|${detail}`;
     let p = this.surfaces.get(key);
     if (!p) {
-      const [nu, nv] = this.grid(s.preset, detail);
+      const [nu, nv] = this.grid(s, detail);
       p = this.service.request('surface', { surface: s, nu, nv });
       p.catch(() => this.surfaces.delete(key));
       this.surfaces.set(key, p);
@@ -324,8 +332,65 @@ export class App {
     );
   }
 
-  setMovingPreset(preset: PresetName): void {
-    this.edit(commands.setMovingPreset(preset));
+  /**
+   * The fixed or moving surface from a surface menu: a preset, or a formula or a B-spline patch
+   * (the one of the solver's example scene to start from, unless the surface is of that kind).
+   */
+  chooseSurface(which: 'fixed' | 'moving', choice: SurfaceChoice): Promise<void> {
+    if (choice !== 'formula' && choice !== 'bspline') return which === 'fixed' ? this.setFixedPreset(choice) : this.setMovingPreset(choice);
+    const current = which === 'fixed' ? this.state.fixed : this.state.moving;
+    if (current && surfaceKind(current) === choice) return Promise.resolve();
+    return this.track(
+      (async () => {
+        const starter = STARTERS[choice][which];
+        const { scene } = await this.service.request('example', { name: starter.example });
+        const surface = scene?.[starter.field];
+        if (!surface) throw new Error(`the solver has no example scene ${starter.example} with a ${starter.field} surface`);
+        await (which === 'fixed' ? this.setFixedSurface(surface) : this.setMovingSurface(surface));
+      })(),
+    );
+  }
+
+  /** Another moving preset, sized by the solver to suit the fixed surface; the view is framed anew. */
+  setMovingPreset(preset: PresetName): Promise<void> {
+    return this.track(
+      (async () => {
+        const fixed = this.state.fixed;
+        const { surface } = await this.service.request('suggestMoving', { fixed, preset });
+        if (surfaceKey(this.state.fixed) !== surfaceKey(fixed)) return;
+        await this.setMovingSurface(surface);
+      })(),
+    );
+  }
+
+  /** Another fixed surface, or new parameters of it (`what` names the change for the history). */
+  setFixedSurface(surface: SurfaceJson, what?: string, opts: CommitOptions = {}): Promise<void> {
+    return this.track(
+      (async () => {
+        for (;;) {
+          const current = this.state.fixed;
+          const [from, to] = await Promise.all([this.surfaceInfo(current), this.surfaceInfo(surface)]);
+          if (surfaceKey(this.state.fixed) !== surfaceKey(current)) continue;
+          this.edit(commands.setFixedSurface(surface, from.domain, to.domain, what), opts);
+          return;
+        }
+      })(),
+    );
+  }
+
+  /** Another moving surface, or new parameters of it; key contacts still in its domain stay. */
+  setMovingSurface(surface: SurfaceJson, what?: string, opts: CommitOptions = {}): Promise<void> {
+    return this.track(
+      (async () => {
+        const to = await this.surfaceInfo(surface);
+        this.edit(commands.setMovingSurface(surface, to.domain, what), opts);
+      })(),
+    );
+  }
+
+  /** The solver's message for `surface` as the scene's `fixed` or `moving` surface, or null when it is good. */
+  async checkSurface(surface: SurfaceJson, path: 'fixed' | 'moving'): Promise<string | null> {
+    return (await this.track(this.service.request('validateSurface', { surface, path }))).error;
   }
 
   setSteps(steps: number): void {
@@ -594,14 +659,14 @@ export class App {
           glide ? this.surfaceInfo(s.moving!, 'faint') : Promise.resolve(null),
         ]);
         if (stale()) return;
-        const fixedKey = fixedKeyOf(s);
-        // A new fixed surface or another mode: the camera frames the scene anew.
+        const fixedKey = frameKey(s);
+        // Another kind of surface or another mode: the camera frames the scene anew.
         const frame = fixedKey !== this.drawnFixed || this.drawnMode !== s.mode;
-        if (fixed && pick) this.view.setFixed(fixed.mesh, this.gridLines(s.fixed.preset), frame, pick.mesh);
+        if (fixed && pick) this.view.setFixed(fixed.mesh, this.gridLines(s.fixed), frame, pick.mesh);
         else this.view.setGround(frame);
         this.view.setBody(
           moving
-            ? { kind: 'mesh', mesh: moving.mesh, coarse: coarse?.mesh, closed: CLOSED_PRESETS.has(s.moving!.preset) }
+            ? { kind: 'mesh', mesh: moving.mesh, coarse: coarse?.mesh, closed: CLOSED_PRESETS.has(presetName(s.moving) ?? 'plane') }
             : s.mode === 'motion' && s.features
               ? { kind: 'features', points: s.features }
               : { kind: 'none' },

@@ -15,6 +15,7 @@ import { MediaPanel } from './panels/media';
 import { Notice } from './panels/notice';
 import { Panel } from './panels/panel';
 import { SharePanel } from './panels/share';
+import { SurfaceEditors } from './panels/surfaces';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
@@ -146,8 +147,8 @@ if (!embed && !readonly) {
     $('#panel'),
     {
       mode: (m) => void app.setMode(m),
-      fixed: (p) => void app.setFixedPreset(p),
-      moving: (p) => app.setMovingPreset(p),
+      fixed: (p) => void app.chooseSurface('fixed', p),
+      moving: (p) => void app.chooseSurface('moving', p),
       steps: (s) => app.setSteps(s),
       closed: (c) => app.setClosed(c),
       maxIterations: (m) => app.setMaxIterations(m),
@@ -158,6 +159,7 @@ if (!embed && !readonly) {
   );
   app.on('change', () => panel.sync(app.state));
   app.on('solved', (r) => panel.showResult(r, app.state.mode));
+  new SurfaceEditors(panel, app);
   const historyRow = document.createElement('div');
   historyRow.className = 'panel-history';
   historyRow.append(new HistoryButtons(app).el);

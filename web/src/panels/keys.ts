@@ -10,6 +10,7 @@ import { keys as keysOf, minKeys } from '../scene/edits';
 import { SOLVER } from '../scene/solver';
 import type { SceneState } from '../scene/state';
 import type { ContactPoseJson, DomainJson, ParamRangeJson, PoseJson, Vec2 } from '../scene/types';
+import { presetName } from '../scene/user-surface';
 import { KEY_WORDS } from '../scene/words';
 import { testId } from './panel';
 
@@ -232,7 +233,7 @@ export class KeysPanel {
       );
       const md = this.movingDomain!;
       const moving = () => this.app.setMovingContact(this.app.selected!, [onGrid(v.mu), onGrid(v.mv)] as Vec2, live);
-      const cutter = s.moving?.preset === 'cutter' || s.moving?.preset === 'torus';
+      const cutter = presetName(s.moving) === 'cutter' || presetName(s.moving) === 'torus';
       add(ed.add(v, 'mu', ...range(md.u), 0.001).name(cutter ? 'tool: round the axis u′' : 'moving u′'), 'key-moving-u', moving);
       add(ed.add(v, 'mv', ...range(md.v, true), 0.001).name(cutter ? 'tool: contact latitude v′' : 'moving v′'), 'key-moving-v', moving);
     }

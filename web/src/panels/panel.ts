@@ -6,13 +6,19 @@ import GUI, { type Controller, type NumberController } from 'lil-gui';
 import { PRESETS } from '../scene/presets';
 import { SOLVER } from '../scene/solver';
 import type { SceneState } from '../scene/state';
-import { MODES, PRESET_NAMES, type Mode, type PresetName, type ResultJson } from '../scene/types';
+import { MODES, PRESET_NAMES, type Mode, type PresetName, type ResultJson, type SurfaceJson } from '../scene/types';
+import { presetName, type SurfaceKind, surfaceKind } from '../scene/user-surface';
 import { MODE_NAMES } from '../scene/words';
+
+/** What a surface menu offers: a preset, or a surface of one's own. */
+export type SurfaceChoice = PresetName | Exclude<SurfaceKind, 'preset'>;
+
+const SURFACE_CHOICES: Record<string, SurfaceChoice> = { 'formula (your own)': 'formula', 'B-spline / NURBS patch': 'bspline' };
 
 export interface PanelHandlers {
   mode(mode: Mode): void;
-  fixed(preset: PresetName): void;
-  moving(preset: PresetName): void;
+  fixed(choice: SurfaceChoice): void;
+  moving(choice: SurfaceChoice): void;
   steps(steps: number): void;
   closed(closed: boolean): void;
   maxIterations(m: number): void;
@@ -41,6 +47,10 @@ function options<T extends string>(names: readonly T[], label: (n: T) => string)
   return Object.fromEntries(names.map((n) => [label(n), n]));
 }
 
+function choiceOf(s: SurfaceJson): SurfaceChoice {
+  return presetName(s) ?? (surfaceKind(s) as SurfaceChoice);
+}
+
 export function testId(c: Controller, id: string): Controller {
   c.domElement.dataset.testid = id;
   return c;
@@ -51,15 +61,16 @@ export class Panel {
   private readonly params: {
     mode: Mode;
     example: string;
-    fixed: PresetName;
-    moving: PresetName;
+    fixed: SurfaceChoice;
+    moving: SurfaceChoice;
     steps: number;
     maxIterations: number;
     tolerance: number;
     closed: boolean;
   };
-  private readonly fixedController: Controller;
-  private readonly movingController: Controller;
+  /** The surface menus (the surface editors go beneath them). */
+  readonly fixedController: Controller;
+  readonly movingController: Controller;
   private readonly exampleController: Controller;
   private readonly stepsController: NumberController;
   private readonly iterationsController: NumberController;
@@ -76,8 +87,8 @@ export class Panel {
     this.params = {
       mode: initial.mode,
       example: '',
-      fixed: initial.fixed.preset,
-      moving: initial.moving?.preset ?? 'cutter',
+      fixed: choiceOf(initial.fixed),
+      moving: initial.moving ? choiceOf(initial.moving) : 'cutter',
       steps: initial.steps,
       maxIterations: initial.max_iterations,
       tolerance: initial.tolerance,
@@ -105,21 +116,21 @@ export class Panel {
         .add(
           this.params,
           'fixed',
-          options(PRESET_NAMES, (n) => PRESETS[n].label),
+          { ...options(PRESET_NAMES, (n) => PRESETS[n].label), ...SURFACE_CHOICES },
         )
         .name('fixed surface'),
       'fixed-preset',
-    ).onChange((p: PresetName) => handlers.fixed(p));
+    ).onChange((p: SurfaceChoice) => handlers.fixed(p));
     this.movingController = testId(
       scene
         .add(
           this.params,
           'moving',
-          options(PRESET_NAMES, (n) => PRESETS[n].label),
+          { ...options(PRESET_NAMES, (n) => PRESETS[n].label), ...SURFACE_CHOICES },
         )
         .name('moving surface'),
       'moving-preset',
-    ).onChange((p: PresetName) => handlers.moving(p));
+    ).onChange((p: SurfaceChoice) => handlers.moving(p));
     const solver = scene.addFolder('subdivision');
     this.stepsController = testId(solver.add(this.params, 'steps', 0, SOLVER.max_steps, 1).name('steps S'), 'steps') as NumberController;
     this.guardTyped(this.stepsController, 'steps', (s) => handlers.steps(s));
@@ -152,8 +163,8 @@ export class Panel {
   /** Shows the state's values without reporting them as changes. */
   sync(s: SceneState): void {
     this.params.mode = s.mode;
-    this.params.fixed = s.fixed.preset;
-    if (s.moving) this.params.moving = s.moving.preset;
+    this.params.fixed = choiceOf(s.fixed);
+    if (s.moving) this.params.moving = choiceOf(s.moving);
     this.params.steps = s.steps;
     this.params.maxIterations = s.max_iterations;
     this.synced = { steps: s.steps, maxIterations: s.max_iterations };

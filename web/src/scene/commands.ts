@@ -3,10 +3,11 @@
 // in its History; the worker runs a drag step's command on its copy of the scene, so both
 // apply the same edit. States are immutable: a command never changes the state it is given.
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
-import { PRESETS } from './presets';
-import { type SceneState, withDefaults, withFixed, withMode, withMoving } from './state';
+import { PRESETS, surfaceInfoOf } from './presets';
+import { type SceneState, sameState, withDefaults, withFixed, withMode, withMoving } from './state';
+import { surfaceKind } from './user-surface';
 import { KEY_WORDS, MODE_NAMES } from './words';
-import type { DomainJson, Mode, PoseJson, PresetName, SceneJson, Vec2 } from './types';
+import type { DomainJson, Mode, PoseJson, PresetName, SceneJson, SurfaceJson, Vec2 } from './types';
 
 export interface Command {
   /** What the step does, in words (the undo button's tooltip says "Undo: <label>"). */
@@ -64,8 +65,27 @@ export function setFixedPreset(preset: PresetName, from: DomainJson, to: DomainJ
   return { label: `fixed surface: ${PRESETS[preset].label}`, apply: (s) => withFixed(s, { preset }, from, to) };
 }
 
-export function setMovingPreset(preset: PresetName): Command {
-  return { label: `moving surface: ${PRESETS[preset].label}`, apply: (s) => withMoving(s, { preset }) };
+/** How the history names a surface: its preset's label, or its kind. */
+export function surfaceLabel(s: SurfaceJson): string {
+  const kind = surfaceKind(s);
+  return kind === 'formula' ? 'formula' : kind === 'bspline' ? 'B-spline patch' : surfaceInfoOf(s).label;
+}
+
+/**
+ * Another fixed surface, or the same with other parameters (`what` names the change, "wave a"),
+ * domains before and after: in the same domain the key parameters stay as they are, else they
+ * keep their relative place.
+ */
+export function setFixedSurface(surface: SurfaceJson, from: DomainJson, to: DomainJson, what = surfaceLabel(surface)): Command {
+  return {
+    label: `fixed surface: ${what}`,
+    apply: (s) => (sameState(from, to) ? { ...s, fixed: structuredClone(surface) } : withFixed(s, surface, from, to)),
+  };
+}
+
+/** Another moving surface (domain `to`), or the same with other parameters; key contacts that lie in `to` stay. */
+export function setMovingSurface(surface: SurfaceJson, to: DomainJson, what = surfaceLabel(surface)): Command {
+  return { label: `moving surface: ${what}`, apply: (s) => withMoving(s, surface, to) };
 }
 
 export function setSteps(steps: number): Command {

@@ -2,6 +2,7 @@
 // translation, contact parameters, and for a toroidal moving surface the tool's centre and axis).
 import { entryParameter, rotate } from '../motion/poses';
 import type { ResultJson, SceneJson } from './types';
+import { presetName, surfaceKind } from './user-surface';
 
 /** Moving surfaces that are a solid of revolution about their own z axis through the origin. */
 const TOOL_AXIS: ReadonlySet<string> = new Set(['cutter', 'torus', 'cylinder']);
@@ -24,7 +25,7 @@ export function resultCsv(scene: SceneJson, result: ResultJson): string {
   }
   const poses = level?.poses ?? [];
   const glide = result.mode === 'glide';
-  const tool = glide && scene.moving !== undefined && TOOL_AXIS.has(scene.moving.preset);
+  const tool = glide && scene.moving !== undefined && TOOL_AXIS.has(presetName(scene.moving) ?? '');
   const head = ['index', 's', 'qw', 'qx', 'qy', 'qz', 'tx', 'ty', 'tz'];
   if (glide) head.push('fixed_u', 'fixed_v', 'moving_u', 'moving_v');
   if (tool) head.push('centre_x', 'centre_y', 'centre_z', 'axis_x', 'axis_y', 'axis_z');
@@ -49,7 +50,7 @@ export function jsonText(doc: unknown): string {
 
 /** A file name from the scene's name or its mode and surfaces. */
 export function baseName(scene: SceneJson): string {
-  const name = scene.name ?? [scene.mode, scene.moving?.preset, scene.fixed?.preset].filter(Boolean).join('-');
+  const name = scene.name ?? [scene.mode, ...[scene.moving, scene.fixed].map((x) => x && (presetName(x) ?? surfaceKind(x)))].filter(Boolean).join('-');
   return name.replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^-+|-+$/g, '') || 'scene';
 }
 

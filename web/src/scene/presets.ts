@@ -1,7 +1,7 @@
 // What the app needs to know about each preset beyond the solver: a label, how finely to
 // tessellate it for drawing, and where a moving copy of it touches by default.
 import type { PresetName, SurfaceJson, Vec2 } from './types';
-import { isUserSurface, userSurfaceKey } from './user-surface';
+import { isUserSurface, presetName, USER_SURFACE, userSurfaceKey } from './user-surface';
 
 export interface PresetInfo {
   label: string;
@@ -25,6 +25,12 @@ export const PRESETS: Record<PresetName, PresetInfo> = {
   cutter: { label: 'toroidal cutter', grid: [64, 28], lines: [8, 7], movingContact: [0, -1.1] },
   moebius: { label: 'Möbius strip', grid: [160, 16], lines: [10, 4], movingContact: [0, 0] },
 };
+
+/** The drawing info of any surface: its preset's, or that of user-defined surfaces. */
+export function surfaceInfoOf(s: SurfaceJson): PresetInfo {
+  const name = presetName(s);
+  return name ? PRESETS[name] : USER_SURFACE;
+}
 
 export function surface(preset: PresetName): SurfaceJson {
   return { preset };

@@ -2,9 +2,9 @@
 // to it. Pure functions: no solver math here (poses, points on surfaces and validation come
 // from the worker); only the bookkeeping of which inputs a mode uses and where they go when
 // a surface's parameter domain changes.
-import { PRESETS } from './presets';
+import { surfaceInfoOf } from './presets';
 import { GRIPPER, SOLVER } from './solver';
-import type { ContactPoseJson, DomainJson, Mode, ParamRangeJson, PoseJson, PresetName, SceneJson, SurfaceJson, Vec2, Vec3 } from './types';
+import type { ContactPoseJson, DomainJson, Mode, ParamRangeJson, PoseJson, SceneJson, SurfaceJson, Vec2, Vec3 } from './types';
 
 /**
  * The app's state is a scene document that may also carry the inputs of the modes it is not
@@ -92,10 +92,10 @@ export function atFractions(f: Vec2, d: DomainJson): Vec2 {
 }
 
 /** Default key contact poses on a fixed surface with domain `fixed`. */
-export function defaultContacts(fixed: DomainJson, moving: PresetName): ContactPoseJson[] {
+export function defaultContacts(fixed: DomainJson, moving: SurfaceJson): ContactPoseJson[] {
   return DEFAULT_KEY_POSITIONS.map((f, i) => ({
     fixed_uv: atFractions(f, fixed),
-    moving_uv: [...PRESETS[moving].movingContact] as Vec2,
+    moving_uv: [...surfaceInfoOf(moving).movingContact] as Vec2,
     angle: DEFAULT_KEY_ANGLES[i],
   }));
 }
@@ -170,13 +170,29 @@ export function withFixed(s: SceneState, fixed: SurfaceJson, from: DomainJson, t
   return next;
 }
 
-/** Another moving surface: every key pose touches with that surface's default contact point. */
-export function withMoving(s: SceneState, moving: SurfaceJson): SceneState {
-  const uv = PRESETS[moving.preset].movingContact;
+function inRange(x: number, r: ParamRangeJson): boolean {
+  if (r.kind === 'periodic') return Number.isFinite(x);
+  const inset = r.open ? (r.max - r.min) * OPEN_INSET : 0;
+  return x >= r.min + inset && x <= r.max - inset;
+}
+
+/** Whether `uv` lies in domain `d` (off an open range's ends by {@link OPEN_INSET}). */
+export function inDomain(uv: Vec2, d: DomainJson): boolean {
+  return inRange(uv[0], d.u) && inRange(uv[1], d.v);
+}
+
+/**
+ * Another moving surface (domain `to`): key poses keep their moving contact where it lies in
+ * `to`; the others touch with the surface's default contact point (inside `to`, else the middle
+ * of `to`). Without `to`, every key pose takes the default contact point.
+ */
+export function withMoving(s: SceneState, moving: SurfaceJson, to?: DomainJson): SceneState {
+  let uv = surfaceInfoOf(moving).movingContact;
+  if (to && !inDomain(uv, to)) uv = atFractions([0.5, 0.5], to);
   return {
     ...s,
     moving: structuredClone(moving),
-    contacts: s.contacts?.map((c) => ({ ...c, moving_uv: [uv[0], uv[1]] as Vec2 })),
+    contacts: s.contacts?.map((c) => ({ ...c, moving_uv: to && inDomain(c.moving_uv, to) ? c.moving_uv : ([uv[0], uv[1]] as Vec2) })),
   };
 }
 
@@ -185,7 +201,7 @@ export function withMode(s: SceneState, mode: Mode, fixed: DomainJson): SceneSta
   const next: SceneState = { ...s, mode };
   if (mode === 'glide') {
     next.moving ??= { preset: 'cutter' };
-    next.contacts ??= defaultContacts(fixed, next.moving.preset);
+    next.contacts ??= defaultContacts(fixed, next.moving);
   } else if (mode === 'curve') {
     next.points ??= DEFAULT_KEY_POSITIONS.map((f) => atFractions(f, fixed));
   } else {

@@ -11,10 +11,35 @@ export type Vec2 = [number, number];
 export type Vec3 = [number, number, number];
 export type Quat = [number, number, number, number];
 
-export interface SurfaceJson {
+export interface PresetSurfaceJson {
   preset: PresetName;
   params?: Record<string, number>;
 }
+
+/** A formula surface (surfaces.md, "Formula"): x, y, z in u, v and the named parameters. */
+export interface FormulaSurfaceJson {
+  formula: { x: string; y: string; z: string };
+  params?: Record<string, number>;
+  u: Vec2;
+  v: Vec2;
+  periodic?: [boolean, boolean];
+  /** Absent: so that `surface.preset` reads as undefined on a surface of one's own. */
+  preset?: undefined;
+}
+
+/** A B-spline / NURBS patch (surfaces.md, "B-spline / NURBS patch"). */
+export interface BSplineSurfaceJson {
+  bspline: {
+    degree: [number, number];
+    knots_u: number[];
+    knots_v: number[];
+    control: Vec3[][];
+    weights?: number[][];
+  };
+  preset?: undefined;
+}
+
+export type SurfaceJson = PresetSurfaceJson | FormulaSurfaceJson | BSplineSurfaceJson;
 
 /** `x -> R(q) x + t`, q = [w, x, y, z]. */
 export interface PoseJson {

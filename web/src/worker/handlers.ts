@@ -3,13 +3,15 @@
 import type * as Wasm from '../../pkg/glide_wasm.js';
 import { apply, distance } from '../motion/poses';
 import { dragKey } from '../scene/commands';
-import type { ResultJson, SceneJson, Vec2, Vec3 } from '../scene/types';
+import type { ResultJson, SceneJson, SurfaceJson, Vec2, Vec3 } from '../scene/types';
 import type { ContactCurves, KeyEntry, Params, RequestKind, Result } from './protocol';
 
 export type GlideWasm = Pick<
   typeof Wasm,
   | 'solve'
   | 'validate'
+  | 'validate_surface'
+  | 'suggest_moving'
   | 'tessellate'
   | 'contact_pose'
   | 'surface_point'
@@ -109,6 +111,8 @@ export function makeHandlers(wasm: GlideWasm, now: () => number = () => performa
     keys: ({ scene }) => ({ entries: keys(scene) }),
     validate: ({ scene }) => ({ error: wasm.validate(json(scene)) ?? null }),
     validateText: ({ text }) => ({ error: wasm.validate(text) ?? null }),
+    validateSurface: ({ surface, path }) => ({ error: wasm.validate_surface(json(surface), path) ?? null }),
+    suggestMoving: ({ fixed, preset }) => ({ surface: JSON.parse(wasm.suggest_moving(json(fixed), preset)) as SurfaceJson }),
     solve: ({ scene }) => solve(scene),
     drag: ({ scene, index, point, seed, on = 'fixed' }) => {
       const { fixed } = scene;

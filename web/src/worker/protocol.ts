@@ -54,6 +54,10 @@ export interface Requests {
   keys: { params: { scene: SceneJson }; result: { entries: KeyEntry[] } };
   /** Validation only: `error` is the solver's message, or null for a good scene. */
   validate: { params: { scene: SceneJson }; result: { error: string | null } };
+  /** Validation of one surface as the scene's field `path` (`fixed`, `moving`): the solver's message naming the field, or null. */
+  validateSurface: { params: { surface: SurfaceJson; path: 'fixed' | 'moving' }; result: { error: string | null } };
+  /** Moving preset `preset` sized to suit the fixed surface `fixed` (the solver's suggestion). */
+  suggestMoving: { params: { fixed: SurfaceJson; preset: string }; result: { surface: SurfaceJson } };
   /** Validation of a scene document given as text (an imported file, a link). */
   validateText: { params: { text: string }; result: { error: string | null } };
   /** Validation and solve; an error answer carries the solver's message. */

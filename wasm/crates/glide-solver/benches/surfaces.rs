@@ -4,7 +4,7 @@
 //! (120 x 120 quads). Results: docs/benchmarks/surfaces.md.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use glide_solver::examples::example;
+use glide_solver::examples::{bicubic_patch, example};
 use glide_solver::scene::{scene_from_value, surface_from_json};
 use glide_solver::solve;
 use glide_solver::surface::{tessellate, Surface};
@@ -15,27 +15,6 @@ use std::hint::black_box;
 fn wave_formula() -> Value {
     json!({"formula": {"x": "u", "y": "v", "z": "a*sin(k*u)*cos(k*v)"},
            "params": {"a": 0.3, "k": 1.2}, "u": [-3, 3], "v": [-3, 3]})
-}
-
-/// A bicubic patch with `n x n` control points over `[0, 1]^2`, a gently curved height field.
-fn bicubic_patch(n: usize) -> Value {
-    let mut knots = vec![0.0; 4];
-    for k in 1..n - 3 {
-        knots.push(k as f64 / (n - 3) as f64);
-    }
-    knots.extend([1.0; 4]);
-    let control: Vec<Value> = (0..n)
-        .map(|i| {
-            let x = -2.0 + 4.0 * i as f64 / (n - 1) as f64;
-            json!((0..n)
-                .map(|j| {
-                    let y = -2.0 + 4.0 * j as f64 / (n - 1) as f64;
-                    json!([x, y, 0.25 * (0.9 * x).sin() * (0.7 * y).cos()])
-                })
-                .collect::<Vec<_>>())
-        })
-        .collect();
-    json!({"bspline": {"degree": [3, 3], "knots_u": knots, "knots_v": knots, "control": control}})
 }
 
 /// 64 parameter pairs spread over `[-2.5, 2.5]^2` (inside the wave's domain).

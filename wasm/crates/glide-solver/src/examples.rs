@@ -199,6 +199,28 @@ pub fn blade_flank() -> Value {
     json!({ "bspline": { "degree": [3, 3], "knots_u": knots, "knots_v": knots, "control": control } })
 }
 
+/// A bicubic patch with `n x n` control points over `[0, 1]^2` (uniform clamped knots), a
+/// gently curved height field in `[-2, 2]^2`.
+pub fn bicubic_patch(n: usize) -> Value {
+    let mut knots = vec![0.0; 4];
+    for k in 1..n - 3 {
+        knots.push(k as f64 / (n - 3) as f64);
+    }
+    knots.extend([1.0; 4]);
+    let control: Vec<Value> = (0..n)
+        .map(|i| {
+            let x = -2.0 + 4.0 * i as f64 / (n - 1) as f64;
+            json!((0..n)
+                .map(|j| {
+                    let y = -2.0 + 4.0 * j as f64 / (n - 1) as f64;
+                    json!([x, y, 0.25 * (0.9 * x).sin() * (0.7 * y).cos()])
+                })
+                .collect::<Vec<_>>())
+        })
+        .collect();
+    json!({"bspline": {"degree": [3, 3], "knots_u": knots, "knots_v": knots, "control": control}})
+}
+
 /// A squashed, slightly lobed ovoid body as a formula (the moving surface).
 fn lobed_body() -> Value {
     json!({

@@ -15,12 +15,13 @@ use glide_solver::projection::{
     project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE,
 };
 use glide_solver::scene::{
-    parse_scene, surface_from_json, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE,
+    parse_scene, surface_from_json, surface_from_json_at, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE,
     MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS, MIN_CLOSED_ENTRIES,
     MIN_OPEN_ENTRIES,
 };
 use glide_solver::surface::{
-    tessellate as tessellate_surface, Mesh as SolverMesh, ParamRange, Seam, Surface, POLE_MARGIN,
+    preset_params, suggested_moving_params, tessellate as tessellate_surface, Mesh as SolverMesh,
+    ParamRange, Seam, Surface, POLE_MARGIN, PRESET_NAMES,
 };
 use glide_solver::{solve_with_clock, Clock};
 use nalgebra::{Vector2, Vector3};
@@ -113,6 +114,15 @@ pub fn solve(scene_json: &str) -> Result<String, JsError> {
 #[wasm_bindgen]
 pub fn validate(scene_json: &str) -> Option<String> {
     parse_scene(scene_json).err().map(|e| e.to_string())
+}
+
+/// Validates a SURFACE (JSON text) as the scene's field `path` (`fixed`, `moving`); returns
+/// `undefined` when it is good, else the error message naming the field below `path`.
+#[wasm_bindgen]
+pub fn validate_surface(surface_json: &str, path: &str) -> Option<String> {
+    surface_from_json_at(surface_json, path)
+        .err()
+        .map(|e| e.to_string())
 }
 
 /// A triangle mesh for drawing.
@@ -320,6 +330,52 @@ pub struct SolverFacts {
     pub min_open_entries: usize,
     pub min_closed_entries: usize,
     pub pole_margin: f64,
+    /// Each preset's parameters, in the scene format's order of presets.
+    pub presets: Vec<PresetFacts>,
+}
+
+/// A preset's parameters: name, default and the range the panel's slider offers.
+#[derive(Serialize, Tsify)]
+pub struct PresetFacts {
+    pub name: String,
+    pub params: Vec<PresetParamFacts>,
+}
+
+#[derive(Serialize, Tsify)]
+pub struct PresetParamFacts {
+    pub name: String,
+    pub default: f64,
+    pub min: f64,
+    pub max: f64,
+}
+
+fn preset_facts() -> Vec<PresetFacts> {
+    PRESET_NAMES
+        .iter()
+        .map(|&name| PresetFacts {
+            name: name.into(),
+            params: preset_params(name)
+                .unwrap_or_default()
+                .iter()
+                .map(|p| PresetParamFacts {
+                    name: p.name.into(),
+                    default: p.default,
+                    min: p.min,
+                    max: p.max,
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+/// The moving preset `name` sized to suit the fixed surface (a SURFACE as JSON): the moving
+/// SURFACE as JSON, `{"preset": name, "params": {...}}`.
+#[wasm_bindgen]
+pub fn suggest_moving(fixed_json: &str, name: &str) -> Result<String, JsError> {
+    let fixed = surface_from_json(fixed_json).map_err(to_js)?;
+    let params = suggested_moving_params(&fixed.surface, name)
+        .ok_or_else(|| JsError::new(&format!("unknown preset `{name}`")))?;
+    Ok(serde_json::json!({ "preset": name, "params": params }).to_string())
 }
 
 /// The solver's defaults and limits.
@@ -336,6 +392,7 @@ pub fn facts() -> Result<Ts<SolverFacts>, JsError> {
         min_open_entries: MIN_OPEN_ENTRIES,
         min_closed_entries: MIN_CLOSED_ENTRIES,
         pole_margin: POLE_MARGIN,
+        presets: preset_facts(),
     }
     .into_ts()?)
 }

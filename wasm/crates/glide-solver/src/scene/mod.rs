@@ -14,7 +14,7 @@ pub use note::{Note, Side};
 pub use parse::{parse_scene, scene_from_value, UNIT_QUATERNION_TOLERANCE};
 pub use problem::{describe_run, problem_runs, Problem, ProblemKind};
 pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
-pub use surface_spec::surface_from_json;
+pub use surface_spec::{surface_from_json, surface_from_json_at};
 pub use tool::{cutter_radii, ToolSpec, Units, DEFAULT_STICKOUT_DIAMETERS};
 
 use crate::baseline::BaselineKind;

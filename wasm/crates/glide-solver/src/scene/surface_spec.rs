@@ -17,8 +17,14 @@ const KINDS: [&str; 3] = ["preset", "formula", "bspline"];
 /// Parses and validates one surface (a SURFACE object as JSON) given alone; errors name the
 /// field below `surface`.
 pub fn surface_from_json(text: &str) -> R<SurfaceSpec> {
-    let value: Value = serde_json::from_str(text).map_err(|e| json_error(text, "surface", e))?;
-    surface(&value, "surface")
+    surface_from_json_at(text, "surface")
+}
+
+/// [`surface_from_json`] for the surface at field `path` of a scene (`fixed`, `moving`): errors
+/// name the field below `path`, as in a scene.
+pub fn surface_from_json_at(text: &str, path: &str) -> R<SurfaceSpec> {
+    let value: Value = serde_json::from_str(text).map_err(|e| json_error(text, path, e))?;
+    surface(&value, path)
 }
 
 fn only_fields(m: &Map<String, Value>, path: &str, allowed: &[&str]) -> R<()> {

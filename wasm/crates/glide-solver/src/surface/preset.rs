@@ -1,5 +1,6 @@
 //! The scene format's preset surfaces by name, with their parameters validated.
 
+use super::preset_params::{preset_default, preset_params};
 use super::{Cylinder, Domain, Ellipsoid, Hypar, Jet, Moebius, Plane, Surface, Torus, Wave};
 use nalgebra::{Vector2, Vector3};
 use std::collections::BTreeMap;
@@ -47,15 +48,11 @@ pub enum PresetError {
 impl Preset {
     /// Builds preset `name` with `params` overriding its defaults.
     pub fn new(name: &str, params: &BTreeMap<String, f64>) -> Result<Preset, PresetError> {
-        let allowed: &[&str] = match name {
-            "plane" | "moebius" => &[],
-            "wave" => &["a", "k"],
-            "hypar" => &["c"],
-            "ellipsoid" => &["a", "b", "c"],
-            "sphere" | "cylinder" => &["r"],
-            "torus" | "cutter" => &["R", "r"],
-            _ => return Err(PresetError::UnknownPreset(name.to_string())),
-        };
+        let allowed: Vec<&str> = preset_params(name)
+            .ok_or_else(|| PresetError::UnknownPreset(name.to_string()))?
+            .iter()
+            .map(|p| p.name)
+            .collect();
         if let Some(bad) = params.keys().find(|k| !allowed.contains(&k.as_str())) {
             return Err(PresetError::UnknownParam {
                 preset: name.to_string(),
@@ -67,9 +64,14 @@ impl Preset {
                 },
             });
         }
-        let get = |k: &str, default: f64| params.get(k).copied().unwrap_or(default);
-        let positive = |k: &str, default: f64| {
-            let x = get(k, default);
+        let get = |k: &str| {
+            params
+                .get(k)
+                .copied()
+                .unwrap_or_else(|| preset_default(name, k))
+        };
+        let positive = |k: &str| {
+            let x = get(k);
             if x > 0.0 {
                 Ok(x)
             } else {
@@ -83,27 +85,22 @@ impl Preset {
             "plane" => Preset::Plane(Plane),
             "moebius" => Preset::Moebius(Moebius),
             "wave" => Preset::Wave(Wave {
-                a: get("a", 0.3),
-                k: get("k", 1.2),
+                a: get("a"),
+                k: get("k"),
             }),
-            "hypar" => Preset::Hypar(Hypar { c: get("c", 0.25) }),
+            "hypar" => Preset::Hypar(Hypar { c: get("c") }),
             "ellipsoid" => Preset::Ellipsoid(Ellipsoid {
-                a: positive("a", 2.0)?,
-                b: positive("b", 1.5)?,
-                c: positive("c", 1.0)?,
+                a: positive("a")?,
+                b: positive("b")?,
+                c: positive("c")?,
             }),
-            "sphere" => Preset::Ellipsoid(Ellipsoid::sphere(positive("r", 1.0)?)),
+            "sphere" => Preset::Ellipsoid(Ellipsoid::sphere(positive("r")?)),
             "cylinder" => Preset::Cylinder(Cylinder {
-                r: positive("r", 1.0)?,
+                r: positive("r")?,
             }),
             _ => {
-                let d = if name == "torus" {
-                    Torus::preset_torus()
-                } else {
-                    Torus::preset_cutter()
-                };
-                let big_r = positive("R", d.big_r)?;
-                let r = positive("r", d.r)?;
+                let big_r = positive("R")?;
+                let r = positive("r")?;
                 if r >= big_r {
                     return Err(PresetError::Degenerate {
                         param: "r".into(),

@@ -1,6 +1,8 @@
 //! Expression trees of formula surfaces and their compiled form: a postfix program with the
-//! parameters and every constant subexpression folded in, evaluated on [`Dual2`] numbers with
-//! a small stack (no allocation for the usual depths), so a jet costs about one pass per
+//! parameters and every constant subexpression folded in, affine functions of one variable
+//! (`k*u + c`) and functions of them (`a*sin(k*u)`) fused into one step each, and the product
+//! of a `u`-only and a `v`-only value by its six nonzero terms; evaluated on [`Dual2`] numbers
+//! with a small stack (no allocation for the usual depths), so a jet costs about one pass per
 //! coordinate.
 
 use super::dual::Dual2;
@@ -103,14 +105,51 @@ pub enum Expr {
     Call(Func, Box<Expr>),
 }
 
+/// A variable of the formula.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Var {
+    U,
+    V,
+}
+
+/// What a compiled value depends on: one variable only (its derivatives in the other are
+/// zero, which the product of a `u`-only and a `v`-only value uses), or both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Deps {
+    Only(Var),
+    Both,
+}
+
+impl Deps {
+    fn join(self, other: Deps) -> Deps {
+        if self == other {
+            self
+        } else {
+            Deps::Both
+        }
+    }
+}
+
 /// One step of a compiled program (a stack machine).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Op {
     Const(f64),
-    U,
-    V,
+    /// Pushes `a * var + b`.
+    Affine(Var, f64, f64),
+    /// Pushes `c * f(a * var + b)`: a function of one variable, fused (`sin(k*u)`).
+    FuncOf {
+        f: Func,
+        var: Var,
+        a: f64,
+        b: f64,
+        c: f64,
+    },
     Neg,
     Bin(BinOp),
+    /// The product of a `u`-only value (below) and a `v`-only value (on top), or
+    /// ([`Op::MulVU`]) the other way round: six products instead of the general rule's many.
+    MulUV,
+    MulVU,
     Func(Func),
     /// `top + c`.
     AddConst(f64),
@@ -137,84 +176,222 @@ pub struct Program {
     depth: usize,
 }
 
-/// Either a folded constant or code pushing one value.
+/// A folded constant, an affine function of one variable not yet emitted, or code pushing
+/// one value.
 enum Compiled {
     Const(f64),
-    Code(Vec<Op>),
+    /// `a * var + b`.
+    Affine(Var, f64, f64),
+    Code(Vec<Op>, Deps),
+}
+
+impl Compiled {
+    /// The code pushing the value (a constant's too).
+    fn code(self) -> (Vec<Op>, Option<Deps>) {
+        match self {
+            Compiled::Const(x) => (vec![Op::Const(x)], None),
+            Compiled::Affine(var, a, b) => (vec![Op::Affine(var, a, b)], Some(Deps::Only(var))),
+            Compiled::Code(c, d) => (c, Some(d)),
+        }
+    }
+}
+
+/// `op` applied to two affine functions, or `None` where the result is not one.
+fn affine_bin(op: BinOp, x: &Compiled, y: &Compiled) -> Option<Compiled> {
+    use Compiled::{Affine, Const};
+    Some(match (op, x, y) {
+        (BinOp::Add, &Affine(v, a, b), &Const(c)) | (BinOp::Add, &Const(c), &Affine(v, a, b)) => {
+            Affine(v, a, b + c)
+        }
+        (BinOp::Sub, &Affine(v, a, b), &Const(c)) => Affine(v, a, b - c),
+        (BinOp::Sub, &Const(c), &Affine(v, a, b)) => Affine(v, -a, c - b),
+        (BinOp::Mul, &Affine(v, a, b), &Const(c)) | (BinOp::Mul, &Const(c), &Affine(v, a, b)) => {
+            Affine(v, a * c, b * c)
+        }
+        (BinOp::Div, &Affine(v, a, b), &Const(c)) => Affine(v, a / c, b / c),
+        (BinOp::Add, &Affine(v, a, b), &Affine(w, c, d)) if v == w => Affine(v, a + c, b + d),
+        (BinOp::Sub, &Affine(v, a, b), &Affine(w, c, d)) if v == w => Affine(v, a - c, b - d),
+        _ => return None,
+    })
+}
+
+/// A single fused function of one variable scaled by `k`, or `None` for other code.
+fn scaled_func(c: &Compiled, k: f64) -> Option<Compiled> {
+    match c {
+        Compiled::Code(ops, d) => match ops.as_slice() {
+            [Op::FuncOf { f, var, a, b, c }] => Some(Compiled::Code(
+                vec![Op::FuncOf {
+                    f: *f,
+                    var: *var,
+                    a: *a,
+                    b: *b,
+                    c: c * k,
+                }],
+                *d,
+            )),
+            _ => None,
+        },
+        _ => None,
+    }
 }
 
 fn compile_expr(e: &Expr, params: &[f64]) -> Compiled {
-    use Compiled::{Code, Const};
+    use Compiled::{Affine, Code, Const};
     // Constants are folded with the same arithmetic the program uses, so folding does not
     // change a result by a rounding.
     let fold1 = |x: f64, f: &dyn Fn(Dual2) -> Dual2| Const(f(Dual2::constant(x)).f);
     match e {
         Expr::Num(x) => Const(*x),
         Expr::Param(i) => Const(params[*i]),
-        Expr::U => Code(vec![Op::U]),
-        Expr::V => Code(vec![Op::V]),
+        Expr::U => Affine(Var::U, 1.0, 0.0),
+        Expr::V => Affine(Var::V, 1.0, 0.0),
         Expr::Neg(a) => match compile_expr(a, params) {
             Const(x) => Const(-x),
-            Code(mut c) => {
+            Affine(v, a, b) => Affine(v, -a, -b),
+            code => scaled_func(&code, -1.0).unwrap_or_else(|| {
+                let (mut c, d) = code.code();
                 c.push(Op::Neg);
-                Code(c)
-            }
+                Code(c, d.expect("not a constant"))
+            }),
         },
         Expr::Call(f, a) => match compile_expr(a, params) {
             Const(x) => fold1(x, &|d| f.apply(d)),
-            Code(mut c) => {
+            Affine(var, a, b) => Code(
+                vec![Op::FuncOf {
+                    f: *f,
+                    var,
+                    a,
+                    b,
+                    c: 1.0,
+                }],
+                Deps::Only(var),
+            ),
+            Code(mut c, d) => {
                 c.push(Op::Func(*f));
-                Code(c)
+                Code(c, d)
             }
         },
-        Expr::Bin(op, a, b) => match (compile_expr(a, params), compile_expr(b, params)) {
-            (Const(x), Const(y)) if *op == BinOp::Pow => Const(Dual2::constant(x).powf(y).f),
-            (Const(x), Const(y)) => Const(op.apply(Dual2::constant(x), Dual2::constant(y)).f),
-            (Code(mut c), Const(y)) => {
-                c.push(match op {
-                    BinOp::Add => Op::AddConst(y),
-                    BinOp::Sub => Op::AddConst(-y),
-                    BinOp::Mul => Op::MulConst(y),
-                    BinOp::Div => Op::DivConst(y),
-                    BinOp::Pow => Op::PowConst(y),
-                });
-                Code(c)
+        Expr::Bin(op, a, b) => {
+            let (x, y) = (compile_expr(a, params), compile_expr(b, params));
+            if let Some(r) = affine_bin(*op, &x, &y) {
+                return r;
             }
-            (Const(x), Code(mut c)) => {
-                match op {
-                    BinOp::Add => c.push(Op::AddConst(x)),
-                    BinOp::Sub => c.push(Op::ConstSub(x)),
-                    BinOp::Mul => c.push(Op::MulConst(x)),
-                    BinOp::Div => c.push(Op::ConstDiv(x)),
-                    BinOp::Pow => {
-                        c.insert(0, Op::Const(x));
-                        c.push(Op::Bin(BinOp::Pow));
-                    }
+            match (x, y) {
+                (Const(x), Const(y)) if *op == BinOp::Pow => Const(Dual2::constant(x).powf(y).f),
+                (Const(x), Const(y)) => Const(op.apply(Dual2::constant(x), Dual2::constant(y)).f),
+                (x, Const(y)) => {
+                    let fused = match op {
+                        BinOp::Mul => scaled_func(&x, y),
+                        BinOp::Div => scaled_func(&x, 1.0 / y),
+                        _ => None,
+                    };
+                    fused.unwrap_or_else(|| {
+                        let (mut c, d) = x.code();
+                        c.push(match op {
+                            BinOp::Add => Op::AddConst(y),
+                            BinOp::Sub => Op::AddConst(-y),
+                            BinOp::Mul => Op::MulConst(y),
+                            BinOp::Div => Op::DivConst(y),
+                            BinOp::Pow => Op::PowConst(y),
+                        });
+                        Code(c, d.expect("not a constant"))
+                    })
                 }
-                Code(c)
+                (Const(x), y) => {
+                    if *op == BinOp::Mul {
+                        if let Some(f) = scaled_func(&y, x) {
+                            return f;
+                        }
+                    }
+                    let (mut c, d) = y.code();
+                    match op {
+                        BinOp::Add => c.push(Op::AddConst(x)),
+                        BinOp::Sub => c.push(Op::ConstSub(x)),
+                        BinOp::Mul => c.push(Op::MulConst(x)),
+                        BinOp::Div => c.push(Op::ConstDiv(x)),
+                        BinOp::Pow => {
+                            c.insert(0, Op::Const(x));
+                            c.push(Op::Bin(BinOp::Pow));
+                        }
+                    }
+                    Code(c, d.expect("not a constant"))
+                }
+                (x, y) => {
+                    let (mut c, dx) = x.code();
+                    let (d, dy) = y.code();
+                    let (dx, dy) = (dx.expect("code"), dy.expect("code"));
+                    c.extend(d);
+                    c.push(match (op, dx, dy) {
+                        (BinOp::Mul, Deps::Only(Var::U), Deps::Only(Var::V)) => Op::MulUV,
+                        (BinOp::Mul, Deps::Only(Var::V), Deps::Only(Var::U)) => Op::MulVU,
+                        _ => Op::Bin(*op),
+                    });
+                    Code(c, dx.join(dy))
+                }
             }
-            (Code(mut c), Code(d)) => {
-                c.extend(d);
-                c.push(Op::Bin(*op));
-                Code(c)
-            }
+        }
+    }
+}
+
+/// `a * w + b` as a value of the variable `var` at `w`.
+#[inline]
+fn affine(var: Var, a: f64, b: f64, w: f64) -> Dual2 {
+    let f = a * w + b;
+    match var {
+        Var::U => Dual2 {
+            u: a,
+            ..Dual2::constant(f)
         },
+        Var::V => Dual2 {
+            v: a,
+            ..Dual2::constant(f)
+        },
+    }
+}
+
+/// `c * f(a * w + b)` as a value of the variable `var` at `w`.
+#[inline]
+fn func_of(f: Func, var: Var, a: f64, b: f64, c: f64, w: f64) -> Dual2 {
+    // The function's value and first two derivatives at the argument, by its own chain rule.
+    let d = f.apply(Dual2::var_u(a * w + b));
+    let (g, d1, d2) = (c * d.f, c * d.u * a, c * d.uu * a * a);
+    match var {
+        Var::U => Dual2 {
+            u: d1,
+            uu: d2,
+            ..Dual2::constant(g)
+        },
+        Var::V => Dual2 {
+            v: d1,
+            vv: d2,
+            ..Dual2::constant(g)
+        },
+    }
+}
+
+/// The product of a `u`-only value `a` and a `v`-only value `b`.
+#[inline]
+fn mul_outer(a: Dual2, b: Dual2) -> Dual2 {
+    Dual2 {
+        f: a.f * b.f,
+        u: a.u * b.f,
+        v: a.f * b.v,
+        uu: a.uu * b.f,
+        uv: a.u * b.v,
+        vv: a.f * b.vv,
     }
 }
 
 impl Program {
     /// Compiles `e` with the parameter values `params` (indexed as in [`Expr::Param`]).
     pub fn compile(e: &Expr, params: &[f64]) -> Program {
-        let ops = match compile_expr(e, params) {
-            Compiled::Const(x) => vec![Op::Const(x)],
-            Compiled::Code(c) => c,
-        };
+        let (ops, _) = compile_expr(e, params).code();
         let mut depth = 0usize;
         let mut max = 0;
         for op in &ops {
             match op {
-                Op::Const(_) | Op::U | Op::V => depth += 1,
-                Op::Bin(_) => depth -= 1,
+                Op::Const(_) | Op::Affine(..) | Op::FuncOf { .. } => depth += 1,
+                Op::Bin(_) | Op::MulUV | Op::MulVU => depth -= 1,
                 _ => {}
             }
             max = max.max(depth);
@@ -225,16 +402,20 @@ impl Program {
     /// The value and its derivatives at `(u, v)`.
     #[inline]
     pub fn eval(&self, u: f64, v: f64) -> Dual2 {
-        // Coordinates that are a variable or a constant (height fields' `x = u`) need no stack.
+        let at = |var: Var| if var == Var::U { u } else { v };
+        // Coordinates of one step (height fields' `x = u`, `z = cos(v)`) need no stack.
         if let [op] = self.ops.as_slice() {
             match *op {
-                Op::U => return Dual2::var_u(u),
-                Op::V => return Dual2::var_v(v),
+                Op::Affine(var, a, b) => return affine(var, a, b, at(var)),
+                Op::FuncOf { f, var, a, b, c } => return func_of(f, var, a, b, c, at(var)),
                 Op::Const(x) => return Dual2::constant(x),
                 _ => {}
             }
         }
-        if self.depth <= INLINE_STACK {
+        if self.depth <= 2 {
+            let mut stack = [Dual2::default(); 2];
+            self.run(&mut stack, u, v)
+        } else if self.depth <= INLINE_STACK {
             let mut stack = [Dual2::default(); INLINE_STACK];
             self.run(&mut stack, u, v)
         } else {
@@ -245,6 +426,7 @@ impl Program {
 
     #[inline]
     fn run(&self, stack: &mut [Dual2], u: f64, v: f64) -> Dual2 {
+        let at = |var: Var| if var == Var::U { u } else { v };
         let mut n = 0;
         for op in &self.ops {
             match *op {
@@ -252,17 +434,25 @@ impl Program {
                     stack[n] = Dual2::constant(x);
                     n += 1;
                 }
-                Op::U => {
-                    stack[n] = Dual2::var_u(u);
+                Op::Affine(var, a, b) => {
+                    stack[n] = affine(var, a, b, at(var));
                     n += 1;
                 }
-                Op::V => {
-                    stack[n] = Dual2::var_v(v);
+                Op::FuncOf { f, var, a, b, c } => {
+                    stack[n] = func_of(f, var, a, b, c, at(var));
                     n += 1;
                 }
                 Op::Bin(b) => {
                     n -= 1;
                     stack[n - 1] = b.apply(stack[n - 1], stack[n]);
+                }
+                Op::MulUV => {
+                    n -= 1;
+                    stack[n - 1] = mul_outer(stack[n - 1], stack[n]);
+                }
+                Op::MulVU => {
+                    n -= 1;
+                    stack[n - 1] = mul_outer(stack[n], stack[n - 1]);
                 }
                 Op::Neg => stack[n - 1] = -stack[n - 1],
                 Op::Func(f) => stack[n - 1] = f.apply(stack[n - 1]),
@@ -309,6 +499,40 @@ mod tests {
             program("2^3 + sqrt(4)", &[], &[]).ops,
             vec![Op::Const(10.0)]
         );
+    }
+
+    #[test]
+    fn functions_of_one_variable_and_their_products_are_fused() {
+        let p = program("a*sin(k*u)*cos(k*v)", &["a", "k"], &[0.3, 1.2]);
+        assert_eq!(p.ops.len(), 3);
+        assert!(matches!(p.ops[2], Op::MulUV));
+        let (a, k) = (0.3, 1.2);
+        for &(u, v) in &[(0.4, -1.3), (-2.1, 2.7)] {
+            let d = p.eval(u, v);
+            let (su, cu, sv, cv) = ((k * u).sin(), (k * u).cos(), (k * v).sin(), (k * v).cos());
+            let want = [
+                a * su * cv,
+                a * k * cu * cv,
+                -a * k * su * sv,
+                -a * k * k * su * cv,
+                -a * k * k * cu * sv,
+                -a * k * k * su * cv,
+            ];
+            let got = [d.f, d.u, d.v, d.uu, d.uv, d.vv];
+            for (g, w) in got.iter().zip(want) {
+                assert!((g - w).abs() < 1e-14, "{got:?} vs {want:?}");
+            }
+        }
+        // Affine pieces of one variable fold; of two they stay apart.
+        assert_eq!(program("2*(u - 1)/4 + 3", &[], &[]).ops, vec![Op::Affine(Var::U, 0.5, 2.5)]);
+        let p = program("cos(v) * (u + v)", &[], &[]);
+        assert!(matches!(p.ops.last(), Some(Op::Bin(BinOp::Mul))));
+        let d = p.eval(0.5, 0.25);
+        assert!((d.uv - -(0.25f64).sin()).abs() < 1e-15);
+        let p = program("-exp(-u/2) * v^2", &[], &[]);
+        let d = p.eval(0.7, 1.5);
+        let e = (-0.35f64).exp();
+        assert!((d.f + e * 2.25).abs() < 1e-14 && (d.uv - 0.5 * e * 3.0).abs() < 1e-14);
     }
 
     #[test]

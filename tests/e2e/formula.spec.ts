@@ -1,0 +1,106 @@
+// The panel's surface editors: a formula typed in the editor (a bad one shows the solver's
+// message under it and keeps the surface, a good one is solved), a B-spline patch imported as
+// JSON (a bad one refused naming the field), a preset's parameter slider (the surface and the
+// motion change, one history step), and a new moving preset sized to suit the fixed surface.
+import { capture, changedFraction, choose, expect, openApp, test } from './helpers';
+import type { Page } from '@playwright/test';
+
+const scene = (page: Page) => page.evaluate(() => window.glide.getScene());
+const finalPoses = (page: Page) =>
+  page.evaluate(async () => {
+    const r = await window.glide.solved();
+    return r.levels[r.levels.length - 1].poses;
+  });
+
+test('a formula typed in the editor: a bad one shows the message and keeps the surface, a good one is solved', async ({ page }) => {
+  await openApp(page);
+  await choose(page, 'fixed-preset', 'formula (your own)');
+  await expect.poll(async () => (await scene(page)).fixed).toHaveProperty('formula');
+  const before = await scene(page);
+  const posesBefore = await finalPoses(page);
+  const z = page.locator('[data-testid="fixed-formula-z"] input');
+  await z.fill('s*(u^2 - v^2) + h*exp(-(u^2 + v^2)/w');
+  await expect(page.getByTestId('fixed-formula-z-error')).toContainText('fixed.formula.z: syntax error at column 37');
+  await page.evaluate(() => window.glide.idle());
+  expect(await scene(page)).toEqual(before);
+  await z.fill('0.2*(u^2 - v^2)');
+  await expect.poll(async () => (await scene(page)).fixed).toMatchObject({ formula: { z: '0.2*(u^2 - v^2)' } });
+  await expect(page.getByTestId('fixed-formula-z-error')).toBeEmpty();
+  await page.evaluate(() => window.glide.idle());
+  const r = await page.evaluate(() => window.glide.solved());
+  expect(r.stats.max_contact_gap).toBeLessThan(1e-9);
+  expect(await finalPoses(page)).not.toEqual(posesBefore);
+  // One step back gives the formula before the edit.
+  await page.evaluate(() => window.glide.undo());
+  await page.evaluate(() => window.glide.idle());
+  expect((await scene(page)).fixed).toEqual(before.fixed);
+  await expect(z).toHaveValue((before.fixed as { formula: { z: string } }).formula.z);
+});
+
+test('a B-spline patch imported as JSON: a bad one names the field, a good one is the fixed surface', async ({ page }) => {
+  await openApp(page);
+  await choose(page, 'fixed-preset', 'B-spline / NURBS patch');
+  await expect.poll(async () => (await scene(page)).fixed).toHaveProperty('bspline');
+  const before = await scene(page);
+  const patch = {
+    degree: [1, 1],
+    knots_u: [0, 0, 1, 1],
+    knots_v: [0, 0, 1, 1],
+    control: [
+      [
+        [-2, -2, 1],
+        [-2, 2, -1],
+      ],
+      [
+        [2, -2, -1],
+        [2, 2, 1],
+      ],
+    ],
+  };
+  const text = page.getByTestId('fixed-bspline-text');
+  await text.fill(JSON.stringify({ bspline: { ...patch, knots_u: [0, 1, 0, 1] } }));
+  await page.getByTestId('fixed-bspline-apply').click();
+  await expect(page.getByTestId('fixed-surface-error')).toContainText('fixed.bspline.knots_u');
+  await page.evaluate(() => window.glide.idle());
+  expect(await scene(page)).toEqual(before);
+  await text.fill(JSON.stringify(patch));
+  await page.getByTestId('fixed-bspline-apply').click();
+  await expect.poll(async () => (await scene(page)).fixed).toEqual({ bspline: patch });
+  await expect(page.getByTestId('fixed-bspline-info')).toContainText('degree 1 × 1, 2 × 2 control points');
+  await page.evaluate(() => window.glide.idle());
+  const r = await page.evaluate(() => window.glide.solved());
+  expect(r.stats.max_contact_gap).toBeLessThan(1e-9);
+});
+
+test("a preset's parameter slider changes the surface and the motion in one step", async ({ page }) => {
+  await openApp(page);
+  const shot = await capture(page);
+  const posesBefore = await finalPoses(page);
+  const a = page.locator('[data-testid="fixed-param-a"] input').first();
+  await a.fill('0.6');
+  await a.press('Enter');
+  await expect.poll(async () => (await scene(page)).fixed).toEqual({ preset: 'wave', params: { a: 0.6, k: 1.2 } });
+  await page.evaluate(() => window.glide.idle());
+  expect(await finalPoses(page)).not.toEqual(posesBefore);
+  expect(changedFraction(shot, await capture(page))).toBeGreaterThan(0.01);
+  await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: fixed surface: wave a');
+  await page.evaluate(() => window.glide.undo());
+  expect((await scene(page)).fixed).toEqual({ preset: 'wave' });
+});
+
+test('a new moving preset is sized to suit the fixed surface and keeps the key contacts', async ({ page }) => {
+  await openApp(page);
+  const contacts = (await scene(page)).contacts!;
+  await choose(page, 'moving-preset', 'ellipsoid');
+  const s = await scene(page);
+  const { a, b, c } = (s.moving as { params: Record<string, number> }).params;
+  // About the default cutter's size (outer radius 0.4) on the default wave, not the default a = 2.
+  expect(a).toBeGreaterThan(0.1);
+  expect(a).toBeLessThan(0.6);
+  expect(a / c).toBeCloseTo(2, 12);
+  expect(b / c).toBeCloseTo(1.5, 12);
+  expect(s.contacts!.map((k) => k.moving_uv)).toEqual(contacts.map((k) => k.moving_uv));
+  const r = await page.evaluate(() => window.glide.solved());
+  expect(r.stats.max_contact_gap).toBeLessThan(1e-9);
+  await expect(page.getByTestId('moving-param-a')).toBeVisible();
+});
