@@ -318,18 +318,7 @@ export class App {
   }
 
   setFixedPreset(preset: PresetName): Promise<void> {
-    return this.track(
-      (async () => {
-        for (;;) {
-          const current = this.state.fixed;
-          const [from, to] = await Promise.all([this.surfaceInfo(current), this.surfaceInfo({ preset })]);
-          // Another edit may have changed the fixed surface meanwhile: remap from that one.
-          if (surfaceKey(this.state.fixed) !== surfaceKey(current)) continue;
-          this.edit(commands.setFixedPreset(preset, from.domain, to.domain));
-          return;
-        }
-      })(),
-    );
+    return this.setFixedSurface({ preset });
   }
 
   /**
@@ -370,6 +359,7 @@ export class App {
         for (;;) {
           const current = this.state.fixed;
           const [from, to] = await Promise.all([this.surfaceInfo(current), this.surfaceInfo(surface)]);
+          // Another edit may have changed the fixed surface meanwhile: remap from that one.
           if (surfaceKey(this.state.fixed) !== surfaceKey(current)) continue;
           this.edit(commands.setFixedSurface(surface, from.domain, to.domain, what), opts);
           return;

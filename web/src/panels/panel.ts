@@ -112,23 +112,11 @@ export class Panel {
       this.exampleController.updateDisplay();
     });
     this.fixedController = testId(
-      scene
-        .add(
-          this.params,
-          'fixed',
-          { ...options(PRESET_NAMES, (n) => PRESETS[n].label), ...SURFACE_CHOICES },
-        )
-        .name('fixed surface'),
+      scene.add(this.params, 'fixed', { ...options(PRESET_NAMES, (n) => PRESETS[n].label), ...SURFACE_CHOICES }).name('fixed surface'),
       'fixed-preset',
     ).onChange((p: SurfaceChoice) => handlers.fixed(p));
     this.movingController = testId(
-      scene
-        .add(
-          this.params,
-          'moving',
-          { ...options(PRESET_NAMES, (n) => PRESETS[n].label), ...SURFACE_CHOICES },
-        )
-        .name('moving surface'),
+      scene.add(this.params, 'moving', { ...options(PRESET_NAMES, (n) => PRESETS[n].label), ...SURFACE_CHOICES }).name('moving surface'),
       'moving-preset',
     ).onChange((p: SurfaceChoice) => handlers.moving(p));
     const solver = scene.addFolder('subdivision');

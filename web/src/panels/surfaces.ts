@@ -122,8 +122,9 @@ class SurfaceEditor {
   }
 
   private buildFormula(f: GUI, d: FormulaSurfaceJson): void {
-    const params = (d.params ??= {});
-    const periodic = (d.periodic ??= [false, false]);
+    d.params ??= {};
+    d.periodic ??= [false, false];
+    const { params, periodic } = d;
     const draft = () => structuredClone(d);
     for (const k of COORDINATES) {
       const c = testId(f.add(d.formula, k).name(`${k}(u, v)`), this.id(`formula-${k}`));

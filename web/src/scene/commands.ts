@@ -3,11 +3,11 @@
 // in its History; the worker runs a drag step's command on its copy of the scene, so both
 // apply the same edit. States are immutable: a command never changes the state it is given.
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
-import { PRESETS, surfaceInfoOf } from './presets';
+import { surfaceInfoOf } from './presets';
 import { type SceneState, sameState, withDefaults, withFixed, withMode, withMoving } from './state';
 import { surfaceKind } from './user-surface';
 import { KEY_WORDS, MODE_NAMES } from './words';
-import type { DomainJson, Mode, PoseJson, PresetName, SceneJson, SurfaceJson, Vec2 } from './types';
+import type { DomainJson, Mode, PoseJson, SceneJson, SurfaceJson, Vec2 } from './types';
 
 export interface Command {
   /** What the step does, in words (the undo button's tooltip says "Undo: <label>"). */
@@ -58,11 +58,6 @@ export function removeKey(mode: Mode, i: number): Command {
 /** Another mode; its inputs kept from before or made up on the fixed surface (domain `fixed`). */
 export function setMode(mode: Mode, fixed: DomainJson): Command {
   return { label: `switch to ${MODE_NAMES[mode]}`, apply: (s) => withMode(s, mode, fixed) };
-}
-
-/** Another fixed surface (domains before and after, for remapping the key parameters). */
-export function setFixedPreset(preset: PresetName, from: DomainJson, to: DomainJson): Command {
-  return { label: `fixed surface: ${PRESETS[preset].label}`, apply: (s) => withFixed(s, { preset }, from, to) };
 }
 
 /** How the history names a surface: its preset's label, or its kind. */

@@ -50,7 +50,8 @@ export function jsonText(doc: unknown): string {
 
 /** A file name from the scene's name or its mode and surfaces. */
 export function baseName(scene: SceneJson): string {
-  const name = scene.name ?? [scene.mode, ...[scene.moving, scene.fixed].map((x) => x && (presetName(x) ?? surfaceKind(x)))].filter(Boolean).join('-');
+  const name =
+    scene.name ?? [scene.mode, ...[scene.moving, scene.fixed].map((x) => x && (presetName(x) ?? surfaceKind(x)))].filter(Boolean).join('-');
   return name.replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^-+|-+$/g, '') || 'scene';
 }
 

@@ -46,7 +46,7 @@ describe('surface commands', () => {
     const patch = { bspline: { degree: [1, 1] as [number, number], knots_u: [0, 0, 1, 1], knots_v: [0, 0, 1, 1], control: [] } };
     const p = setFixedSurface(patch, WAVE, UNIT).apply(s);
     expect(setFixedSurface(patch, WAVE, UNIT).label).toBe('fixed surface: B-spline patch');
-    p.contacts!.forEach((c, i) => expect(c.fixed_uv[0]).toBeCloseTo((s.contacts![i].fixed_uv[0] + 3) / 6, 12));
+    for (const [i, c] of p.contacts!.entries()) expect(c.fixed_uv[0]).toBeCloseTo((s.contacts![i].fixed_uv[0] + 3) / 6, 12);
   });
 
   it('another moving surface keeps the key contacts that lie in its domain, the others take its default contact', () => {
@@ -56,11 +56,14 @@ describe('surface commands', () => {
     expect(setMovingSurface({ preset: 'torus' }, TORUS, 'torus R').label).toBe('moving surface: torus R');
     const plane = setMovingSurface({ preset: 'plane' }, UNIT).apply(s);
     for (const c of plane.contacts!) expect(c.moving_uv).toEqual([0, 0]);
-    const far = setMovingSurface({ formula: { x: 'u', y: 'v', z: '0' }, u: [5, 6], v: [5, 6] }, {
-      u: { kind: 'bounded', min: 5, max: 6, open: false },
-      v: { kind: 'bounded', min: 5, max: 6, open: false },
-      seam: 'none',
-    }).apply(s);
+    const far = setMovingSurface(
+      { formula: { x: 'u', y: 'v', z: '0' }, u: [5, 6], v: [5, 6] },
+      {
+        u: { kind: 'bounded', min: 5, max: 6, open: false },
+        v: { kind: 'bounded', min: 5, max: 6, open: false },
+        seam: 'none',
+      },
+    ).apply(s);
     for (const c of far.contacts!) expect(c.moving_uv).toEqual([5.5, 5.5]);
   });
 });

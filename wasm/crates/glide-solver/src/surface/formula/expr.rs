@@ -551,9 +551,9 @@ mod tests {
 
     #[test]
     fn deep_programs_use_a_heap_stack() {
-        let text = format!("{}u{}", "(u+".repeat(40), ")".repeat(40));
+        let text = format!("{}u*v{}", "(u*v+".repeat(40), ")".repeat(40));
         let p = program(&text, &[], &[]);
         assert!(p.depth > INLINE_STACK);
-        assert!((p.eval(1.0, 0.0).f - 41.0).abs() < 1e-12);
+        assert!((p.eval(1.0, 1.0).f - 41.0).abs() < 1e-12);
     }
 }
