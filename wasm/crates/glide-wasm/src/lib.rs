@@ -15,9 +15,9 @@ use glide_solver::projection::{
     project as solver_project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE,
 };
 use glide_solver::scene::{
-    parse_scene, surface_from_json, surface_from_json_at, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS, DEFAULT_TOLERANCE,
-    MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS, MIN_CLOSED_ENTRIES,
-    MIN_OPEN_ENTRIES,
+    parse_scene, surface_from_json, surface_from_json_at, DEFAULT_MAX_ITERATIONS, DEFAULT_STEPS,
+    DEFAULT_TOLERANCE, MAX_INPUT_ENTRIES, MAX_ITERATIONS, MAX_OUTPUT_ENTRIES, MAX_STEPS,
+    MIN_CLOSED_ENTRIES, MIN_OPEN_ENTRIES,
 };
 use glide_solver::surface::{
     preset_params, suggested_moving_params, tessellate as tessellate_surface, Mesh as SolverMesh,

@@ -95,9 +95,7 @@ impl Preset {
                 c: positive("c")?,
             }),
             "sphere" => Preset::Ellipsoid(Ellipsoid::sphere(positive("r")?)),
-            "cylinder" => Preset::Cylinder(Cylinder {
-                r: positive("r")?,
-            }),
+            "cylinder" => Preset::Cylinder(Cylinder { r: positive("r")? }),
             _ => {
                 let big_r = positive("R")?;
                 let r = positive("r")?;

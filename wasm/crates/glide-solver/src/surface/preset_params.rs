@@ -107,7 +107,11 @@ pub fn suggested_moving_params(fixed: &dyn Surface, name: &str) -> Option<BTreeM
         params
             .iter()
             .map(|p| {
-                let x = if p.length { p.default * scale } else { p.default };
+                let x = if p.length {
+                    p.default * scale
+                } else {
+                    p.default
+                };
                 (p.name.to_string(), x.clamp(p.min, p.max))
             })
             .collect(),
@@ -125,7 +129,11 @@ mod tests {
             for p in preset_params(name).unwrap() {
                 assert!(p.min < p.default && p.default < p.max, "{name}.{}", p.name);
                 let at = |x: f64| BTreeMap::from([(p.name.to_string(), x)]);
-                assert!(Preset::new(name, &at(p.default)).is_ok(), "{name}.{}", p.name);
+                assert!(
+                    Preset::new(name, &at(p.default)).is_ok(),
+                    "{name}.{}",
+                    p.name
+                );
             }
         }
         assert!(preset_params("klein").is_none());
@@ -142,7 +150,10 @@ mod tests {
         let e = suggested_moving_params(&wave, "ellipsoid").unwrap();
         let cutter_size = surface_size(&default_preset("cutter"));
         let size = surface_size(&Preset::new("ellipsoid", &e).unwrap());
-        assert!((size - cutter_size).abs() < 1e-9 * cutter_size, "{size} vs {cutter_size}");
+        assert!(
+            (size - cutter_size).abs() < 1e-9 * cutter_size,
+            "{size} vs {cutter_size}"
+        );
         assert!((e["a"] / e["c"] - 2.0).abs() < 1e-12, "the shape is kept");
         // A fixed sphere twice as big gets a cutter twice as big.
         let big = Preset::new("sphere", &BTreeMap::from([("r".to_string(), 1.0)])).unwrap();

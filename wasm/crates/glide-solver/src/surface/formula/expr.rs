@@ -524,7 +524,10 @@ mod tests {
             }
         }
         // Affine pieces of one variable fold; of two they stay apart.
-        assert_eq!(program("2*(u - 1)/4 + 3", &[], &[]).ops, vec![Op::Affine(Var::U, 0.5, 2.5)]);
+        assert_eq!(
+            program("2*(u - 1)/4 + 3", &[], &[]).ops,
+            vec![Op::Affine(Var::U, 0.5, 2.5)]
+        );
         let p = program("cos(v) * (u + v)", &[], &[]);
         assert!(matches!(p.ops.last(), Some(Op::Bin(BinOp::Mul))));
         let d = p.eval(0.5, 0.25);
