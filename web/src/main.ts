@@ -21,6 +21,7 @@ import { Panel } from './panels/panel';
 import { ProblemsList, ProblemsStatus } from './panels/problems';
 import { SharePanel } from './panels/share';
 import { ToolPanel } from './panels/tool';
+import { SurfaceEditors } from './panels/surfaces';
 import { Timeline } from './panels/timeline';
 import { ViewPanel } from './panels/view';
 import { Viewport } from './render/viewport';
@@ -154,8 +155,8 @@ if (!embed && !readonly) {
     $('#panel'),
     {
       mode: (m) => void app.setMode(m),
-      fixed: (p) => void app.setFixedPreset(p),
-      moving: (p) => app.setMovingPreset(p),
+      fixed: (p) => void app.chooseSurface('fixed', p),
+      moving: (p) => void app.chooseSurface('moving', p),
       steps: (s) => app.setSteps(s),
       closed: (c) => app.setClosed(c),
       maxIterations: (m) => app.setMaxIterations(m),
@@ -166,6 +167,7 @@ if (!embed && !readonly) {
   );
   app.on('change', () => panel.sync(app.state));
   app.on('solved', (r) => panel.showResult(r, app.state.mode));
+  new SurfaceEditors(panel, app);
   const historyRow = document.createElement('div');
   historyRow.className = 'panel-history';
   historyRow.append(new HistoryButtons(app).el);

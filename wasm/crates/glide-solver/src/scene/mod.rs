@@ -16,7 +16,7 @@ pub use problem::{
     describe_run, not_converged_problem, problem_list, problem_runs, Problem, ProblemKind,
 };
 pub use result::{BaselineResult, ContactParams, Level, SolveResult, Stats};
-pub use surface_spec::surface_from_json;
+pub use surface_spec::{surface_from_json, surface_from_json_at};
 pub use tool::{cutter_radii, ToolSpec, Units, CUTTER_PRESETS, DEFAULT_STICKOUT_DIAMETERS};
 
 use crate::baseline::BaselineKind;
