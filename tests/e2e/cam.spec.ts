@@ -3,7 +3,7 @@
 // parse back to the final poses' tips and unit axes.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import type { PoseJson, Vec3 } from '../../web/src/scene/types';
+import type { PoseJson, PresetSurfaceJson, Vec3 } from '../../web/src/scene/types';
 import { expect, openApp, result, test } from './helpers';
 
 /** Types `value` into the tool panel's field `id` and waits for the app. */
@@ -37,7 +37,7 @@ test('the tool panel sets the cutter from its diameter and corner radius; a bad 
   await setField(page, 'tool-diameter', '1');
   await setField(page, 'tool-corner-radius', '0.15');
   const scene = await page.evaluate(() => window.glide.getScene());
-  expect(scene.moving!.params).toEqual({ R: 0.35, r: 0.15 });
+  expect((scene.moving as PresetSurfaceJson).params).toEqual({ R: 0.35, r: 0.15 });
   expect(scene.tool).toEqual({ shank_diameter: 0.8, stickout: 3.2 });
   expect(scene.units).toBe('mm');
   const r = await result(page);
@@ -91,7 +91,7 @@ test('the APT and CL downloads parse back to the final poses, in inches', async 
   const scene = await page.evaluate(() => window.glide.getScene());
   await page.evaluate((s) => window.glide.setScene(s), { ...scene, steps });
   const poses = (await result(page)).levels[steps].poses!;
-  const r = scene.moving!.params?.r ?? 0.1;
+  const r = (scene.moving as PresetSurfaceJson).params?.r ?? 0.1;
   expect(gotos).toHaveLength(poses.length);
   expect(rows).toHaveLength(poses.length + 1);
   poses.forEach((p, k) => {

@@ -4,12 +4,12 @@
 // apply the same edit. States are immutable: a command never changes the state it is given.
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
 import { nudgeTranslation, nudgeUv } from './nudge';
-import { PRESETS, surfaceInfoOf } from './presets';
+import { surfaceInfoOf } from './presets';
 import { type SceneState, sameState, withDefaults, withFixed, withMode, withMoving } from './state';
 import { type ToolSettings, withTool } from './tool';
 import { surfaceKind } from './user-surface';
 import { KEY_WORDS, MODE_NAMES } from './words';
-import type { BaselineKind, DomainJson, Mode, PoseJson, PresetName, SceneJson, SurfaceJson, Vec2 } from './types';
+import type { BaselineKind, DomainJson, Mode, PoseJson, SceneJson, SurfaceJson, Vec2 } from './types';
 
 export interface Command {
   /** What the step does, in words (the undo button's tooltip says "Undo: <label>"). */

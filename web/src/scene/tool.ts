@@ -4,7 +4,8 @@
 // solver checks the values and resolves the defaults.
 import { SOLVER } from './solver';
 import type { SceneState } from './state';
-import type { SceneJson, ToolJson, Units } from './types';
+import type { PresetSurfaceJson, SceneJson, ToolJson, Units } from './types';
+import { presetName } from './user-surface';
 
 /** What the tool panel edits, in scene units. */
 export interface ToolSettings {
@@ -22,7 +23,8 @@ export interface ToolSettings {
 
 /** Whether a scene glides a cutter (the moving presets the solver takes a tool for). */
 export function isCutterScene(scene: Pick<SceneJson, 'mode' | 'moving'>): boolean {
-  return scene.mode === 'glide' && scene.moving !== undefined && SOLVER.cutter_presets.includes(scene.moving.preset);
+  const preset = presetName(scene.moving);
+  return scene.mode === 'glide' && preset !== null && SOLVER.cutter_presets.includes(preset);
 }
 
 /** The scene's `tool` block for `t` (a holder only where either of its values is set). */
@@ -37,7 +39,7 @@ export function toolBlock(t: ToolSettings): ToolJson {
 
 /** The state with the tool `t`: the cutter's radii, the tool block and the units. */
 export function withTool(s: SceneState, t: ToolSettings): SceneState {
-  const moving = s.moving ?? { preset: 'cutter' };
+  const moving: PresetSurfaceJson = s.moving && presetName(s.moving) ? (s.moving as PresetSurfaceJson) : { preset: 'cutter' };
   const big_r = t.diameter / 2 - t.cornerRadius;
   return {
     ...s,
