@@ -11,7 +11,7 @@ import { applyPose } from './content';
 import { BASELINE_COLOR } from './palette';
 
 /** Ghost copies of the body drawn along a baseline motion. */
-export const GHOST_COPIES = 7;
+export const GHOST_COPIES = 6;
 
 /** What the layer draws. */
 export interface BaselineDrawing {
@@ -70,9 +70,10 @@ export class BaselineLayer {
         const count = Math.min(GHOST_COPIES, n);
         const copies = new THREE.InstancedMesh(body, this.ghost, count);
         const o = new THREE.Object3D();
+        const segments = d.closed ? n : n - 1;
         for (let k = 0; k < count; k++) {
-          // Evenly along the motion, the ends included (a closed one's end is its start).
-          const i = count === 1 ? 0 : Math.round((k * (d.closed ? n : n - 1)) / (d.closed ? count : count - 1)) % n;
+          // Evenly along the motion, between the key poses (where the baseline passes through them it hides inside their bodies).
+          const i = Math.min(n - 1, Math.floor(((k + 0.5) * segments) / count));
           applyPose(o, b.poses[i]);
           o.updateMatrix();
           copies.setMatrixAt(k, o.matrix);

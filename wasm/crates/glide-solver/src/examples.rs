@@ -335,11 +335,11 @@ pub fn example(name: &str) -> Option<Value> {
                     contact(0.98, 0.0, 3.0, RIM, 1.2),
                 ],
             );
-            scene["moving"] = json!({ "preset": "cutter", "params": { "R": 0.6, "r": 0.45 } });
+            scene["moving"] = json!({ "preset": "cutter", "params": { "R": 0.45, "r": 0.35 } });
             described(
                 scene,
                 "A problem on purpose: a big cutter on a steep wave",
-                "The cutter's corner radius r = 0.45 is larger than the curvature radius of the steep wave's troughs: the motion converges and stays in exact contact, but the cutter cuts into the surface beside the contact there (local gouging, drawn in red). Try a smaller r, or move the key poses out of the troughs.",
+                "The cutter's corner radius r = 0.35 is larger than the curvature radius of the steep wave's troughs: the motion converges and stays in exact contact, but the cutter cuts into the surface beside the contact there (local gouging, drawn in red). Try a smaller r, or move the key poses out of the troughs.",
             )
         }
         _ => return None,

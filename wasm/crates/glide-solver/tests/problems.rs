@@ -162,8 +162,8 @@ fn key_contacts_on_the_wave_s_edge_are_domain_edge_runs() {
             flagged[i] = true;
         }
     }
-    for i in 0..n {
-        assert_eq!(flagged[i], near(i), "pose {i}: {:?}", m.contacts[i]);
+    for (i, f) in flagged.iter().enumerate() {
+        assert_eq!(*f, near(i), "pose {i}: {:?}", m.contacts[i]);
     }
 }
 
