@@ -4,6 +4,9 @@
 // ghost and both energies, and undo takes it away again.
 import { expect, openApp, test } from './helpers';
 
+// Each test loads and solves two scenes in software WebGL; on a loaded machine that takes more than the default minute.
+test.describe.configure({ timeout: 120_000 });
+
 /** The example scene that shows a problem on purpose (the solver's examples.rs). */
 const PROBLEM_EXAMPLE = 'problem-big-cutter';
 
