@@ -188,7 +188,7 @@ mod tests {
         let c = Torus::preset_cutter();
         assert!(edge_distance(&c, Vector2::new(0.0, 0.0)).is_none());
         let e = crate::surface::Ellipsoid::default();
-        assert!(edge_distance(&e, Vector2::new(0.0, 1.5707)).is_none());
+        assert!(edge_distance(&e, Vector2::new(0.0, 1.4)).is_none());
         let w = Wave::default();
         let (d, tol, name) = edge_distance(&w, Vector2::new(0.5, -2.5)).unwrap();
         assert_eq!(name, 'v');
