@@ -60,7 +60,9 @@ fn apt_to_a_file_and_cl_to_standard_output() {
     );
     let apt = std::fs::read_to_string(&file).unwrap();
     assert!(
-        apt.starts_with("PARTNO/'Toroidal cutter on a ruled surface (Fig. 13)'\nUNITS/MM\nPPRINT/'"),
+        apt.starts_with(
+            "PARTNO/'Toroidal cutter on a ruled surface (Fig. 13)'\nUNITS/MM\nPPRINT/'"
+        ),
         "{apt}"
     );
     assert!(apt.contains("CUTTER/0.8000000, 0.1000000, 0.3000000, 0.1000000, 0.0000000, 0.0000000, 2.0000000\nFEDRAT/1200.0000000, MMPM\nGOTO/"));
