@@ -20,6 +20,8 @@ const exampleMenu = (page: Page) => page.getByTestId('example').locator('select'
 test('every example shows its caption; the menu names it until the first edit; controls, columns and legend explain themselves', async ({
   page,
 }) => {
+  // Thirteen examples opened and solved one after the other.
+  test.setTimeout(180_000);
   await openApp(page);
   // The default scene has no caption.
   await expect(page.getByTestId('caption')).toBeHidden();
