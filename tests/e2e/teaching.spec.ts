@@ -119,18 +119,30 @@ test('arrow keys move the selected key pose by 1 % of the domain, one undo step;
   await page.evaluate(() => window.glide.select(1));
   const canvas = page.getByTestId('canvas');
   await canvas.focus();
-  // The wave's domain is [-3, 3]^2: a press moves by 0.06, Shift ten times, Alt a tenth.
-  await page.keyboard.press('ArrowRight');
-  await page.keyboard.press('ArrowRight');
-  await page.keyboard.press('Shift+ArrowUp');
-  await page.keyboard.press('Alt+ArrowLeft');
-  await idle(page);
+  // The wave's domain is [-3, 3]^2: a press moves by 0.06.
   const [u0, v0] = s0.contacts![1].fixed_uv;
+  await page.keyboard.press('ArrowRight');
+  await idle(page);
+  expect((await scene(page)).contacts![1].fixed_uv[0] - u0).toBeCloseTo(0.06, 9);
+  expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+  await idle(page);
+  expect(await scene(page)).toEqual(s0);
+  // A run of presses well within half a second (sent at once, whatever the machine's load):
+  // Shift ten times, Alt a tenth; one undo step takes them all back.
+  await page.evaluate(() => {
+    const view = document.querySelector('#view')!;
+    const press = (key: string, mods: KeyboardEventInit = {}) =>
+      view.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true, cancelable: true, ...mods }));
+    press('ArrowRight');
+    press('ArrowRight');
+    press('ArrowUp', { shiftKey: true });
+    press('ArrowLeft', { altKey: true });
+  });
+  await idle(page);
   const [u1, v1] = (await scene(page)).contacts![1].fixed_uv;
   expect(u1 - u0).toBeCloseTo(0.12 - 0.006, 9);
   expect(v1 - v0).toBeCloseTo(0.6, 9);
   await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: move key pose 2 with the arrow keys');
-  // The presses came less than half a second apart: one step takes them all back.
   expect(await page.evaluate(() => window.glide.undo())).toBe(true);
   await idle(page);
   expect(await scene(page)).toEqual(s0);
