@@ -1,9 +1,9 @@
-// Details of the view: key labels behind a surface are drawn faded; the inset's key points are
+// Details of the view: key labels behind a surface are drawn hollow; the inset's key points are
 // dragged over the moving surface with the mouse (where each key pose touches with the tool);
 // software rendering draws at a reduced resolution while a drag runs, sharp again after it.
 import { drag, expect, keyPoint, onCanvas, openApp, result, test } from './helpers';
 
-test('key labels hidden by the surface are faded, and come back when seen from above', async ({ page }) => {
+test('key labels hidden by the surface are drawn hollow, and come back when seen from above', async ({ page }) => {
   await openApp(page);
   const labels = page.locator('.key-label');
   await expect(labels).toHaveCount(4);
