@@ -64,6 +64,8 @@ test('the tool panel sets the cutter from its diameter and corner radius; a bad 
 });
 
 test('the APT and CL downloads parse back to the final poses, in inches', async ({ page }) => {
+  // Two exports (each solves the scene one level finer than it writes) and a solve.
+  test.slow();
   await openTool(page);
   await page.getByTestId('tool-units').locator('select').selectOption({ label: 'inches' });
   await page.evaluate(() => window.glide.idle());
