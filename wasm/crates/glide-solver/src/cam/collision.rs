@@ -26,16 +26,20 @@
 //! contact, where body and surface are tangent, this clears cells far larger than the
 //! Lipschitz bound does.
 //!
-//! **Spines.** Before the cells, two parts are cleared in one dimension: the corner torus is the
-//! tube of radius `r` about its core circle, and the shank the solid cylinder within `d_s / 2`
-//! of its axis, so every point of them lies within that radius of a point of the spine (core
-//! circle, axis segment) and `s >= s(spine) - radius` there. An arc of the spine around `m`
-//! whose points are all farther than `radius - MISS` from the surface (the same first and
-//! second order bounds, with the spine's speed and curvature) clears the whole slice of the part
-//! over it at the cost of one projection; only slices it does not clear (next to the contact,
-//! where the tube touches the surface, or at the shank's foot beside the cutting end) are
-//! handed to the cells, once their half-length is at most [`CONTACT_ZONE`] `r` (the corner) or
-//! the shank's radius.
+//! **Spines and bounding balls.** Before the cells, two parts are cleared in one dimension. The
+//! corner torus is the tube of radius `r` about its core circle: every point of it lies within
+//! `r` of the core circle, so `s >= s(q) - r` there, `q` on the core arc over it, and an arc
+//! whose points are all farther than `r - MISS` from the surface (the same first and second order
+//! bounds, with the circle's speed and curvature) clears the whole slice of the torus over it at
+//! the cost of one projection. The shank is a solid cylinder: a slice of half-length `h` lies
+//! within `sqrt(h^2 + (d_s / 2)^2)` of its centre `c` on the axis, and, to second order, its
+//! points `y` have `n.(y - c) >= -|n.a| h - |n x a| d_s / 2` (`a` the axis). Only slices these
+//! do not clear (next to the contact, where the tube touches the surface, or at the shank's foot
+//! beside the cutting end) are handed to the cells, once their half-length is at most
+//! [`CONTACT_ZONE`] `r` (the corner) or the shank's radius. Every other part is skipped whole
+//! where the ball about the axis that holds it is clear (the shank's top, a holder far above).
+//! Poses where a penetration is found are the rare ones; on a clear path the corner and the
+//! shank typically cost a few dozen projections in all, the flat bottom's cells the rest.
 //!
 //! `s` is the distance to the foot point found by [`project`] (seeded from the contact, then
 //! from the parent cell), signed by the fixed surface's normal there: exact where the foot is
@@ -179,6 +183,19 @@ struct SpineContext<'a, F: Surface + ?Sized> {
 }
 
 impl<F: Surface + ?Sized> SpineContext<'_, F> {
+    /// Whether the ball about the axis that holds `part` (a segment's surface of revolution)
+    /// holds no point deeper than the clearing depth: one projection for a part far above.
+    fn ball_clear(&self, part: &Part, seed: Vector2<f64>) -> bool {
+        let Profile::Segment { from, to } = part.profile else {
+            return false;
+        };
+        let centre = nalgebra::Point3::new(0.0, 0.0, (from.1 + to.1) / 2.0);
+        let radius = ((to.1 - from.1) / 2.0).hypot(from.0.max(to.0));
+        let x = self.pose * centre;
+        signed_distance(self.fixed, &x.coords, seed, self.tolerance)
+            .is_some_and(|(s, _, _)| s >= radius + self.clear_to)
+    }
+
     /// The slices `[w0, w1]` of `spine` it does not clear, for the cells.
     fn uncleared(&self, spine: &Spine, seed: Vector2<f64>) -> Vec<(f64, f64)> {
         let mut out = Vec::new();
@@ -191,18 +208,37 @@ impl<F: Surface + ?Sized> SpineContext<'_, F> {
             let x = self.pose * nalgebra::Point3::from(p);
             let found = signed_distance(self.fixed, &x.coords, seed, self.tolerance);
             let cleared = found.is_some_and(|(s, _, normal)| {
-                let s = s - spine.radius;
-                if s >= half + self.clear_to {
-                    return true;
-                }
-                // Second order, as for the cells (the tube of radius 1 / (2 kappa)).
-                normal.is_some_and(|n| {
-                    s.abs() + spine.radius + half <= 0.5 / self.kappa && {
-                        let nl = self.pose.rotation.inverse() * n;
-                        let linear = nl.dot(&dp).abs() * h;
-                        s - linear - 0.5 * curve * h * h - self.kappa * half * half >= self.clear_to
+                let nl = normal.map(|n| self.pose.rotation.inverse() * n);
+                let tube = 0.5 / self.kappa;
+                match spine.kind {
+                    // The tube: every point within `radius` of the core arc.
+                    SpineKind::Circle => {
+                        let s = s - spine.radius;
+                        s >= half + self.clear_to
+                            // Second order, as for the cells (inside the tube of radius
+                            // 1 / (2 kappa) of the fixed surface).
+                            || nl.is_some_and(|nl| {
+                                s.abs() + spine.radius + half <= tube
+                                    && s - nl.dot(&dp).abs() * h
+                                        - 0.5 * curve * h * h
+                                        - self.kappa * half * half
+                                        >= self.clear_to
+                            })
                     }
-                })
+                    // The solid cylinder's slice: within sqrt(half^2 + radius^2) of its centre,
+                    // its offsets along the axis (up to half) and across it (up to radius).
+                    SpineKind::Axis { .. } => {
+                        let ball = half.hypot(spine.radius);
+                        s >= ball + self.clear_to
+                            || nl.is_some_and(|nl| {
+                                s.abs() + ball <= tube
+                                    && s - nl.z.abs() * half
+                                        - nl.x.hypot(nl.y) * spine.radius
+                                        - self.kappa * ball * ball
+                                        >= self.clear_to
+                            })
+                    }
+                }
             });
             if cleared {
                 continue;
@@ -251,6 +287,8 @@ pub fn collision<F: Surface + ?Sized>(
         let spine = Spine::of(tool, part);
         let slices = match &spine {
             Some(sp) => ctx.uncleared(sp, contact.fixed_uv),
+            // Other parts: none of it where its bounding ball is clear.
+            None if ctx.ball_clear(part, contact.fixed_uv) => Vec::new(),
             None => vec![(0.0, 1.0)],
         };
         for (w0, w1) in slices {
