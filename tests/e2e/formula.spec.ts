@@ -5,6 +5,9 @@
 import { capture, changedFraction, choose, expect, openApp, test } from './helpers';
 import type { Page } from '@playwright/test';
 
+// Each test solves several scenes and waits for their frames (software rendering on CI's shared cores).
+test.slow();
+
 const scene = (page: Page) => page.evaluate(() => window.glide.getScene());
 const finalPoses = (page: Page) =>
   page.evaluate(async () => {
