@@ -99,22 +99,20 @@ test.describe('panel', () => {
     await expect(page.getByTestId('status')).toHaveAttribute('data-worker', 'ready');
   });
 
-  test('choosing another moving surface redraws the bodies at the key poses', async ({ page }) => {
+  test('choosing another moving surface redraws the bodies at the key poses, sized to suit the fixed surface', async ({ page }) => {
     await openApp(page);
     const before = await capture(page);
-    const boxesBefore = await keyBoxes(page);
     await choose(page, 'moving-preset', 'sphere');
     const scene = await page.evaluate(() => window.glide.getScene());
-    expect(scene.moving).toEqual({ preset: 'sphere' });
+    // The solver sizes it as the default cutter is sized to the wave: not the unit sphere.
+    expect(scene.moving?.preset).toBe('sphere');
+    const r = scene.moving?.params?.r ?? 1;
+    expect(r).toBeGreaterThan(0.2);
+    expect(r).toBeLessThan(0.5);
     const after = await capture(page);
-    const boxesAfter = await keyBoxes(page);
-    // A unit sphere is much bigger than the cutter: the bodies' screen boxes grow.
-    for (const [i, b] of boxesAfter.entries()) {
-      const a = boxesBefore[i];
-      expect(b.x1 - b.x0, `key pose ${i}`).toBeGreaterThan(1.5 * (a.x1 - a.x0));
-    }
-    expect(amberPixels(after)).toBeGreaterThan(2 * amberPixels(before));
-    expect(changedFraction(before, after)).toBeGreaterThan(0.03);
+    expect(await keyBoxes(page)).toHaveLength(4);
+    expect(amberPixels(after)).toBeGreaterThan(500);
+    expect(changedFraction(before, after)).toBeGreaterThan(0.003);
   });
 
   test('switching to curve mode removes the bodies and the moving-surface choice', async ({ page }) => {
