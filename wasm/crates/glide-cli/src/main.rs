@@ -215,18 +215,25 @@ fn run_solve(
     for n in &result.stats.notes {
         note(&format!("note: {n}"));
     }
-    let json = if pretty {
-        serde_json::to_string_pretty(&result).expect("results hold only finite numbers")
-    } else {
-        result.to_json()
+    // The JSON text goes out as it is serialised: the result is never held as text too.
+    let write = |out: &mut dyn Write| {
+        result.write_json(&mut *out, pretty)?;
+        writeln!(out)?;
+        out.flush()
     };
     match output {
         Some(file) => {
-            if let Err(e) = std::fs::write(file, json + "\n") {
+            let written =
+                std::fs::File::create(file).and_then(|f| write(&mut std::io::BufWriter::new(f)));
+            if let Err(e) = written {
                 return fail(1, &format!("cannot write {file}: {e}"));
             }
         }
-        None => return print(&json),
+        None => {
+            if let Err(e) = write(&mut std::io::BufWriter::new(std::io::stdout().lock())) {
+                return fail(1, &format!("cannot write standard output: {e}"));
+            }
+        }
     }
     ExitCode::SUCCESS
 }

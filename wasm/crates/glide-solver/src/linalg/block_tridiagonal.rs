@@ -77,18 +77,38 @@ impl<const D: usize> BlockTridiagonal<D> {
     }
 
     /// [`BlockTridiagonal::solve`], factorising in place: `L`'s diagonal blocks overwrite
-    /// `diag`, its subdiagonal ones `upper` and the solution `rhs`, so only the fill-in of the
-    /// cyclic case takes new memory.
+    /// `diag`, its subdiagonal ones `upper` and the solution `rhs`. The cyclic case's fill-in
+    /// (the last block row of `L`) is formed one block at a time and not stored: what the
+    /// backward substitution needs of it, `L_{n-1,i}^T x_{n-1}`, follows from its defining
+    /// recurrence as a sweep of vectors. No memory beyond the system itself.
+    ///
+    /// The fill-in decays geometrically along the row (`L_{n-1,i} = -L_{n-1,i-1} L_{i,i-1}^T
+    /// L_ii^{-T}`, a contraction for these diagonally dominant systems: by about 0.2 a block for
+    /// the subdivision systems); once a block of it falls below [`NEGLIGIBLE_FILL`] times the
+    /// scale of its row (`|L_{n-1,i}|^2 <= H_{n-1,n-1}`), the rest of the row is taken as zero.
+    /// What that drops lies some 150 orders of magnitude below the rounding of the sums it would
+    /// enter, so the solution is the same, and a long cyclic system costs about what an open
+    /// one does.
     pub fn into_solution(mut self) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
         let n = self.len();
         if n == 0 {
             return Ok(Vec::new());
         }
         let cyclic = self.cyclic && n >= 3;
-        // After step i: diag[i] = L_ii, upper[i] = L_{i+1,i}, last[i] = L_{n-1,i} (cyclic,
-        // i < n - 2).
-        let mut last: Vec<SMatrix<f64, D, D>> = Vec::with_capacity(if cyclic { n - 2 } else { 0 });
+        // Factorisation and forward substitution `L y = b` together. After step i: diag[i] =
+        // L_ii, upper[i] = L_{i+1,i}, rhs[i] = y_i; cyclic, for i < n - 2: `last` = L_{n-1,i},
+        // with `last_sq` and `last_y` summing L_{n-1,j} L_{n-1,j}^T and L_{n-1,j} y_j so far.
+        let mut last = SMatrix::<f64, D, D>::zeros();
         let mut last_sq = SMatrix::<f64, D, D>::zeros();
+        let mut last_y = SVector::<f64, D>::zeros();
+        // The fill-in blocks formed so far: L_{n-1,i} for i < fill (zero beyond once negligible).
+        let mut fill = 0;
+        let mut filling = cyclic;
+        let negligible = NEGLIGIBLE_FILL
+            * (0..D)
+                .map(|r| self.diag[n - 1][(r, r)].abs())
+                .fold(0.0, f64::max)
+                .sqrt();
         for i in 0..n {
             let l = &mut self.diag[i];
             if i > 0 {
@@ -101,52 +121,60 @@ impl<const D: usize> BlockTridiagonal<D> {
                 return Err(NotPositiveDefinite);
             }
             let l = &self.diag[i];
+            let mut y = self.rhs[i];
+            if i > 0 {
+                y -= self.upper[i - 1] * self.rhs[i - 1];
+            }
+            if cyclic && i == n - 1 {
+                y -= last_y;
+            }
+            forward(l, &mut y);
+            self.rhs[i] = y;
             if i + 1 < n {
                 // H_{i+1,i} = upper[i]^T, and in the cyclic case the corner joins the last row.
                 let mut h = self.upper[i].transpose();
                 if cyclic && i + 1 == n - 1 && i >= 1 {
-                    add_product_t(&mut h, -1.0, &last[i - 1], &self.upper[i - 1]);
+                    add_product_t(&mut h, -1.0, &last, &self.upper[i - 1]);
                 }
-                if cyclic && i + 2 < n {
+                if filling && i + 2 < n {
                     let mut c = if i == 0 {
                         self.upper[n - 1]
                     } else {
                         SMatrix::zeros()
                     };
                     if i >= 1 {
-                        add_product_t(&mut c, -1.0, &last[i - 1], &self.upper[i - 1]);
+                        add_product_t(&mut c, -1.0, &last, &self.upper[i - 1]);
                     }
-                    let li = right_solve(l, c);
-                    add_product_t(&mut last_sq, 1.0, &li, &li);
-                    last.push(li);
+                    last = right_solve(l, c);
+                    add_product_t(&mut last_sq, 1.0, &last, &last);
+                    last_y += last * y;
+                    fill = i + 1;
+                    if last.amax() <= negligible {
+                        filling = false;
+                        last = SMatrix::zeros();
+                    }
                 }
                 self.upper[i] = right_solve(l, h);
             }
         }
         let (l, sub, x) = (&self.diag, &self.upper, &mut self.rhs);
-        // Forward: L y = b.
-        for i in 0..n {
-            let mut b = x[i];
-            if i > 0 {
-                b -= sub[i - 1] * x[i - 1];
+        // Backward: L^T x = y, the last unknown first.
+        backward(&l[n - 1], &mut x[n - 1]);
+        if cyclic {
+            // u_i = L_{n-1,i}^T x_{n-1} for i < fill, from L_{n-1,0} = H_{n-1,0} L_00^{-T} and
+            // L_{n-1,i} = -L_{n-1,i-1} L_{i,i-1}^T L_ii^{-T}: y_i -= u_i.
+            let mut u = sub[n - 1].transpose() * x[n - 1];
+            forward(&l[0], &mut u);
+            x[0] -= u;
+            for i in 1..fill {
+                u = -(sub[i - 1] * u);
+                forward(&l[i], &mut u);
+                x[i] -= u;
             }
-            if cyclic && i == n - 1 {
-                for (j, lj) in last.iter().enumerate() {
-                    b -= lj * x[j];
-                }
-            }
-            forward(&l[i], &mut b);
-            x[i] = b;
         }
-        // Backward: L^T x = y.
-        for i in (0..n).rev() {
+        for i in (0..n - 1).rev() {
             let mut b = x[i];
-            if i + 1 < n {
-                b -= sub[i].transpose() * x[i + 1];
-            }
-            if cyclic && i + 2 < n {
-                b -= last[i].transpose() * x[n - 1];
-            }
+            b -= sub[i].transpose() * x[i + 1];
             backward(&l[i], &mut b);
             x[i] = b;
         }
@@ -156,6 +184,10 @@ impl<const D: usize> BlockTridiagonal<D> {
         Ok(self.rhs)
     }
 }
+
+/// Size of a block of the cyclic fill-in, relative to the scale of its row, below which the rest
+/// of the row is dropped (see [`BlockTridiagonal::into_solution`]).
+pub const NEGLIGIBLE_FILL: f64 = 1e-150;
 
 // Triangular solves with the Cholesky factor `L` of one block (positive diagonal), in the order of
 // nalgebra's `solve_lower_triangular` / `solve_upper_triangular`, written out for fixed sizes so
@@ -208,8 +240,9 @@ fn cholesky_in_place<const D: usize>(m: &mut SMatrix<f64, D, D>) -> bool {
         }
         let d = d.sqrt();
         col[j] = d;
+        let inv = 1.0 / d;
         for x in &mut col[j + 1..] {
-            *x /= d;
+            *x *= inv;
         }
         col[..j].fill(0.0);
     }
@@ -252,9 +285,9 @@ fn right_solve<const D: usize>(
                 *v -= c * p;
             }
         }
-        let d = l[i][i];
+        let inv = 1.0 / l[i][i];
         for v in col.iter_mut() {
-            *v /= d;
+            *v *= inv;
         }
     }
     m
@@ -308,6 +341,20 @@ mod tests {
             let xs = DMatrix::from_fn(2 * n, 1, |r, _| x[r / 2][r % 2]);
             let g = DMatrix::from_fn(2 * n, 1, |r, _| s.rhs[r / 2][r % 2]);
             assert!((h * xs - g).norm() < 1e-12, "n = {n}, cyclic = {cyclic}");
+        }
+    }
+
+    /// Long enough for the fill-in to fall below [`NEGLIGIBLE_FILL`] (about 0.2 a block here)
+    /// and be dropped: the solution still satisfies every block row, the wrap included.
+    #[test]
+    fn long_cyclic_systems_are_solved_to_rounding() {
+        let n = 3000;
+        let s = spd_system(n, true);
+        let x = s.solve().unwrap();
+        for i in 0..n {
+            let (p, q) = ((i + n - 1) % n, (i + 1) % n);
+            let r = s.diag[i] * x[i] + s.upper[i] * x[q] + s.upper[p].transpose() * x[p] - s.rhs[i];
+            assert!(r.norm() < 1e-12 * s.rhs[i].norm().max(1.0), "row {i}: {r}");
         }
     }
 

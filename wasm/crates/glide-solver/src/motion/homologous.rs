@@ -2,9 +2,9 @@
 //! working frame centred on the poses (paper Sect. 4.3), and the squared feature-point
 //! moves of eq. (28).
 
-use super::{FeatureSet, Moments};
+use super::{frame, FeatureSet, Moments};
 use crate::kinematics::Pose;
-use nalgebra::{Point3, Vector3};
+use nalgebra::Vector3;
 
 /// Feature points in world coordinates relative to `origin` (centring the working frame keeps
 /// the velocity-field systems well conditioned far from the world origin; the results do not
@@ -48,18 +48,17 @@ impl<'a> Homologous<'a> {
         out
     }
 
-    /// `sum_{i,k} w_k |P'_i x_k - P_i x_k|^2` (eq. 28 with feature masses).
+    /// `sum_{i,k} w_k |P'_i x_k - P_i x_k|^2` (eq. 28 with feature masses), in closed form in
+    /// the poses: each pose's share is `sum_k w_k |A x_k + b|^2` with `A = R'_i - R_i`,
+    /// `b = t'_i - t_i` (see [`Moments::squared_sum`]), one 3 x 3 product instead of two
+    /// transforms per feature point.
     pub fn squared_moves(&self, before: &[Pose], after: &[Pose]) -> f64 {
-        let f = self.features;
         before
             .iter()
             .zip(after)
             .map(|(a, b)| {
-                f.points
-                    .iter()
-                    .zip(&f.weights)
-                    .map(|(x, w): (&Point3<f64>, &f64)| w * (b * x - a * x).norm_squared())
-                    .sum::<f64>()
+                let ((ra, ta), (rb, tb)) = (frame(a), frame(b));
+                self.moments.squared_sum(&(rb - ra), &(tb - ta))
             })
             .sum()
     }

@@ -335,18 +335,31 @@ pub fn second_difference(p0: &Frame, p1: &Frame, p2: &Frame) -> Frame {
 /// form in the poses (see [`crate::motion::Moments`]).
 pub fn refined_energy(body: &Homologous, old: &[Pose], new: &[Pose], closed: bool) -> f64 {
     let old: Vec<_> = old.iter().map(frame).collect();
-    let new: Vec<_> = new.iter().map(frame).collect();
+    energy_with_old_frames(body, &old, new, closed)
+}
+
+/// [`refined_energy`] with the old poses' frames given (they stay as they are over a whole
+/// optimisation step). The inserted poses' frames are formed one at a time, each once: the
+/// residual centred at inserted pose `i` and the one centred at old pose `i` (between inserted
+/// `i - 1` and `i`) are summed together.
+fn energy_with_old_frames(body: &Homologous, old: &[Frame], new: &[Pose], closed: bool) -> f64 {
     let (n, n_old) = (new.len(), old.len());
+    if n == 0 {
+        return 0.0;
+    }
     let m = &body.moments;
     let mut e = 0.0;
-    for i in 0..n {
-        let (a, b) = second_difference(&old[i], &new[i], &old[(i + 1) % n_old]);
+    let mut prev = frame(&new[n - 1]);
+    for (i, p) in new.iter().enumerate() {
+        let cur = frame(p);
+        let (a, b) = second_difference(&old[i], &cur, &old[(i + 1) % n_old]);
         e += m.squared_sum(&a, &b);
-    }
-    let (first, last) = if closed { (0, n_old) } else { (1, n_old - 1) };
-    for k in first..last {
-        let (a, b) = second_difference(&new[(k + n - 1) % n], &old[k], &new[k % n]);
-        e += m.squared_sum(&a, &b);
+        // Open, the first old pose has no second difference centred at it.
+        if closed || i >= 1 {
+            let (a, b) = second_difference(&prev, &old[i], &cur);
+            e += m.squared_sum(&a, &b);
+        }
+        prev = cur;
     }
     e
 }
@@ -383,11 +396,12 @@ pub fn optimisation_step<const D: usize>(
 ) -> Result<bool, NotPositiveDefinite> {
     let twists = solve_twists(body, old, new, closed, step, basis, None)?;
     let base = new.to_vec();
-    let e0 = refined_energy(body, old, &base, closed);
+    let old: Vec<_> = old.iter().map(frame).collect();
+    let e0 = energy_with_old_frames(body, &old, &base, closed);
     let accepted = backtrack(e0, |scale| {
         new.copy_from_slice(&base);
         apply_twists(body, new, &twists, scale);
-        Some(refined_energy(body, old, new, closed))
+        Some(energy_with_old_frames(body, &old, new, closed))
     });
     if accepted.is_none() {
         new.copy_from_slice(&base);
