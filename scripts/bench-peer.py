@@ -212,7 +212,7 @@ def cmd_time(args):
     lines += ["", "![time against key poses, log-log](scaling.svg)", ""]
     if rss is not None:
         lines += [f"Peak resident memory of `glide solve` at N = {largest}: {rss:.0f} MiB (/usr/bin/time -v;",
-                  f"parsing, solve and the result JSON text included). The result's poses, all levels, take",
+                  f"parsing, solve and writing the result included). The result's poses, all levels, take",
                   f"{poses_mb:.1f} MiB in memory ({rss / poses_mb:.1f}x).", ""]
     with open(args.out, "w") as f:
         f.write("\n".join(lines))
