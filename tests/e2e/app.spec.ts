@@ -1,6 +1,7 @@
 // The first end-to-end slice: the app loads its solver worker, draws the default scene (the
 // toroidal cutter at four key poses over the wave), and redraws when the panel changes it.
 import { amberPixels, bluePixels, capture, changedFraction, choose, drawnFraction, expect, keyBoxes, openApp, test } from './helpers';
+import type { PresetSurfaceJson } from '../../web/src/scene/types';
 
 test.describe('default scene', () => {
   test('the worker answers and the fixed surface and the cutter at each key pose are drawn', async ({ page }) => {
@@ -106,7 +107,7 @@ test.describe('panel', () => {
     const scene = await page.evaluate(() => window.glide.getScene());
     // The solver sizes it as the default cutter is sized to the wave: not the unit sphere.
     expect(scene.moving?.preset).toBe('sphere');
-    const r = scene.moving?.params?.r ?? 1;
+    const r = (scene.moving as PresetSurfaceJson | undefined)?.params?.r ?? 1;
     expect(r).toBeGreaterThan(0.2);
     expect(r).toBeLessThan(0.5);
     const after = await capture(page);

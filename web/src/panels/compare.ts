@@ -4,6 +4,7 @@
 import type GUI from 'lil-gui';
 import type { App } from '../app';
 import { BASELINE_KINDS, type BaselineKind, type ResultJson } from '../scene/types';
+import { describe } from './help';
 
 const fmt = (x: number) => (x === 0 ? '0' : x.toExponential(3));
 
@@ -24,7 +25,10 @@ export class ComparePanel {
     const label = document.createElement('label');
     label.textContent = 'compare with ';
     this.select.dataset.testid = 'compare';
-    this.select.title = 'a naive interpolation through the same input, drawn as a ghost: its fairness energy beside the method’s';
+    describe(
+      this.select,
+      'Compare with a naive interpolation through the same input, drawn as a ghost: its fairness energy beside the method’s',
+    );
     for (const kind of ['none', ...BASELINE_KINDS]) {
       const o = document.createElement('option');
       o.value = kind;

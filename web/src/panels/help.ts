@@ -29,7 +29,40 @@ export const CONTROL_HELP: Readonly<Record<string, string>> = {
   'show-paths': 'Draw the path of the tool centre (glide) or of the feature points (motion)',
   'show-inset': 'Show the moving surface Φ in its own frame with the contact curve it traces (Fig. 11)',
   'frame-all': 'Point the camera at the whole scene (key F)',
+  'tool-units': 'The unit of every coordinate of the scene, written into the APT and CL exports (UNITS/MM or UNITS/INCHES)',
+  'tool-diameter': 'D = 2 (R + r): the cutter’s diameter; the moving torus gets R = D / 2 − r',
+  'tool-corner-radius': 'r: the corner radius, the torus’s tube radius; it must not exceed D / 2',
+  'tool-stickout': 'L: the tool’s length out of the holder, from the tip (CL point) up; the shank ends at z = L − r',
+  'tool-shank-diameter': 'd_s: the shank’s diameter, a cylinder above the torus checked for collision with Ψ',
+  'tool-holder-diameter': 'd_h: the holder’s diameter, a cylinder above the shank (0 with length 0: no holder)',
+  'tool-holder-length': 'L_h: the holder’s length above the stickout (0 with diameter 0: no holder)',
 };
+
+/** Help of a surface editor's controls, by their test id without the `fixed-` / `moving-` prefix. */
+const SURFACE_HELP: Readonly<Record<string, string>> = {
+  'formula-x': 'x(u, v): the first coordinate of the surface point, an expression in u, v and the parameters',
+  'formula-y': 'y(u, v): the second coordinate of the surface point, an expression in u, v and the parameters',
+  'formula-z': 'z(u, v): the third coordinate of the surface point, an expression in u, v and the parameters',
+  'formula-add-param': 'Type a new parameter’s name and press Enter: it starts at 1 and gets a slider',
+  'formula-u0': 'The start of the range of u',
+  'formula-u1': 'The end of the range of u',
+  'formula-v0': 'The start of the range of v',
+  'formula-v1': 'The end of the range of v',
+  'formula-periodic-u': 'Periodic in u: the surface closes up across the ends of u’s range (a seam, not an edge)',
+  'formula-periodic-v': 'Periodic in v: the surface closes up across the ends of v’s range (a seam, not an edge)',
+};
+
+/** The help of a surface editor's control (`fixed-…` or `moving-…`), named parameters included. */
+function surfaceHelp(id: string): string | undefined {
+  const m = /^(fixed|moving)-(.+)$/.exec(id);
+  if (!m) return undefined;
+  const surface = m[1] === 'fixed' ? 'the fixed surface Ψ(u, v)' : 'the moving surface Φ(u′, v′)';
+  const rest = m[2];
+  if (rest.startsWith('formula-param-')) return `${rest.slice('formula-param-'.length)}: a named parameter of ${surface}’s formula`;
+  if (rest.startsWith('param-')) return `${rest.slice('param-'.length)}: a size parameter of ${surface} (solved again as it moves)`;
+  const text = SURFACE_HELP[rest];
+  return text && `${text} (${surface})`;
+}
 
 /** Help of the diagnostics' level columns, by their heading. */
 export const COLUMN_HELP: Readonly<Record<string, string>> = {
@@ -65,6 +98,6 @@ export function describe(el: HTMLElement, text: string): void {
 
 /** The help of the control with this test id, if it has one. */
 export function describeControl(el: HTMLElement, id: string): void {
-  const text = CONTROL_HELP[id];
+  const text = CONTROL_HELP[id] ?? surfaceHelp(id);
   if (text) describe(el, text);
 }

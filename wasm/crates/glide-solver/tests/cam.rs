@@ -330,3 +330,23 @@ fn a_key_contact_on_the_top_of_the_torus_does_not_cut() {
         "contacts": [c(-1.0, -FRAC_PI_3), c(1.0, -FRAC_PI_3)]});
     assert!(problems(&rim, ProblemKind::NonCuttingContact).is_empty());
 }
+
+#[test]
+fn the_apt_export_names_every_kind_of_problem_run_not_only_the_cam_checks() {
+    // One optimisation step per level cannot reach T = 1e-14: the exported level is not converged.
+    let scene = with_tool(
+        "cutter-wave",
+        json!({"max_iterations": 1, "tolerance": 1e-14}),
+    );
+    assert!(!problems(&scene, ProblemKind::NotConverged).is_empty());
+    let apt = export_apt(&scene.to_string(), &ExportOptions::default(), &clock()).unwrap();
+    let lines: Vec<&str> = apt
+        .text
+        .lines()
+        .filter(|l| l.starts_with("PPRINT/"))
+        .collect();
+    assert!(
+        lines.iter().any(|l| l.contains("not converged")),
+        "{lines:?}"
+    );
+}

@@ -152,7 +152,23 @@ pub fn tool_path(
         poses: level.poses.clone(),
         contacts: level.contacts.clone(),
     };
-    let problems = super::problems(fixed, &g.moving, g.tool, &motion, scene.common.closed);
+    // The exported level's problems, of every kind (the refinement's solve is one level finer).
+    let closed = scene.common.closed;
+    let mut problems = super::problems(fixed, &g.moving, g.tool, &motion, closed);
+    problems.extend(crate::glide::contact_problems(
+        fixed,
+        &g.moving.surface,
+        &motion,
+        closed,
+    ));
+    if !level.converged {
+        let iterations = level.iterations.iter().sum();
+        problems.push(crate::scene::not_converged_problem(
+            refined.steps,
+            level.poses.len(),
+            iterations,
+        ));
+    }
     let tip = tips(&tool, &refined.result, refined.steps);
     let mut points: Vec<ClPoint> = level
         .poses
