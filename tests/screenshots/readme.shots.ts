@@ -45,16 +45,7 @@ test('each mode: a gliding motion, a rigid-body motion, a curve on a surface', a
 });
 
 test('a problem shown: a cutter too big for a steep wave', async ({ page }) => {
-  const scene = await example(page, 'cutter-wave');
-  await shoot(
-    page,
-    sceneLink({
-      ...scene,
-      fixed: { preset: 'wave', params: { a: 0.6, k: 1.8 } },
-      moving: { preset: 'cutter', params: { R: 0.9, r: 0.7 } },
-    }),
-    'problem',
-  );
+  await shoot(page, sceneLink(await example(page, 'problem-big-cutter')), 'problem');
 });
 
 test('a baseline compared: a spline through the key poses of the ellipsoid glide', async ({ page }) => {
