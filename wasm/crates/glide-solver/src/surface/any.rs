@@ -1,7 +1,7 @@
 //! A surface of any kind a scene can name: a preset, a formula or a B-spline / NURBS patch.
 //! The generic code (projection, curves, gliding contact, tessellation) sees only [`Surface`].
 
-use super::{BSpline, Domain, Formula, Jet, Preset, Surface};
+use super::{BSpline, Domain, Formula, Jet, Preset, Surface, Tangents};
 use nalgebra::{Vector2, Vector3};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -38,6 +38,9 @@ impl Surface for AnySurface {
     }
     fn domain(&self) -> Domain {
         self.inner().domain()
+    }
+    fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
+        self.inner().tangents_on_grid(us, vs)
     }
     fn seed(&self, x: &Vector3<f64>) -> Vector2<f64> {
         self.inner().seed(x)

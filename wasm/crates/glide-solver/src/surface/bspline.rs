@@ -8,7 +8,7 @@
 //! 5) it allocates nothing, which keeps a glide's thousands of jets cheap and the wasm small.
 
 use super::sample_grid::{check_grid, SampleGrid};
-use super::{DefinitionError, Domain, Jet, ParamRange, Seam, Surface};
+use super::{DefinitionError, Domain, Jet, ParamRange, Seam, Surface, Tangents};
 use nalgebra::{Vector2, Vector3};
 
 /// Degrees accepted per parameter.
@@ -315,6 +315,61 @@ impl Surface for BSpline {
             suv: (vec(&h[1][1]) - w(1, 0) * s_v - w(0, 1) * s_u - w(1, 1) * s) / w0,
             svv: (vec(&h[0][2]) - 2.0 * w(0, 1) * s_v - w(0, 2) * s) / w0,
         }
+    }
+    /// The spans and basis functions of each `us[i]` and each `vs[j]` computed once, then per
+    /// point the homogeneous value and first derivatives as `(p + 1)(q + 1)` weighted sums in
+    /// the jet's order, so that the results are the jet's to rounding.
+    fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
+        let [p, q] = self.def.degree;
+        let [nu, nv] = self.n;
+        let bases = |knots: &[f64],
+                     deg: usize,
+                     n: usize,
+                     xs: &[f64]|
+         -> Vec<(usize, [[f64; MAX_DEGREE + 1]; 3])> {
+            xs.iter()
+                .map(|&x| {
+                    let s = span(knots, deg, n, x);
+                    (s, basis_derivatives(knots, deg, s, x))
+                })
+                .collect()
+        };
+        let bus = bases(&self.def.knots_u, p, nu, us);
+        let bvs = bases(&self.def.knots_v, q, nv, vs);
+        let mut out = Vec::with_capacity(us.len() * vs.len());
+        for (su, bu) in &bus {
+            for (sv, bv) in &bvs {
+                // h[a][b] = d^(a+b) / du^a dv^b of (w P, w), a + b <= 1.
+                let mut h = [[0.0; 4]; 3];
+                for k in 0..=p {
+                    let row = (su - p + k) * nv + sv - q;
+                    let mut col = [[0.0; 4]; 2];
+                    for (l, c) in self.homogeneous[row..=row + q].iter().enumerate() {
+                        for (b, cb) in col.iter_mut().enumerate() {
+                            let n = bv[b][l];
+                            for t in 0..4 {
+                                cb[t] += n * c[t];
+                            }
+                        }
+                    }
+                    let (n0, n1) = (bu[0][k], bu[1][k]);
+                    for t in 0..4 {
+                        h[0][t] += n0 * col[0][t];
+                        h[1][t] += n1 * col[0][t];
+                        h[2][t] += n0 * col[1][t];
+                    }
+                }
+                let vec = |x: &[f64; 4]| Vector3::new(x[0], x[1], x[2]);
+                let w0 = h[0][3];
+                let s = vec(&h[0]) / w0;
+                out.push(Tangents {
+                    p: s,
+                    su: (vec(&h[1]) - h[1][3] * s) / w0,
+                    sv: (vec(&h[2]) - h[2][3] * s) / w0,
+                });
+            }
+        }
+        out
     }
     fn domain(&self) -> Domain {
         self.domain

@@ -75,9 +75,7 @@ impl Jet {
 
     /// The unit normal `S_u x S_v / |S_u x S_v|`, or `None` where the parametrisation is singular.
     pub fn normal(&self) -> Option<Vector3<f64>> {
-        let n = self.normal_raw();
-        let len = n.norm();
-        (len > SINGULAR_AREA && self.su.norm() > SINGULAR_AREA.sqrt()).then(|| n / len)
+        unit_normal(&self.su, &self.sv)
     }
 
     /// The scene format's frame `e1 = S_u/|S_u|`, `e2 = n x e1`, `n`.
@@ -100,6 +98,27 @@ impl Jet {
     }
 }
 
+/// Point and first partial derivatives: all that drawing needs (the position and the normal).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tangents {
+    pub p: Vector3<f64>,
+    pub su: Vector3<f64>,
+    pub sv: Vector3<f64>,
+}
+
+impl Tangents {
+    /// The unit normal, as [`Jet::normal`].
+    pub fn normal(&self) -> Option<Vector3<f64>> {
+        unit_normal(&self.su, &self.sv)
+    }
+}
+
+fn unit_normal(su: &Vector3<f64>, sv: &Vector3<f64>) -> Option<Vector3<f64>> {
+    let n = su.cross(sv);
+    let len = n.norm();
+    (len > SINGULAR_AREA && su.norm() > SINGULAR_AREA.sqrt()).then(|| n / len)
+}
+
 /// A parametric surface: each implementor provides its local evaluation and its domain;
 /// normals, frames, projection and contact poses are derived generically.
 pub trait Surface {
@@ -113,6 +132,24 @@ pub trait Surface {
     /// The point `S(u, v)`.
     fn point(&self, uv: Vector2<f64>) -> Vector3<f64> {
         self.jet(uv).p
+    }
+
+    /// [`Tangents`] at every `(us[i], vs[j])`, row-major (`i * vs.len() + j`). The default takes
+    /// them from jets; a surface overrides it where a grid shares work (B-spline bases per row
+    /// and column, formula terms of one variable) or first order is cheaper than second.
+    fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
+        let mut out = Vec::with_capacity(us.len() * vs.len());
+        for &u in us {
+            for &v in vs {
+                let j = self.jet(Vector2::new(u, v));
+                out.push(Tangents {
+                    p: j.p,
+                    su: j.su,
+                    sv: j.sv,
+                });
+            }
+        }
+        out
     }
 
     /// A parameter pair on the surface to start a search from, given a point in space

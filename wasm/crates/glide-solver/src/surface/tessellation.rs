@@ -1,7 +1,7 @@
 //! A triangle mesh of a surface over its domain, for drawing (positions, normals, uv, indices).
 
-use super::{Domain, ParamRange, Surface};
-use nalgebra::Vector2;
+use super::{Domain, ParamRange, Surface, Tangents};
+use nalgebra::{Vector2, Vector3};
 
 /// An indexed triangle mesh in flat arrays (three.js `BufferGeometry` layout).
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
@@ -31,29 +31,50 @@ fn range(r: ParamRange) -> (f64, f64) {
     }
 }
 
+/// The vertex normal: the tangents' one, or at a singular point of a closed range the one a
+/// little inside.
+fn vertex_normal<S: Surface + ?Sized>(surface: &S, t: &Tangents, u: f64, v: f64) -> Vector3<f64> {
+    t.normal().unwrap_or_else(|| {
+        let inner = Vector2::new(u + POLE_INSET, v * (1.0 - POLE_INSET));
+        surface.jet(inner).normal().unwrap_or_default()
+    })
+}
+
+/// `n + 1` evenly spaced values from `lo` to `hi`.
+fn steps(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+        .collect()
+}
+
 /// Tessellates `surface` with an `nu` x `nv` grid of quads over its canonical domain
 /// (each at least 1). Seams get duplicated vertices so that `uv` stays continuous.
+/// Points and normals come from [`Surface::tangents_on_grid`] (first order, shared per row and
+/// column where the surface can), the same as its jets' to rounding.
 pub fn tessellate<S: Surface + ?Sized>(surface: &S, nu: usize, nv: usize) -> Mesh {
     let (nu, nv) = (nu.max(1), nv.max(1));
     let d: Domain = surface.domain();
     let (u0, u1) = range(d.u);
     let (v0, v1) = range(d.v);
-    let mut mesh = Mesh::default();
-    for i in 0..=nu {
-        for j in 0..=nv {
-            let uv = Vector2::new(
-                u0 + (u1 - u0) * i as f64 / nu as f64,
-                v0 + (v1 - v0) * j as f64 / nv as f64,
-            );
-            let jet = surface.jet(uv);
-            let n = jet.normal().unwrap_or_else(|| {
-                // Singular point of a closed range: take the normal a little inside.
-                let inner = Vector2::new(uv.x + POLE_INSET, uv.y * (1.0 - POLE_INSET));
-                surface.jet(inner).normal().unwrap_or_default()
-            });
-            mesh.positions.extend(jet.p.iter().map(|&x| x as f32));
-            mesh.normals.extend(n.iter().map(|&x| x as f32));
-            mesh.uvs.extend([uv.x as f32, uv.y as f32]);
+    let (us, vs) = (steps(u0, u1, nu), steps(v0, v1, nv));
+    let grid = surface.tangents_on_grid(&us, &vs);
+    let vertices = us.len() * vs.len();
+    let mut mesh = Mesh {
+        positions: Vec::with_capacity(3 * vertices),
+        normals: Vec::with_capacity(3 * vertices),
+        uvs: Vec::with_capacity(2 * vertices),
+        indices: Vec::with_capacity(6 * nu * nv),
+    };
+    let mut t = grid.iter();
+    for &u in &us {
+        for &v in &vs {
+            let t = t.next().expect("one per grid point");
+            let n = vertex_normal(surface, t, u, v);
+            mesh.positions
+                .extend_from_slice(&[t.p.x as f32, t.p.y as f32, t.p.z as f32]);
+            mesh.normals
+                .extend_from_slice(&[n.x as f32, n.y as f32, n.z as f32]);
+            mesh.uvs.extend_from_slice(&[u as f32, v as f32]);
         }
     }
     let stride = (nv + 1) as u32;
@@ -61,7 +82,8 @@ pub fn tessellate<S: Surface + ?Sized>(surface: &S, nu: usize, nv: usize) -> Mes
         for j in 0..nv as u32 {
             let a = i * stride + j;
             let b = a + stride;
-            mesh.indices.extend([a, b, a + 1, a + 1, b, b + 1]);
+            mesh.indices
+                .extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
         }
     }
     mesh
@@ -70,8 +92,117 @@ pub fn tessellate<S: Surface + ?Sized>(surface: &S, nu: usize, nv: usize) -> Mes
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surface::{Ellipsoid, Wave};
-    use nalgebra::Vector3;
+    use crate::scene::surface_from_json;
+    use crate::surface::{AnySurface, BSpline, BSplineDef, Ellipsoid, Wave};
+    use serde_json::json;
+
+    /// The vertices of the jet-based tessellation (point and normal per vertex, before the
+    /// f32 cast) against the grid path's, to 1e-12.
+    fn assert_grid_matches_jets<S: Surface + ?Sized>(s: &S, nu: usize, nv: usize, what: &str) {
+        let d = s.domain();
+        let ((u0, u1), (v0, v1)) = (range(d.u), range(d.v));
+        let (us, vs) = (steps(u0, u1, nu), steps(v0, v1, nv));
+        let grid = s.tangents_on_grid(&us, &vs);
+        assert_eq!(grid.len(), us.len() * vs.len());
+        for (i, &u) in us.iter().enumerate() {
+            for (j, &v) in vs.iter().enumerate() {
+                let t = &grid[i * vs.len() + j];
+                let uv = Vector2::new(u, v);
+                let jet = s.jet(uv);
+                let n = jet.normal().unwrap_or_else(|| {
+                    let inner = Vector2::new(uv.x + POLE_INSET, uv.y * (1.0 - POLE_INSET));
+                    s.jet(inner).normal().unwrap_or_default()
+                });
+                let tol = 1e-12 * (1.0 + jet.p.norm() + jet.su.norm() + jet.sv.norm());
+                let close = |a: Vector3<f64>, b: Vector3<f64>, name: &str| {
+                    assert!(
+                        (a - b).norm() <= tol,
+                        "{what} {name} at {uv:?}: {a:?} vs {b:?}"
+                    );
+                };
+                close(t.p, jet.p, "point");
+                close(t.su, jet.su, "S_u");
+                close(t.sv, jet.sv, "S_v");
+                close(vertex_normal(s, t, u, v), n, "normal");
+            }
+        }
+    }
+
+    fn surface(json: serde_json::Value) -> AnySurface {
+        surface_from_json(&json.to_string()).unwrap().surface
+    }
+
+    #[test]
+    fn grid_tangents_equal_the_jets() {
+        let formula = |x: &str, y: &str, z: &str, u: [f64; 2], v: [f64; 2]| {
+            json!({"formula": {"x": x, "y": y, "z": z}, "params": {"a": 0.5, "b": 0.3},
+                   "u": u, "v": v})
+        };
+        let cases = [
+            ("ellipsoid preset (poles)", json!({"preset": "ellipsoid"})),
+            ("torus preset", json!({"preset": "torus"})),
+            (
+                "lobed-body formula",
+                json!({"formula": {"x": "a*cos(u)*cos(v)", "y": "b*sin(u)*cos(v)",
+                                   "z": "0.2*sin(v) + 0.05*sin(3*u)*cos(v)"},
+                       "params": {"a": 0.5, "b": 0.3}, "periodic": [true, false],
+                       "u": [0.0, std::f64::consts::TAU], "v": [-1.3, 1.3]}),
+            ),
+            (
+                "formula with every kind of step",
+                formula(
+                    "u + 0.1*v^2 - 1/(5 + v*u) + (1.5 + sin(u*v))^(0.3 + 0.1*u)",
+                    "v - 2/(3 + u^2) + sqrt(4 + u*v)/3 - (-(u*v))*0.1 + atan(u + v)",
+                    "0.08*(u^2 - v^2) + 0.4*exp(-(u^2 + v^2)/0.5) + log(3 + cos(u*v))",
+                    [-2.0, 2.0],
+                    [-1.5, 1.5],
+                ),
+            ),
+            (
+                "sphere-like formula (pole just inside the range)",
+                formula(
+                    "cos(u)*cos(v)",
+                    "sin(u)*cos(v)",
+                    "sin(v)",
+                    [0.0, 6.0],
+                    [-1.5707, 1.5707],
+                ),
+            ),
+        ];
+        for (what, json) in cases {
+            assert_grid_matches_jets(&surface(json), 33, 29, what);
+        }
+        for rational in [false, true] {
+            let control: Vec<Vec<[f64; 3]>> = (0..6)
+                .map(|i| {
+                    (0..5)
+                        .map(|j| {
+                            let (x, y) = (i as f64, j as f64);
+                            [
+                                x,
+                                y + 0.1 * x * x,
+                                0.3 * ((x * 1.3).sin() + (y * 0.7).cos()),
+                            ]
+                        })
+                        .collect()
+                })
+                .collect();
+            let patch = BSpline::new(BSplineDef {
+                degree: [3, 2],
+                knots_u: vec![0.0, 0.0, 0.0, 0.0, 0.4, 1.0, 2.5, 2.5, 2.5, 2.5],
+                knots_v: vec![0.0, 0.0, 0.0, 0.3, 0.6, 1.0, 1.0, 1.0],
+                weights: rational.then(|| {
+                    (0..6)
+                        .map(|i| (0..5).map(|j| 1.0 + 0.3 * ((i + j) % 3) as f64).collect())
+                        .collect()
+                }),
+                control,
+            })
+            .unwrap();
+            // 25 x 20 quads put vertices on the interior knots 1.0 and 0.3, 0.6.
+            assert_grid_matches_jets(&patch, 25, 20, if rational { "NURBS" } else { "B-spline" });
+        }
+    }
 
     #[test]
     fn counts_and_index_range() {

@@ -175,6 +175,122 @@ impl Dual2 {
     }
 }
 
+/// `f` with `f_u, f_v` only: what a point and its tangents need (drawing), a third of
+/// [`Dual2`]'s arithmetic. Each function's derivative is [`Dual2`]'s, so both agree to rounding.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Dual1 {
+    pub f: f64,
+    pub u: f64,
+    pub v: f64,
+}
+
+impl Dual1 {
+    pub const fn constant(f: f64) -> Dual1 {
+        Dual1 { f, u: 0.0, v: 0.0 }
+    }
+
+    /// The first-order part of `x`.
+    #[inline]
+    pub fn of(x: Dual2) -> Dual1 {
+        Dual1 {
+            f: x.f,
+            u: x.u,
+            v: x.v,
+        }
+    }
+
+    /// `g(self)` given `g(self.f)` as a [`Dual2`] in one variable (value and `g'` in `u`).
+    #[inline]
+    pub fn chain(self, g: Dual2) -> Dual1 {
+        Dual1 {
+            f: g.f,
+            u: g.u * self.u,
+            v: g.u * self.v,
+        }
+    }
+
+    #[inline]
+    pub fn scale(self, c: f64) -> Dual1 {
+        Dual1 {
+            f: c * self.f,
+            u: c * self.u,
+            v: c * self.v,
+        }
+    }
+
+    pub fn recip(self) -> Dual1 {
+        let r = 1.0 / self.f;
+        Dual1 {
+            f: r,
+            u: -r * r * self.u,
+            v: -r * r * self.v,
+        }
+    }
+
+    pub fn powf(self, n: f64) -> Dual1 {
+        if n == 0.0 {
+            return Dual1::constant(1.0);
+        }
+        self.chain(Dual2::var_u(self.f).powf(n))
+    }
+
+    /// `self^e`: `exp(e log self)`.
+    pub fn pow(self, e: Dual1) -> Dual1 {
+        let ln = self.chain(Dual2::var_u(self.f).ln());
+        let x = e * ln;
+        x.chain(Dual2::var_u(x.f).exp())
+    }
+}
+
+impl Add for Dual1 {
+    type Output = Dual1;
+    #[inline]
+    fn add(self, b: Dual1) -> Dual1 {
+        Dual1 {
+            f: self.f + b.f,
+            u: self.u + b.u,
+            v: self.v + b.v,
+        }
+    }
+}
+
+impl Sub for Dual1 {
+    type Output = Dual1;
+    #[inline]
+    fn sub(self, b: Dual1) -> Dual1 {
+        self + (-b)
+    }
+}
+
+impl Neg for Dual1 {
+    type Output = Dual1;
+    #[inline]
+    fn neg(self) -> Dual1 {
+        self.scale(-1.0)
+    }
+}
+
+impl Mul for Dual1 {
+    type Output = Dual1;
+    #[inline]
+    fn mul(self, b: Dual1) -> Dual1 {
+        Dual1 {
+            f: self.f * b.f,
+            u: self.u * b.f + self.f * b.u,
+            v: self.v * b.f + self.f * b.v,
+        }
+    }
+}
+
+impl Div for Dual1 {
+    type Output = Dual1;
+    #[inline]
+    #[allow(clippy::suspicious_arithmetic_impl)]
+    fn div(self, b: Dual1) -> Dual1 {
+        self * b.recip()
+    }
+}
+
 impl Add for Dual2 {
     type Output = Dual2;
     #[inline]

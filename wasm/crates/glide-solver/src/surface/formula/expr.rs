@@ -5,7 +5,7 @@
 //! with a small stack (no allocation for the usual depths), so a jet costs about one pass per
 //! coordinate.
 
-use super::dual::Dual2;
+use super::dual::{Dual1, Dual2};
 
 /// The functions of the expression language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -68,6 +68,12 @@ impl Func {
             Func::Sqrt => x.sqrt(),
         }
     }
+
+    /// To first order, with the derivative [`Func::apply`] gives.
+    #[inline]
+    fn apply1(self, x: Dual1) -> Dual1 {
+        x.chain(self.apply(Dual2::var_u(x.f)))
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,6 +88,17 @@ pub enum BinOp {
 impl BinOp {
     #[inline]
     fn apply(self, a: Dual2, b: Dual2) -> Dual2 {
+        match self {
+            BinOp::Add => a + b,
+            BinOp::Sub => a - b,
+            BinOp::Mul => a * b,
+            BinOp::Div => a / b,
+            BinOp::Pow => a.pow(b),
+        }
+    }
+
+    #[inline]
+    fn apply1(self, a: Dual1, b: Dual1) -> Dual1 {
         match self {
             BinOp::Add => a + b,
             BinOp::Sub => a - b,
@@ -478,6 +495,75 @@ impl Program {
             }
         }
         stack[0]
+    }
+
+    /// The value and first derivatives at every `(us[i], vs[j])`, row-major. Steps of one
+    /// variable (`k*u + c`, `a*sin(k*v)`) are evaluated once per grid row or column, the rest
+    /// per point on first-order duals; the results are [`Program::eval`]'s to rounding.
+    pub fn eval_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Dual1> {
+        let values = |var: Var| if var == Var::U { us } else { vs };
+        let tables: Vec<Vec<Dual1>> = self
+            .ops
+            .iter()
+            .map(|op| match *op {
+                Op::Affine(var, a, b) => values(var)
+                    .iter()
+                    .map(|&w| Dual1::of(affine(var, a, b, w)))
+                    .collect(),
+                Op::FuncOf { f, var, a, b, c } => values(var)
+                    .iter()
+                    .map(|&w| Dual1::of(func_of(f, var, a, b, c, w)))
+                    .collect(),
+                _ => Vec::new(),
+            })
+            .collect();
+        let mut stack = vec![Dual1::default(); self.depth.max(1)];
+        let mut out = Vec::with_capacity(us.len() * vs.len());
+        for i in 0..us.len() {
+            for j in 0..vs.len() {
+                let mut n = 0;
+                for (op, table) in self.ops.iter().zip(&tables) {
+                    match *op {
+                        Op::Const(x) => {
+                            stack[n] = Dual1::constant(x);
+                            n += 1;
+                        }
+                        Op::Affine(var, ..) | Op::FuncOf { var, .. } => {
+                            stack[n] = table[if var == Var::U { i } else { j }];
+                            n += 1;
+                        }
+                        Op::Bin(b) => {
+                            n -= 1;
+                            stack[n - 1] = b.apply1(stack[n - 1], stack[n]);
+                        }
+                        Op::MulUV | Op::MulVU => {
+                            n -= 1;
+                            stack[n - 1] = stack[n - 1] * stack[n];
+                        }
+                        Op::Neg => stack[n - 1] = -stack[n - 1],
+                        Op::Func(f) => stack[n - 1] = f.apply1(stack[n - 1]),
+                        Op::AddConst(c) => stack[n - 1].f += c,
+                        Op::MulConst(c) => stack[n - 1] = stack[n - 1].scale(c),
+                        Op::DivConst(c) => {
+                            let x = stack[n - 1];
+                            stack[n - 1] = Dual1 {
+                                f: x.f / c,
+                                u: x.u / c,
+                                v: x.v / c,
+                            };
+                        }
+                        Op::ConstSub(c) => {
+                            let x = -stack[n - 1];
+                            stack[n - 1] = Dual1 { f: c + x.f, ..x };
+                        }
+                        Op::ConstDiv(c) => stack[n - 1] = stack[n - 1].recip().scale(c),
+                        Op::PowConst(c) => stack[n - 1] = stack[n - 1].powf(c),
+                    }
+                }
+                out.push(stack[0]);
+            }
+        }
+        out
     }
 }
 

@@ -16,7 +16,7 @@ pub mod expr;
 pub mod parse;
 
 use super::sample_grid::{check_grid, GridFaultKind, SampleGrid};
-use super::{DefinitionError, Domain, Jet, ParamRange, Seam, Surface};
+use super::{DefinitionError, Domain, Jet, ParamRange, Seam, Surface, Tangents};
 use expr::Program;
 use nalgebra::{Vector2, Vector3};
 
@@ -210,6 +210,19 @@ fn jet_of(programs: &[Program; 3], uv: Vector2<f64>) -> Jet {
 impl Surface for Formula {
     fn jet(&self, uv: Vector2<f64>) -> Jet {
         jet_of(&self.programs, uv)
+    }
+    fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
+        let [x, y, z] = [0, 1, 2].map(|k| self.programs[k].eval_grid(us, vs));
+        (0..x.len())
+            .map(|k| {
+                let (x, y, z) = (x[k], y[k], z[k]);
+                Tangents {
+                    p: Vector3::new(x.f, y.f, z.f),
+                    su: Vector3::new(x.u, y.u, z.u),
+                    sv: Vector3::new(x.v, y.v, z.v),
+                }
+            })
+            .collect()
     }
     fn domain(&self) -> Domain {
         self.domain
