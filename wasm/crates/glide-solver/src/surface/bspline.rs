@@ -316,50 +316,46 @@ impl Surface for BSpline {
             svv: (vec(&h[0][2]) - 2.0 * w(0, 1) * s_v - w(0, 2) * s) / w0,
         }
     }
-    /// The spans and basis functions of each `us[i]` and each `vs[j]` computed once, then per
-    /// point the homogeneous value and first derivatives as `(p + 1)(q + 1)` weighted sums in
-    /// the jet's order, so that the results are the jet's to rounding.
+    /// The spans and basis functions of each `us[i]` and each `vs[j]` computed once; per row
+    /// the curve in v at `us[i]` and its u-derivative (homogeneous control points, `nv` each),
+    /// then per point `q + 1` weighted sums of those. The sums are the jet's in another order:
+    /// equal to rounding.
     fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
         let [p, q] = self.def.degree;
         let [nu, nv] = self.n;
-        let bases = |knots: &[f64],
-                     deg: usize,
-                     n: usize,
-                     xs: &[f64]|
-         -> Vec<(usize, [[f64; MAX_DEGREE + 1]; 3])> {
-            xs.iter()
-                .map(|&x| {
-                    let s = span(knots, deg, n, x);
-                    (s, basis_derivatives(knots, deg, s, x))
-                })
-                .collect()
-        };
-        let bus = bases(&self.def.knots_u, p, nu, us);
-        let bvs = bases(&self.def.knots_v, q, nv, vs);
+        let bvs: Vec<_> = vs
+            .iter()
+            .map(|&v| {
+                let s = span(&self.def.knots_v, q, nv, v);
+                (s - q, basis_derivatives(&self.def.knots_v, q, s, v))
+            })
+            .collect();
+        let vec = |x: &[f64; 4]| Vector3::new(x[0], x[1], x[2]);
+        let mut curve = vec![[[0.0; 4]; 2]; nv];
         let mut out = Vec::with_capacity(us.len() * vs.len());
-        for (su, bu) in &bus {
-            for (sv, bv) in &bvs {
-                // h[a][b] = d^(a+b) / du^a dv^b of (w P, w), a + b <= 1.
-                let mut h = [[0.0; 4]; 3];
+        for &u in us {
+            let su = span(&self.def.knots_u, p, nu, u);
+            let bu = basis_derivatives(&self.def.knots_u, p, su, u);
+            for (j, c) in curve.iter_mut().enumerate() {
+                *c = [[0.0; 4]; 2];
                 for k in 0..=p {
-                    let row = (su - p + k) * nv + sv - q;
-                    let mut col = [[0.0; 4]; 2];
-                    for (l, c) in self.homogeneous[row..=row + q].iter().enumerate() {
-                        for (b, cb) in col.iter_mut().enumerate() {
-                            let n = bv[b][l];
-                            for t in 0..4 {
-                                cb[t] += n * c[t];
-                            }
-                        }
-                    }
-                    let (n0, n1) = (bu[0][k], bu[1][k]);
+                    let h = &self.homogeneous[(su - p + k) * nv + j];
                     for t in 0..4 {
-                        h[0][t] += n0 * col[0][t];
-                        h[1][t] += n1 * col[0][t];
-                        h[2][t] += n0 * col[1][t];
+                        c[0][t] += bu[0][k] * h[t];
+                        c[1][t] += bu[1][k] * h[t];
                     }
                 }
-                let vec = |x: &[f64; 4]| Vector3::new(x[0], x[1], x[2]);
+            }
+            for (first, bv) in &bvs {
+                // h[0] = (w P, w), h[1] its u-derivative, h[2] its v-derivative.
+                let mut h = [[0.0; 4]; 3];
+                for (l, c) in curve[*first..=first + q].iter().enumerate() {
+                    for t in 0..4 {
+                        h[0][t] += bv[0][l] * c[0][t];
+                        h[1][t] += bv[0][l] * c[1][t];
+                        h[2][t] += bv[1][l] * c[0][t];
+                    }
+                }
                 let w0 = h[0][3];
                 let s = vec(&h[0]) / w0;
                 out.push(Tangents {
