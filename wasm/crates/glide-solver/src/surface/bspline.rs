@@ -338,11 +338,11 @@ impl Surface for BSpline {
             let bu = basis_derivatives(&self.def.knots_u, p, su, u);
             for (j, c) in curve.iter_mut().enumerate() {
                 *c = [[0.0; 4]; 2];
-                for k in 0..=p {
+                for (k, (n0, n1)) in bu[0].iter().zip(&bu[1]).take(p + 1).enumerate() {
                     let h = &self.homogeneous[(su - p + k) * nv + j];
                     for t in 0..4 {
-                        c[0][t] += bu[0][k] * h[t];
-                        c[1][t] += bu[1][k] * h[t];
+                        c[0][t] += n0 * h[t];
+                        c[1][t] += n1 * h[t];
                     }
                 }
             }

@@ -95,6 +95,7 @@ mod tests {
     use crate::scene::surface_from_json;
     use crate::surface::{AnySurface, BSpline, BSplineDef, Ellipsoid, Wave};
     use serde_json::json;
+    use std::f64::consts::FRAC_PI_2;
 
     /// The vertices of the jet-based tessellation (point and normal per vertex, before the
     /// f32 cast) against the grid path's, to 1e-12.
@@ -165,7 +166,7 @@ mod tests {
                     "sin(u)*cos(v)",
                     "sin(v)",
                     [0.0, 6.0],
-                    [-1.5707, 1.5707],
+                    [-FRAC_PI_2 + 1e-4, FRAC_PI_2 - 1e-4],
                 ),
             ),
         ];
