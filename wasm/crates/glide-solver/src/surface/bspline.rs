@@ -8,7 +8,7 @@
 //! 5) it allocates nothing, which keeps a glide's thousands of jets cheap and the wasm small.
 
 use super::sample_grid::{check_grid, SampleGrid};
-use super::{DefinitionError, Domain, Jet, ParamRange, Seam, Surface};
+use super::{DefinitionError, Domain, Jet, ParamRange, Seam, Surface, Tangents};
 use nalgebra::{Vector2, Vector3};
 
 /// Degrees accepted per parameter.
@@ -315,6 +315,57 @@ impl Surface for BSpline {
             suv: (vec(&h[1][1]) - w(1, 0) * s_v - w(0, 1) * s_u - w(1, 1) * s) / w0,
             svv: (vec(&h[0][2]) - 2.0 * w(0, 1) * s_v - w(0, 2) * s) / w0,
         }
+    }
+    /// The spans and basis functions of each `us[i]` and each `vs[j]` computed once; per row
+    /// the curve in v at `us[i]` and its u-derivative (homogeneous control points, `nv` each),
+    /// then per point `q + 1` weighted sums of those. The sums are the jet's in another order:
+    /// equal to rounding.
+    fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
+        let [p, q] = self.def.degree;
+        let [nu, nv] = self.n;
+        let bvs: Vec<_> = vs
+            .iter()
+            .map(|&v| {
+                let s = span(&self.def.knots_v, q, nv, v);
+                (s - q, basis_derivatives(&self.def.knots_v, q, s, v))
+            })
+            .collect();
+        let vec = |x: &[f64; 4]| Vector3::new(x[0], x[1], x[2]);
+        let mut curve = vec![[[0.0; 4]; 2]; nv];
+        let mut out = Vec::with_capacity(us.len() * vs.len());
+        for &u in us {
+            let su = span(&self.def.knots_u, p, nu, u);
+            let bu = basis_derivatives(&self.def.knots_u, p, su, u);
+            for (j, c) in curve.iter_mut().enumerate() {
+                *c = [[0.0; 4]; 2];
+                for (k, (n0, n1)) in bu[0].iter().zip(&bu[1]).take(p + 1).enumerate() {
+                    let h = &self.homogeneous[(su - p + k) * nv + j];
+                    for t in 0..4 {
+                        c[0][t] += n0 * h[t];
+                        c[1][t] += n1 * h[t];
+                    }
+                }
+            }
+            for (first, bv) in &bvs {
+                // h[0] = (w P, w), h[1] its u-derivative, h[2] its v-derivative.
+                let mut h = [[0.0; 4]; 3];
+                for (l, c) in curve[*first..=first + q].iter().enumerate() {
+                    for t in 0..4 {
+                        h[0][t] += bv[0][l] * c[0][t];
+                        h[1][t] += bv[0][l] * c[1][t];
+                        h[2][t] += bv[1][l] * c[0][t];
+                    }
+                }
+                let w0 = h[0][3];
+                let s = vec(&h[0]) / w0;
+                out.push(Tangents {
+                    p: s,
+                    su: (vec(&h[1]) - h[1][3] * s) / w0,
+                    sv: (vec(&h[2]) - h[2][3] * s) / w0,
+                });
+            }
+        }
+        out
     }
     fn domain(&self) -> Domain {
         self.domain
