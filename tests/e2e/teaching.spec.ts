@@ -97,6 +97,8 @@ test('focus is visible on the key list and on the view in software rendering', a
   await openApp(page);
   await expect(page.locator('body')).toHaveClass(/software/);
   const list = page.getByTestId('key-list');
+  // The panel scrolls: the list may lie below its fold.
+  await list.scrollIntoViewIfNeeded();
   const b = (await list.boundingBox())!;
   const around: Box = { x0: b.x - 4, y0: b.y - 4, x1: b.x + b.width + 4, y1: b.y + b.height + 4 };
   const before = await accentPixels(page, around);

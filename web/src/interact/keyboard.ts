@@ -38,4 +38,8 @@ export function installViewKeys(app: App, view: Viewport, canvas: HTMLElement, o
     e.preventDefault();
     e.stopPropagation();
   });
+  // The focus ring is for keyboard users: a tap or a click that focuses the view (Chromium counts
+  // a touch as focus-visible) draws none until the next key press.
+  canvas.addEventListener('pointerdown', () => canvas.classList.add('pointer-focus'));
+  canvas.addEventListener('keydown', () => canvas.classList.remove('pointer-focus'), { capture: true });
 }
