@@ -5,31 +5,10 @@
 use super::collision::collision;
 use super::tool::{Tool, CUTTING_REGION_SLACK};
 use crate::glide::{relative_curvature_min, Gliding};
-use crate::scene::{cutter_radii, problem_runs, Problem, ProblemKind, SurfaceSpec, ToolSpec};
+use crate::scene::{
+    cutter_radii, problem_list as runs, Problem, ProblemKind, SurfaceSpec, ToolSpec,
+};
 use crate::surface::Surface;
-
-fn runs(
-    kind: ProblemKind,
-    measure: &[Option<f64>],
-    closed: bool,
-    lower_is_worse: bool,
-    message: impl Fn(usize, f64) -> String,
-) -> Vec<Problem> {
-    problem_runs(measure, closed, lower_is_worse)
-        .into_iter()
-        .map(|(from, to, at, worst)| Problem {
-            kind,
-            from,
-            to,
-            worst,
-            message: format!(
-                "{}: {}",
-                crate::scene::describe_run(from, to, measure.len()),
-                message(at, worst)
-            ),
-        })
-        .collect()
-}
 
 /// The problems of `motion`, the final level of a gliding motion of `moving` on `fixed`.
 /// `non_cutting_contact` is checked for the `cutter` preset or a scene with a tool block,
