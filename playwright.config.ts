@@ -3,10 +3,15 @@ import { CHROMIUM, CHROMIUM_ARGS } from './tests/chromium';
 import { BUILD_URL, DEV_PORT, DEV_URL, PREVIEW_BASE, PREVIEW_PORT } from './tests/e2e/servers';
 
 // End-to-end tests in headless Chromium (Debian's package: Playwright's own browser download
-// does not work here). Two projects run every spec: one against the Vite dev server, one
-// against the production build served from a sub-path (the way a course page would host it).
+// does not work here). Every spec runs against the production build served from a sub-path (the
+// way a course page hosts it, and where wasm-in-worker failures show); the dev server that
+// `npm start` runs gets the specs that load, draw, edit and switch modes (DEV_SPECS). Running
+// every spec twice doubled the suite's time for little: a page opens in 6-8 s in software
+// rendering on two cores (shader compilation is most of it).
 // The tests' own production build, apart from the user's dist/ (and ignored by git).
 const E2E_DIST = '../node_modules/.cache/glide-e2e/dist';
+/** The specs that also run against the dev server. */
+const DEV_SPECS = /\/(app|modes|site)\.spec\.ts$/;
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -30,7 +35,7 @@ export default defineConfig({
     screenshot: 'only-on-failure',
   },
   projects: [
-    { name: 'dev', use: { baseURL: DEV_URL } },
+    { name: 'dev', use: { baseURL: DEV_URL }, testMatch: DEV_SPECS },
     { name: 'build', use: { baseURL: BUILD_URL } },
   ],
   webServer: [

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test: the Rust workspace, the TypeScript lint gate and type check, the web unit tests and the
-# Playwright end-to-end tests (dev server and production build) in headless Chromium, then
+# Playwright end-to-end tests (production build; a subset also on the dev server) in headless Chromium, then
 # prints one summary line with the counts of all suites.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +15,8 @@ step "cargo clippy (Rust lints, warnings are errors)"
 run cargo clippy --manifest-path wasm/Cargo.toml --workspace --all-targets --release -- -D warnings
 # --- end of the Rust lint gates ---
 step "cargo test (Rust workspace)"
-run cargo test --manifest-path wasm/Cargo.toml --workspace --release
+# The `ci` profile: release speed without LTO and one codegen unit (a quarter of the compile time).
+run cargo test --manifest-path wasm/Cargo.toml --workspace --profile ci
 # ---- lint gate (TypeScript): Biome's linter and formatter check over web/ and tests/ (biome.json) ----
 step "TypeScript lint and format check (Biome)"
 run npx biome ci --reporter=summary
