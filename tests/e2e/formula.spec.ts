@@ -22,6 +22,12 @@ test('a formula typed in the editor: a bad one shows the message and keeps the s
   const before = await scene(page);
   const posesBefore = await finalPoses(page);
   const z = page.locator('[data-testid="fixed-formula-z"] input');
+  // A parameter that z uses cannot be removed: the solver's message, and the scene is kept.
+  const removeParam = page.locator('[data-testid="fixed-formula-remove-param"] select');
+  await removeParam.selectOption('h');
+  await expect(page.getByTestId('fixed-formula-z-error')).toContainText('fixed.formula.z: unknown name `h`');
+  await page.evaluate(() => window.glide.idle());
+  expect(await scene(page)).toEqual(before);
   await z.fill('s*(u^2 - v^2) + h*exp(-(u^2 + v^2)/w');
   await expect(page.getByTestId('fixed-formula-z-error')).toContainText('fixed.formula.z: syntax error at column 37');
   await page.evaluate(() => window.glide.idle());
@@ -38,6 +44,12 @@ test('a formula typed in the editor: a bad one shows the message and keeps the s
   await page.evaluate(() => window.glide.idle());
   expect((await scene(page)).fixed).toEqual(before.fixed);
   await expect(z).toHaveValue((before.fixed as { formula: { z: string } }).formula.z);
+  // Once no expression uses it, a parameter is removed, and its slider with it.
+  await z.fill('0.2*(u^2 - v^2)');
+  await expect.poll(async () => (await scene(page)).fixed).toMatchObject({ formula: { z: '0.2*(u^2 - v^2)' } });
+  await removeParam.selectOption('h');
+  await expect.poll(async () => Object.keys(((await scene(page)).fixed as { params?: object }).params ?? {})).not.toContain('h');
+  await expect(page.getByTestId('fixed-formula-param-h')).toHaveCount(0);
 });
 
 test('a B-spline patch imported as JSON: a bad one names the field, a good one is the fixed surface', async ({ page }) => {

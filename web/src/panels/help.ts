@@ -44,6 +44,7 @@ const SURFACE_HELP: Readonly<Record<string, string>> = {
   'formula-y': 'y(u, v): the second coordinate of the surface point, an expression in u, v and the parameters',
   'formula-z': 'z(u, v): the third coordinate of the surface point, an expression in u, v and the parameters',
   'formula-add-param': 'Type a new parameter’s name and press Enter: it starts at 1 and gets a slider',
+  'formula-remove-param': 'Choose a parameter to remove it; refused, with the solver’s message, while an expression still uses it',
   'formula-u0': 'The start of the range of u',
   'formula-u1': 'The end of the range of u',
   'formula-v0': 'The start of the range of v',

@@ -143,6 +143,19 @@ class SurfaceEditor {
       params[n] = 1;
       this.commit(draft(), `formula parameter ${n}`, {});
     });
+    if (Object.keys(params).length > 0) {
+      // A clone without the parameter goes to the solver: refused while an expression uses it.
+      const removal = { name: '' };
+      const c = testId(f.add(removal, 'name', ['', ...Object.keys(params)]).name('remove parameter'), this.id('formula-remove-param'));
+      c.onChange((name: string) => {
+        if (!name) return;
+        removal.name = '';
+        c.updateDisplay();
+        const next = draft();
+        delete next.params![name];
+        this.commit(next, `remove formula parameter ${name}`, {});
+      });
+    }
     const ranges = { u0: d.u[0], u1: d.u[1], v0: d.v[0], v1: d.v[1] };
     for (const [key, label] of [
       ['u0', 'u from'],
