@@ -6,7 +6,7 @@
 
 use glide_solver::examples::{example, EXAMPLE_NAMES};
 use glide_solver::glide::{
-    contact_problems, relative_curvature_min, Gliding, DOMAIN_EDGE_TOLERANCE,
+    contact_errors, contact_problems, relative_curvature_min, Gliding, DOMAIN_EDGE_TOLERANCE,
 };
 use glide_solver::scene::{scene_from_value, Input, Problem, ProblemKind, Scene, SolveResult};
 use glide_solver::solve;
@@ -175,12 +175,15 @@ fn poses_moved_off_the_surface_lose_contact_in_exact_runs() {
     };
     let mut m = final_motion(&r);
     let n = m.poses.len();
-    assert!(contact_problems(&g.fixed.surface, &g.moving.surface, &m, true).is_empty());
+    let (fixed, moving) = (&g.fixed.surface, &g.moving.surface);
+    let problems =
+        |m: &Gliding| contact_problems(fixed, moving, m, &contact_errors(fixed, moving, m), true);
+    assert!(problems(&m).is_empty());
     // Lift the last two and the first pose off: one run wrapping past the end.
     for (i, lift) in [(n - 2, 1e-4), (n - 1, 3e-4), (0, 2e-4)] {
         m.poses[i] = Translation3::from(Vector3::new(0.0, 0.0, lift)) * m.poses[i];
     }
-    let p = contact_problems(&g.fixed.surface, &g.moving.surface, &m, true);
+    let p = problems(&m);
     assert_eq!(p.len(), 1, "{p:?}");
     assert_eq!(p[0].kind, ProblemKind::ContactLost);
     assert_eq!((p[0].from, p[0].to), (n - 2, 0));

@@ -4,13 +4,14 @@
 
 use super::collision::collision;
 use super::tool::{Tool, CUTTING_REGION_SLACK};
-use crate::glide::{relative_curvature_min, Gliding};
+use crate::glide::Gliding;
 use crate::scene::{
     cutter_radii, problem_list as runs, Problem, ProblemKind, SurfaceSpec, ToolSpec,
 };
 use crate::surface::Surface;
 
-/// The problems of `motion`, the final level of a gliding motion of `moving` on `fixed`.
+/// The problems of `motion`, the final level of a gliding motion of `moving` on `fixed`, with
+/// the relative curvatures of its poses (`glide::relative_curvatures`).
 /// `non_cutting_contact` is checked for the `cutter` preset or a scene with a tool block,
 /// `collision` only with a tool block.
 pub fn problems<F: Surface + ?Sized>(
@@ -18,17 +19,13 @@ pub fn problems<F: Surface + ?Sized>(
     moving: &SurfaceSpec,
     tool: Option<ToolSpec>,
     motion: &Gliding,
+    curvatures: &[Option<(f64, f64)>],
     closed: bool,
 ) -> Vec<Problem> {
     let mv = &moving.surface;
-    let gouging: Vec<_> = motion
-        .poses
+    let gouging: Vec<_> = curvatures
         .iter()
-        .zip(&motion.contacts)
-        .map(|(p, c)| {
-            relative_curvature_min(fixed, mv, p, c)
-                .and_then(|(lowest, tol)| (lowest < -tol).then_some(lowest))
-        })
+        .map(|k| k.and_then(|(lowest, tol)| (lowest < -tol).then_some(lowest)))
         .collect();
     let mut out = runs(ProblemKind::Gouging, &gouging, closed, true, |at, k| {
         format!(

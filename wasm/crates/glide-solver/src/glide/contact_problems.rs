@@ -3,7 +3,7 @@
 //! and `domain_edge`, a contact point on (or past) the edge of a bounded parameter range of the
 //! fixed or the moving surface.
 
-use super::{contact_error, Gliding};
+use super::Gliding;
 use crate::scene::{problem_list, Problem, ProblemKind, Side};
 use crate::surface::{ParamRange, Surface};
 use nalgebra::Vector2;
@@ -40,20 +40,21 @@ fn edge_distance<S: Surface + ?Sized>(surface: &S, uv: Vector2<f64>) -> Option<(
 }
 
 /// The `contact_lost` and `domain_edge` problems of `motion`, the final level of a gliding
-/// motion of `moving` on `fixed`. `contact_lost`'s worst is the largest gap; `domain_edge`'s the
-/// smallest distance of a contact parameter from its range's end (negative: past it).
+/// motion of `moving` on `fixed`, with the contact errors of its poses (`glide::contact_errors`).
+/// `contact_lost`'s worst is the largest gap; `domain_edge`'s the smallest distance of a contact
+/// parameter from its range's end (negative: past it).
 pub fn contact_problems<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed: &F,
     moving: &M,
     motion: &Gliding,
+    errors: &[(f64, f64)],
     closed: bool,
 ) -> Vec<Problem> {
     let gaps: Vec<_> = motion
-        .poses
+        .contacts
         .iter()
-        .zip(&motion.contacts)
-        .map(|(p, c)| {
-            let (gap, _) = contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv);
+        .zip(errors)
+        .map(|(c, &(gap, _))| {
             let tol = CONTACT_GAP_TOLERANCE * (1.0 + fixed.point(c.fixed_uv).norm());
             // A non-finite gap is lost contact too.
             (gap.is_nan() || gap > tol).then_some(gap)
@@ -104,7 +105,7 @@ pub fn contact_problems<F: Surface + ?Sized, M: Surface + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::glide::contact_pose;
+    use crate::glide::{contact_errors, contact_pose};
     use crate::scene::ContactParams;
     use crate::surface::{Torus, Wave};
     use nalgebra::{Translation3, Vector3};
@@ -134,7 +135,7 @@ mod tests {
     fn exact_contact_away_from_the_edges_has_no_problems() {
         let m = motion(&[[-1.0, 0.0], [0.0, 0.5], [1.0, 1.0]]);
         let (w, c) = (Wave::default(), Torus::preset_cutter());
-        assert!(contact_problems(&w, &c, &m, false).is_empty());
+        assert!(contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), false).is_empty());
     }
 
     #[test]
@@ -144,12 +145,12 @@ mod tests {
         m.poses[3] = lift(1e-3) * m.poses[3];
         m.poses[0] = lift(2e-3) * m.poses[0];
         let (w, c) = (Wave::default(), Torus::preset_cutter());
-        let open = contact_problems(&w, &c, &m, false);
+        let open = contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), false);
         assert_eq!(open.len(), 2);
         assert!(open.iter().all(|p| p.kind == ProblemKind::ContactLost));
         assert_eq!((open[0].from, open[0].to), (0, 0));
         assert!((open[0].worst - 2e-3).abs() < 1e-12);
-        let closed = contact_problems(&w, &c, &m, true);
+        let closed = contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), true);
         assert_eq!(closed.len(), 1);
         assert_eq!((closed[0].from, closed[0].to), (3, 0));
         assert!((closed[0].worst - 2e-3).abs() < 1e-12, "{:?}", closed[0]);
@@ -165,7 +166,7 @@ mod tests {
         // The wave's domain is [-3, 3]^2: poses 2 and 3 sit on its edge u = 3, pose 4 inside.
         let m = motion(&[[1.0, 0.0], [2.5, 0.0], [3.0, 0.2], [3.0, 0.6], [2.9, 1.0]]);
         let (w, c) = (Wave::default(), Torus::preset_cutter());
-        let p = contact_problems(&w, &c, &m, false);
+        let p = contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), false);
         assert_eq!(p.len(), 1, "{p:?}");
         assert_eq!(p[0].kind, ProblemKind::DomainEdge);
         assert_eq!((p[0].from, p[0].to, p[0].worst), (2, 3, 0.0));
@@ -177,7 +178,7 @@ mod tests {
         );
         // Within the tolerance of the edge counts; a little more inside does not.
         let near = motion(&[[3.0 - 3e-6, 0.0], [3.0 - 1e-4, 0.0]]);
-        let p = contact_problems(&w, &c, &near, false);
+        let p = contact_problems(&w, &c, &near, &contact_errors(&w, &c, &near), false);
         assert_eq!(p.len(), 1);
         assert_eq!((p[0].from, p[0].to), (0, 0));
         assert!((p[0].worst - 3e-6).abs() < 1e-12);

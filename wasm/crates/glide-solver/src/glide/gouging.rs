@@ -49,10 +49,11 @@ pub fn relative_curvature_min<F: Surface + ?Sized, M: Surface + ?Sized>(
 ) -> Option<(f64, f64)> {
     let pj = fixed.jet(contact.fixed_uv);
     let frame = pj.frame()?;
-    moving.jet(contact.moving_uv).normal()?;
+    let mj = moving.jet(contact.moving_uv);
+    mj.normal()?;
     let f = Matrix3x2::from_columns(&[frame.e1, frame.e2]);
     let a = second_form(&pj, &UnitQuaternion::identity(), &frame.n, &f)?;
-    let c = second_form(&moving.jet(contact.moving_uv), &pose.rotation, &frame.n, &f)?;
+    let c = second_form(&mj, &pose.rotation, &frame.n, &f)?;
     let m = c - a;
     let (mean, half) = ((m[(0, 0)] + m[(1, 1)]) / 2.0, (m[(0, 0)] - m[(1, 1)]) / 2.0);
     let off = (m[(0, 1)] + m[(1, 0)]) / 2.0;
@@ -71,17 +72,28 @@ pub fn gouges<F: Surface + ?Sized, M: Surface + ?Sized>(
     relative_curvature_min(fixed, moving, pose, contact).is_some_and(|(lowest, tol)| lowest < -tol)
 }
 
-/// Notes naming the final poses where the moving surface gouges the fixed one: one per run of
-/// consecutive poses, with the most negative relative normal curvature of the run.
-pub fn gouging_notes<F: Surface + ?Sized, M: Surface + ?Sized>(
+/// [`relative_curvature_min`] at every pose of `m`: what the gouging notes and the gouging
+/// problems read, evaluated once.
+pub fn relative_curvatures<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed: &F,
     moving: &M,
     m: &Gliding,
-) -> Vec<Note> {
-    let n = m.poses.len();
+) -> Vec<Option<(f64, f64)>> {
+    m.poses
+        .iter()
+        .zip(&m.contacts)
+        .map(|(p, c)| relative_curvature_min(fixed, moving, p, c))
+        .collect()
+}
+
+/// Notes naming the final poses where the moving surface gouges the fixed one: one per run of
+/// consecutive poses, with the most negative relative normal curvature of the run, from the
+/// poses' [`relative_curvatures`].
+pub fn gouging_notes(curvatures: &[Option<(f64, f64)>]) -> Vec<Note> {
+    let n = curvatures.len();
     let mut runs: Vec<(usize, usize, usize, f64)> = Vec::new();
-    for (i, (pose, c)) in m.poses.iter().zip(&m.contacts).enumerate() {
-        let Some((lowest, tol)) = relative_curvature_min(fixed, moving, pose, c) else {
+    for (i, &k) in curvatures.iter().enumerate() {
+        let Some((lowest, tol)) = k else {
             continue;
         };
         if lowest >= -tol {

@@ -21,7 +21,8 @@ pub use contact::{contact_error, contact_pose, ContactError};
 pub use contact_problems::{contact_problems, CONTACT_GAP_TOLERANCE, DOMAIN_EDGE_TOLERANCE};
 pub use features::{surface_features, SURFACE_SAMPLES};
 pub use gouging::{
-    gouges, gouging_notes, relative_curvature_min, GOUGING_TOLERANCE, MAX_GOUGING_NOTES,
+    gouges, gouging_notes, relative_curvature_min, relative_curvatures, GOUGING_TOLERANCE,
+    MAX_GOUGING_NOTES,
 };
 pub use insertion::{insert_contact_poses, Inserted};
 pub use relative_curvature::gap_hessian;
@@ -271,19 +272,18 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     })
 }
 
-/// Largest contact gap and normal angle over a motion.
-pub fn contact_quality<F: Surface + ?Sized, M: Surface + ?Sized>(
+/// The contact gap and normal angle ([`contact_error`]) at every pose of a motion: what its
+/// stats and its `contact_lost` check read, evaluated once.
+pub fn contact_errors<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed: &F,
     moving: &M,
     m: &Gliding,
-) -> (f64, f64) {
+) -> Vec<(f64, f64)> {
     m.poses
         .iter()
         .zip(&m.contacts)
-        .fold((0.0, 0.0), |(g, a), (p, c)| {
-            let (gap, angle) = contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv);
-            (f64::max(g, gap), f64::max(a, angle))
-        })
+        .map(|(p, c)| contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv))
+        .collect()
 }
 
 /// The key poses of a scene.
@@ -398,18 +398,23 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
     }
 
     fn finish(&self, m: &Gliding, stats: &mut Stats) {
-        let (gap, angle) = contact_quality(self.fixed, self.moving, m);
+        let errors = contact_errors(self.fixed, self.moving, m);
+        let (gap, angle) = errors.iter().fold((0.0, 0.0), |(g, a), &(gap, angle)| {
+            (f64::max(g, gap), f64::max(a, angle))
+        });
         stats.max_contact_gap = Some(gap);
         stats.max_normal_angle = Some(angle);
-        stats
-            .notes
-            .extend(gouging_notes(self.fixed, self.moving, m));
-        let (moving, tool) = (&self.input.moving, self.input.tool);
-        stats.problems = crate::cam::problems(self.fixed, moving, tool, m, self.common.closed);
-        let closed = self.common.closed;
-        stats
-            .problems
-            .extend(contact_problems(self.fixed, self.moving, m, closed));
+        let curvatures = relative_curvatures(self.fixed, self.moving, m);
+        stats.notes.extend(gouging_notes(&curvatures));
+        let (moving, tool, closed) = (&self.input.moving, self.input.tool, self.common.closed);
+        stats.problems = crate::cam::problems(self.fixed, moving, tool, m, &curvatures, closed);
+        stats.problems.extend(contact_problems(
+            self.fixed,
+            self.moving,
+            m,
+            &errors,
+            closed,
+        ));
     }
 }
 

@@ -154,12 +154,12 @@ pub fn tool_path(
     };
     // The exported level's problems, of every kind (the refinement's solve is one level finer).
     let closed = scene.common.closed;
-    let mut problems = super::problems(fixed, &g.moving, g.tool, &motion, closed);
+    let moving = &g.moving.surface;
+    let curvatures = crate::glide::relative_curvatures(fixed, moving, &motion);
+    let errors = crate::glide::contact_errors(fixed, moving, &motion);
+    let mut problems = super::problems(fixed, &g.moving, g.tool, &motion, &curvatures, closed);
     problems.extend(crate::glide::contact_problems(
-        fixed,
-        &g.moving.surface,
-        &motion,
-        closed,
+        fixed, moving, &motion, &errors, closed,
     ));
     if !level.converged {
         let iterations = level.iterations.iter().sum();
