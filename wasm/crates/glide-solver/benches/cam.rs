@@ -1,9 +1,9 @@
 //! Benchmarks of the CAM side (issue 16): the whole-tool collision check of the Table 2 cutter
 //! path on the ruled surface (65 poses) and of a 1025-pose path (per pose), and writing the APT
-//! file of a 2^20-pose path. Results: docs/benchmarks/cam.md.
+//! file and the CL data of a 2^20-pose path. Results: docs/benchmarks/cam.md.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use glide_solver::cam::export::{write_apt, ClPoint, ToolPath};
+use glide_solver::cam::export::{write_apt, write_cl, ClPoint, ToolPath};
 use glide_solver::cam::{collision, Tool};
 use glide_solver::examples::example;
 use glide_solver::scene::{
@@ -92,6 +92,12 @@ fn export(c: &mut Criterion) {
         b.iter(|| {
             let mut out = std::io::BufWriter::new(std::io::sink());
             write_apt(&mut out, black_box(&path), Some(1000.0)).unwrap()
+        })
+    });
+    group.bench_function("cl-2^20-poses", |b| {
+        b.iter(|| {
+            let mut out = std::io::BufWriter::new(std::io::sink());
+            write_cl(&mut out, black_box(&path)).unwrap()
         })
     });
     group.finish();

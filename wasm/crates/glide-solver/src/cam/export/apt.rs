@@ -2,6 +2,7 @@
 //! PARTNO, UNITS, PPRINT (solver, steps, tolerance; then one per problem run), MULTAX, CUTTER,
 //! FEDRAT (with a feed), one GOTO per pose (tip and unit axis), END, FINI.
 
+use super::fixed::{push_each, push_fixed};
 use super::{num, ToolPath, DIRECTION_DECIMALS, LENGTH_DECIMALS};
 use crate::scene::Units;
 use std::io::{self, Write};
@@ -20,7 +21,6 @@ fn literal(s: &str) -> String {
 /// Writes `path` as APT to `w` (buffered by the caller for large paths).
 pub fn write_apt(w: &mut dyn Write, path: &ToolPath, feed: Option<f64>) -> io::Result<()> {
     let len = |x: f64| num(x, LENGTH_DECIMALS);
-    let dir = |x: f64| num(x, DIRECTION_DECIMALS);
     writeln!(w, "PARTNO/'{}'", literal(&path.name))?;
     writeln!(
         w,
@@ -61,18 +61,17 @@ pub fn write_apt(w: &mut dyn Write, path: &ToolPath, feed: Option<f64>) -> io::R
         };
         writeln!(w, "FEDRAT/{}, {unit}", len(f))?;
     }
+    // One line buffer for all poses: each GOTO is formatted into it and written in one piece.
+    let mut line = Vec::with_capacity(128);
     for p in &path.points {
         let a = p.axis.normalize();
-        writeln!(
-            w,
-            "GOTO/{}, {}, {}, {}, {}, {}",
-            len(p.tip.x),
-            len(p.tip.y),
-            len(p.tip.z),
-            dir(a.x),
-            dir(a.y),
-            dir(a.z)
-        )?;
+        line.clear();
+        line.extend_from_slice(b"GOTO/");
+        push_fixed::<LENGTH_DECIMALS>(&mut line, p.tip.x);
+        push_each::<LENGTH_DECIMALS>(&mut line, b", ", &[p.tip.y, p.tip.z]);
+        push_each::<DIRECTION_DECIMALS>(&mut line, b", ", &[a.x, a.y, a.z]);
+        line.push(b'\n');
+        w.write_all(&line)?;
     }
     writeln!(w, "END")?;
     writeln!(w, "FINI")

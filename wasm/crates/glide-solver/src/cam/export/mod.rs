@@ -3,6 +3,7 @@
 
 mod apt;
 mod cl;
+mod fixed;
 
 pub use apt::write_apt;
 pub use cl::write_cl;
