@@ -1,10 +1,12 @@
 // The CAM side of the app (issue 16): the tool panel writes the cutter's R, r, the tool block
-// and the units through the solver's checks, and the APT and CL downloads of share & export
-// parse back to the final poses' tips and unit axes.
+// and the units through the solver's checks, the shank and the holder are drawn on the cutter at
+// the key poses, and the APT and CL downloads of share & export parse back to the final poses'
+// tips and unit axes.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
+import type { PNG } from 'pngjs';
 import type { PoseJson, PresetSurfaceJson, Vec3 } from '../../web/src/scene/types';
-import { expect, openApp, result, test } from './helpers';
+import { amberPixels, type Box, capture, expect, keyBoxes, openApp, result, test } from './helpers';
 
 /** Types `value` into the tool panel's field `id` and waits for the app. */
 async function setField(page: Page, id: string, value: string): Promise<void> {
@@ -61,6 +63,32 @@ test('the tool panel sets the cutter from its diameter and corner radius; a bad 
   await page.evaluate(() => window.glide.undo());
   await page.evaluate(() => window.glide.idle());
   expect((await page.evaluate(() => window.glide.getScene())).tool).toEqual({ shank_diameter: 0.8, stickout: 3.2 });
+});
+
+test('the shank and then the holder are drawn above the cutter at the key poses', async ({ page }) => {
+  await openTool(page);
+  // No tool block yet: the key bodies are the cutting ends alone.
+  const bare = await capture(page);
+  const ends = await keyBoxes(page);
+  // The stickout writes the tool block: a shank of the cutter's diameter, 2 long from the tip.
+  await setField(page, 'tool-stickout', '2');
+  const shank = await capture(page);
+  const shanks = await keyBoxes(page);
+  await setField(page, 'tool-holder-length', '0.8');
+  await setField(page, 'tool-holder-diameter', '1.6');
+  const holder = await capture(page);
+  // Above each key's body as it was (the axes point up the screen in this view), a band as high
+  // as the cutting end: the new part paints it in the bodies' amber, per key and in all.
+  const gained = (before: PNG, after: PNG, below: Box[]) => {
+    const bands = below.map((b, i) => ({ x0: b.x0, x1: b.x1, y0: b.y0 - (ends[i].y1 - ends[i].y0), y1: b.y0 }));
+    const area = bands.map((b) => (b.x1 - b.x0) * (b.y1 - b.y0));
+    const gain = bands.map((b) => amberPixels(after, b) - amberPixels(before, b));
+    const sum = (xs: number[]) => xs.reduce((a, b) => a + b, 0);
+    for (const [i, g] of gain.entries()) expect(g, `key ${i}`).toBeGreaterThan(0.03 * area[i]);
+    expect(sum(gain)).toBeGreaterThan(0.1 * sum(area));
+  };
+  gained(bare, shank, ends);
+  gained(shank, holder, shanks);
 });
 
 test('the APT and CL downloads parse back to the final poses, in inches', async ({ page }) => {
