@@ -66,6 +66,9 @@ test('the tool panel sets the cutter from its diameter and corner radius; a bad 
 });
 
 test('the shank and then the holder are drawn above the cutter at the key poses', async ({ page }) => {
+  // Three solves (one per tool change) and three captures in software WebGL: 15 s alone, near the
+  // default limit when the machine is shared.
+  test.slow();
   await openTool(page);
   // No tool block yet: the key bodies are the cutting ends alone.
   const bare = await capture(page);
