@@ -39,66 +39,57 @@ pub struct BSpline {
 }
 
 /// The basis functions `N_{span-p+k, p}` and their first and second derivatives at `x`
-/// (`out[d][k]`), Piegl & Tiller A2.3.
+/// (`out[d][k]`). The functions by the triangle of Piegl & Tiller A2.2; its last two rows of
+/// quotients `N_{i,d-1} / (u_{i+d} - u_i)` (degrees `d = p - 1, p`) give the derivatives by
+/// `N'_{i,d} = d (N_{i,d-1} / (u_{i+d} - u_i) - N_{i+1,d-1} / (u_{i+d+1} - u_{i+1}))`, applied
+/// twice for the second (the same sums as A2.3, without its coefficient table). Fixed-size
+/// arrays, nothing allocated.
 fn basis_derivatives(knots: &[f64], p: usize, span: usize, x: f64) -> [[f64; MAX_DEGREE + 1]; 3] {
-    let mut ndu = [[0.0; MAX_DEGREE + 1]; MAX_DEGREE + 1];
     let mut left = [0.0; MAX_DEGREE + 1];
     let mut right = [0.0; MAX_DEGREE + 1];
-    ndu[0][0] = 1.0;
+    let mut ders = [[0.0; MAX_DEGREE + 1]; 3];
+    // `quotients[j % 2][r]`: `N_{span-j+1+r, j-1} / (u_{span+r+1} - u_{span+1-j+r})` of row `j`
+    // (`right[r + 1] + left[j - r]` is that knot difference).
+    let mut quotients = [[0.0; MAX_DEGREE + 1]; 2];
+    let n = &mut ders[0];
+    n[0] = 1.0;
     for j in 1..=p {
         left[j] = x - knots[span + 1 - j];
         right[j] = knots[span + j] - x;
+        let row = &mut quotients[j % 2];
         let mut saved = 0.0;
         for r in 0..j {
-            ndu[j][r] = right[r + 1] + left[j - r];
-            let temp = ndu[r][j - 1] / ndu[j][r];
-            ndu[r][j] = saved + right[r + 1] * temp;
+            let temp = n[r] / (right[r + 1] + left[j - r]);
+            row[r] = temp;
+            n[r] = saved + right[r + 1] * temp;
             saved = left[j - r] * temp;
         }
-        ndu[j][j] = saved;
+        n[j] = saved;
     }
-    let mut ders = [[0.0; MAX_DEGREE + 1]; 3];
-    for j in 0..=p {
-        ders[0][j] = ndu[j][p];
+    // First derivatives from the quotients of row p.
+    let c = &quotients[p % 2];
+    let pf = p as f64;
+    ders[1][0] = -pf * c[0];
+    for r in 1..p {
+        ders[1][r] = pf * (c[r - 1] - c[r]);
     }
-    let nd = p.min(2);
-    let mut a = [[0.0; MAX_DEGREE + 1]; 2];
-    for r in 0..=p {
-        let (mut s1, mut s2) = (0usize, 1usize);
-        a[0][0] = 1.0;
-        for k in 1..=nd {
-            let mut d = 0.0;
-            let rk = r as isize - k as isize;
-            let pk = p - k;
-            if r >= k {
-                a[s2][0] = a[s1][0] / ndu[pk + 1][rk as usize];
-                d = a[s2][0] * ndu[rk as usize][pk];
-            }
-            let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
-            let j2 = if r as isize - 1 <= pk as isize {
-                k - 1
-            } else {
-                p - r
-            };
-            for j in j1..=j2 {
-                let idx = (rk + j as isize) as usize;
-                a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][idx];
-                d += a[s2][j] * ndu[idx][pk];
-            }
-            if r <= pk {
-                a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-                d += a[s2][k] * ndu[r][pk];
-            }
-            ders[k][r] = d;
-            std::mem::swap(&mut s1, &mut s2);
+    ders[1][p] = pf * c[p - 1];
+    if p >= 2 {
+        // The derivatives of the degree p - 1 functions (from row p - 1's quotients `e`), each
+        // over its knot difference of row p: `f[k] = N'_{., p-1} / (u_{.+p} - u_.)`.
+        let e = &quotients[(p - 1) % 2];
+        let mut f = [0.0; MAX_DEGREE + 1];
+        for (k, fk) in f.iter_mut().enumerate().take(p) {
+            let below = if k >= 1 { e[k - 1] } else { 0.0 };
+            let here = if k + 1 < p { e[k] } else { 0.0 };
+            *fk = (below - here) / (right[k + 1] + left[p - k]);
         }
-    }
-    let mut factor = p as f64;
-    for (k, row) in ders.iter_mut().enumerate().skip(1).take(nd) {
-        for x in row.iter_mut().take(p + 1) {
-            *x *= factor;
+        let factor = pf * (p - 1) as f64;
+        ders[2][0] = -factor * f[0];
+        for r in 1..p {
+            ders[2][r] = factor * (f[r - 1] - f[r]);
         }
-        factor *= (p - k) as f64;
+        ders[2][p] = factor * f[p - 1];
     }
     ders
 }
@@ -431,6 +422,126 @@ mod tests {
         assert_eq!(span(&knots, 2, 4, 0.5), 3);
         assert_eq!(span(&knots, 2, 4, 1.0), 3);
         assert_eq!(span(&knots, 2, 4, -1.0), 2);
+    }
+
+    /// `N_{i,p}` (`d = 0`) or its `d`-th derivative at `x` by the recursive definitions
+    /// (Cox-de Boor, `0 / 0 = 0`), degree 0 being 1 on the span `s` only (so that outside the
+    /// domain it continues the piece of `s`, as `span` chooses).
+    fn reference_basis(knots: &[f64], i: usize, p: usize, d: usize, s: usize, x: f64) -> f64 {
+        let quotient = |a: f64, b: f64| if b == 0.0 { 0.0 } else { a / b };
+        if p == 0 {
+            return if d == 0 && i == s { 1.0 } else { 0.0 };
+        }
+        let lower = |i: usize, d: usize| reference_basis(knots, i, p - 1, d, s, x);
+        let (a, b) = (knots[i + p] - knots[i], knots[i + p + 1] - knots[i + 1]);
+        if d == 0 {
+            quotient((x - knots[i]) * lower(i, 0), a)
+                + quotient((knots[i + p + 1] - x) * lower(i + 1, 0), b)
+        } else {
+            p as f64 * (quotient(lower(i, d - 1), a) - quotient(lower(i + 1, d - 1), b))
+        }
+    }
+
+    /// Parameters over `[lo - 0.1, hi + 0.1]` (a fixed pseudo-random sequence), every knot and
+    /// both ends.
+    fn parameters(knots: &[f64], p: usize) -> Vec<f64> {
+        let (lo, hi) = (knots[p], knots[knots.len() - p - 1]);
+        let mut xs: Vec<f64> = (0..40)
+            .map(|k| {
+                let t = (k as f64 * 0.618_033_988_749_895).fract();
+                lo - 0.1 + t * (hi - lo + 0.2)
+            })
+            .collect();
+        xs.extend_from_slice(knots);
+        xs
+    }
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-12 * b.abs().max(1.0)
+    }
+
+    #[test]
+    fn basis_derivatives_equal_the_recursive_definition() {
+        for p in 1..=MAX_DEGREE {
+            // Clamped, uneven spans, a double interior knot from p = 2 and one of multiplicity
+            // p - 1 from p = 3.
+            let mut knots = vec![0.0; p + 1];
+            knots.extend([0.3, 0.45]);
+            knots.extend(std::iter::repeat_n(0.45, p.min(2) - 1));
+            knots.push(1.1);
+            knots.extend(std::iter::repeat_n(1.6, p - 1));
+            knots.push(2.0);
+            knots.extend(vec![2.5; p + 1]);
+            let n = knots.len() - p - 1;
+            for x in parameters(&knots, p) {
+                let s = span(&knots, p, n, x);
+                let d = basis_derivatives(&knots, p, s, x);
+                for (order, row) in d.iter().enumerate() {
+                    for (k, &got) in row.iter().enumerate().take(p + 1) {
+                        let want = reference_basis(&knots, s - p + k, p, order, s, x);
+                        assert!(
+                            close(got, want),
+                            "p {p}, order {order}, k {k} at {x}: {got} vs {want}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn jets_equal_the_sum_over_every_control_point() {
+        for weights in [false, true] {
+            let def = patch(weights);
+            let s = BSpline::new(def.clone()).unwrap();
+            let ([p, q], [nu, nv]) = (def.degree, s.n);
+            let us = parameters(&def.knots_u, p);
+            let vs = parameters(&def.knots_v, q);
+            for (&u, &v) in us.iter().zip(vs.iter().cycle()) {
+                let (su, sv) = (span(&def.knots_u, p, nu, u), span(&def.knots_v, q, nv, v));
+                // h[a][b] = d^(a+b) / du^a dv^b of (w P, w) summed over all control points.
+                let mut h = [[[0.0; 4]; 3]; 3];
+                for i in 0..nu {
+                    for j in 0..nv {
+                        let w = def.weights.as_ref().map_or(1.0, |w| w[i][j]);
+                        let c = def.control[i][j];
+                        let hc = [w * c[0], w * c[1], w * c[2], w];
+                        for a in 0..3 {
+                            for b in 0..3 - a {
+                                let n = reference_basis(&def.knots_u, i, p, a, su, u)
+                                    * reference_basis(&def.knots_v, j, q, b, sv, v);
+                                for t in 0..4 {
+                                    h[a][b][t] += n * hc[t];
+                                }
+                            }
+                        }
+                    }
+                }
+                let vec = |a: usize, b: usize| Vector3::new(h[a][b][0], h[a][b][1], h[a][b][2]);
+                let w = |a: usize, b: usize| h[a][b][3];
+                let pt = vec(0, 0) / w(0, 0);
+                let su_ = (vec(1, 0) - w(1, 0) * pt) / w(0, 0);
+                let sv_ = (vec(0, 1) - w(0, 1) * pt) / w(0, 0);
+                let want = [
+                    pt,
+                    su_,
+                    sv_,
+                    (vec(2, 0) - 2.0 * w(1, 0) * su_ - w(2, 0) * pt) / w(0, 0),
+                    (vec(1, 1) - w(1, 0) * sv_ - w(0, 1) * su_ - w(1, 1) * pt) / w(0, 0),
+                    (vec(0, 2) - 2.0 * w(0, 1) * sv_ - w(0, 2) * pt) / w(0, 0),
+                ];
+                let j = s.jet(Vector2::new(u, v));
+                let got = [j.p, j.su, j.sv, j.suu, j.suv, j.svv];
+                for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+                    for t in 0..3 {
+                        assert!(
+                            close(g[t], w[t]),
+                            "weights {weights}, part {k} at ({u}, {v}): {g:?} vs {w:?}"
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]
