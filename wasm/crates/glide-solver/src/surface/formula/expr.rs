@@ -6,6 +6,7 @@
 //! coordinate.
 
 use super::dual::{Dual1, Dual2};
+use std::ops::Range;
 
 /// The functions of the expression language.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -88,17 +89,6 @@ pub enum BinOp {
 impl BinOp {
     #[inline]
     fn apply(self, a: Dual2, b: Dual2) -> Dual2 {
-        match self {
-            BinOp::Add => a + b,
-            BinOp::Sub => a - b,
-            BinOp::Mul => a * b,
-            BinOp::Div => a / b,
-            BinOp::Pow => a.pow(b),
-        }
-    }
-
-    #[inline]
-    fn apply1(self, a: Dual1, b: Dual1) -> Dual1 {
         match self {
             BinOp::Add => a + b,
             BinOp::Sub => a - b,
@@ -497,73 +487,209 @@ impl Program {
         stack[0]
     }
 
-    /// The value and first derivatives at every `(us[i], vs[j])`, row-major. Steps of one
-    /// variable (`k*u + c`, `a*sin(k*v)`) are evaluated once per grid row or column, the rest
-    /// per point on first-order duals; the results are [`Program::eval`]'s to rounding.
-    pub fn eval_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Dual1> {
-        let values = |var: Var| if var == Var::U { us } else { vs };
-        let tables: Vec<Vec<Dual1>> = self
-            .ops
-            .iter()
-            .map(|op| match *op {
-                Op::Affine(var, a, b) => values(var)
-                    .iter()
-                    .map(|&w| Dual1::of(affine(var, a, b, w)))
-                    .collect(),
-                Op::FuncOf { f, var, a, b, c } => values(var)
-                    .iter()
-                    .map(|&w| Dual1::of(func_of(f, var, a, b, c, w)))
-                    .collect(),
-                _ => Vec::new(),
-            })
-            .collect();
-        let mut stack = vec![Dual1::default(); self.depth.max(1)];
-        let mut out = Vec::with_capacity(us.len() * vs.len());
-        for i in 0..us.len() {
-            for j in 0..vs.len() {
-                let mut n = 0;
-                for (op, table) in self.ops.iter().zip(&tables) {
-                    match *op {
-                        Op::Const(x) => {
-                            stack[n] = Dual1::constant(x);
-                            n += 1;
-                        }
-                        Op::Affine(var, ..) | Op::FuncOf { var, .. } => {
-                            stack[n] = table[if var == Var::U { i } else { j }];
-                            n += 1;
-                        }
-                        Op::Bin(b) => {
-                            n -= 1;
-                            stack[n - 1] = b.apply1(stack[n - 1], stack[n]);
-                        }
-                        Op::MulUV | Op::MulVU => {
-                            n -= 1;
-                            stack[n - 1] = stack[n - 1] * stack[n];
-                        }
-                        Op::Neg => stack[n - 1] = -stack[n - 1],
-                        Op::Func(f) => stack[n - 1] = f.apply1(stack[n - 1]),
-                        Op::AddConst(c) => stack[n - 1].f += c,
-                        Op::MulConst(c) => stack[n - 1] = stack[n - 1].scale(c),
-                        Op::DivConst(c) => {
-                            let x = stack[n - 1];
-                            stack[n - 1] = Dual1 {
-                                f: x.f / c,
-                                u: x.u / c,
-                                v: x.v / c,
-                            };
-                        }
-                        Op::ConstSub(c) => {
-                            let x = -stack[n - 1];
-                            stack[n - 1] = Dual1 { f: c + x.f, ..x };
-                        }
-                        Op::ConstDiv(c) => stack[n - 1] = stack[n - 1].recip().scale(c),
-                        Op::PowConst(c) => stack[n - 1] = stack[n - 1].powf(c),
-                    }
+    /// The maximal subexpressions of one variable (`u^2`, `a*sin(k*v)`, `x = u` as a whole),
+    /// as ranges of `ops` in order, with their variable.
+    fn one_variable_parts(&self) -> Vec<(Range<usize>, Var)> {
+        // Per value on the stack: where its code starts and what it depends on (`None`: a
+        // constant).
+        let mut stack: Vec<(usize, Option<Deps>)> = Vec::with_capacity(self.depth);
+        let mut parts = Vec::new();
+        let mut part = |range: Range<usize>, deps: Option<Deps>| {
+            if let Some(Deps::Only(var)) = deps {
+                parts.push((range, var));
+            }
+        };
+        for (k, op) in self.ops.iter().enumerate() {
+            match *op {
+                Op::Const(_) => stack.push((k, None)),
+                Op::Affine(var, ..) | Op::FuncOf { var, .. } => {
+                    stack.push((k, Some(Deps::Only(var))))
                 }
-                out.push(stack[0]);
+                Op::Bin(_) | Op::MulUV | Op::MulVU => {
+                    let (s2, d2) = stack.pop().expect("an operand");
+                    let (s1, d1) = stack.pop().expect("an operand");
+                    let d = match (d1, d2) {
+                        (None, d) | (d, None) => d,
+                        (Some(a), Some(b)) => Some(a.join(b)),
+                    };
+                    if d == Some(Deps::Both) {
+                        part(s1..s2, d1);
+                        part(s2..k, d2);
+                    }
+                    stack.push((s1, d));
+                }
+                _ => {}
             }
         }
+        if let Some(&(s, d)) = stack.first() {
+            part(s..self.ops.len(), d);
+        }
+        parts.sort_by_key(|(r, _)| r.start);
+        parts
+    }
+
+    /// The value and first derivatives at every `(us[i], vs[j])`, row-major. Every
+    /// subexpression of one variable (`k*u + c`, `a*sin(k*v)`, `u^2`) is evaluated once per grid
+    /// row or column, the rest a whole grid row at a time (each step over the row's points, so
+    /// the program is decoded once per row, not per point); all on first-order duals with the
+    /// same steps as per point: the results are [`Program::eval`]'s to rounding.
+    pub fn eval_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Dual1> {
+        let width = us.len().max(vs.len());
+        let mut slots = vec![Dual1::default(); self.depth.max(1) * width];
+        let mut steps = Vec::with_capacity(self.ops.len());
+        let mut tables: Vec<Vec<Dual1>> = Vec::new();
+        let mut next = 0;
+        for (range, var) in self.one_variable_parts() {
+            steps.extend(
+                self.ops[next..range.start]
+                    .iter()
+                    .map(|&op| GridStep::Op(op)),
+            );
+            let part: Vec<GridStep> = self.ops[range.clone()]
+                .iter()
+                .map(|&op| GridStep::Op(op))
+                .collect();
+            let values = if var == Var::U { us } else { vs };
+            let row = Row {
+                len: values.len(),
+                u: |k| values[k],
+                v: |k| values[k],
+                tables: &[],
+                i: 0,
+            };
+            tables.push(row.run(&part, &mut slots).to_vec());
+            steps.push(GridStep::Table(var, tables.len() - 1));
+            next = range.end;
+        }
+        steps.extend(self.ops[next..].iter().map(|&op| GridStep::Op(op)));
+        let mut out = Vec::with_capacity(us.len() * vs.len());
+        for (i, &u) in us.iter().enumerate() {
+            let row = Row {
+                len: vs.len(),
+                u: |_| u,
+                v: |k| vs[k],
+                tables: &tables,
+                i,
+            };
+            out.extend_from_slice(row.run(&steps, &mut slots));
+        }
         out
+    }
+}
+
+/// A step of a grid evaluation: one of the program, or a tabulated subexpression of one
+/// variable (its table, indexed by the grid row for `u`, the column for `v`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum GridStep {
+    Op(Op),
+    Table(Var, usize),
+}
+
+/// The points a grid evaluation runs over at once: `len` of them, point `k` at
+/// `(u(k), v(k))`, in grid row `i` of the `tables`.
+struct Row<'a, U: Fn(usize) -> f64, V: Fn(usize) -> f64> {
+    len: usize,
+    u: U,
+    v: V,
+    tables: &'a [Vec<Dual1>],
+    i: usize,
+}
+
+impl<U: Fn(usize) -> f64, V: Fn(usize) -> f64> Row<'_, U, V> {
+    /// `steps` at the row's points, on a stack of rows in `slots`; the values.
+    fn run<'s>(&self, steps: &[GridStep], slots: &'s mut [Dual1]) -> &'s [Dual1] {
+        let len = self.len;
+        let at = |var: Var, k: usize| {
+            if var == Var::U {
+                (self.u)(k)
+            } else {
+                (self.v)(k)
+            }
+        };
+        let mut n = 0;
+        for step in steps {
+            let op = match *step {
+                GridStep::Table(var, t) => {
+                    let table = &self.tables[t];
+                    let push = stack_row(slots, len, n);
+                    if var == Var::U {
+                        push.fill(table[self.i]);
+                    } else {
+                        push.copy_from_slice(&table[..len]);
+                    }
+                    n += 1;
+                    continue;
+                }
+                GridStep::Op(op) => op,
+            };
+            match op {
+                Op::Const(x) => stack_row(slots, len, n).fill(Dual1::constant(x)),
+                Op::Affine(var, a, b) => {
+                    for (k, p) in stack_row(slots, len, n).iter_mut().enumerate() {
+                        *p = Dual1::of(affine(var, a, b, at(var, k)));
+                    }
+                }
+                Op::FuncOf { f, var, a, b, c } => {
+                    for (k, p) in stack_row(slots, len, n).iter_mut().enumerate() {
+                        *p = Dual1::of(func_of(f, var, a, b, c, at(var, k)));
+                    }
+                }
+                Op::Bin(_) | Op::MulUV | Op::MulVU => {
+                    n -= 1;
+                    let (below, top) = slots.split_at_mut(n * len);
+                    let (x, y) = (&mut below[(n - 1) * len..], &top[..len]);
+                    match op {
+                        Op::Bin(BinOp::Add) => binary(x, y, |a, b| a + b),
+                        Op::Bin(BinOp::Sub) => binary(x, y, |a, b| a - b),
+                        Op::Bin(BinOp::Mul) | Op::MulUV | Op::MulVU => binary(x, y, |a, b| a * b),
+                        Op::Bin(BinOp::Div) => binary(x, y, |a, b| a / b),
+                        _ => binary(x, y, |a, b| a.pow(b)),
+                    }
+                    continue;
+                }
+                Op::Neg => unary(stack_row(slots, len, n - 1), |x| -x),
+                Op::Func(f) => unary(stack_row(slots, len, n - 1), |x| f.apply1(x)),
+                Op::AddConst(c) => {
+                    unary(stack_row(slots, len, n - 1), |x| Dual1 { f: x.f + c, ..x })
+                }
+                Op::MulConst(c) => unary(stack_row(slots, len, n - 1), |x| x.scale(c)),
+                Op::DivConst(c) => unary(stack_row(slots, len, n - 1), |x| Dual1 {
+                    f: x.f / c,
+                    u: x.u / c,
+                    v: x.v / c,
+                }),
+                Op::ConstSub(c) => unary(stack_row(slots, len, n - 1), |x| {
+                    let x = -x;
+                    Dual1 { f: c + x.f, ..x }
+                }),
+                Op::ConstDiv(c) => unary(stack_row(slots, len, n - 1), |x| x.recip().scale(c)),
+                Op::PowConst(c) => unary(stack_row(slots, len, n - 1), |x| x.powf(c)),
+            }
+            if matches!(op, Op::Const(_) | Op::Affine(..) | Op::FuncOf { .. }) {
+                n += 1;
+            }
+        }
+        &slots[..len]
+    }
+}
+
+/// Row `k` of a stack of rows of `len` values.
+#[inline]
+fn stack_row(slots: &mut [Dual1], len: usize, k: usize) -> &mut [Dual1] {
+    &mut slots[k * len..(k + 1) * len]
+}
+
+#[inline]
+fn unary(x: &mut [Dual1], f: impl Fn(Dual1) -> Dual1) {
+    for a in x {
+        *a = f(*a);
+    }
+}
+
+#[inline]
+fn binary(x: &mut [Dual1], y: &[Dual1], f: impl Fn(Dual1, Dual1) -> Dual1) {
+    for (a, &b) in x.iter_mut().zip(y) {
+        *a = f(*a, b);
     }
 }
 
@@ -636,6 +762,46 @@ mod tests {
         assert!((d.uu - (2.0 * v + ln2 * ln2 * 2f64.powf(u))).abs() < 1e-13);
         assert!((d.uv - 2.0 * u).abs() < 1e-13);
         assert!((d.vv - (-6.0 / (v * v * v))).abs() < 1e-12);
+    }
+
+    #[test]
+    fn subexpressions_of_one_variable_are_tabulated_on_a_grid() {
+        let names = ["s", "h", "w"];
+        let p = program(
+            "s*(u^2 - v^2) + h*exp(-(u^2 + v^2)/w)",
+            &names,
+            &[0.08, 0.4, 0.5],
+        );
+        let parts = p.one_variable_parts();
+        let vars: Vec<Var> = parts.iter().map(|(_, var)| *var).collect();
+        assert_eq!(vars, [Var::U, Var::V, Var::U, Var::V]);
+        for (range, _) in &parts {
+            assert!(
+                matches!(p.ops[range.clone()], [Op::Affine(..), Op::PowConst(c)] if c == 2.0),
+                "{:?}",
+                &p.ops[range.clone()]
+            );
+        }
+        let (us, vs) = ([-1.0, 0.3, 2.0], [-0.7, 0.0, 1.1, 1.9]);
+        let grid = p.eval_grid(&us, &vs);
+        for (i, &u) in us.iter().enumerate() {
+            for (j, &v) in vs.iter().enumerate() {
+                let (g, d) = (grid[i * vs.len() + j], p.eval(u, v));
+                for (a, b) in [(g.f, d.f), (g.u, d.u), (g.v, d.v)] {
+                    assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{g:?} vs {d:?}");
+                }
+            }
+        }
+        // A program of one variable is one table; a constant none; a product of both two.
+        assert_eq!(
+            program("2*u^2 + 1", &[], &[]).one_variable_parts(),
+            vec![(0..4, Var::U)]
+        );
+        assert!(program("3", &[], &[]).one_variable_parts().is_empty());
+        assert_eq!(
+            program("(v - 1)*sin(u)", &[], &[]).one_variable_parts(),
+            vec![(0..1, Var::V), (1..2, Var::U)]
+        );
     }
 
     #[test]
