@@ -506,12 +506,12 @@ mod tests {
                         let w = def.weights.as_ref().map_or(1.0, |w| w[i][j]);
                         let c = def.control[i][j];
                         let hc = [w * c[0], w * c[1], w * c[2], w];
-                        for a in 0..3 {
-                            for b in 0..3 - a {
+                        for (a, ha) in h.iter_mut().enumerate() {
+                            for (b, hab) in ha.iter_mut().enumerate().take(3 - a) {
                                 let n = reference_basis(&def.knots_u, i, p, a, su, u)
                                     * reference_basis(&def.knots_v, j, q, b, sv, v);
-                                for t in 0..4 {
-                                    h[a][b][t] += n * hc[t];
+                                for (x, c) in hab.iter_mut().zip(hc) {
+                                    *x += n * c;
                                 }
                             }
                         }
