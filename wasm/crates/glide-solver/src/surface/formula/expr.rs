@@ -552,8 +552,8 @@ impl Program {
             let values = if var == Var::U { us } else { vs };
             let row = Row {
                 len: values.len(),
-                u: |k| values[k],
-                v: |k| values[k],
+                u: Line::Each(values),
+                v: Line::Each(values),
                 tables: &[],
                 i: 0,
             };
@@ -566,8 +566,8 @@ impl Program {
         for (i, &u) in us.iter().enumerate() {
             let row = Row {
                 len: vs.len(),
-                u: |_| u,
-                v: |k| vs[k],
+                u: Line::At(u),
+                v: Line::Each(vs),
                 tables: &tables,
                 i,
             };
@@ -585,25 +585,42 @@ enum GridStep {
     Table(Var, usize),
 }
 
+/// The values of one variable along a [`Row`]: one for all its points, or one each.
+#[derive(Clone, Copy)]
+enum Line<'a> {
+    At(f64),
+    Each(&'a [f64]),
+}
+
+impl Line<'_> {
+    #[inline]
+    fn at(self, k: usize) -> f64 {
+        match self {
+            Line::At(x) => x,
+            Line::Each(xs) => xs[k],
+        }
+    }
+}
+
 /// The points a grid evaluation runs over at once: `len` of them, point `k` at
-/// `(u(k), v(k))`, in grid row `i` of the `tables`.
-struct Row<'a, U: Fn(usize) -> f64, V: Fn(usize) -> f64> {
+/// `(u.at(k), v.at(k))`, in grid row `i` of the `tables`.
+struct Row<'a> {
     len: usize,
-    u: U,
-    v: V,
+    u: Line<'a>,
+    v: Line<'a>,
     tables: &'a [Vec<Dual1>],
     i: usize,
 }
 
-impl<U: Fn(usize) -> f64, V: Fn(usize) -> f64> Row<'_, U, V> {
+impl Row<'_> {
     /// `steps` at the row's points, on a stack of rows in `slots`; the values.
     fn run<'s>(&self, steps: &[GridStep], slots: &'s mut [Dual1]) -> &'s [Dual1] {
         let len = self.len;
         let at = |var: Var, k: usize| {
             if var == Var::U {
-                (self.u)(k)
+                self.u.at(k)
             } else {
-                (self.v)(k)
+                self.v.at(k)
             }
         };
         let mut n = 0;
