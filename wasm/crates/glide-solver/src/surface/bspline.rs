@@ -1,7 +1,8 @@
 //! Tensor-product B-spline and NURBS patches (surfaces.md, "B-spline / NURBS patch"):
 //! `S = sum N_ip(u) N_jq(v) w_ij P_ij / sum N_ip(u) N_jq(v) w_ij`, evaluated with the basis
-//! functions and their derivatives by Cox-de Boor (Piegl & Tiller, The NURBS Book, A2.1 and
-//! A2.3) and, for weights, the quotient rule to second order.
+//! functions by Cox-de Boor (Piegl & Tiller, The NURBS Book, A2.1 and A2.2), their derivatives
+//! from the basis triangle's last two rows (the sums of A2.3) and, for weights, the quotient rule
+//! to second order.
 //!
 //! Own code rather than `curvo`: a jet needs the basis derivatives of one span only, and the
 //! rational quotient rule on top is a few lines; evaluated on fixed-size arrays (degree at most
