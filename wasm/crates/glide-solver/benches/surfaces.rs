@@ -1,7 +1,7 @@
 //! Benchmarks of user-defined surfaces: a formula jet against the same surface as a preset
 //! (the wave), the Table 2 wave glide with the wave as a formula, a glide on a bicubic 8 x 8
 //! B-spline patch (4 key poses, 4 steps) and tessellation at the app's finest resolution
-//! (120 x 120 quads). Results: docs/benchmarks/surfaces.md.
+//! (120 x 120 quads), the saddle-bump formula's among them. Results: docs/benchmarks/surfaces.md.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use glide_solver::examples::{bicubic_patch, example};
@@ -71,6 +71,10 @@ fn tessellation(c: &mut Criterion) {
         ("wave-preset", json!({"preset": "wave"})),
         ("wave-formula", wave_formula()),
         ("bicubic-8x8", bicubic_patch(8)),
+        (
+            "saddle-bump-formula",
+            example("cutter-saddle-bump").unwrap()["fixed"].clone(),
+        ),
     ] {
         let s = surface_from_json(&json.to_string()).unwrap().surface;
         group.bench_function(name, |b| b.iter(|| tessellate(black_box(&s), 120, 120)));
