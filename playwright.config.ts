@@ -5,13 +5,13 @@ import { BUILD_URL, DEV_PORT, DEV_URL, PREVIEW_BASE, PREVIEW_PORT } from './test
 // End-to-end tests in headless Chromium (Debian's package: Playwright's own browser download
 // does not work here). Every spec runs against the production build served from a sub-path (the
 // way a course page hosts it, and where wasm-in-worker failures show); the dev server that
-// `npm start` runs gets the specs that load, draw, edit and switch modes (DEV_SPECS). Running
-// every spec twice doubled the suite's time for little: a page opens in 6-8 s in software
-// rendering on two cores (shader compilation is most of it).
+// `npm start` runs gets the specs that open the app, draw it, switch modes and fetch the site's
+// files (DEV_SPECS). Running every spec twice doubled the suite's time for little: a page opens
+// in 6-8 s in software rendering on two cores (about 1.5 s of it waiting on shader links).
 // The tests' own production build, apart from the user's dist/ (and ignored by git).
 const E2E_DIST = '../node_modules/.cache/glide-e2e/dist';
 /** The specs that also run against the dev server. */
-const DEV_SPECS = /\/(app|modes|site)\.spec\.ts$/;
+const DEV_SPECS = /\/(modes|site)\.spec\.ts$/;
 
 export default defineConfig({
   testDir: 'tests/e2e',
