@@ -24,9 +24,9 @@ pub trait Subdivision {
         budget: &Budget,
     ) -> Result<Refined<Self::Entries>, NumericError>;
 
-    /// The level holding `entries` (with its fairness energy); the loop sets its iterations,
-    /// convergence and time.
-    fn level(&self, entries: &Self::Entries) -> Level;
+    /// The level holding `entries` with its fairness energy, which is `energy` where the step
+    /// that made them has it already; the loop sets its iterations, convergence and time.
+    fn level(&self, entries: &Self::Entries, energy: Option<f64>) -> Level;
 
     /// The note for step `step` whose optimisation did not reach the tolerance within M steps
     /// (`iterations` spent).
@@ -51,6 +51,9 @@ pub struct Refined<E> {
     pub notes: Vec<Note>,
     /// Failures that explain why it did not converge, told after (no not-converged note then).
     pub failures: Vec<Note>,
+    /// The fairness energy of `entries`, where the step computed it on the way (its last
+    /// accepted trial's), so that the level need not compute it again.
+    pub energy: Option<f64>,
 }
 
 impl<E> Refined<E> {
@@ -69,7 +72,13 @@ impl<E> Refined<E> {
             budget_exceeded: !converged && iterations < max_iterations,
             notes: Vec::new(),
             failures: Vec::new(),
+            energy: None,
         }
+    }
+
+    /// The same outcome, with the fairness energy of its entries known.
+    pub fn with_energy(self, energy: Option<f64>) -> Self {
+        Refined { energy, ..self }
     }
 }
 
@@ -85,7 +94,7 @@ pub fn subdivide_levels<S: Subdivision>(
     let mut stats = Stats::default();
     let mut levels = vec![Level {
         converged: true,
-        ..mode.level(&input)
+        ..mode.level(&input, None)
     }];
     let mut current = input;
     for step in 1..=steps {
@@ -107,7 +116,7 @@ pub fn subdivide_levels<S: Subdivision>(
             iterations: out.iterations,
             converged: out.converged,
             time_ms,
-            ..mode.level(&current)
+            ..mode.level(&current, out.energy)
         });
         if out.budget_exceeded {
             break;

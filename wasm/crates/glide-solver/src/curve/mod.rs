@@ -130,7 +130,7 @@ impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
         ))
     }
 
-    fn level(&self, uv: &Self::Entries) -> Level {
+    fn level(&self, uv: &Self::Entries, _energy: Option<f64>) -> Level {
         let points: Vec<_> = uv.iter().map(|&p| self.surface.point(p)).collect();
         Level {
             energy: polygon_energy(&points, self.closed),

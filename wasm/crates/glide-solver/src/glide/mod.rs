@@ -62,6 +62,8 @@ pub struct GlideStep {
     pub notes: Vec<Note>,
     /// Whether the time budget ran out during the step (its poses are then not fully optimised).
     pub budget_exceeded: bool,
+    /// F_2 of the refined poses, where an optimisation step computed it.
+    pub energy: Option<f64>,
 }
 
 /// Settings of one subdivision step.
@@ -141,16 +143,19 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     let axes = lines(&new_contacts)?;
     let mut j1 = 0;
     let mut converged1 = opts.max_iterations == 0;
+    let mut energy = None;
     while j1 < opts.max_iterations {
         if spent() {
             cut = true;
             break;
         }
         let before = new.clone();
-        optimisation_step::<1>(&body, old, &mut new, opts.closed, Step::Newton, |i| {
-            rotation_basis(&axes[i])
-        })
-        .map_err(|_| singular("rotations about the common normals"))?;
+        energy = Some(
+            optimisation_step::<1>(&body, old, &mut new, opts.closed, Step::Newton, |i| {
+                rotation_basis(&axes[i])
+            })
+            .map_err(|_| singular("rotations about the common normals"))?,
+        );
         j1 += 1;
         if body.squared_moves(&before, &new) < opts.tolerance {
             converged1 = true;
@@ -192,6 +197,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
             .map_err(|_| singular("twists under the gliding constraint"))?;
             let (base, base_contacts) = (new.clone(), new_contacts.clone());
             let e0 = refined_energy(&body, old, &base, opts.closed);
+            let mut last = e0;
             let mut lost = None;
             // A trial: the scaled helical motions, then contact restored along the common normals.
             let trial = |scale: f64, poses: &mut Vec<Pose>, contacts: &mut Vec<ContactParams>| {
@@ -221,7 +227,10 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                     return None;
                 }
                 match trial(scale, &mut new, &mut new_contacts) {
-                    Ok(()) => Some(refined_energy(&body, old, &new, opts.closed)),
+                    Ok(()) => {
+                        last = refined_energy(&body, old, &new, opts.closed);
+                        Some(last)
+                    }
                     Err(e) => {
                         lost = Some(e);
                         None
@@ -232,6 +241,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
             match accepted {
                 // The last trial was the accepted one: `new` holds its poses already.
                 Some(_) => {
+                    energy = Some(last);
                     if body.squared_moves(&base, &new) < opts.tolerance {
                         converged2 = true;
                         break;
@@ -240,6 +250,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 None => {
                     new.copy_from_slice(&base);
                     new_contacts.copy_from_slice(&base_contacts);
+                    energy = Some(e0);
                     if out_of_time {
                         cut = true;
                         break;
@@ -269,6 +280,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         failures,
         notes,
         budget_exceeded: cut,
+        energy,
     })
 }
 
@@ -378,12 +390,14 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
             budget_exceeded: out.budget_exceeded,
             notes,
             failures: out.failures,
+            energy: out.energy,
         })
     }
 
-    fn level(&self, m: &Gliding) -> Level {
+    fn level(&self, m: &Gliding, energy: Option<f64>) -> Level {
         Level {
-            energy: motion_energy(&self.features, &m.poses, self.common.closed),
+            energy: energy
+                .unwrap_or_else(|| motion_energy(&self.features, &m.poses, self.common.closed)),
             poses: m.poses.clone(),
             contacts: m.contacts.clone(),
             ..Level::default()

@@ -12,12 +12,13 @@ pub struct FeatureSet {
 }
 
 /// What sums over the weighted feature points of an affine image depend on (Prop. 8): the mass
-/// `m`, the barycentre `s` and a square root `G` of the central moment
-/// (`G G^T = sum_k w_k (x_k - s)(x_k - s)^T`).
+/// `m`, the barycentre `s` and the central moment `C = sum_k w_k (x_k - s)(x_k - s)^T`, also kept
+/// as a square root `G` (`G G^T = C`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Moments {
     pub mass: f64,
     pub barycentre: Vector3<f64>,
+    pub central: Matrix3<f64>,
     pub spread: Matrix3<f64>,
 }
 
@@ -85,14 +86,17 @@ impl FeatureSet {
             return Moments {
                 mass: 0.0,
                 barycentre: Vector3::zeros(),
+                central: Matrix3::zeros(),
                 spread: Matrix3::zeros(),
             };
         }
-        let eig = SymmetricEigen::new(self.central_moment());
+        let central = self.central_moment();
+        let eig = SymmetricEigen::new(central);
         let roots = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
         Moments {
             mass: self.mass(),
             barycentre: self.barycentre().coords,
+            central,
             spread: eig.eigenvectors * Matrix3::from_diagonal(&roots),
         }
     }

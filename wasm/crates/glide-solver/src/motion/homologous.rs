@@ -34,20 +34,6 @@ impl<'a> Homologous<'a> {
         self.features.len()
     }
 
-    /// `out[i * K + k]` = feature `k` in pose `i`, relative to the origin.
-    pub fn points(&self, poses: &[Pose]) -> Vec<Vector3<f64>> {
-        let mut out = Vec::with_capacity(poses.len() * self.k());
-        for p in poses {
-            out.extend(
-                self.features
-                    .points
-                    .iter()
-                    .map(|x| (p * x).coords - self.origin),
-            );
-        }
-        out
-    }
-
     /// `sum_{i,k} w_k |P'_i x_k - P_i x_k|^2` (eq. 28 with feature masses), in closed form in
     /// the poses: each pose's share is `sum_k w_k |A x_k + b|^2` with `A = R'_i - R_i`,
     /// `b = t'_i - t_i` (see [`Moments::squared_sum`]), one 3 x 3 product instead of two

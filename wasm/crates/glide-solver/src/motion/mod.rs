@@ -29,6 +29,8 @@ pub struct MotionStep {
     pub poses: Vec<Pose>,
     pub iterations: usize,
     pub converged: bool,
+    /// F_2 of `poses`, where an optimisation step computed it.
+    pub energy: Option<f64>,
 }
 
 /// Fairness energy of a motion: the weighted sum over feature points of the squared second
@@ -80,12 +82,15 @@ pub fn subdivide_motion(
     let body = Homologous::centred(features, poses);
     let mut iterations = 0;
     let mut converged = false;
+    let mut energy = None;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
         let before = new.clone();
-        optimisation_step::<6>(&body, poses, &mut new, closed, Step::Newton, |_| {
-            SMatrix::<f64, 6, 6>::identity()
-        })
-        .map_err(|_| singular("velocity fields of the inserted poses"))?;
+        energy = Some(
+            optimisation_step::<6>(&body, poses, &mut new, closed, Step::Newton, |_| {
+                SMatrix::<f64, 6, 6>::identity()
+            })
+            .map_err(|_| singular("velocity fields of the inserted poses"))?,
+        );
         iterations += 1;
         let val = body.squared_moves(&before, &new);
         if !val.is_finite() {
@@ -107,6 +112,7 @@ pub fn subdivide_motion(
         poses: interleave(poses, &new),
         iterations,
         converged,
+        energy,
     })
 }
 
@@ -143,12 +149,13 @@ impl Subdivision for MotionLevels {
             out.iterations,
             out.converged,
             self.max_iterations,
-        ))
+        )
+        .with_energy(out.energy))
     }
 
-    fn level(&self, poses: &Self::Entries) -> Level {
+    fn level(&self, poses: &Self::Entries, energy: Option<f64>) -> Level {
         Level {
-            energy: motion_energy(&self.features, poses, self.closed),
+            energy: energy.unwrap_or_else(|| motion_energy(&self.features, poses, self.closed)),
             poses: poses.clone(),
             ..Level::default()
         }

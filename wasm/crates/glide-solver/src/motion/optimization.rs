@@ -5,7 +5,7 @@
 //! Alg. 2, rotations about the contact normal (eq. 36) or the gliding constraint (eq. 44)
 //! for Alg. 3.
 
-use super::Homologous;
+use super::{Homologous, Moments};
 use crate::kinematics::{helical_displacement, Pose, Twist};
 use crate::linalg::{BlockTridiagonal, NotPositiveDefinite};
 use nalgebra::{Matrix3, SMatrix, Translation3, Vector3, Vector6};
@@ -31,18 +31,41 @@ pub enum Step {
     Newton,
 }
 
-/// A further curvature term of a retraction: for inserted pose `i` and the pull `g` of a
-/// feature point (see `Sequences::newton_equations`), the Hessian in `(c, cbar)` of `g . d(xi)`
-/// for the part `d` of the displacement beyond the helical motion (glide: the translation that
-/// restores contact).
+/// A further curvature term of a retraction: for inserted pose `i` and the summed pull `g` of
+/// its feature points (see `Sequences::newton_equations`), the Hessian in `(c, cbar)` of
+/// `g . d(xi)` for the part `d` of the displacement beyond the helical motion that is the same
+/// at every feature point (glide: the translation that restores contact). Such a term is linear
+/// in the pull, so the sum over the points is the term of the summed pull.
 pub type ExtraCurvature<'a> = &'a dyn Fn(usize, &Vector3<f64>) -> Option<SMatrix<f64, 6, 6>>;
 
-/// Weighted sums over the feature points of one inserted pose, or of two neighbouring ones
-/// (`a_j`, `b_j`): `sum w b_j a_j^T`, `sum w a_j`, `sum w b_j` and `sum w`.
+/// A pose as the feature points see it: its rotation `r` and where it puts the barycentre, `q`,
+/// relative to the working frame's origin. Feature point `j` is at `q + r d_j`, `d_j` its offset
+/// from the barycentre; the weighted offsets sum to zero and their second moment is the
+/// central moment, which is all that sums over the points need (Prop. 8).
+#[derive(Clone, Copy)]
+struct Placed {
+    r: Matrix3<f64>,
+    q: Vector3<f64>,
+}
+
+impl Placed {
+    #[inline]
+    fn of(body: &Homologous, p: &Pose) -> Placed {
+        let (r, t) = frame(p);
+        Placed {
+            r,
+            q: r * body.moments.barycentre + t - body.origin,
+        }
+    }
+}
+
+/// `sum w b_j a_j^T`, `sum w a_j`, `sum w b_j` and `sum w` over the feature points of one
+/// inserted pose, or of two neighbouring ones (`a_j`, `b_j`).
 ///
 /// The Gauss-Newton blocks `sum_j w J(a_j)^T J(b_j)` of the rigid velocity fields depend on
-/// the points only through these sums (the paper's Prop. 8 in another guise), so each block is
-/// assembled once per pose from them instead of as a 6 x 6 product per feature point.
+/// the points only through these sums, and the sums only on the poses and the features' mass,
+/// barycentre and central moment (Prop. 8), so each block is assembled once per pose from the
+/// pose matrices, with no feature point formed.
 #[derive(Clone, Copy)]
 struct PairSums {
     ba: Matrix3<f64>,
@@ -52,19 +75,18 @@ struct PairSums {
 }
 
 impl PairSums {
-    const ZERO: PairSums = PairSums {
-        ba: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        a: Vector3::new(0.0, 0.0, 0.0),
-        b: Vector3::new(0.0, 0.0, 0.0),
-        w: 0.0,
-    };
-
+    /// The sums for the points of poses `a` and `b` with the masses scaled by `scale`:
+    /// `sum w b_j a_j^T = m q_b q_a^T + R_b C R_a^T`, the cross terms vanishing about the
+    /// barycentre.
     #[inline]
-    fn add(&mut self, w: f64, a: &Vector3<f64>, b: &Vector3<f64>) {
-        self.ba += (w * b) * a.transpose();
-        self.a += w * a;
-        self.b += w * b;
-        self.w += w;
+    fn of(m: &Moments, scale: f64, a: &Placed, b: &Placed) -> PairSums {
+        let w = scale * m.mass;
+        PairSums {
+            ba: (w * b.q) * a.q.transpose() + scale * (b.r * m.central * a.r.transpose()),
+            a: w * a.q,
+            b: w * b.q,
+            w,
+        }
     }
 
     /// `sum_j w J(a_j)^T J(b_j)` with `J(q) = [-[q]x, I]`: with `-[a]x [b]x = (a . b) I - b a^T`
@@ -83,11 +105,14 @@ impl PairSums {
     }
 }
 
-/// `J(q)^T r` for `J(q) = [-[q]x, I]`: `(q x r, r)`.
+/// `sum_j x_j x y_j` from `N = sum_j x_j y_j^T`.
 #[inline]
-fn velocity_gradient(q: &Vector3<f64>, r: &Vector3<f64>) -> TwistVector {
-    let c = q.cross(r);
-    TwistVector::new(c.x, c.y, c.z, r.x, r.y, r.z)
+fn summed_cross(n: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        n[(1, 2)] - n[(2, 1)],
+        n[(2, 0)] - n[(0, 2)],
+        n[(0, 1)] - n[(1, 0)],
+    )
 }
 
 /// The sum over feature points `j` of the Hessians in `xi = (c, cbar)` of `g_j . exp(xi) q_j`
@@ -115,43 +140,26 @@ pub fn solve_twists<const D: usize>(
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
     extra: Option<ExtraCurvature>,
 ) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
-    let old_pts = body.points(old);
-    let new_pts = body.points(new);
-    twists_at(body, &old_pts, &new_pts, closed, step, basis, extra)
-}
-
-/// [`solve_twists`] on the homologous points `old_pts`, `new_pts` of the poses.
-///
-/// The system is that of `Sequences::newton_equations` with the Jacobian `J(q) basis(i)` per
-/// feature point, assembled pose by pose: the residuals a pose is in are summed over its feature
-/// points in the full twist space first (the sums of [`PairSums`], the curvature from
-/// `sum g q^T`) and only then reduced to the basis, one 6 x 6 block per pose and per neighbouring
-/// pair instead of one per feature point and residual, with no per-point arrays.
-fn twists_at<const D: usize>(
-    body: &Homologous,
-    old_pts: &[Vector3<f64>],
-    new_pts: &[Vector3<f64>],
-    closed: bool,
-    step: Step,
-    basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
-    extra: Option<ExtraCurvature>,
-) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
-    let k = body.k();
-    let n = new_pts.len() / k;
-    let n_old = old_pts.len() / k;
+    let n = new.len();
     if n == 0 {
         return Ok(Vec::new());
     }
+    let old: Vec<_> = old.iter().map(|p| Placed::of(body, p)).collect();
     // The whole twist space (Alg. 2) needs no reduction and no stored bases.
-    let whole = D == 6 && (0..n).all(|i| basis(i) == SMatrix::<f64, 6, D>::identity());
+    // (Compared as slices: a matrix's `==` goes entry by entry through iterators, a tenth of
+    // the motion's solve.)
+    let identity = SMatrix::<f64, 6, D>::identity();
+    let whole = D == 6 && (0..n).all(|i| basis(i).as_slice() == identity.as_slice());
     let bases: Vec<_> = if whole {
         Vec::new()
     } else {
         (0..n).map(&basis).collect()
     };
+    // Whole, D = 6 and a block is the full one: copied as its column-major entries (a
+    // fixed view's copy goes entry by entry, a tenth of the assembly).
     let reduce = |a: usize, m: &SMatrix<f64, 6, 6>, b: usize| -> SMatrix<f64, D, D> {
         if whole {
-            m.fixed_view::<D, D>(0, 0).into_owned()
+            SMatrix::<f64, D, D>::from_column_slice(m.as_slice())
         } else {
             bases[a].transpose() * m * bases[b]
         }
@@ -163,21 +171,17 @@ fn twists_at<const D: usize>(
         let mut rhs = Vec::with_capacity(n);
         let mut upper = Vec::with_capacity(n);
         let mut wrap = None;
-        assemble(body, old_pts, new_pts, closed, n_old, |i, blocks| {
+        assemble(body, &old, new, closed, |i, blocks| {
             let mut h = blocks.gauss_newton;
             if newton {
                 h += blocks.curvature;
-                if let Some(e) = extra {
-                    for g in &blocks.pull {
-                        if let Some(more) = e(i, g) {
-                            h += more;
-                        }
-                    }
+                if let Some(more) = extra.and_then(|e| e(i, &blocks.pull)) {
+                    h += more;
                 }
             }
             diag.push(reduce(i, &h, i));
             rhs.push(if whole {
-                blocks.gradient.fixed_rows::<D>(0).into_owned()
+                SMatrix::<f64, D, 1>::from_column_slice(blocks.gradient.as_slice())
             } else {
                 bases[i].transpose() * blocks.gradient
             });
@@ -225,76 +229,87 @@ struct PoseBlocks {
     curvature: SMatrix<f64, 6, 6>,
     /// Its right-hand side.
     gradient: TwistVector,
-    /// The pull of each feature point: the weighted sum of the residuals it is in, with their
-    /// stencil coefficients (see `Sequences::newton_equations`).
-    pull: Vec<Vector3<f64>>,
+    /// The summed pull of its feature points: the weighted sums of the residuals they are in,
+    /// with their stencil coefficients (see `Sequences::newton_equations`).
+    pull: Vector3<f64>,
     /// The coupling block `(a, i)` with the previous inserted pose `a`, where there is one.
     coupling: Option<(usize, SMatrix<f64, 6, 6>)>,
 }
 
 /// Calls `f(i, blocks)` for every inserted pose `i`: the sums over the second differences it
 /// is in (`r = f_i + f_{i+1} - 2 q_i` centred at it, `r = q_a - 2 f_m + q_b` at its old
-/// neighbours) and over the feature points.
+/// neighbours) and over the feature points, in closed form in the poses (see [`PairSums`]).
+///
+/// Every residual is affine in the feature point's offset `d_j` from the barycentre: at pose
+/// `i`, `w_j e_j = w_j (e + E d_j)` and `q_j = q + R d_j`, so with the mass `m` and the
+/// central moment `C`: `sum w_j e_j = m e`, `sum w_j q_j x e_j = m q x e + sum (R d_j) x (E d_j)`
+/// (from `R C E^T`) and `sum w_j e_j q_j^T = m e q^T + E C R^T`.
 fn assemble(
     body: &Homologous,
-    old_pts: &[Vector3<f64>],
-    new_pts: &[Vector3<f64>],
+    old: &[Placed],
+    new: &[Pose],
     closed: bool,
-    n_old: usize,
     mut f: impl FnMut(usize, &PoseBlocks),
 ) {
-    let k = body.k();
-    let weights = &body.features.weights;
-    let n = new_pts.len() / k;
-    let old_at = |i: usize| &old_pts[i * k..i * k + k];
-    let new_at = |i: usize| &new_pts[i * k..i * k + k];
+    let m = &body.moments;
+    let (n, n_old) = (new.len(), old.len());
     // The second difference centred at old entry m, between inserted a and b, exists for every
     // m when closed and for 1 <= m <= n_old - 2 when open.
     let centred_at_old = |m: usize| closed || (m >= 1 && m + 1 < n_old);
-    let mut blocks = PoseBlocks {
-        gauss_newton: SMatrix::zeros(),
-        curvature: SMatrix::zeros(),
-        gradient: TwistVector::zeros(),
-        pull: vec![Vector3::zeros(); k],
-        coupling: None,
-    };
+    // Each inserted pose is placed once: the previous, the current and the next are kept.
+    let first = Placed::of(body, &new[0]);
+    let mut prev = Placed::of(body, &new[n - 1]);
+    let mut cur = first;
     for i in 0..n {
-        let q = new_at(i);
         let next = if i + 1 == n_old { 0 } else { i + 1 };
-        let (f0, f1) = (old_at(i), old_at(next));
-        let left = centred_at_old(i).then(|| (old_at(i), new_at((i + n - 1) % n)));
-        let right = centred_at_old(next).then(|| (old_at(next), new_at(next)));
-        let coefficient =
-            4.0 + f64::from(u8::from(left.is_some())) + f64::from(u8::from(right.is_some()));
-        let mut diag = PairSums::ZERO;
-        let mut pair = PairSums::ZERO;
-        let mut gradient = TwistVector::zeros();
-        let mut gq = Matrix3::zeros();
-        let mut gs = Vector3::zeros();
-        for j in 0..k {
-            let w = weights[j];
-            // e = w (2 r_centre - r_left - r_right); the pull is -e, the gradient J^T e.
-            let mut e = 2.0 * (f0[j] + f1[j] - 2.0 * q[j]);
-            if let Some((fm, qa)) = left {
-                e -= qa[j] - 2.0 * fm[j] + q[j];
-                pair.add(w, &qa[j], &q[j]);
-            }
-            if let Some((fm, qb)) = right {
-                e -= q[j] - 2.0 * fm[j] + qb[j];
-            }
-            e *= w;
-            diag.add(coefficient * w, &q[j], &q[j]);
-            gradient += velocity_gradient(&q[j], &e);
-            let g = -e;
-            gq += g * q[j].transpose();
-            gs += g;
-            blocks.pull[j] = g;
+        let following = if next == 0 {
+            first
+        } else if next < n {
+            Placed::of(body, &new[next])
+        } else {
+            // Open, past the last inserted pose: no second difference reads it.
+            cur
+        };
+        let (f0, f1) = (&old[i], &old[next]);
+        let left = centred_at_old(i);
+        let right = centred_at_old(next);
+        let coefficient = 4.0 + f64::from(u8::from(left)) + f64::from(u8::from(right));
+        // e = 2 r_centre - r_left - r_right, as the barycentre's part and the rotations' part.
+        let mut e = 2.0 * (f0.q + f1.q - 2.0 * cur.q);
+        let mut big_e = 2.0 * (f0.r + f1.r - 2.0 * cur.r);
+        if left {
+            e -= prev.q - 2.0 * f0.q + cur.q;
+            big_e -= prev.r - 2.0 * f0.r + cur.r;
         }
-        blocks.gauss_newton = diag.block();
-        blocks.curvature = summed_curvature(&gq, &gs);
-        blocks.gradient = gradient;
-        blocks.coupling = left.map(|_| ((i + n - 1) % n, pair.block()));
-        f(i, &blocks);
+        if right {
+            e -= cur.q - 2.0 * f1.q + following.q;
+            big_e -= cur.r - 2.0 * f1.r + following.r;
+        }
+        let ec = big_e * m.central;
+        let gradient_c = m.mass * cur.q.cross(&e) + summed_cross(&(cur.r * ec.transpose()));
+        let gradient_v = m.mass * e;
+        let gq = -((m.mass * e) * cur.q.transpose() + ec * cur.r.transpose());
+        let pull = -gradient_v;
+        f(
+            i,
+            &PoseBlocks {
+                gauss_newton: PairSums::of(m, coefficient, &cur, &cur).block(),
+                curvature: summed_curvature(&gq, &pull),
+                gradient: TwistVector::new(
+                    gradient_c.x,
+                    gradient_c.y,
+                    gradient_c.z,
+                    gradient_v.x,
+                    gradient_v.y,
+                    gradient_v.z,
+                ),
+                pull,
+                coupling: left
+                    .then(|| ((i + n - 1) % n, PairSums::of(m, 1.0, &prev, &cur).block())),
+            },
+        );
+        prev = cur;
+        cur = following;
     }
 }
 
@@ -385,7 +400,7 @@ pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f
 
 /// One optimisation step of Alg. 2: twists of the inserted poses `new` minimising F_2, taken
 /// in full where that lowers F_2 (always near the minimum), else shortened until it does.
-/// Returns whether a step was taken.
+/// Returns F_2 of the refined sequence after the step (as before it when no step lowers it).
 pub fn optimisation_step<const D: usize>(
     body: &Homologous,
     old: &[Pose],
@@ -393,20 +408,24 @@ pub fn optimisation_step<const D: usize>(
     closed: bool,
     step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
-) -> Result<bool, NotPositiveDefinite> {
+) -> Result<f64, NotPositiveDefinite> {
     let twists = solve_twists(body, old, new, closed, step, basis, None)?;
     let base = new.to_vec();
     let old: Vec<_> = old.iter().map(frame).collect();
     let e0 = energy_with_old_frames(body, &old, &base, closed);
+    let mut last = e0;
     let accepted = backtrack(e0, |scale| {
         new.copy_from_slice(&base);
         apply_twists(body, new, &twists, scale);
-        Some(energy_with_old_frames(body, &old, new, closed))
+        last = energy_with_old_frames(body, &old, new, closed);
+        Some(last)
     });
-    if accepted.is_none() {
+    Ok(if accepted.is_some() {
+        last
+    } else {
         new.copy_from_slice(&base);
-    }
-    Ok(accepted.is_some())
+        e0
+    })
 }
 
 #[cfg(test)]
@@ -476,41 +495,125 @@ mod tests {
         }
     }
 
-    /// The summed blocks are the sums of the per-point products they replace.
+    /// The blocks of every inserted pose, summed point by point from the homologous points
+    /// (`r = f_i + f_{i+1} - 2 q_i` centred at it, `r = q_a - 2 f_m + q_b` at its old
+    /// neighbours, each point's Jacobian `J(q) = [-[q]x, I]`), the definition that the closed
+    /// form of [`assemble`] replaces.
+    #[allow(clippy::type_complexity)]
+    fn pointwise_blocks(
+        body: &Homologous,
+        old: &[Pose],
+        new: &[Pose],
+        closed: bool,
+    ) -> Vec<(
+        SMatrix<f64, 6, 6>,
+        SMatrix<f64, 6, 6>,
+        TwistVector,
+        Vector3<f64>,
+        Option<SMatrix<f64, 6, 6>>,
+    )> {
+        let f = body.features;
+        let at = |p: &Pose, j: usize| (p * f.points[j]).coords - body.origin;
+        let (n, n_old) = (new.len(), old.len());
+        let centred_at_old = |m: usize| closed || (m >= 1 && m + 1 < n_old);
+        (0..n)
+            .map(|i| {
+                let next = if i + 1 == n_old { 0 } else { i + 1 };
+                let left = centred_at_old(i);
+                let right = centred_at_old(next);
+                let (mut gn, mut curv, mut grad) = (
+                    SMatrix::<f64, 6, 6>::zeros(),
+                    SMatrix::<f64, 6, 6>::zeros(),
+                    TwistVector::zeros(),
+                );
+                let mut pull = Vector3::zeros();
+                let mut coupling = left.then(SMatrix::<f64, 6, 6>::zeros);
+                for j in 0..f.len() {
+                    let w = f.weights[j];
+                    let q = at(&new[i], j);
+                    let jq = velocity_jacobian(&q);
+                    // Each residual the point is in, with its coefficient for q.
+                    let mut residuals = vec![(at(&old[i], j) + at(&old[next], j) - 2.0 * q, -2.0)];
+                    if left {
+                        let qa = at(&new[(i + n - 1) % n], j);
+                        residuals.push((qa - 2.0 * at(&old[i], j) + q, 1.0));
+                        *coupling.as_mut().unwrap() += w * velocity_jacobian(&qa).transpose() * jq;
+                    }
+                    if right {
+                        residuals.push((q - 2.0 * at(&old[next], j) + at(&new[next], j), 1.0));
+                    }
+                    let mut g = Vector3::zeros();
+                    for (r, c) in &residuals {
+                        gn += w * c * c * jq.transpose() * jq;
+                        grad -= w * c * jq.transpose() * r;
+                        g += w * c * r;
+                    }
+                    curv += curvature(&q, &g);
+                    pull += g;
+                }
+                (gn, curv, grad, pull, coupling)
+            })
+            .collect()
+    }
+
+    /// The closed form in the poses and the features' moments is the sum over the feature
+    /// points it replaces, open and closed, with unequal masses.
     #[test]
-    fn closed_form_sums_match_the_pointwise_products() {
-        let pts = |s: f64| -> Vec<Vector3<f64>> {
-            (0..6)
-                .map(|j| {
-                    let t = j as f64 + s;
-                    Vector3::new(t.sin() * 2.0, (0.7 * t).cos(), 0.3 * t - 1.0)
-                })
-                .collect()
+    fn assembly_from_the_moments_matches_the_pointwise_sums() {
+        let f = FeatureSet {
+            points: vec![
+                Point3::new(0.5, 0.3, -0.2),
+                Point3::new(-0.4, 0.1, 0.6),
+                Point3::new(0.2, -0.7, 0.1),
+                Point3::new(1.1, 0.4, 0.3),
+                Point3::new(-0.3, -0.2, -0.5),
+            ],
+            weights: vec![0.5, 1.0, 1.5, 2.0, 0.25],
         };
-        let (a, b) = (pts(0.0), pts(0.4));
-        let w = [0.5, 1.0, 1.5, 2.0, 0.25, 1.0];
-        let g: Vec<_> = b
-            .iter()
-            .map(|q| Vector3::new(q.y, -q.z, 0.5 * q.x))
-            .collect();
-        let mut pair = PairSums::ZERO;
-        let mut products = SMatrix::<f64, 6, 6>::zeros();
-        let mut curv = SMatrix::<f64, 6, 6>::zeros();
-        let (mut gq, mut gs) = (Matrix3::zeros(), Vector3::zeros());
-        for j in 0..6 {
-            pair.add(w[j], &a[j], &b[j]);
-            products += w[j] * velocity_jacobian(&a[j]).transpose() * velocity_jacobian(&b[j]);
-            curv += curvature(&b[j], &g[j]);
-            gq += g[j] * b[j].transpose();
-            gs += g[j];
-            let r = g[j];
-            assert!(
-                (velocity_gradient(&a[j], &r) - velocity_jacobian(&a[j]).transpose() * r).norm()
-                    < 1e-14
-            );
+        let pose = |t: f64| {
+            Isometry3::from_parts(
+                Translation3::new(3.0 * t.cos(), 2.0 * t.sin(), 0.4 * (3.0 * t).sin() + 5.0),
+                UnitQuaternion::from_scaled_axis(Vector3::new(0.3 * t, -0.2, t.sin())),
+            )
+        };
+        for closed in [false, true] {
+            let n_old = 7;
+            let old: Vec<_> = (0..n_old).map(|i| pose(i as f64 * 0.8)).collect();
+            let n = if closed { n_old } else { n_old - 1 };
+            // Inserted poses off the optimum, so that every residual is non-zero.
+            let new: Vec<_> = (0..n).map(|i| pose(i as f64 * 0.8 + 0.37)).collect();
+            let body = Homologous::centred(&f, &old);
+            let placed: Vec<_> = old.iter().map(|p| Placed::of(&body, p)).collect();
+            let expected = pointwise_blocks(&body, &old, &new, closed);
+            let mut seen = 0;
+            assemble(&body, &placed, &new, closed, |i, b| {
+                let (gn, curv, grad, pull, coupling) = &expected[i];
+                let scale = 1.0 + gn.norm();
+                assert!(
+                    (b.gauss_newton - gn).norm() < 1e-12 * scale,
+                    "{closed} {i} gn"
+                );
+                assert!(
+                    (b.curvature - curv).norm() < 1e-11 * scale,
+                    "{closed} {i} curvature"
+                );
+                assert!(
+                    (b.gradient - grad).norm() < 1e-11 * scale,
+                    "{closed} {i} gradient"
+                );
+                assert!((b.pull - pull).norm() < 1e-11 * scale, "{closed} {i} pull");
+                match (&b.coupling, coupling) {
+                    (Some((a, c)), Some(e)) => {
+                        assert_eq!(*a, (i + n - 1) % n);
+                        assert!((c - e).norm() < 1e-12 * scale, "{closed} {i} coupling");
+                    }
+                    (None, None) => {}
+                    _ => panic!("{closed} {i}: coupling present in one only"),
+                }
+                seen += 1;
+            });
+            assert_eq!(seen, n);
         }
-        assert!((pair.block() - products).norm() < 1e-12);
-        assert!((summed_curvature(&gq, &gs) - curv).norm() < 1e-12);
     }
 
     #[test]
