@@ -3,7 +3,7 @@
 
 use crate::motion::FeatureSet;
 use crate::surface::{ParamRange, Surface};
-use nalgebra::{Point3, Vector2};
+use nalgebra::Point3;
 
 /// Samples per parameter direction of the area-weighted sampling.
 pub const SURFACE_SAMPLES: usize = 32;
@@ -19,17 +19,16 @@ pub fn surface_features<S: Surface + ?Sized>(surface: &S) -> FeatureSet {
     let (v0, v1) = span(d.v);
     let n = SURFACE_SAMPLES;
     let (du, dv) = ((u1 - u0) / n as f64, (v1 - v0) / n as f64);
-    let mut points = Vec::with_capacity(n * n);
-    let mut weights = Vec::with_capacity(n * n);
-    for i in 0..n {
-        for j in 0..n {
-            // Midpoint rule: never evaluates a pole.
-            let uv = Vector2::new(u0 + (i as f64 + 0.5) * du, v0 + (j as f64 + 0.5) * dv);
-            let jet = surface.jet(uv);
-            points.push(Point3::from(jet.p));
-            weights.push(jet.normal_raw().norm() * du * dv);
-        }
-    }
+    // Midpoint rule: never evaluates a pole. First order over the grid, where a surface shares
+    // work between grid points.
+    let us: Vec<_> = (0..n).map(|i| u0 + (i as f64 + 0.5) * du).collect();
+    let vs: Vec<_> = (0..n).map(|j| v0 + (j as f64 + 0.5) * dv).collect();
+    let grid = surface.tangents_on_grid(&us, &vs);
+    let points = grid.iter().map(|t| Point3::from(t.p)).collect();
+    let weights = grid
+        .iter()
+        .map(|t| t.su.cross(&t.sv).norm() * du * dv)
+        .collect();
     FeatureSet { points, weights }.inertia_points()
 }
 

@@ -1,7 +1,9 @@
 //! The scene format's preset surfaces by name, with their parameters validated.
 
 use super::preset_params::{preset_default, preset_params};
-use super::{Cylinder, Domain, Ellipsoid, Hypar, Jet, Moebius, Plane, Surface, Torus, Wave};
+use super::{
+    Cylinder, Domain, Ellipsoid, Hypar, Jet, Moebius, Plane, Surface, Tangents, Torus, Wave,
+};
 use nalgebra::{Vector2, Vector3};
 use std::collections::BTreeMap;
 
@@ -129,6 +131,9 @@ impl Surface for Preset {
     }
     fn domain(&self) -> Domain {
         self.inner().domain()
+    }
+    fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
+        self.inner().tangents_on_grid(us, vs)
     }
     fn seed(&self, x: &Vector3<f64>) -> Vector2<f64> {
         self.inner().seed(x)

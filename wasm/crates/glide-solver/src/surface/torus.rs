@@ -1,7 +1,7 @@
 //! The torus `((R + r cos v) cos u, (R + r cos v) sin u, r sin v)`, both parameters periodic
 //! (presets `torus` and `cutter`, the toroidal cutter of the paper's Sect. 5.4).
 
-use super::{Domain, Jet, ParamRange, Seam, Surface};
+use super::{Domain, Jet, ParamRange, Seam, Surface, Tangents};
 use nalgebra::{Vector2, Vector3};
 use std::f64::consts::TAU;
 
@@ -35,6 +35,24 @@ impl Surface for Torus {
             svv: Vector3::new(-r * cv * cu, -r * cv * su, -r * sv),
         }
     }
+    /// The sines and cosines once per row and per column.
+    fn tangents_on_grid(&self, us: &[f64], vs: &[f64]) -> Vec<Tangents> {
+        let r = self.r;
+        let cols: Vec<_> = vs.iter().map(|v| v.sin_cos()).collect();
+        let mut out = Vec::with_capacity(us.len() * vs.len());
+        for u in us {
+            let (su, cu) = u.sin_cos();
+            for &(sv, cv) in &cols {
+                let w = self.big_r + r * cv;
+                out.push(Tangents {
+                    p: Vector3::new(w * cu, w * su, r * sv),
+                    su: Vector3::new(-w * su, w * cu, 0.0),
+                    sv: Vector3::new(-r * sv * cu, -r * sv * su, r * cv),
+                });
+            }
+        }
+        out
+    }
     fn domain(&self) -> Domain {
         Domain {
             u: ParamRange::Periodic {
@@ -63,6 +81,20 @@ impl Surface for Torus {
 mod tests {
     use super::*;
     use crate::surface::testing::*;
+
+    /// The grid shares the sines and cosines and gives the jets' first order exactly.
+    #[test]
+    fn grid_tangents_are_the_jets() {
+        let t = Torus::preset_cutter();
+        let (us, vs) = ([0.1, 2.0, -4.5], [0.3, 3.3, 6.0, 7.5]);
+        let grid = t.tangents_on_grid(&us, &vs);
+        for (i, &u) in us.iter().enumerate() {
+            for (j, &v) in vs.iter().enumerate() {
+                let (g, jet) = (&grid[i * vs.len() + j], t.jet(Vector2::new(u, v)));
+                assert_eq!((g.p, g.su, g.sv), (jet.p, jet.su, jet.sv));
+            }
+        }
+    }
 
     #[test]
     fn derivatives_match_finite_differences() {
