@@ -49,7 +49,8 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
     let rot = pose.rotation;
     let (fd, md) = (fixed.domain(), moving.domain());
     let (mut a, mut b) = (a, b);
-    let mut converged = false;
+    let mut found = None;
+    let mut stepped = false;
     for _ in 0..MAX_COMMON_NORMAL_ITERATIONS {
         let p = fixed.jet(a);
         let q = moving.jet(b);
@@ -73,6 +74,12 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
             return Err(ContactLost::Singular);
         }
         let len = step.norm();
+        // Converged where the next step would be below the tolerance: the contact is at the
+        // parameters these jets were taken at, and they serve the contact as they are.
+        if len < COMMON_NORMAL_TOLERANCE * (1.0 + a.norm() + b.norm()) {
+            found = Some((p, q));
+            break;
+        }
         let step = if len > MAX_STEP {
             step * (MAX_STEP / len)
         } else {
@@ -80,22 +87,27 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
         };
         a = fd.canonicalize(a + Vector2::new(step[0], step[1]));
         b = md.canonicalize(b + Vector2::new(step[2], step[3]));
+        stepped = true;
         if !fd.contains(a) {
             return Err(ContactLost::LeftFixedDomain);
         }
         if !md.contains(b) {
             return Err(ContactLost::LeftMovingDomain);
         }
-        if len < COMMON_NORMAL_TOLERANCE * (1.0 + a.norm() + b.norm()) {
-            converged = true;
-            break;
+    }
+    let Some((p, q)) = found else {
+        return Err(ContactLost::NotConverged);
+    };
+    if !stepped {
+        // Converged at once: the given parameters, in canonical form.
+        (a, b) = (fd.canonicalize(a), md.canonicalize(b));
+        if !fd.contains(a) {
+            return Err(ContactLost::LeftFixedDomain);
+        }
+        if !md.contains(b) {
+            return Err(ContactLost::LeftMovingDomain);
         }
     }
-    if !converged {
-        return Err(ContactLost::NotConverged);
-    }
-    let p = fixed.jet(a);
-    let q = moving.jet(b);
     let (n, m) = match (p.normal(), q.normal()) {
         (Some(n), Some(m)) => (n, m),
         _ => return Err(ContactLost::Singular),
