@@ -23,8 +23,9 @@ const INITIAL_DAMPING: f64 = 1e-4;
 pub struct Projection {
     /// Canonical parameters of the foot point.
     pub uv: Vector2<f64>,
-    /// The foot point `S(uv)`.
-    pub point: Vector3<f64>,
+    /// The surface's jet at the foot point (its point is `S(uv)`), for callers that go on
+    /// from there.
+    pub jet: Jet,
     /// `|x - S(uv)|`.
     pub distance: f64,
     /// Newton steps taken.
@@ -162,7 +163,7 @@ pub fn project<S: Surface + ?Sized>(
             }
             return Ok(Projection {
                 uv,
-                point: current.jet.p,
+                jet: current.jet,
                 distance: current.distance,
                 iterations,
             });

@@ -271,7 +271,7 @@ fn further_step_moves(
         .map(|i| {
             let target = q[i] + basis[i] * x[i];
             let foot = project(s, &target, uv[i], DEFAULT_PROJECTION_TOLERANCE).unwrap();
-            (foot.point - q[i]).norm_squared()
+            (foot.jet.p - q[i]).norm_squared()
         })
         .sum()
 }

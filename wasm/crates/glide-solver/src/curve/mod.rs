@@ -15,7 +15,7 @@ use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, Note, SolveResu
 use crate::surface::Surface;
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
-use nalgebra::Vector2;
+use nalgebra::{Vector2, Vector3};
 
 /// Options of one surface-curve subdivision step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,6 +33,8 @@ pub struct StepOutcome {
     /// Canonical parameters of the inserted points; entry `i` lies between input `i` and `i + 1`
     /// (N - 1 of them for an open polygon, N for a closed one).
     pub inserted: Vec<Vector2<f64>>,
+    /// The inserted points on the surface, `S(inserted[i])`.
+    pub points: Vec<Vector3<f64>>,
     /// Optimisation steps spent (minimisations of F_2; the parameter domain method's one solve).
     pub iterations: usize,
     /// Whether the tolerance was reached within the allowed steps.
@@ -52,10 +54,25 @@ pub fn subdivide_step<S: Surface + ?Sized>(
     step: usize,
     budget: Option<&Budget>,
 ) -> Result<StepOutcome, NumericError> {
+    let points: Vec<_> = uv.iter().map(|&p| surface.point(p)).collect();
+    subdivide_polyline(surface, uv, &points, closed, opts, step, budget)
+}
+
+/// [`subdivide_step`] with the points `S(uv[i])` known (the level loop keeps them).
+fn subdivide_polyline<S: Surface + ?Sized>(
+    surface: &S,
+    uv: &[Vector2<f64>],
+    points: &[Vector3<f64>],
+    closed: bool,
+    opts: &CurveOptions,
+    step: usize,
+    budget: Option<&Budget>,
+) -> Result<StepOutcome, NumericError> {
     let outcome = match opts.method {
         CurveMethod::Tangential => tangential::subdivide(
             surface,
             uv,
+            points,
             closed,
             opts.max_iterations,
             opts.tolerance,
@@ -71,6 +88,7 @@ pub fn subdivide_step<S: Surface + ?Sized>(
                     }
                 })?;
             StepOutcome {
+                points: inserted.iter().map(|&p| surface.point(p)).collect(),
                 inserted,
                 iterations: 1,
                 converged: true,
@@ -103,39 +121,50 @@ struct CurveLevels<'a, S: ?Sized> {
     opts: CurveOptions,
 }
 
+/// A level of a surface curve: the parameters of its points and the points, which each step
+/// computes anyway and the next step and the level's output read.
+#[derive(Clone)]
+struct Polyline {
+    uv: Vec<Vector2<f64>>,
+    points: Vec<Vector3<f64>>,
+}
+
 impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
     const MODE: Mode = Mode::Curve;
 
-    type Entries = Vec<Vector2<f64>>;
+    type Entries = Polyline;
 
     fn step(
         &self,
-        uv: &Self::Entries,
+        line: &Polyline,
         step: usize,
         budget: &Budget,
-    ) -> Result<Refined<Self::Entries>, NumericError> {
-        let out = subdivide_step(
+    ) -> Result<Refined<Polyline>, NumericError> {
+        let out = subdivide_polyline(
             self.surface,
-            uv,
+            &line.uv,
+            &line.points,
             self.closed,
             &self.opts,
             step,
             Some(budget),
         )?;
         Ok(Refined::optimised(
-            interleave(uv, &out.inserted),
+            Polyline {
+                uv: interleave(&line.uv, &out.inserted),
+                points: interleave(&line.points, &out.points),
+            },
             out.iterations,
             out.converged,
             self.opts.max_iterations,
         ))
     }
 
-    fn level(&self, uv: &Self::Entries, _energy: Option<f64>) -> Level {
-        let points: Vec<_> = uv.iter().map(|&p| self.surface.point(p)).collect();
+    fn level(&self, line: &Polyline, _energy: Option<f64>) -> Level {
         Level {
-            energy: polygon_energy(&points, self.closed),
-            points,
-            uv: uv.clone(),
+            energy: polygon_energy(&line.points, self.closed),
+            points: line.points.clone(),
+            uv: line.uv.clone(),
             ..Level::default()
         }
     }
@@ -165,10 +194,13 @@ pub fn solve(
             method: common.options.curve_method,
         },
     };
-    Ok(subdivide_levels(
-        &mode,
-        input.points.clone(),
-        common,
-        budget,
-    )?)
+    let line = Polyline {
+        points: input
+            .points
+            .iter()
+            .map(|&p| mode.surface.point(p))
+            .collect(),
+        uv: input.points.clone(),
+    };
+    Ok(subdivide_levels(&mode, line, common, budget)?)
 }

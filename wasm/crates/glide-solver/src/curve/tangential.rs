@@ -10,7 +10,7 @@ use crate::variational::Sequences;
 use crate::Budget;
 use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
 
-/// One subdivision step of Alg. 1 on the surface points with canonical parameters `uv`.
+/// One subdivision step of Alg. 1 on the surface points `old` with canonical parameters `uv`.
 ///
 /// At most `max_iterations` minimisations of F_2 (each counted, as in the paper's Table 1); it
 /// stops, converged, at the first whose decrease of F_2 is at most `tolerance` (Alg. 1's `val`),
@@ -19,13 +19,13 @@ use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
 pub fn subdivide<S: Surface + ?Sized>(
     surface: &S,
     uv: &[Vector2<f64>],
+    old: &[Vector3<f64>],
     closed: bool,
     max_iterations: usize,
     tolerance: f64,
     step: usize,
     budget: Option<&Budget>,
 ) -> Result<StepOutcome, NumericError> {
-    let old: Vec<Vector3<f64>> = uv.iter().map(|&p| surface.point(p)).collect();
     // Initial points q_i: the parameter domain method's, a good guess wherever the
     // parametrisation is not too distorted (the optimisation corrects the rest).
     let mut q_uv = parameter_domain::insert(&surface.domain(), uv, closed)
@@ -58,7 +58,7 @@ pub fn subdivide<S: Surface + ?Sized>(
         let seq = Sequences {
             k: 1,
             weights: &[1.0],
-            old: &old,
+            old,
             new: &q,
             closed,
         };
@@ -73,6 +73,7 @@ pub fn subdivide<S: Surface + ?Sized>(
         if decrease.abs() <= tolerance {
             return Ok(StepOutcome {
                 inserted: q_uv,
+                points: q,
                 iterations,
                 converged: true,
             });
@@ -80,29 +81,32 @@ pub fn subdivide<S: Surface + ?Sized>(
         for i in 0..q.len() {
             let d = basis[i] * x[i];
             let seed = q_uv[i] + parameter_step(&jets[i], &d);
-            let foot_uv = match project(surface, &(q[i] + d), seed, DEFAULT_PROJECTION_TOLERANCE) {
-                Ok(foot) => foot.uv,
-                // The foot is a pole (a fair curve through it): take the point next to it.
-                Err(ProjectionError::Singular { uv })
-                    if surface.jet(off_pole(surface, uv)).frame().is_some() =>
-                {
-                    off_pole(surface, uv)
-                }
-                Err(e) => {
-                    return Err(NumericError::Projection {
-                        step,
-                        index: i,
-                        reason: e.to_string(),
-                    })
-                }
-            };
+            let (foot_uv, foot_jet) =
+                match project(surface, &(q[i] + d), seed, DEFAULT_PROJECTION_TOLERANCE) {
+                    Ok(foot) => (foot.uv, foot.jet),
+                    // The foot is a pole (a fair curve through it): take the point next to it.
+                    Err(ProjectionError::Singular { uv })
+                        if surface.jet(off_pole(surface, uv)).frame().is_some() =>
+                    {
+                        let near = off_pole(surface, uv);
+                        (near, surface.jet(near))
+                    }
+                    Err(e) => {
+                        return Err(NumericError::Projection {
+                            step,
+                            index: i,
+                            reason: e.to_string(),
+                        })
+                    }
+                };
             q_uv[i] = foot_uv;
-            jets[i] = surface.jet(foot_uv);
-            q[i] = jets[i].p;
+            jets[i] = foot_jet;
+            q[i] = foot_jet.p;
         }
     }
     Ok(StepOutcome {
         inserted: q_uv,
+        points: q,
         iterations,
         converged: false,
     })
@@ -135,6 +139,10 @@ mod tests {
     use crate::curve::polygon;
     use crate::surface::{Ellipsoid, Plane};
 
+    fn points<S: Surface>(s: &S, uv: &[Vector2<f64>]) -> Vec<Vector3<f64>> {
+        uv.iter().map(|&p| s.point(p)).collect()
+    }
+
     /// On a plane the tangent plane is the surface: the initial (parameter domain) points are
     /// already the minimiser, so the first minimisation moves nothing and the step converges.
     #[test]
@@ -145,7 +153,7 @@ mod tests {
             Vector2::new(0.3, -0.2),
             Vector2::new(1.5, 0.9),
         ];
-        let out = subdivide(&Plane, &uv, false, 50, 1e-14, 1, None).unwrap();
+        let out = subdivide(&Plane, &uv, &points(&Plane, &uv), false, 50, 1e-14, 1, None).unwrap();
         assert_eq!((out.iterations, out.converged), (1, true));
         let old: Vec<_> = uv.iter().map(|&p| Plane.point(p)).collect();
         let want = polygon::insert(&old, false).unwrap();
@@ -162,7 +170,7 @@ mod tests {
             .iter()
             .map(|&u| Vector2::new(u, 0.0))
             .collect();
-        let out = subdivide(&s, &uv, true, 50, 1e-14, 1, None).unwrap();
+        let out = subdivide(&s, &uv, &points(&s, &uv), true, 50, 1e-14, 1, None).unwrap();
         assert!(out.converged && out.iterations > 1, "{out:?}");
         for (i, p) in out.inserted.iter().enumerate() {
             assert!(p.y.abs() < 1e-12, "{p:?}");
@@ -190,7 +198,7 @@ mod tests {
             Vector2::new(1.0, 0.5),
             Vector2::new(2.0, 0.0),
         ];
-        let out = subdivide(&s, &uv, false, 0, 1e-14, 1, None).unwrap();
+        let out = subdivide(&s, &uv, &points(&s, &uv), false, 0, 1e-14, 1, None).unwrap();
         assert_eq!(
             (out.iterations, out.converged, out.inserted.len()),
             (0, false, 2)
