@@ -69,16 +69,9 @@ fn subdivide_polyline<S: Surface + ?Sized>(
     budget: Option<&Budget>,
 ) -> Result<StepOutcome, NumericError> {
     let outcome = match opts.method {
-        CurveMethod::Tangential => tangential::subdivide(
-            surface,
-            uv,
-            points,
-            closed,
-            opts.max_iterations,
-            opts.tolerance,
-            step,
-            budget,
-        )?,
+        CurveMethod::Tangential => {
+            tangential::subdivide(surface, uv, points, closed, opts, step, budget)?
+        }
         CurveMethod::ParameterDomain => {
             let inserted =
                 parameter_domain::insert(&surface.domain(), uv, closed).map_err(|_| {

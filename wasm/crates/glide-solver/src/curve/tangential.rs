@@ -2,7 +2,7 @@
 //! of the inserted points in their tangent planes, project the displaced points back onto the
 //! surface, and repeat until F_2 stops changing.
 
-use super::{parameter_domain, StepOutcome};
+use super::{parameter_domain, CurveOptions, StepOutcome};
 use crate::error::NumericError;
 use crate::projection::{project, ProjectionError, DEFAULT_PROJECTION_TOLERANCE};
 use crate::surface::{off_pole, Jet, Surface};
@@ -12,17 +12,16 @@ use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
 
 /// One subdivision step of Alg. 1 on the surface points `old` with canonical parameters `uv`.
 ///
-/// At most `max_iterations` minimisations of F_2 (each counted, as in the paper's Table 1); it
-/// stops, converged, at the first whose decrease of F_2 is at most `tolerance` (Alg. 1's `val`),
-/// keeping the points it started from. Once `budget` is spent it stops, not converged, with the
-/// points so far.
+/// At most `opts.max_iterations` minimisations of F_2 (each counted, as in the paper's Table 1);
+/// it stops, converged, at the first whose decrease of F_2 is at most `opts.tolerance` (Alg. 1's
+/// `val`), keeping the points it started from. Once `budget` is spent it stops, not converged,
+/// with the points so far.
 pub fn subdivide<S: Surface + ?Sized>(
     surface: &S,
     uv: &[Vector2<f64>],
     old: &[Vector3<f64>],
     closed: bool,
-    max_iterations: usize,
-    tolerance: f64,
+    opts: &CurveOptions,
     step: usize,
     budget: Option<&Budget>,
 ) -> Result<StepOutcome, NumericError> {
@@ -33,6 +32,7 @@ pub fn subdivide<S: Surface + ?Sized>(
     let mut jets: Vec<Jet> = q_uv.iter().map(|&p| surface.jet(p)).collect();
     let mut q: Vec<Vector3<f64>> = jets.iter().map(|j| j.p).collect();
     let mut basis = Vec::with_capacity(q.len());
+    let (max_iterations, tolerance) = (opts.max_iterations, opts.tolerance);
     let mut iterations = 0;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
         basis.clear();
@@ -139,6 +139,14 @@ mod tests {
     use crate::curve::polygon;
     use crate::surface::{Ellipsoid, Plane};
 
+    fn options(max_iterations: usize) -> CurveOptions {
+        CurveOptions {
+            max_iterations,
+            tolerance: 1e-14,
+            method: crate::scene::CurveMethod::Tangential,
+        }
+    }
+
     fn points<S: Surface>(s: &S, uv: &[Vector2<f64>]) -> Vec<Vector3<f64>> {
         uv.iter().map(|&p| s.point(p)).collect()
     }
@@ -153,7 +161,16 @@ mod tests {
             Vector2::new(0.3, -0.2),
             Vector2::new(1.5, 0.9),
         ];
-        let out = subdivide(&Plane, &uv, &points(&Plane, &uv), false, 50, 1e-14, 1, None).unwrap();
+        let out = subdivide(
+            &Plane,
+            &uv,
+            &points(&Plane, &uv),
+            false,
+            &options(50),
+            1,
+            None,
+        )
+        .unwrap();
         assert_eq!((out.iterations, out.converged), (1, true));
         let old: Vec<_> = uv.iter().map(|&p| Plane.point(p)).collect();
         let want = polygon::insert(&old, false).unwrap();
@@ -170,7 +187,7 @@ mod tests {
             .iter()
             .map(|&u| Vector2::new(u, 0.0))
             .collect();
-        let out = subdivide(&s, &uv, &points(&s, &uv), true, 50, 1e-14, 1, None).unwrap();
+        let out = subdivide(&s, &uv, &points(&s, &uv), true, &options(50), 1, None).unwrap();
         assert!(out.converged && out.iterations > 1, "{out:?}");
         for (i, p) in out.inserted.iter().enumerate() {
             assert!(p.y.abs() < 1e-12, "{p:?}");
@@ -198,7 +215,7 @@ mod tests {
             Vector2::new(1.0, 0.5),
             Vector2::new(2.0, 0.0),
         ];
-        let out = subdivide(&s, &uv, &points(&s, &uv), false, 0, 1e-14, 1, None).unwrap();
+        let out = subdivide(&s, &uv, &points(&s, &uv), false, &options(0), 1, None).unwrap();
         assert_eq!(
             (out.iterations, out.converged, out.inserted.len()),
             (0, false, 2)
