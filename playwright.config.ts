@@ -22,7 +22,8 @@ export default defineConfig({
   expect: { timeout: 20_000 },
   retries: 0,
   forbidOnly: !!process.env.CI,
-  reporter: [['list']],
+  // Each step of a test that checks several things on one page is listed with its time.
+  reporter: [['list', { printSteps: true }]],
   outputDir: 'test-results',
   use: {
     ...devices['Desktop Chrome'],

@@ -1,6 +1,7 @@
 // Shared pieces of the end-to-end tests: opening the app, reading the canvas as pixels.
 import { expect, type Page, test as base } from '@playwright/test';
 import { PNG } from 'pngjs';
+import type { SceneJson } from '../../web/src/scene/types';
 
 /** The view's clear colour (web/src/render/palette.ts). */
 export const BACKGROUND = { r: 0x14, g: 0x19, b: 0x22 };
@@ -41,6 +42,41 @@ export const test = base.extend<{ problems: string[] }>({
   ],
 });
 export { expect };
+
+/**
+ * One check of a test that makes several on one page (a page opens in 6-8 s in software
+ * rendering): a step of the test, after which the page's problems so far must be none, so that a
+ * problem is reported with the step that caused it.
+ */
+export async function step(problems: string[], title: string, body: () => Promise<void>): Promise<void> {
+  await test.step(title, async () => {
+    await body();
+    expect(problems, 'the page reported problems').toEqual([]);
+  });
+}
+
+/**
+ * Between the steps of a test on one page: the page back to the scene it opened with, as a
+ * fresh page has it: every step of the edit history undone (redo keeps them), no key entry
+ * selected. The camera stays where the steps left it.
+ */
+export async function undoAll(page: Page, opened: SceneJson): Promise<void> {
+  await page.evaluate(async () => {
+    let more = true;
+    while (more) more = window.glide.undo();
+    window.glide.select(null);
+    await window.glide.idle();
+  });
+  expect(await page.evaluate(() => window.glide.getScene()), 'the scene the page opened with').toEqual(opened);
+  expect(await page.evaluate(() => window.glide.canUndo()), 'nothing left to undo').toBe(false);
+}
+
+/** Opens the panel's folder `title` unless it is open (a click on its title folds it up again). */
+export async function openFolder(page: Page, title: string): Promise<void> {
+  const head = page.getByText(title, { exact: true });
+  if ((await head.getAttribute('aria-expanded')) !== 'true') await head.click();
+  await expect(head).toHaveAttribute('aria-expanded', 'true');
+}
 
 /** Opens the app and waits for the worker's first answer and the first drawn frame. */
 export async function openApp(page: Page): Promise<void> {
