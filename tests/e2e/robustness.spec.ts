@@ -1,44 +1,84 @@
 // Bad input and faults never lose the user's work: a bad imported scene or link is refused
 // with the solver's message and the last good motion stays; a crash of the solver (a panic in
-// its WebAssembly) is reported, the worker restarted and the scene solved again.
-import { amberPixels, capture, drag, expect, keyPoint, openApp, result, test } from './helpers';
+// its WebAssembly) is reported, the worker restarted and the scene solved again. The import and
+// the crash share one page (a page opens in 6-8 s in software rendering), each a step, the crash
+// (which ends with a reload) last; the link opens its own.
+import { amberPixels, capture, drag, expect, keyPoint, openApp, result, step, test, undoAll } from './helpers';
 
-test('importing a bad scene shows the solver’s message beside the input and keeps the motion', async ({ page }) => {
+test('a bad import and a crash of the solver, on one page', async ({ page, problems }) => {
+  // The budget of the two tests these steps were.
+  test.setTimeout(2 * 60_000);
   await openApp(page);
-  const before = await page.evaluate(() => window.glide.getScene());
-  const r0 = await result(page);
-  const amber0 = amberPixels(await capture(page));
-  await page.getByText('share & export').click();
+  const opened = await page.evaluate(() => window.glide.getScene());
 
-  const bad = structuredClone(before);
-  bad.contacts![1].fixed_uv = [9, 0];
-  await page.getByTestId('import-text').fill(JSON.stringify(bad));
-  await page.getByTestId('import-apply').click();
-  const error = page.getByTestId('import-error');
-  await expect(error).toContainText('contacts[1].fixed_uv');
-  await expect(error).toContainText('outside the domain');
-  await page.evaluate(() => window.glide.idle());
-  expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
-  expect((await result(page)).levels[4].poses).toEqual(r0.levels[4].poses);
-  expect(amberPixels(await capture(page))).toBeGreaterThan(amber0 * 0.9);
+  await step(problems, 'importing a bad scene shows the solver’s message beside the input and keeps the motion', async () => {
+    const before = await page.evaluate(() => window.glide.getScene());
+    const r0 = await result(page);
+    const amber0 = amberPixels(await capture(page));
+    await page.getByText('share & export').click();
 
-  // Not JSON at all, from a file: the parser's message, the scene kept.
-  await page
-    .getByTestId('import-file')
-    .setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"mode": "glide", ') });
-  await expect(error).toContainText('broken.json was not opened');
-  expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
+    const bad = structuredClone(before);
+    bad.contacts![1].fixed_uv = [9, 0];
+    await page.getByTestId('import-text').fill(JSON.stringify(bad));
+    await page.getByTestId('import-apply').click();
+    const error = page.getByTestId('import-error');
+    await expect(error).toContainText('contacts[1].fixed_uv');
+    await expect(error).toContainText('outside the domain');
+    await page.evaluate(() => window.glide.idle());
+    expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
+    expect((await result(page)).levels[4].poses).toEqual(r0.levels[4].poses);
+    expect(amberPixels(await capture(page))).toBeGreaterThan(amber0 * 0.9);
 
-  // The automation interface refuses the same way.
-  const message = await page.evaluate(
-    (s) =>
-      window.glide.setScene(s).then(
-        () => 'accepted',
-        (e: Error) => e.message,
-      ),
-    bad,
-  );
-  expect(message).toMatch(/contacts\[1\]\.fixed_uv/);
+    // Not JSON at all, from a file: the parser's message, the scene kept.
+    await page
+      .getByTestId('import-file')
+      .setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"mode": "glide", ') });
+    await expect(error).toContainText('broken.json was not opened');
+    expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
+
+    // The automation interface refuses the same way.
+    const message = await page.evaluate(
+      (s) =>
+        window.glide.setScene(s).then(
+          () => 'accepted',
+          (e: Error) => e.message,
+        ),
+      bad,
+    );
+    expect(message).toMatch(/contacts\[1\]\.fixed_uv/);
+  });
+  await undoAll(page, opened);
+
+  await step(problems, 'a crash of the solver is reported, the worker restarted, and the scene kept and solved again', async () => {
+    const from = await keyPoint(page, 3);
+    await drag(page, from, { x: from.x - 40, y: from.y + 25 });
+    const scene = await page.evaluate(() => window.glide.getScene());
+    const r0 = await result(page);
+
+    await page.evaluate(() => window.glide.debug.crashWorker('test crash 42'));
+    await expect(page.getByTestId('notice-text')).toContainText('crashed and was restarted');
+    await expect(page.getByTestId('notice-detail')).toContainText('panicked at');
+    await expect(page.getByTestId('notice-detail')).toContainText('test crash 42');
+    await expect(page.getByTestId('status')).toHaveAttribute('data-worker', 'ready');
+    expect(await page.evaluate(() => window.glide.debug.restarts())).toBe(1);
+    expect(await page.evaluate(() => window.glide.getScene())).toEqual(scene);
+    const r1 = await result(page);
+    expect(r1.levels[4].poses).toEqual(r0.levels[4].poses);
+    expect(new URL(page.url()).hash).toContain('#scene=');
+
+    // The new worker takes edits as before.
+    const p = await keyPoint(page, 1);
+    await drag(page, p, { x: p.x + 30, y: p.y + 30 });
+    expect((await page.evaluate(() => window.glide.getScene())).contacts![1]).not.toEqual(scene.contacts![1]);
+    expect((await result(page)).stats.max_contact_gap!).toBeLessThan(1e-9);
+
+    // And a reload restores the scene.
+    const kept = await page.evaluate(() => window.glide.getScene());
+    await page.reload();
+    await page.waitForFunction(() => window.glide !== undefined);
+    await page.evaluate(() => window.glide.ready());
+    expect(await page.evaluate(() => window.glide.getScene())).toEqual(kept);
+  });
 });
 
 test('a link with a bad scene says why and opens the last good scene instead', async ({ page }) => {
@@ -62,36 +102,4 @@ test('a link with a bad scene says why and opens the last good scene instead', a
   await page.evaluate(() => (location.hash = '#scene=%%%not-base64'));
   await expect(page.getByTestId('notice-text')).toContainText('the current scene is kept');
   expect(await page.evaluate(() => window.glide.getScene())).toEqual(scene);
-});
-
-test('a crash of the solver is reported, the worker restarted, and the scene kept and solved again', async ({ page }) => {
-  await openApp(page);
-  const from = await keyPoint(page, 3);
-  await drag(page, from, { x: from.x - 40, y: from.y + 25 });
-  const scene = await page.evaluate(() => window.glide.getScene());
-  const r0 = await result(page);
-
-  await page.evaluate(() => window.glide.debug.crashWorker('test crash 42'));
-  await expect(page.getByTestId('notice-text')).toContainText('crashed and was restarted');
-  await expect(page.getByTestId('notice-detail')).toContainText('panicked at');
-  await expect(page.getByTestId('notice-detail')).toContainText('test crash 42');
-  await expect(page.getByTestId('status')).toHaveAttribute('data-worker', 'ready');
-  expect(await page.evaluate(() => window.glide.debug.restarts())).toBe(1);
-  expect(await page.evaluate(() => window.glide.getScene())).toEqual(scene);
-  const r1 = await result(page);
-  expect(r1.levels[4].poses).toEqual(r0.levels[4].poses);
-  expect(new URL(page.url()).hash).toContain('#scene=');
-
-  // The new worker takes edits as before.
-  const p = await keyPoint(page, 1);
-  await drag(page, p, { x: p.x + 30, y: p.y + 30 });
-  expect((await page.evaluate(() => window.glide.getScene())).contacts![1]).not.toEqual(scene.contacts![1]);
-  expect((await result(page)).stats.max_contact_gap!).toBeLessThan(1e-9);
-
-  // And a reload restores the scene.
-  const kept = await page.evaluate(() => window.glide.getScene());
-  await page.reload();
-  await page.waitForFunction(() => window.glide !== undefined);
-  await page.evaluate(() => window.glide.ready());
-  expect(await page.evaluate(() => window.glide.getScene())).toEqual(kept);
 });
