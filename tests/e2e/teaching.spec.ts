@@ -1,12 +1,16 @@
 // The app explains itself: each example's caption (and the menu naming it until the first
 // edit), the controls' and columns' help, the legend in the renderer's colours; the keyboard
 // (a visible focus ring on the key list in software rendering, arrow keys moving a key pose as
-// one undo step, orbiting with none selected); a phone keeps the hint and the scene in view.
+// one undo step, orbiting with none selected); a phone keeps the hint and the scene in view. The
+// tests at the default size share one page (a page opens in 6-8 s in software rendering), each a
+// step: the focus ring first (nothing focused yet), then the arrow keys (nothing to undo yet;
+// their orbit moves the camera), then the captions (which open every example); the phone opens
+// its own.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { PALETTE, cssColor } from '../../web/src/render/palette';
-import { type Box, capture, choose, expect, openApp, test } from './helpers';
+import { type Box, capture, choose, expect, openApp, step, test, undoAll } from './helpers';
 
 /** The solver's examples with their names and descriptions, as the wasm build wrote them. */
 const generated: { examples: { id: string; name: string; description: string }[] } = JSON.parse(
@@ -16,71 +20,6 @@ const generated: { examples: { id: string; name: string; description: string }[]
 const scene = (page: Page) => page.evaluate(() => window.glide.getScene());
 const idle = (page: Page) => page.evaluate(() => window.glide.idle());
 const exampleMenu = (page: Page) => page.getByTestId('example').locator('select');
-
-test('every example shows its caption; the menu names it until the first edit; controls, columns and legend explain themselves', async ({
-  page,
-}) => {
-  // Thirteen examples opened and solved one after the other.
-  test.setTimeout(180_000);
-  await openApp(page);
-  // The default scene has no caption.
-  await expect(page.getByTestId('caption')).toBeHidden();
-  const labels = await exampleMenu(page).locator('option').allTextContents();
-  expect(labels.slice(1)).toEqual(generated.examples.map((e) => e.name));
-  for (const e of generated.examples) {
-    await exampleMenu(page).selectOption({ label: e.name });
-    await expect.poll(async () => (await scene(page)).name).toBe(e.name);
-    await idle(page);
-    await expect(page.getByTestId('caption-name')).toHaveText(e.name);
-    await expect(page.getByTestId('caption-text')).toHaveText(e.description);
-    // (lil-gui's options carry their labels as values.)
-    await expect(exampleMenu(page)).toHaveValue(e.name);
-  }
-  // The first edit: the menu no longer names the example; the scene keeps its caption.
-  const wave = generated.examples.find((e) => e.id === 'cutter-wave')!;
-  await exampleMenu(page).selectOption({ label: wave.name });
-  await expect(page.getByTestId('caption-name')).toHaveText(wave.name);
-  await choose(page, 'tolerance', '1e-8');
-  await expect(exampleMenu(page)).toHaveValue('(choose an example)');
-  await expect(page.getByTestId('caption-name')).toHaveText(wave.name);
-
-  // Every control of the panel has its one-line help, as a tooltip and for a screen reader.
-  await page.evaluate(() => window.glide.select(0));
-  await expect(page.getByTestId('key-editor')).toBeVisible();
-  const controls = await page.locator('#panel .lil-controller').evaluateAll((els) =>
-    els.map((el) => ({
-      name: el.querySelector('.lil-name')?.textContent ?? '',
-      title: el.getAttribute('title') ?? '',
-      aria: el.querySelector('input, select, button')?.getAttribute('aria-description') ?? '',
-    })),
-  );
-  expect(controls.length).toBeGreaterThan(15);
-  for (const c of controls) {
-    expect(c.title, c.name).not.toBe('');
-    expect(c.aria, c.name).toBe(c.title);
-  }
-  expect(controls.find((c) => c.name === 'steps S')?.title).toContain('S:');
-  // Each diagnostics column says what it counts, with the paper's equation.
-  const heads = page.getByTestId('diag-levels').locator('th');
-  await expect(heads.first()).toHaveAttribute('title', /level/);
-  for (const th of await heads.all()) await expect(th).toHaveAttribute('aria-description', /.+/);
-  // The plot's key poses marks and axis titles.
-  await expect(page.getByTestId('plot-key')).toHaveCount(4);
-  await expect(page.getByTestId('diag-plot')).toHaveAttribute('aria-label', /speed .* against s along the motion/);
-  await page.getByTestId('plot-series').selectOption('gap');
-  await expect(page.getByTestId('plot-note')).toContainText('1e-16');
-
-  // The legend's swatches are the renderer's colours.
-  const legend = page.getByTestId('legend');
-  await expect(legend).toContainText('contact curve');
-  await expect(legend).toContainText('baseline');
-  await expect(legend).toContainText('problems');
-  const fixed = await legend
-    .locator('.swatch')
-    .first()
-    .evaluate((el) => getComputedStyle(el).getPropertyValue('--swatch').trim());
-  expect(fixed).toBe(cssColor(PALETTE.fixed));
-});
 
 /** Pixels of the accent colour (#7fc6ff, the focus ring) in a part of the page. */
 async function accentPixels(page: Page, box: Box): Promise<number> {
@@ -93,77 +32,149 @@ async function accentPixels(page: Page, box: Box): Promise<number> {
   return n;
 }
 
-test('focus is visible on the key list and on the view in software rendering', async ({ page }) => {
+test('captions, help and the keyboard, on one page', async ({ page, problems }) => {
+  // The budget of the three tests these steps were; the captions' alone opens and solves
+  // thirteen examples one after the other.
+  test.setTimeout(180_000 + 2 * 60_000);
   await openApp(page);
-  await expect(page.locator('body')).toHaveClass(/software/);
-  const list = page.getByTestId('key-list');
-  // The panel scrolls: the list may lie below its fold.
-  await list.scrollIntoViewIfNeeded();
-  const b = (await list.boundingBox())!;
-  const around: Box = { x0: b.x - 4, y0: b.y - 4, x1: b.x + b.width + 4, y1: b.y + b.height + 4 };
-  const before = await accentPixels(page, around);
-  // From the keyboard (Tab), as a keyboard user reaches it.
-  await list.focus();
-  await page.keyboard.press('ArrowDown');
-  await expect(list).toBeFocused();
-  const after = await accentPixels(page, around);
-  // A 2-pixel ring round the list: at least its perimeter's worth of pixels.
-  expect(after - before).toBeGreaterThan(2 * (b.width + b.height));
+  const opened = await scene(page);
 
-  const canvas = page.getByTestId('canvas');
-  await canvas.focus();
-  expect(await canvas.evaluate((el) => el.matches(':focus-visible') && getComputedStyle(el).outlineStyle)).toBe('solid');
-});
+  await step(problems, 'focus is visible on the key list and on the view in software rendering', async () => {
+    await expect(page.locator('body')).toHaveClass(/software/);
+    const list = page.getByTestId('key-list');
+    // The panel scrolls: the list may lie below its fold.
+    await list.scrollIntoViewIfNeeded();
+    const b = (await list.boundingBox())!;
+    const around: Box = { x0: b.x - 4, y0: b.y - 4, x1: b.x + b.width + 4, y1: b.y + b.height + 4 };
+    const before = await accentPixels(page, around);
+    // From the keyboard (Tab), as a keyboard user reaches it.
+    await list.focus();
+    await page.keyboard.press('ArrowDown');
+    await expect(list).toBeFocused();
+    const after = await accentPixels(page, around);
+    // A 2-pixel ring round the list: at least its perimeter's worth of pixels.
+    expect(after - before).toBeGreaterThan(2 * (b.width + b.height));
 
-test('arrow keys move the selected key pose by 1 % of the domain, one undo step; without one they orbit', async ({ page }) => {
-  await openApp(page);
-  const s0 = await scene(page);
-  await page.evaluate(() => window.glide.select(1));
-  const canvas = page.getByTestId('canvas');
-  await canvas.focus();
-  // The wave's domain is [-3, 3]^2: a press moves by 0.06.
-  const [u0, v0] = s0.contacts![1].fixed_uv;
-  await page.keyboard.press('ArrowRight');
-  await idle(page);
-  expect((await scene(page)).contacts![1].fixed_uv[0] - u0).toBeCloseTo(0.06, 9);
-  expect(await page.evaluate(() => window.glide.undo())).toBe(true);
-  await idle(page);
-  expect(await scene(page)).toEqual(s0);
-  // A run of presses well within half a second (sent at once, whatever the machine's load):
-  // Shift ten times, Alt a tenth; one undo step takes them all back.
-  await page.evaluate(() => {
-    const view = document.querySelector('#view')!;
-    const press = (key: string, mods: KeyboardEventInit = {}) =>
-      view.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true, cancelable: true, ...mods }));
-    press('ArrowRight');
-    press('ArrowRight');
-    press('ArrowUp', { shiftKey: true });
-    press('ArrowLeft', { altKey: true });
+    const canvas = page.getByTestId('canvas');
+    await canvas.focus();
+    expect(await canvas.evaluate((el) => el.matches(':focus-visible') && getComputedStyle(el).outlineStyle)).toBe('solid');
   });
-  await idle(page);
-  const [u1, v1] = (await scene(page)).contacts![1].fixed_uv;
-  expect(u1 - u0).toBeCloseTo(0.12 - 0.006, 9);
-  expect(v1 - v0).toBeCloseTo(0.6, 9);
-  await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: move key pose 2 with the arrow keys');
-  expect(await page.evaluate(() => window.glide.undo())).toBe(true);
-  await idle(page);
-  expect(await scene(page)).toEqual(s0);
-  expect(await page.evaluate(() => window.glide.canUndo())).toBe(false);
+  await undoAll(page, opened);
 
-  // No key pose selected: the arrows orbit and Page Up zooms; the scene stays as it is.
-  await page.keyboard.press('Escape');
-  await canvas.focus();
-  const keysAt = () => page.evaluate(() => window.glide.debug.keyScreenPoints());
-  const before = await keysAt();
-  await page.keyboard.press('ArrowLeft');
-  await idle(page);
-  const orbited = await keysAt();
-  expect(Math.hypot(orbited[0].x - before[0].x, orbited[0].y - before[0].y)).toBeGreaterThan(5);
-  const spread = (p: { x: number; y: number }[]) => Math.hypot(p[0].x - p[3].x, p[0].y - p[3].y);
-  await page.keyboard.press('PageUp');
-  await idle(page);
-  expect(spread(await keysAt())).toBeGreaterThan(spread(orbited) * 1.05);
-  expect(await scene(page)).toEqual(s0);
+  await step(problems, 'arrow keys move the selected key pose by 1 % of the domain, one undo step; without one they orbit', async () => {
+    const s0 = await scene(page);
+    await page.evaluate(() => window.glide.select(1));
+    const canvas = page.getByTestId('canvas');
+    await canvas.focus();
+    // The wave's domain is [-3, 3]^2: a press moves by 0.06.
+    const [u0, v0] = s0.contacts![1].fixed_uv;
+    await page.keyboard.press('ArrowRight');
+    await idle(page);
+    expect((await scene(page)).contacts![1].fixed_uv[0] - u0).toBeCloseTo(0.06, 9);
+    expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+    await idle(page);
+    expect(await scene(page)).toEqual(s0);
+    // A run of presses well within half a second (sent at once, whatever the machine's load):
+    // Shift ten times, Alt a tenth; one undo step takes them all back.
+    await page.evaluate(() => {
+      const view = document.querySelector('#view')!;
+      const press = (key: string, mods: KeyboardEventInit = {}) =>
+        view.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true, cancelable: true, ...mods }));
+      press('ArrowRight');
+      press('ArrowRight');
+      press('ArrowUp', { shiftKey: true });
+      press('ArrowLeft', { altKey: true });
+    });
+    await idle(page);
+    const [u1, v1] = (await scene(page)).contacts![1].fixed_uv;
+    expect(u1 - u0).toBeCloseTo(0.12 - 0.006, 9);
+    expect(v1 - v0).toBeCloseTo(0.6, 9);
+    await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: move key pose 2 with the arrow keys');
+    expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+    await idle(page);
+    expect(await scene(page)).toEqual(s0);
+    expect(await page.evaluate(() => window.glide.canUndo())).toBe(false);
+
+    // No key pose selected: the arrows orbit and Page Up zooms; the scene stays as it is.
+    await page.keyboard.press('Escape');
+    await canvas.focus();
+    const keysAt = () => page.evaluate(() => window.glide.debug.keyScreenPoints());
+    const before = await keysAt();
+    await page.keyboard.press('ArrowLeft');
+    await idle(page);
+    const orbited = await keysAt();
+    expect(Math.hypot(orbited[0].x - before[0].x, orbited[0].y - before[0].y)).toBeGreaterThan(5);
+    const spread = (p: { x: number; y: number }[]) => Math.hypot(p[0].x - p[3].x, p[0].y - p[3].y);
+    await page.keyboard.press('PageUp');
+    await idle(page);
+    expect(spread(await keysAt())).toBeGreaterThan(spread(orbited) * 1.05);
+    expect(await scene(page)).toEqual(s0);
+  });
+  await undoAll(page, opened);
+
+  await step(
+    problems,
+    'every example shows its caption; the menu names it until the first edit; controls, columns and legend explain themselves',
+    async () => {
+      // The default scene has no caption.
+      await expect(page.getByTestId('caption')).toBeHidden();
+      const labels = await exampleMenu(page).locator('option').allTextContents();
+      expect(labels.slice(1)).toEqual(generated.examples.map((e) => e.name));
+      for (const e of generated.examples) {
+        await exampleMenu(page).selectOption({ label: e.name });
+        await expect.poll(async () => (await scene(page)).name).toBe(e.name);
+        await idle(page);
+        await expect(page.getByTestId('caption-name')).toHaveText(e.name);
+        await expect(page.getByTestId('caption-text')).toHaveText(e.description);
+        // (lil-gui's options carry their labels as values.)
+        await expect(exampleMenu(page)).toHaveValue(e.name);
+      }
+      // The first edit: the menu no longer names the example; the scene keeps its caption.
+      const wave = generated.examples.find((e) => e.id === 'cutter-wave')!;
+      await exampleMenu(page).selectOption({ label: wave.name });
+      await expect(page.getByTestId('caption-name')).toHaveText(wave.name);
+      await choose(page, 'tolerance', '1e-8');
+      await expect(exampleMenu(page)).toHaveValue('(choose an example)');
+      await expect(page.getByTestId('caption-name')).toHaveText(wave.name);
+
+      // Every control of the panel has its one-line help, as a tooltip and for a screen reader.
+      await page.evaluate(() => window.glide.select(0));
+      await expect(page.getByTestId('key-editor')).toBeVisible();
+      const controls = await page.locator('#panel .lil-controller').evaluateAll((els) =>
+        els.map((el) => ({
+          name: el.querySelector('.lil-name')?.textContent ?? '',
+          title: el.getAttribute('title') ?? '',
+          aria: el.querySelector('input, select, button')?.getAttribute('aria-description') ?? '',
+        })),
+      );
+      expect(controls.length).toBeGreaterThan(15);
+      for (const c of controls) {
+        expect(c.title, c.name).not.toBe('');
+        expect(c.aria, c.name).toBe(c.title);
+      }
+      expect(controls.find((c) => c.name === 'steps S')?.title).toContain('S:');
+      // Each diagnostics column says what it counts, with the paper's equation.
+      const heads = page.getByTestId('diag-levels').locator('th');
+      await expect(heads.first()).toHaveAttribute('title', /level/);
+      for (const th of await heads.all()) await expect(th).toHaveAttribute('aria-description', /.+/);
+      // The plot's key poses marks and axis titles.
+      await expect(page.getByTestId('plot-key')).toHaveCount(4);
+      await expect(page.getByTestId('diag-plot')).toHaveAttribute('aria-label', /speed .* against s along the motion/);
+      await page.getByTestId('plot-series').selectOption('gap');
+      await expect(page.getByTestId('plot-note')).toContainText('1e-16');
+
+      // The legend's swatches are the renderer's colours.
+      const legend = page.getByTestId('legend');
+      await expect(legend).toContainText('contact curve');
+      await expect(legend).toContainText('baseline');
+      await expect(legend).toContainText('problems');
+      const fixed = await legend
+        .locator('.swatch')
+        .first()
+        .evaluate((el) => getComputedStyle(el).getPropertyValue('--swatch').trim());
+      expect(fixed).toBe(cssColor(PALETTE.fixed));
+    },
+  );
 });
 
 test.describe('on a phone', () => {
