@@ -1,116 +1,122 @@
 // Details of the view: key labels behind a surface are drawn hollow; the inset's key points are
 // dragged over the moving surface with the mouse (where each key pose touches with the tool);
-// software rendering draws at a reduced resolution while a drag runs, sharp again after it.
-import { drag, expect, keyPoint, onCanvas, openApp, result, test } from './helpers';
+// software rendering draws at a reduced resolution while a drag runs, sharp again after it. The
+// tests at the default size share one page (a page opens in 6-8 s in software rendering), each a
+// step, the orbits last; the framing beside the panel opens its own at its own size.
+import { drag, expect, keyPoint, onCanvas, openApp, result, step, test, undoAll } from './helpers';
 
-test('key labels hidden by the surface are drawn hollow, and come back when seen from above', async ({ page }) => {
+test('labels, the inset and the reduced resolution, on one page', async ({ page, problems }) => {
+  // The budget of the four tests these steps were.
+  test.setTimeout(4 * 60_000);
   await openApp(page);
-  const labels = page.locator('.key-label');
-  await expect(labels).toHaveCount(4);
-  // The default view looks down on the wave: every label is in front.
-  expect(await page.evaluate(() => window.glide.debug.occludedLabels())).toBe(0);
-  await expect(page.locator('.key-label.occluded')).toHaveCount(0);
+  const opened = await page.evaluate(() => window.glide.getScene());
 
-  // Orbit under the surface with the mouse (a vertical drag over empty space): now the wave is
-  // between the eye and every label above it.
-  const box = (await page.locator('#view').boundingBox())!;
-  const at = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.22 };
-  const orbit = async (dy: number) => {
-    await drag(page, at, { x: at.x, y: at.y + dy }, 20);
-    await page.waitForTimeout(400); // the orbit's damping settles
+  await step(problems, 'a press in the inset away from its key points neither moves a key nor adds one', async () => {
+    const before = await page.evaluate(() => window.glide.getScene());
+    const inset = (await page.getByTestId('inset').boundingBox())!;
+    const points = await page.evaluate(() => window.glide.debug.insetKeyPoints());
+    const canvas = (await page.locator('#view').boundingBox())!;
+    // A corner of the inset far from every key point.
+    const corner = { x: inset.x + 12, y: inset.y + inset.height - 12 };
+    for (const k of points) expect(Math.hypot(canvas.x + k.x - corner.x, canvas.y + k.y - corner.y)).toBeGreaterThan(30);
+    await page.mouse.dblclick(corner.x, corner.y);
     await page.evaluate(() => window.glide.idle());
-  };
-  await orbit(-420);
-  await expect(page.locator('.key-label.occluded')).toHaveCount(4);
-  await expect(page.locator('.key-label.occluded').first()).toHaveCSS('outline-style', 'dashed');
-  // And back over it.
-  await orbit(420);
-  await expect(page.locator('.key-label.occluded')).toHaveCount(0);
-});
+    expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
+  });
 
-test('dragging a key point in the inset moves where that key pose touches on the moving surface', async ({ page }) => {
-  await openApp(page);
-  const before = await page.evaluate(() => window.glide.getScene());
-  // The default keys all touch at the same point of the cutter: of the markers there, the
-  // selected key's is picked.
-  const handle = await keyPoint(page, 2);
-  await page.mouse.click(handle.x, handle.y);
-  await page.evaluate(() => window.glide.idle());
-  const points = await page.evaluate(() => window.glide.debug.insetKeyPoints());
-  expect(points.length).toBe(4);
-  const inset = (await page.getByTestId('inset').boundingBox())!;
-  const p = points.find((k) => k.index === 2)!;
-  const from = await onCanvas(page, p);
-  expect(from.x).toBeGreaterThan(inset.x);
-  expect(from.x).toBeLessThan(inset.x + inset.width);
-  const target = { x: from.x + 14, y: from.y - 18 };
-  expect(target.y).toBeGreaterThan(inset.y);
-  await drag(page, from, target, 10);
+  await step(problems, 'dragging a key point in the inset moves where that key pose touches on the moving surface', async () => {
+    const before = await page.evaluate(() => window.glide.getScene());
+    // The default keys all touch at the same point of the cutter: of the markers there, the
+    // selected key's is picked.
+    const handle = await keyPoint(page, 2);
+    await page.mouse.click(handle.x, handle.y);
+    await page.evaluate(() => window.glide.idle());
+    const points = await page.evaluate(() => window.glide.debug.insetKeyPoints());
+    expect(points.length).toBe(4);
+    const inset = (await page.getByTestId('inset').boundingBox())!;
+    const p = points.find((k) => k.index === 2)!;
+    const from = await onCanvas(page, p);
+    expect(from.x).toBeGreaterThan(inset.x);
+    expect(from.x).toBeLessThan(inset.x + inset.width);
+    const target = { x: from.x + 14, y: from.y - 18 };
+    expect(target.y).toBeGreaterThan(inset.y);
+    await drag(page, from, target, 10);
 
-  const after = await page.evaluate(() => window.glide.getScene());
-  const i = p.index;
-  expect(await page.evaluate(() => window.glide.selected()), 'the dragged key is selected').toBe(i);
-  const [a0, b0] = before.contacts![i].moving_uv;
-  const [a1, b1] = after.contacts![i].moving_uv;
-  expect(Math.hypot(a1 - a0, b1 - b0), 'the contact point on the moving surface moved').toBeGreaterThan(0.05);
-  // Only that: its contact point on the fixed surface and the other keys are as they were.
-  expect(after.contacts![i].fixed_uv).toEqual(before.contacts![i].fixed_uv);
-  expect(after.contacts![i].angle).toBe(before.contacts![i].angle);
-  for (const k of [0, 1, 2, 3].filter((k) => k !== i)) expect(after.contacts![k]).toEqual(before.contacts![k]);
+    const after = await page.evaluate(() => window.glide.getScene());
+    const i = p.index;
+    expect(await page.evaluate(() => window.glide.selected()), 'the dragged key is selected').toBe(i);
+    const [a0, b0] = before.contacts![i].moving_uv;
+    const [a1, b1] = after.contacts![i].moving_uv;
+    expect(Math.hypot(a1 - a0, b1 - b0), 'the contact point on the moving surface moved').toBeGreaterThan(0.05);
+    // Only that: its contact point on the fixed surface and the other keys are as they were.
+    expect(after.contacts![i].fixed_uv).toEqual(before.contacts![i].fixed_uv);
+    expect(after.contacts![i].angle).toBe(before.contacts![i].angle);
+    for (const k of [0, 1, 2, 3].filter((k) => k !== i)) expect(after.contacts![k]).toEqual(before.contacts![k]);
 
-  // The motion is solved for the new contact and stays in contact.
-  const r = await result(page);
-  const final = r.levels[r.levels.length - 1];
-  const key = final.contacts![i * 16].moving_uv;
-  expect(key[0]).toBeCloseTo(a1, 9);
-  expect(key[1]).toBeCloseTo(b1, 9);
-  expect(r.stats.max_contact_gap!).toBeLessThan(1e-9);
-});
+    // The motion is solved for the new contact and stays in contact.
+    const r = await result(page);
+    const final = r.levels[r.levels.length - 1];
+    const key = final.contacts![i * 16].moving_uv;
+    expect(key[0]).toBeCloseTo(a1, 9);
+    expect(key[1]).toBeCloseTo(b1, 9);
+    expect(r.stats.max_contact_gap!).toBeLessThan(1e-9);
+  });
+  await undoAll(page, opened);
 
-test('a press in the inset away from its key points neither moves a key nor adds one', async ({ page }) => {
-  await openApp(page);
-  const before = await page.evaluate(() => window.glide.getScene());
-  const inset = (await page.getByTestId('inset').boundingBox())!;
-  const points = await page.evaluate(() => window.glide.debug.insetKeyPoints());
-  const canvas = (await page.locator('#view').boundingBox())!;
-  // A corner of the inset far from every key point.
-  const corner = { x: inset.x + 12, y: inset.y + inset.height - 12 };
-  for (const k of points) expect(Math.hypot(canvas.x + k.x - corner.x, canvas.y + k.y - corner.y)).toBeGreaterThan(30);
-  await page.mouse.dblclick(corner.x, corner.y);
-  await page.evaluate(() => window.glide.idle());
-  expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
-});
+  await step(problems, 'key labels hidden by the surface are drawn hollow, and come back when seen from above', async () => {
+    const labels = page.locator('.key-label');
+    await expect(labels).toHaveCount(4);
+    // The default view looks down on the wave: every label is in front.
+    expect(await page.evaluate(() => window.glide.debug.occludedLabels())).toBe(0);
+    await expect(page.locator('.key-label.occluded')).toHaveCount(0);
 
-test('software rendering draws a drag at a reduced resolution and the view sharp again after it', async ({ page }) => {
-  await openApp(page);
-  expect(await page.evaluate(() => window.glide.debug.software())).toBe(true); // SwiftShader here
-  const from = await keyPoint(page, 1);
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  // A click draws at full resolution; a drag past its first frames at the reduced one.
-  for (let k = 1; k <= 12; k++) {
-    await page.mouse.move(from.x + 4 * k, from.y + 2 * k);
-    await page.waitForTimeout(30);
-  }
-  await page.evaluate(() => window.glide.idle());
-  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBeLessThan(1);
-  await page.mouse.up();
-  await page.evaluate(() => window.glide.idle());
-  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
-  // The same for an orbit.
-  const box = (await page.locator('#view').boundingBox())!;
-  const at = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.22 };
-  await page.mouse.move(at.x, at.y);
-  await page.mouse.down();
-  for (let k = 1; k <= 12; k++) {
-    await page.mouse.move(at.x + 6 * k, at.y);
-    await page.waitForTimeout(30);
-  }
-  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBeLessThan(1);
-  await page.mouse.up();
-  await page.waitForTimeout(400);
-  await page.evaluate(() => window.glide.idle());
-  expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
+    // Orbit under the surface with the mouse (a vertical drag over empty space): now the wave is
+    // between the eye and every label above it.
+    const box = (await page.locator('#view').boundingBox())!;
+    const at = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.22 };
+    const orbit = async (dy: number) => {
+      await drag(page, at, { x: at.x, y: at.y + dy }, 20);
+      await page.waitForTimeout(400); // the orbit's damping settles
+      await page.evaluate(() => window.glide.idle());
+    };
+    await orbit(-420);
+    await expect(page.locator('.key-label.occluded')).toHaveCount(4);
+    await expect(page.locator('.key-label.occluded').first()).toHaveCSS('outline-style', 'dashed');
+    // And back over it.
+    await orbit(420);
+    await expect(page.locator('.key-label.occluded')).toHaveCount(0);
+  });
+
+  await step(problems, 'software rendering draws a drag at a reduced resolution and the view sharp again after it', async () => {
+    expect(await page.evaluate(() => window.glide.debug.software())).toBe(true); // SwiftShader here
+    const from = await keyPoint(page, 1);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    // A click draws at full resolution; a drag past its first frames at the reduced one.
+    for (let k = 1; k <= 12; k++) {
+      await page.mouse.move(from.x + 4 * k, from.y + 2 * k);
+      await page.waitForTimeout(30);
+    }
+    await page.evaluate(() => window.glide.idle());
+    expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBeLessThan(1);
+    await page.mouse.up();
+    await page.evaluate(() => window.glide.idle());
+    expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
+    // The same for an orbit.
+    const box = (await page.locator('#view').boundingBox())!;
+    const at = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.22 };
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    for (let k = 1; k <= 12; k++) {
+      await page.mouse.move(at.x + 6 * k, at.y);
+      await page.waitForTimeout(30);
+    }
+    expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBeLessThan(1);
+    await page.mouse.up();
+    await page.waitForTimeout(400);
+    await page.evaluate(() => window.glide.idle());
+    expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
+  });
 });
 
 test('the scene is framed in the part of the view the panel leaves free', async ({ page }) => {
