@@ -7,7 +7,11 @@ import { BUILD_URL, DEV_PORT, DEV_URL, PREVIEW_BASE, PREVIEW_PORT } from './test
 // way a course page hosts it, and where wasm-in-worker failures show); the dev server that
 // `npm start` runs gets the specs that open the app, draw it, switch modes and fetch the site's
 // files (DEV_SPECS). Running every spec twice doubled the suite's time for little: a page opens
-// in 6-8 s in software rendering on two cores (about 1.5 s of it waiting on shader links).
+// in 6-8 s in software rendering on two cores (about 1.5 s of it waiting on shader links). For
+// the same reason the checks of a spec that need the same page are the steps of one test on one
+// page (helpers.ts: step, undoAll; the list reporter prints each step with its time); a check
+// that needs a page of its own (a URL of its own, another viewport or device) is a test of its
+// own: 29 tests in all, 27 of them on the build.
 // The tests' own production build, apart from the user's dist/ (and ignored by git).
 const E2E_DIST = '../node_modules/.cache/glide-e2e/dist';
 /** The specs that also run against the dev server. */
