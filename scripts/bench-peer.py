@@ -25,6 +25,9 @@ import time
 MOTION_SIZES = [5, 10, 30, 100, 300, 1000, 3000, 10000]
 STEPS = 3
 REPEATS = 3
+# Rounds of REPEATS runs, this solver's and the peer's alternating, so that a slow spell of a
+# shared machine does not fall on one side only; each side's best run counts.
+ROUNDS = 5
 
 
 def motion_scene(n):
@@ -175,8 +178,11 @@ def cmd_time(args):
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.sizes:
             scene = motion_scene(n)
-            ours, samples = time_cli(args.cli, scene, tmp)
-            peer = time_peer(scene, samples)
+            ours, peer = math.inf, math.inf
+            for _ in range(ROUNDS):
+                run_ours, samples = time_cli(args.cli, scene, tmp)
+                ours = min(ours, run_ours)
+                peer = min(peer, time_peer(scene, samples))
             rows.append((n, samples, ours, peer))
             print(f"N = {n:6d} -> {samples:6d} poses: glide {ours:9.3f} ms, scipy {peer:9.3f} ms, "
                   f"ratio {ours / peer:.2f}", flush=True)
@@ -195,10 +201,10 @@ def cmd_time(args):
         "by hand. Closed motion, key pose i of N at a = 2 pi i / N with q = (cos(a/2), 0, 0, sin(a/2)),",
         "t = (3 cos a, 3 sin a, 0.3 sin 3a), 8 box-corner features (+-0.5, +-0.3, +-0.2), 3 steps,",
         "M = 50, T = 1e-14. This solver: the release CLI's `stats.time_ms` (solver time, parsing and",
-        "printing excluded), best of 3. The peer: scipy `RotationSpline` for the rotations plus a",
-        "periodic `CubicSpline` for the translations, built and sampled at the same number of poses",
-        f"(best of 3; numpy {numpy.__version__}, scipy {scipy.__version__}, OpenBLAS defaults). Both in one run,",
-        "on a shared machine: compare the ratios, not the absolute figures.",
+        "printing excluded). The peer: scipy `RotationSpline` for the rotations plus a periodic",
+        "`CubicSpline` for the translations, built and sampled at the same number of poses (numpy",
+        f"{numpy.__version__}, scipy {scipy.__version__}, OpenBLAS defaults). Each side's best of {ROUNDS * REPEATS} runs, in {ROUNDS} rounds of",
+        f"{REPEATS} that alternate between the two, on a shared machine: compare the ratios, not the absolute figures.",
         "",
         f"Measured {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.",
         "",
