@@ -159,53 +159,51 @@ impl Domain {
 
     /// The representative of `uv` closest to `reference` in the parameter plane: the lift
     /// that makes a polygon through neighbouring points continuous across periodic seams.
+    /// (Candidates are visited in place, not collected: curves call this for every point.)
     pub fn unwrap_near(&self, reference: Vector2<f64>, uv: Vector2<f64>) -> Vector2<f64> {
         let mut best = uv;
         let mut best_d = f64::INFINITY;
-        for cand in self.representatives(uv, reference) {
+        let mut consider = |cand: Vector2<f64>| {
             let d = (cand - reference).norm_squared();
             if d < best_d {
                 best_d = d;
                 best = cand;
             }
-        }
-        best
-    }
-
-    /// Candidate representatives of `uv` near `reference`.
-    fn representatives(&self, uv: Vector2<f64>, reference: Vector2<f64>) -> Vec<Vector2<f64>> {
-        let mut out = Vec::with_capacity(9);
-        let uv = self.canonicalize(uv);
-        let shifts = |range: ParamRange, x: f64, r: f64| -> Vec<(f64, i64)> {
-            match range {
-                ParamRange::Periodic { period, .. } => {
-                    let k0 = ((r - x) / period).round() as i64;
-                    (k0 - 1..=k0 + 1)
-                        .map(|k| (x + k as f64 * period, k))
-                        .collect()
-                }
-                ParamRange::Bounded { .. } => vec![(x, 0)],
-            }
         };
+        let uv = self.canonicalize(uv);
         match self.seam {
             Seam::MoebiusFlip => {
                 if let ParamRange::Periodic { period, .. } = self.u {
                     let k0 = ((reference.x - uv.x) / period).round() as i64;
                     for k in k0 - 1..=k0 + 1 {
                         let v = if k.rem_euclid(2) == 1 { -uv.y } else { uv.y };
-                        out.push(Vector2::new(uv.x + k as f64 * period, v));
+                        consider(Vector2::new(uv.x + k as f64 * period, v));
                     }
                 }
             }
             Seam::PoleReflection | Seam::None => {
-                for (u, _) in shifts(self.u, uv.x, reference.x) {
-                    for (v, _) in shifts(self.v, uv.y, reference.y) {
-                        out.push(Vector2::new(u, v));
+                let (us, nu) = shifts(self.u, uv.x, reference.x);
+                let (vs, nv) = shifts(self.v, uv.y, reference.y);
+                for &u in &us[..nu] {
+                    for &v in &vs[..nv] {
+                        consider(Vector2::new(u, v));
                     }
                 }
             }
         }
-        out
+        best
+    }
+}
+
+/// The representatives of the coordinate `x` near `r`: shifted by the three whole periods
+/// nearest `r - x` when periodic, `x` alone when bounded (the first `n` of the array).
+fn shifts(range: ParamRange, x: f64, r: f64) -> ([f64; 3], usize) {
+    match range {
+        ParamRange::Periodic { period, .. } => {
+            let k0 = ((r - x) / period).round() as i64;
+            ([k0 - 1, k0, k0 + 1].map(|k| x + k as f64 * period), 3)
+        }
+        ParamRange::Bounded { .. } => ([x; 3], 1),
     }
 }
 
