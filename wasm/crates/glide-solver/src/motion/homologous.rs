@@ -1,6 +1,7 @@
-//! Homologous points: the feature points of a moving body in each pose of a sequence, in a
-//! working frame centred on the poses (paper Sect. 4.3), and the squared feature-point
-//! moves of eq. (28).
+//! Homologous points (paper Sect. 4.3): the feature points of a moving body in each pose of a
+//! sequence, seen in a working frame centred on the poses through the features' moments
+//! (Prop. 8: sums over the points need only those), and the squared feature-point moves of
+//! eq. (28).
 
 use super::{frame, FeatureSet, Moments};
 use crate::kinematics::Pose;
