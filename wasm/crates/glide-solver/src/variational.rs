@@ -6,7 +6,7 @@
 //! with a different Jacobian from unknowns to point displacements.
 
 use crate::linalg::{BlockTridiagonal, NotPositiveDefinite};
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::{Matrix1, SMatrix, SVector, Vector3};
 
 /// The K homologous sequences of one subdivision step.
 ///
@@ -96,6 +96,29 @@ impl Sequences<'_> {
         jac: impl Fn(usize, usize) -> SMatrix<f64, 3, D>,
     ) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
         self.normal_equations(jac).into_solution()
+    }
+
+    /// [`Sequences::minimise`] for one sequence (`k = 1`) of freely moving points: the
+    /// optimal displacement of each inserted point. The system is then the scalar one of the
+    /// stencil weights, the same for the three coordinates, so it is factorised once for all
+    /// three (`1 x 1` blocks and three right-hand sides, not `3 x 3` blocks).
+    pub fn minimise_points(&self) -> Result<Vec<Vector3<f64>>, NotPositiveDefinite> {
+        debug_assert_eq!(self.k, 1);
+        let mut sys = BlockTridiagonal::<1, 3>::zeros(self.n_new(), self.closed);
+        for_each_residual(self, |stencil, r0, w, _| match stencil {
+            Stencil::AtNew(i) => {
+                sys.diag[i][0] += 4.0 * w;
+                sys.rhs[i] += (2.0 * w) * r0.transpose();
+            }
+            Stencil::AtOld(a, b) => {
+                sys.diag[a][0] += w;
+                sys.diag[b][0] += w;
+                sys.add_coupling(a, b, &Matrix1::new(w));
+                sys.rhs[a] -= w * r0.transpose();
+                sys.rhs[b] -= w * r0.transpose();
+            }
+        });
+        Ok(sys.into_solution()?.iter().map(|x| x.transpose()).collect())
     }
 }
 
@@ -225,6 +248,31 @@ mod tests {
                     closed,
                 };
                 assert!(s.energy() > e0);
+            }
+        }
+    }
+
+    /// The scalar system with three right-hand sides is the `3 x 3` block system of free
+    /// points, coordinate by coordinate.
+    #[test]
+    fn points_are_minimised_as_by_the_block_system() {
+        for (n, closed) in [(2, false), (3, false), (6, false), (3, true), (7, true)] {
+            let (old, new) = polygon(n, closed);
+            let s = Sequences {
+                k: 1,
+                weights: &[1.0],
+                old: &old,
+                new: &new,
+                closed,
+            };
+            let blocks = s.minimise::<3>(|_, _| Matrix3::identity()).unwrap();
+            let points = s.minimise_points().unwrap();
+            assert_eq!(points.len(), blocks.len());
+            for (p, b) in points.iter().zip(&blocks) {
+                assert!(
+                    (p - b).norm() < 1e-14 * b.norm().max(1.0),
+                    "n = {n}: {p} vs {b}"
+                );
             }
         }
     }

@@ -1,34 +1,37 @@
 //! Symmetric block-tridiagonal systems `H x = g` with `D x D` blocks, optionally cyclic (a
-//! block coupling the last and first unknowns), solved by block Cholesky in `O(n D^3)`.
+//! block coupling the last and first unknowns), solved by block Cholesky in `O(n D^3)`, for
+//! `K` right-hand sides at once.
 //! A dedicated factorisation: a general sparse Cholesky (nalgebra-sparse, no reordering) cost
 //! 30x more per unknown at 10^4 poses than at 10^3, this one stays linear.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SMatrix;
 
 /// `H` is not positive definite (the problem has no unique minimiser).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("the matrix is not positive definite")]
 pub struct NotPositiveDefinite;
 
-/// A symmetric block-tridiagonal matrix and right-hand side.
+/// A symmetric block-tridiagonal matrix and `K` right-hand sides (one by default). With `D = 1`
+/// and `K = 3` it is a scalar system for points in space: one factorisation for the three
+/// coordinates.
 #[derive(Clone, Debug)]
-pub struct BlockTridiagonal<const D: usize> {
+pub struct BlockTridiagonal<const D: usize, const K: usize = 1> {
     /// Diagonal blocks `H_ii`.
     pub diag: Vec<SMatrix<f64, D, D>>,
     /// `upper[i] = H_{i,i+1}`; when cyclic, `upper[n-1] = H_{n-1,0}`.
     pub upper: Vec<SMatrix<f64, D, D>>,
-    pub rhs: Vec<SVector<f64, D>>,
+    pub rhs: Vec<SMatrix<f64, D, K>>,
     pub cyclic: bool,
 }
 
-impl<const D: usize> BlockTridiagonal<D> {
+impl<const D: usize, const K: usize> BlockTridiagonal<D, K> {
     /// A zero system of `n` blocks.
     pub fn zeros(n: usize, cyclic: bool) -> Self {
         let n_upper = if cyclic { n } else { n.saturating_sub(1) };
         BlockTridiagonal {
             diag: vec![SMatrix::zeros(); n],
             upper: vec![SMatrix::zeros(); n_upper],
-            rhs: vec![SVector::zeros(); n],
+            rhs: vec![SMatrix::zeros(); n],
             cyclic,
         }
     }
@@ -72,7 +75,7 @@ impl<const D: usize> BlockTridiagonal<D> {
 
     /// Solves `H x = rhs` by block Cholesky. Open: `L` is block lower bidiagonal. Cyclic: the
     /// last block row of `L` fills in (an arrow), still `O(n D^3)`.
-    pub fn solve(&self) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
+    pub fn solve(&self) -> Result<Vec<SMatrix<f64, D, K>>, NotPositiveDefinite> {
         self.clone().into_solution()
     }
 
@@ -89,7 +92,7 @@ impl<const D: usize> BlockTridiagonal<D> {
     /// What that drops lies some 150 orders of magnitude below the rounding of the sums it would
     /// enter, so the solution is the same, and a long cyclic system costs about what an open
     /// one does.
-    pub fn into_solution(mut self) -> Result<Vec<SVector<f64, D>>, NotPositiveDefinite> {
+    pub fn into_solution(mut self) -> Result<Vec<SMatrix<f64, D, K>>, NotPositiveDefinite> {
         let n = self.len();
         if n == 0 {
             return Ok(Vec::new());
@@ -100,7 +103,7 @@ impl<const D: usize> BlockTridiagonal<D> {
         // with `last_sq` and `last_y` summing L_{n-1,j} L_{n-1,j}^T and L_{n-1,j} y_j so far.
         let mut last = SMatrix::<f64, D, D>::zeros();
         let mut last_sq = SMatrix::<f64, D, D>::zeros();
-        let mut last_y = SVector::<f64, D>::zeros();
+        let mut last_y = SMatrix::<f64, D, K>::zeros();
         // The fill-in blocks formed so far: L_{n-1,i} for i < fill (zero beyond once negligible).
         let mut fill = 0;
         let mut filling = cyclic;
@@ -193,29 +196,33 @@ pub const NEGLIGIBLE_FILL: f64 = 1e-150;
 // nalgebra's `solve_lower_triangular` / `solve_upper_triangular`, written out for fixed sizes so
 // the compiler sees whole columns.
 
-/// `b <- L^{-1} b`.
+/// `B <- L^{-1} B`, column by column.
 #[inline(always)]
-fn forward<const D: usize>(l: &SMatrix<f64, D, D>, v: &mut SVector<f64, D>) {
-    let (l, b) = (&l.data.0, &mut v.data.0[0]);
-    for i in 0..D {
-        let mut s = b[i];
-        for j in 0..i {
-            s -= l[j][i] * b[j];
+fn forward<const D: usize, const K: usize>(l: &SMatrix<f64, D, D>, v: &mut SMatrix<f64, D, K>) {
+    let l = &l.data.0;
+    for b in &mut v.data.0 {
+        for i in 0..D {
+            let mut s = b[i];
+            for j in 0..i {
+                s -= l[j][i] * b[j];
+            }
+            b[i] = s / l[i][i];
         }
-        b[i] = s / l[i][i];
     }
 }
 
-/// `b <- L^{-T} b`.
+/// `B <- L^{-T} B`, column by column.
 #[inline(always)]
-fn backward<const D: usize>(l: &SMatrix<f64, D, D>, v: &mut SVector<f64, D>) {
-    let (l, b) = (&l.data.0, &mut v.data.0[0]);
-    for i in (0..D).rev() {
-        let mut s = b[i];
-        for j in (i + 1..D).rev() {
-            s -= l[i][j] * b[j];
+fn backward<const D: usize, const K: usize>(l: &SMatrix<f64, D, D>, v: &mut SMatrix<f64, D, K>) {
+    let l = &l.data.0;
+    for b in &mut v.data.0 {
+        for i in (0..D).rev() {
+            let mut s = b[i];
+            for j in (i + 1..D).rev() {
+                s -= l[i][j] * b[j];
+            }
+            b[i] = s / l[i][i];
         }
-        b[i] = s / l[i][i];
     }
 }
 
@@ -296,7 +303,7 @@ fn right_solve<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{DMatrix, Matrix2};
+    use nalgebra::{DMatrix, Matrix1, Matrix1x3, Matrix2, SVector};
 
     fn dense<const D: usize>(s: &BlockTridiagonal<D>) -> DMatrix<f64> {
         let n = s.len();
@@ -355,6 +362,33 @@ mod tests {
             let (p, q) = ((i + n - 1) % n, (i + 1) % n);
             let r = s.diag[i] * x[i] + s.upper[i] * x[q] + s.upper[p].transpose() * x[p] - s.rhs[i];
             assert!(r.norm() < 1e-12 * s.rhs[i].norm().max(1.0), "row {i}: {r}");
+        }
+    }
+
+    /// Several right-hand sides: each column is the solution of its own system.
+    #[test]
+    fn columns_are_solved_each_as_its_own_system() {
+        for cyclic in [false, true] {
+            let n = 8;
+            let mut s = BlockTridiagonal::<1, 3>::zeros(n, cyclic);
+            for i in 0..n {
+                s.diag[i] = Matrix1::new(5.0 + 0.3 * i as f64);
+                s.rhs[i] = Matrix1x3::new(i as f64, 1.0, -0.5 * i as f64);
+            }
+            s.upper.fill(Matrix1::new(1.0));
+            let x = s.solve().unwrap();
+            for c in 0..3 {
+                let mut one = BlockTridiagonal::<1>::zeros(n, cyclic);
+                one.diag.clone_from(&s.diag);
+                one.upper.clone_from(&s.upper);
+                for i in 0..n {
+                    one.rhs[i][0] = s.rhs[i][c];
+                }
+                let y = one.solve().unwrap();
+                for i in 0..n {
+                    assert_eq!(x[i][c], y[i][0], "cyclic = {cyclic}, column {c}, row {i}");
+                }
+            }
         }
     }
 

@@ -6,7 +6,7 @@ use super::FeatureSet;
 use crate::kinematics::Pose;
 use crate::linalg::NotPositiveDefinite;
 use crate::variational::Sequences;
-use nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// The rotation half-way from `a` to `b` along the shortest arc (eq. 15).
 ///
@@ -37,7 +37,7 @@ pub fn subdivide_points(
         new: &mid,
         closed,
     };
-    let d = seq.minimise::<3>(|_, _| Matrix3::identity())?;
+    let d = seq.minimise_points()?;
     Ok(mid.iter().zip(&d).map(|(q, d)| q + d).collect())
 }
 
