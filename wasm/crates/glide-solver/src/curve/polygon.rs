@@ -4,7 +4,7 @@
 
 use crate::linalg::NotPositiveDefinite;
 use crate::variational::Sequences;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 /// The points one step inserts into `old`: entry `i` lies between `old[i]` and `old[i + 1]`
 /// (N - 1 of them for an open polygon, N for a closed one, the last between `old[N - 1]` and
@@ -28,7 +28,7 @@ pub fn insert(
         new: &new,
         closed,
     };
-    let moves = seq.minimise::<3>(|_, _| Matrix3::identity())?;
+    let moves = seq.minimise_points()?;
     for (q, d) in new.iter_mut().zip(moves) {
         *q += d;
     }

@@ -1,12 +1,13 @@
 //! Position insertion (paper Sect. 4.2): between neighbouring poses, a pose whose barycentre
-//! comes from one variational subdivision step of the barycentres (eq. 14) and whose rotation
-//! is half the relative rotation (eqs. 15-16).
+//! comes from one variational subdivision step of the barycentres (eq. 14, the polygon
+//! subdivision of [`crate::curve::polygon`]) and whose rotation is half the relative rotation
+//! (eqs. 15-16).
 
 use super::FeatureSet;
+use crate::curve::polygon;
 use crate::kinematics::Pose;
 use crate::linalg::NotPositiveDefinite;
-use crate::variational::Sequences;
-use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 
 /// The rotation half-way from `a` to `b` along the shortest arc (eq. 15).
 ///
@@ -19,28 +20,6 @@ pub fn half_rotation(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> UnitQu
     UnitQuaternion::new_normalize(Quaternion::new(1.0 + rel.w, rel.i, rel.j, rel.k)) * a
 }
 
-/// One variational subdivision step (second differences) of a polygon in space: the inserted
-/// points, `n - 1` open or `n` closed.
-pub fn subdivide_points(
-    points: &[Vector3<f64>],
-    closed: bool,
-) -> Result<Vec<Vector3<f64>>, NotPositiveDefinite> {
-    let n = points.len();
-    let m = if closed { n } else { n - 1 };
-    let mid: Vec<_> = (0..m)
-        .map(|i| (points[i] + points[(i + 1) % n]) / 2.0)
-        .collect();
-    let seq = Sequences {
-        k: 1,
-        weights: &[1.0],
-        old: points,
-        new: &mid,
-        closed,
-    };
-    let d = seq.minimise_points()?;
-    Ok(mid.iter().zip(&d).map(|(q, d)| q + d).collect())
-}
-
 /// Initial inserted poses between neighbours of `poses` (eq. 13).
 pub fn insert_poses(
     poses: &[Pose],
@@ -49,7 +28,7 @@ pub fn insert_poses(
 ) -> Result<Vec<Pose>, NotPositiveDefinite> {
     let s = features.barycentre();
     let centres: Vec<_> = poses.iter().map(|p| (p * s).coords).collect();
-    let inserted = subdivide_points(&centres, closed)?;
+    let inserted = polygon::insert(&centres, closed)?;
     let n = poses.len();
     Ok(inserted
         .iter()
@@ -95,7 +74,7 @@ mod tests {
         let ins = insert_poses(&poses, &f, false).unwrap();
         let s = f.barycentre();
         let centres: Vec<_> = poses.iter().map(|p| (p * s).coords).collect();
-        let expected = subdivide_points(&centres, false).unwrap();
+        let expected = polygon::insert(&centres, false).unwrap();
         for (p, e) in ins.iter().zip(&expected) {
             assert!(((p * s).coords - e).norm() < 1e-12);
         }

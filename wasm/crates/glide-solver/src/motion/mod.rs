@@ -9,7 +9,7 @@ mod optimization;
 
 pub use features::{FeatureSet, Moments};
 pub use homologous::Homologous;
-pub use insertion::{half_rotation, insert_poses, subdivide_points};
+pub use insertion::{half_rotation, insert_poses};
 pub use optimization::{
     apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
     solve_twists, ExtraCurvature, Frame, Step, TwistVector,

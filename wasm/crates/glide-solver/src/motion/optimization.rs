@@ -652,7 +652,7 @@ mod tests {
         .unwrap();
         let s = f.barycentre();
         let centres: Vec<_> = old.iter().map(|p| (p * s).coords).collect();
-        let expected = crate::motion::subdivide_points(&centres, false).unwrap();
+        let expected = crate::curve::polygon::insert(&centres, false).unwrap();
         for (p, e) in new.iter().zip(&expected) {
             assert!(p.rotation.angle() < 1e-8, "angle {}", p.rotation.angle());
             assert!(
