@@ -381,12 +381,12 @@ mod tests {
                 let mut one = BlockTridiagonal::<1>::zeros(n, cyclic);
                 one.diag.clone_from(&s.diag);
                 one.upper.clone_from(&s.upper);
-                for i in 0..n {
-                    one.rhs[i][0] = s.rhs[i][c];
+                for (r, all) in one.rhs.iter_mut().zip(&s.rhs) {
+                    r[0] = all[c];
                 }
                 let y = one.solve().unwrap();
-                for i in 0..n {
-                    assert_eq!(x[i][c], y[i][0], "cyclic = {cyclic}, column {c}, row {i}");
+                for (i, (x, y)) in x.iter().zip(&y).enumerate() {
+                    assert_eq!(x[c], y[0], "cyclic = {cyclic}, column {c}, row {i}");
                 }
             }
         }
