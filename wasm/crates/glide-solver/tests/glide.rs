@@ -154,9 +154,15 @@ fn each_level_reaches_a_stationary_point() {
                 .collect();
             let before = new.clone();
             if constrained {
-                optimisation_step::<5>(&body, &old, &mut new, s.common.closed, Step::Newton, |i| {
-                    gliding_basis(&axes[i])
-                })
+                optimisation_step::<5>(
+                    &body,
+                    &old,
+                    &mut new,
+                    s.common.closed,
+                    Step::Newton,
+                    |i| gliding_basis(&axes[i]),
+                    None,
+                )
                 .unwrap();
                 for (p, c) in new.iter_mut().zip(&contacts) {
                     *p = restore_contact(fixed, moving, p, c.fixed_uv, c.moving_uv)
@@ -164,9 +170,15 @@ fn each_level_reaches_a_stationary_point() {
                         .pose;
                 }
             } else {
-                optimisation_step::<1>(&body, &old, &mut new, s.common.closed, Step::Newton, |i| {
-                    rotation_basis(&axes[i])
-                })
+                optimisation_step::<1>(
+                    &body,
+                    &old,
+                    &mut new,
+                    s.common.closed,
+                    Step::Newton,
+                    |i| rotation_basis(&axes[i]),
+                    None,
+                )
                 .unwrap();
             }
             let moved = body.squared_moves(&before, &new);

@@ -93,6 +93,7 @@ fn each_level_reaches_a_stationary_point() {
                 s.common.closed,
                 glide_solver::motion::Step::Newton,
                 |_| nalgebra::SMatrix::<f64, 6, 6>::identity(),
+                None,
             )
             .unwrap();
             let moved = body.squared_moves(&before, &new);

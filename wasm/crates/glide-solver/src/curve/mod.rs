@@ -12,7 +12,7 @@ pub use parameter_domain::insert as parameter_domain_insert;
 use crate::error::{NumericError, SolveError};
 use crate::levels::{subdivide_levels, Refined, Subdivision};
 use crate::scene::{Common, CurveInput, CurveMethod, Level, Mode, Note, SolveResult};
-use crate::surface::Surface;
+use crate::surface::{Jet, Surface};
 use crate::variational::{interleave, polygon_energy};
 use crate::Budget;
 use nalgebra::{Vector2, Vector3};
@@ -33,12 +33,19 @@ pub struct StepOutcome {
     /// Canonical parameters of the inserted points; entry `i` lies between input `i` and `i + 1`
     /// (N - 1 of them for an open polygon, N for a closed one).
     pub inserted: Vec<Vector2<f64>>,
-    /// The inserted points on the surface, `S(inserted[i])`.
-    pub points: Vec<Vector3<f64>>,
+    /// The surface's jets at the inserted points (their points `S(inserted[i])`).
+    pub jets: Vec<Jet>,
     /// Optimisation steps spent (minimisations of F_2; the parameter domain method's one solve).
     pub iterations: usize,
     /// Whether the tolerance was reached within the allowed steps.
     pub converged: bool,
+}
+
+impl StepOutcome {
+    /// The inserted points on the surface.
+    pub fn points(&self) -> Vec<Vector3<f64>> {
+        self.jets.iter().map(|j| j.p).collect()
+    }
 }
 
 /// One subdivision step on the surface points with canonical parameters `uv`; with a `budget`,
@@ -81,7 +88,7 @@ fn subdivide_polyline<S: Surface + ?Sized>(
                     }
                 })?;
             StepOutcome {
-                points: inserted.iter().map(|&p| surface.point(p)).collect(),
+                jets: inserted.iter().map(|&p| surface.jet(p)).collect(),
                 inserted,
                 iterations: 1,
                 converged: true,
@@ -145,7 +152,7 @@ impl<S: Surface + ?Sized> Subdivision for CurveLevels<'_, S> {
         Ok(Refined::optimised(
             Polyline {
                 uv: interleave(&line.uv, &out.inserted),
-                points: interleave(&line.points, &out.points),
+                points: interleave(&line.points, &out.points()),
             },
             out.iterations,
             out.converged,

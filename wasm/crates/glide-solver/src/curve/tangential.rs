@@ -73,7 +73,7 @@ pub fn subdivide<S: Surface + ?Sized>(
         if decrease.abs() <= tolerance {
             return Ok(StepOutcome {
                 inserted: q_uv,
-                points: q,
+                jets,
                 iterations,
                 converged: true,
             });
@@ -106,7 +106,7 @@ pub fn subdivide<S: Surface + ?Sized>(
     }
     Ok(StepOutcome {
         inserted: q_uv,
-        points: q,
+        jets,
         iterations,
         converged: false,
     })

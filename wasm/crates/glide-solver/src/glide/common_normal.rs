@@ -2,6 +2,7 @@
 //! fixed surface Psi and the moved surface Phi by Newton's method on both surfaces'
 //! parameters, then the translation that closes the gap along it.
 
+use super::ContactJets;
 use crate::kinematics::Pose;
 use crate::surface::Surface;
 use nalgebra::{Matrix4, Point3, Translation3, Vector2, Vector4};
@@ -28,12 +29,14 @@ pub enum ContactLost {
     WrongSide,
 }
 
-/// A restored contact: the translated pose and the contact parameters on both surfaces.
+/// A restored contact: the translated pose, the contact parameters on both surfaces and the
+/// surfaces' jets there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Contact {
     pub pose: Pose,
     pub fixed_uv: Vector2<f64>,
     pub moving_uv: Vector2<f64>,
+    pub jets: ContactJets,
 }
 
 /// Finds parameters `a` on Psi and `b` on Phi where the normals are parallel and the
@@ -98,14 +101,26 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
     let Some((p, q)) = found else {
         return Err(ContactLost::NotConverged);
     };
+    let mut jets = ContactJets {
+        fixed: p,
+        moving: q,
+    };
     if !stepped {
-        // Converged at once: the given parameters, in canonical form.
+        // Converged at once: the given parameters, in canonical form (the jets taken there
+        // where that moved them).
+        let given = (a, b);
         (a, b) = (fd.canonicalize(a), md.canonicalize(b));
         if !fd.contains(a) {
             return Err(ContactLost::LeftFixedDomain);
         }
         if !md.contains(b) {
             return Err(ContactLost::LeftMovingDomain);
+        }
+        if a != given.0 {
+            jets.fixed = fixed.jet(a);
+        }
+        if b != given.1 {
+            jets.moving = moving.jet(b);
         }
     }
     let (n, m) = match (p.normal(), q.normal()) {
@@ -120,6 +135,7 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
         pose: Translation3::from(gap) * pose,
         fixed_uv: a,
         moving_uv: b,
+        jets,
     })
 }
 

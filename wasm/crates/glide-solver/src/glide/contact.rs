@@ -3,8 +3,32 @@
 //! (scene format "Contact poses"); and the contact measures of a pose.
 
 use crate::kinematics::{pose_from_frames, Pose};
-use crate::surface::{Frame, Surface};
+use crate::scene::ContactParams;
+use crate::surface::{Frame, Jet, Surface};
 use nalgebra::{Matrix3, Point3, Vector2};
+
+/// Both surfaces' jets at a contact's parameters: what the contact pose, the common normal and
+/// the gap's curvature read. Kept with a contact where it was found, so that they are not
+/// evaluated again.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactJets {
+    pub fixed: Jet,
+    pub moving: Jet,
+}
+
+impl ContactJets {
+    /// The jets at `c`.
+    pub fn at<F: Surface + ?Sized, M: Surface + ?Sized>(
+        fixed: &F,
+        moving: &M,
+        c: &ContactParams,
+    ) -> ContactJets {
+        ContactJets {
+            fixed: fixed.jet(c.fixed_uv),
+            moving: moving.jet(c.moving_uv),
+        }
+    }
+}
 
 /// Why a contact pose cannot be built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -31,8 +55,16 @@ pub fn contact_pose<F: Surface + ?Sized, M: Surface + ?Sized>(
     moving_uv: Vector2<f64>,
     angle: f64,
 ) -> Result<Pose, ContactError> {
-    let pj = fixed.jet(fixed_uv);
-    let qj = moving.jet(moving_uv);
+    let c = ContactParams {
+        fixed_uv,
+        moving_uv,
+    };
+    contact_pose_at(&ContactJets::at(fixed, moving, &c), angle)
+}
+
+/// [`contact_pose`] from the surfaces' jets at the contact parameters.
+pub fn contact_pose_at(jets: &ContactJets, angle: f64) -> Result<Pose, ContactError> {
+    let (pj, qj) = (&jets.fixed, &jets.moving);
     let pf = pj.frame().ok_or(ContactError::FixedSingular)?;
     let qf = qj.frame().ok_or(ContactError::MovingSingular)?;
     Ok(pose_from_frames(

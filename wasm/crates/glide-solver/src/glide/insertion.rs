@@ -2,13 +2,13 @@
 //! surfaces by one step of the surface-curve scheme (Alg. 1), and copies of Phi touching Psi
 //! there with opposite normals, turned about the common normal like their neighbours.
 
-use super::contact_pose;
+use super::{contact_pose_at, ContactJets};
 use crate::curve::{parameter_domain_insert, subdivide_step, CurveOptions};
 use crate::error::NumericError;
 use crate::kinematics::Pose;
 use crate::motion::half_rotation;
 use crate::scene::{ContactParams, Note, Side};
-use crate::surface::{off_pole, Domain, ParamRange, Surface, POLE_MARGIN};
+use crate::surface::{off_pole_jet, Domain, Jet, ParamRange, Surface, POLE_MARGIN};
 use crate::Budget;
 use nalgebra::Vector2;
 
@@ -16,6 +16,8 @@ use nalgebra::Vector2;
 pub struct Inserted {
     pub poses: Vec<Pose>,
     pub contacts: Vec<ContactParams>,
+    /// The surfaces' jets at the contacts.
+    pub jets: Vec<ContactJets>,
     /// Inserted poses whose contact point the curve scheme would have put outside a surface's
     /// domain (a bounded patch's edge), with what was done instead.
     pub notes: Vec<Note>,
@@ -42,7 +44,7 @@ pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
     let a: Vec<_> = contacts.iter().map(|c| c.fixed_uv).collect();
     let b: Vec<_> = contacts.iter().map(|c| c.moving_uv).collect();
     let mut notes = Vec::new();
-    let a_new = contact_points(
+    let (a_new, a_jets) = contact_points(
         fixed,
         &a,
         closed,
@@ -52,7 +54,7 @@ pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
         Side::Fixed,
         &mut notes,
     )?;
-    let b_new = contact_points(
+    let (b_new, b_jets) = contact_points(
         moving,
         &b,
         closed,
@@ -66,39 +68,50 @@ pub fn insert_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
     let mut out = Inserted {
         poses: Vec::with_capacity(a_new.len()),
         contacts: Vec::with_capacity(a_new.len()),
+        jets: Vec::with_capacity(a_new.len()),
         notes,
     };
-    // A fair curve over a pole may put a contact point on it, where there is no normal.
-    let a_new: Vec<_> = a_new.into_iter().map(|p| off_pole(fixed, p)).collect();
-    let b_new: Vec<_> = b_new.into_iter().map(|p| off_pole(moving, p)).collect();
-    for (i, (fa, mb)) in a_new.iter().zip(&b_new).enumerate() {
+    let new = a_new
+        .into_iter()
+        .zip(a_jets)
+        .zip(b_new.into_iter().zip(b_jets));
+    for (i, ((fa, fj), (mb, mj))) in new.enumerate() {
         let fail = |reason: String| NumericError::Pose {
             step,
             index: i,
             reason,
         };
-        let frame = fixed.jet(*fa).frame().ok_or_else(|| {
+        // A fair curve over a pole may put a contact point on it, where there is no normal.
+        let (fa, fj) = off_pole_jet(fixed, fa, fj);
+        let (mb, mj) = off_pole_jet(moving, mb, mj);
+        let frame = fj.frame().ok_or_else(|| {
             fail("the fixed surface has no normal at the new contact point".into())
         })?;
-        let mframe = moving.jet(*mb).frame().ok_or_else(|| {
+        let mframe = mj.frame().ok_or_else(|| {
             fail("the moving surface has no normal at the new contact point".into())
         })?;
         // The angle about the common normal that best matches the neighbours' mean rotation.
         let mean = half_rotation(&poses[i].rotation, &poses[(i + 1) % n].rotation);
         let f1 = mean * mframe.e1;
         let angle = f1.dot(&frame.e2).atan2(f1.dot(&frame.e1));
-        let pose = contact_pose(fixed, moving, *fa, *mb, angle).map_err(|e| fail(e.to_string()))?;
+        let jets = ContactJets {
+            fixed: fj,
+            moving: mj,
+        };
+        let pose = contact_pose_at(&jets, angle).map_err(|e| fail(e.to_string()))?;
         out.poses.push(pose);
         out.contacts.push(ContactParams {
-            fixed_uv: *fa,
-            moving_uv: *mb,
+            fixed_uv: fa,
+            moving_uv: mb,
         });
+        out.jets.push(jets);
     }
     Ok(out)
 }
 
-/// The inserted contact points on one surface: Alg. 1's, or where that fails the parameter
-/// domain method's, clamped into the domain (with a note per clamped point).
+/// The inserted contact points on one surface and the surface's jets there: Alg. 1's, or where
+/// that fails the parameter domain method's, clamped into the domain (with a note per clamped
+/// point).
 #[allow(clippy::too_many_arguments)]
 fn contact_points<S: Surface + ?Sized>(
     surface: &S,
@@ -109,9 +122,9 @@ fn contact_points<S: Surface + ?Sized>(
     budget: Option<&Budget>,
     side: Side,
     notes: &mut Vec<Note>,
-) -> Result<Vec<Vector2<f64>>, NumericError> {
+) -> Result<(Vec<Vector2<f64>>, Vec<Jet>), NumericError> {
     let why = match subdivide_step(surface, uv, closed, opts, step, budget) {
-        Ok(out) => return Ok(out.inserted),
+        Ok(out) => return Ok((out.inserted, out.jets)),
         Err(e @ NumericError::Projection { .. }) => e,
         Err(e) => return Err(e),
     };
@@ -123,7 +136,7 @@ fn contact_points<S: Surface + ?Sized>(
         }
     })?;
     let mut clamped = 0;
-    let points = guess
+    let points: Vec<_> = guess
         .into_iter()
         .enumerate()
         .map(|(i, p)| {
@@ -148,7 +161,8 @@ fn contact_points<S: Surface + ?Sized>(
             reason: why,
         });
     }
-    Ok(points)
+    let jets = points.iter().map(|&p| surface.jet(p)).collect();
+    Ok((points, jets))
 }
 
 /// `uv` moved into `domain`: bounded parameters clamped to their range, open ends (poles)

@@ -17,7 +17,7 @@ pub use common_normal::{
     restore_contact, Contact, ContactLost, COMMON_NORMAL_TOLERANCE, MAX_COMMON_NORMAL_ITERATIONS,
 };
 pub use constraint::{gliding_basis, rotation_basis};
-pub use contact::{contact_error, contact_pose, ContactError};
+pub use contact::{contact_error, contact_pose, contact_pose_at, ContactError, ContactJets};
 pub use contact_problems::{contact_problems, CONTACT_GAP_TOLERANCE, DOMAIN_EDGE_TOLERANCE};
 pub use features::{surface_features, SURFACE_SAMPLES};
 pub use gouging::{
@@ -39,7 +39,7 @@ use crate::scene::{
     Common, ContactParams, CurveMethod, GlideInput, Level, Mode, Note, Options, SolveResult, Stats,
     PAPER_CONSTRAINED_FROM_STEP,
 };
-use crate::surface::Surface;
+use crate::surface::{Jet, Surface};
 use crate::variational::interleave;
 use crate::Budget;
 
@@ -76,13 +76,9 @@ pub struct GlideOptions {
     pub constrained: bool,
 }
 
-/// The common normal line at a contact, in the working frame of `body`.
-fn normal_line<F: Surface + ?Sized>(
-    fixed: &F,
-    body: &Homologous,
-    c: &ContactParams,
-) -> Option<Line> {
-    let jet = fixed.jet(c.fixed_uv);
+/// The common normal line at a contact (the fixed surface's jet there), in the working frame
+/// of `body`.
+fn normal_line(jet: &Jet, body: &Homologous) -> Option<Line> {
     jet.normal()
         .map(|n| Line::through(&(jet.p - body.origin), &n))
 }
@@ -107,6 +103,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     let Inserted {
         poses: mut new,
         contacts: mut new_contacts,
+        jets: mut new_jets,
         notes,
     } = insert_contact_poses(
         fixed,
@@ -125,12 +122,11 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         step,
         what: what.to_string(),
     };
-    let lines = |contacts: &[ContactParams]| -> Result<Vec<Line>, NumericError> {
-        contacts
-            .iter()
+    let lines = |jets: &[ContactJets]| -> Result<Vec<Line>, NumericError> {
+        jets.iter()
             .enumerate()
-            .map(|(i, c)| {
-                normal_line(fixed, &body, c).ok_or(NumericError::Pose {
+            .map(|(i, j)| {
+                normal_line(&j.fixed, &body).ok_or(NumericError::Pose {
                     step,
                     index: i,
                     reason: "the fixed surface has no normal at the contact point".into(),
@@ -140,7 +136,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     };
 
     // Phase 1: rotations about the common normals; contact stays exact.
-    let axes = lines(&new_contacts)?;
+    let axes = lines(&new_jets)?;
     let mut j1 = 0;
     let mut converged1 = opts.max_iterations == 0;
     let mut energy = None;
@@ -151,9 +147,15 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         }
         let before = new.clone();
         energy = Some(
-            optimisation_step::<1>(&body, old, &mut new, opts.closed, Step::Newton, |i| {
-                rotation_basis(&axes[i])
-            })
+            optimisation_step::<1>(
+                &body,
+                old,
+                &mut new,
+                opts.closed,
+                Step::Newton,
+                |i| rotation_basis(&axes[i]),
+                energy,
+            )
             .map_err(|_| singular("rotations about the common normals"))?,
         );
         j1 += 1;
@@ -174,14 +176,11 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 cut = true;
                 break;
             }
-            let axes = lines(&new_contacts)?;
+            let axes = lines(&new_jets)?;
             // The contact-restoring translation -gap n is of second order in the step: its
             // curvature completes the Newton step (None where the contact is not isolated).
             let gaps: Vec<_> = (0..new.len())
-                .map(|i| {
-                    gap_hessian(fixed, moving, &new[i], &new_contacts[i], &body.origin)
-                        .map(|h| (axes[i].dir, h))
-                })
+                .map(|i| gap_hessian(&new_jets[i], &new[i], &body.origin).map(|h| (axes[i].dir, h)))
                 .collect();
             let restore_term =
                 |i: usize, g: &nalgebra::Vector3<f64>| gaps[i].map(|(n, h)| -g.dot(&n) * h);
@@ -195,12 +194,18 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 Some(&restore_term),
             )
             .map_err(|_| singular("twists under the gliding constraint"))?;
-            let (base, base_contacts) = (new.clone(), new_contacts.clone());
-            let e0 = refined_energy(&body, old, &base, opts.closed);
+            let (base, base_contacts, base_jets) =
+                (new.clone(), new_contacts.clone(), new_jets.clone());
+            // F_2 of the poses as they are: what the last step returned, if one ran.
+            let e0 = energy.unwrap_or_else(|| refined_energy(&body, old, &base, opts.closed));
             let mut last = e0;
             let mut lost = None;
             // A trial: the scaled helical motions, then contact restored along the common normals.
-            let trial = |scale: f64, poses: &mut Vec<Pose>, contacts: &mut Vec<ContactParams>| {
+            // It sets every pose's jets where it succeeds; a rejected step puts back the base's.
+            let trial = |scale: f64,
+                         poses: &mut Vec<Pose>,
+                         contacts: &mut Vec<ContactParams>,
+                         jets: &mut Vec<ContactJets>| {
                 poses.copy_from_slice(&base);
                 contacts.copy_from_slice(&base_contacts);
                 apply_twists(&body, poses, &twists, scale);
@@ -213,6 +218,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                                 fixed_uv: r.fixed_uv,
                                 moving_uv: r.moving_uv,
                             };
+                            jets[i] = r.jets;
                         }
                         Err(e) => return Err((i, e)),
                     }
@@ -226,7 +232,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                     out_of_time = true;
                     return None;
                 }
-                match trial(scale, &mut new, &mut new_contacts) {
+                match trial(scale, &mut new, &mut new_contacts, &mut new_jets) {
                     Ok(()) => {
                         last = refined_energy(&body, old, &new, opts.closed);
                         Some(last)
@@ -250,6 +256,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 None => {
                     new.copy_from_slice(&base);
                     new_contacts.copy_from_slice(&base_contacts);
+                    new_jets.copy_from_slice(&base_jets);
                     energy = Some(e0);
                     if out_of_time {
                         cut = true;

@@ -4,9 +4,9 @@
 //! of second order in the step), and its positivity says the contact is isolated (no local
 //! gouging: the moving surface is curved more strongly than the fixed one at the contact).
 
+use super::ContactJets;
 use crate::kinematics::Pose;
-use crate::scene::ContactParams;
-use crate::surface::{Jet, Surface};
+use crate::surface::Jet;
 use nalgebra::{Matrix2, Matrix3x2, SMatrix, Vector3};
 
 /// Second fundamental form at a jet with respect to the unit normal `n`, in the orthonormal
@@ -32,19 +32,18 @@ fn second_form(
 /// the helical displacement of the twist, for twists that keep contact to first order. `None`
 /// when the contact is not isolated to second order (the relative curvature is not positive
 /// definite: the surfaces osculate or the moving surface would gouge the fixed one).
-pub fn gap_hessian<F: Surface + ?Sized, M: Surface + ?Sized>(
-    fixed: &F,
-    moving: &M,
+/// `jets` are the surfaces' jets at the contact of `pose`.
+pub fn gap_hessian(
+    jets: &ContactJets,
     pose: &Pose,
-    contact: &ContactParams,
     origin: &Vector3<f64>,
 ) -> Option<SMatrix<f64, 6, 6>> {
-    let pj = fixed.jet(contact.fixed_uv);
+    let pj = &jets.fixed;
     let frame = pj.frame()?;
     let f = Matrix3x2::from_columns(&[frame.e1, frame.e2]);
     let id = nalgebra::UnitQuaternion::identity();
-    let a = second_form(&pj, &id, &frame.n, &f)?;
-    let c = second_form(&moving.jet(contact.moving_uv), &pose.rotation, &frame.n, &f)?;
+    let a = second_form(pj, &id, &frame.n, &f)?;
+    let c = second_form(&jets.moving, &pose.rotation, &frame.n, &f)?;
     let m = c - a;
     let m_inv = m.cholesky()?.inverse();
     // z = (w1, w2, v1, v2): the angular velocity and the contact point's velocity, tangential parts.
@@ -84,6 +83,8 @@ mod tests {
     use super::*;
     use crate::glide::{contact_pose, gliding_basis, restore_contact};
     use crate::kinematics::{helical_displacement, Line, Twist};
+    use crate::scene::ContactParams;
+    use crate::surface::Surface;
     use crate::surface::{Ellipsoid, Torus, Wave};
     use nalgebra::{Vector2, Vector5, Vector6};
 
@@ -102,7 +103,7 @@ mod tests {
             moving_uv: b,
         };
         let origin = Vector3::new(0.3, -0.2, 0.1);
-        let h = gap_hessian(fixed, moving, &pose, &c, &origin).unwrap();
+        let h = gap_hessian(&ContactJets::at(fixed, moving, &c), &pose, &origin).unwrap();
         let pj = fixed.jet(a);
         let n = pj.normal().unwrap();
         let basis = gliding_basis(&Line::through(&(pj.p - origin), &n));
@@ -167,7 +168,8 @@ mod tests {
             moving_uv: b,
         };
         let along = contact_pose(&torus, &cutter, a, b, 0.0).unwrap();
-        assert!(gap_hessian(&torus, &cutter, &along, &c, &Vector3::zeros()).is_none());
+        let jets = ContactJets::at(&torus, &cutter, &c);
+        assert!(gap_hessian(&jets, &along, &Vector3::zeros()).is_none());
         // The same cutter on the outer equator, convex there: isolated.
         let a = Vector2::new(0.0, 0.0);
         let c = ContactParams {
@@ -175,6 +177,7 @@ mod tests {
             moving_uv: b,
         };
         let outer = contact_pose(&torus, &cutter, a, b, 0.0).unwrap();
-        assert!(gap_hessian(&torus, &cutter, &outer, &c, &Vector3::zeros()).is_some());
+        let jets = ContactJets::at(&torus, &cutter, &c);
+        assert!(gap_hessian(&jets, &outer, &Vector3::zeros()).is_some());
     }
 }

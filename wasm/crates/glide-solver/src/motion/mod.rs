@@ -86,9 +86,15 @@ pub fn subdivide_motion(
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
         let before = new.clone();
         energy = Some(
-            optimisation_step::<6>(&body, poses, &mut new, closed, Step::Newton, |_| {
-                SMatrix::<f64, 6, 6>::identity()
-            })
+            optimisation_step::<6>(
+                &body,
+                poses,
+                &mut new,
+                closed,
+                Step::Newton,
+                |_| SMatrix::<f64, 6, 6>::identity(),
+                energy,
+            )
             .map_err(|_| singular("velocity fields of the inserted poses"))?,
         );
         iterations += 1;

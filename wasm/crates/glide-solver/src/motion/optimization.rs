@@ -401,6 +401,9 @@ pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f
 /// One optimisation step of Alg. 2: twists of the inserted poses `new` minimising F_2, taken
 /// in full where that lowers F_2 (always near the minimum), else shortened until it does.
 /// Returns F_2 of the refined sequence after the step (as before it when no step lowers it).
+/// `energy` is F_2 before the step where the caller knows it (the previous step returned it),
+/// else it is computed.
+#[allow(clippy::too_many_arguments)]
 pub fn optimisation_step<const D: usize>(
     body: &Homologous,
     old: &[Pose],
@@ -408,11 +411,12 @@ pub fn optimisation_step<const D: usize>(
     closed: bool,
     step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
+    energy: Option<f64>,
 ) -> Result<f64, NotPositiveDefinite> {
     let twists = solve_twists(body, old, new, closed, step, basis, None)?;
     let base = new.to_vec();
     let old: Vec<_> = old.iter().map(frame).collect();
-    let e0 = energy_with_old_frames(body, &old, &base, closed);
+    let e0 = energy.unwrap_or_else(|| energy_with_old_frames(body, &old, &base, closed));
     let mut last = e0;
     let accepted = backtrack(e0, |scale| {
         new.copy_from_slice(&base);
@@ -646,9 +650,15 @@ mod tests {
         let old: Vec<_> = (0..5).map(|i| at(i as f64)).collect();
         let mut new: Vec<_> = (0..4).map(|i| at(i as f64 + 0.3)).collect();
         let body = Homologous::centred(&f, &old);
-        optimisation_step::<6>(&body, &old, &mut new, false, Step::GaussNewton, |_| {
-            SMatrix::<f64, 6, 6>::identity()
-        })
+        optimisation_step::<6>(
+            &body,
+            &old,
+            &mut new,
+            false,
+            Step::GaussNewton,
+            |_| SMatrix::<f64, 6, 6>::identity(),
+            None,
+        )
         .unwrap();
         let s = f.barycentre();
         let centres: Vec<_> = old.iter().map(|p| (p * s).coords).collect();

@@ -180,6 +180,20 @@ pub fn off_pole<S: Surface + ?Sized>(surface: &S, uv: Vector2<f64>) -> Vector2<f
     uv
 }
 
+/// [`off_pole`] for parameters whose jet is known: the parameters to use and their jet (the
+/// given one unless it had to move).
+pub fn off_pole_jet<S: Surface + ?Sized>(
+    surface: &S,
+    uv: Vector2<f64>,
+    jet: Jet,
+) -> (Vector2<f64>, Jet) {
+    if jet.frame().is_some() {
+        return (uv, jet);
+    }
+    let p = off_pole(surface, uv);
+    (p, surface.jet(p))
+}
+
 #[cfg(test)]
 pub(crate) mod testing {
     //! Checks shared by the preset tests: derivatives against central finite differences.
