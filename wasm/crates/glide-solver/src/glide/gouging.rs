@@ -5,14 +5,15 @@
 //!
 //! Near the contact, in the fixed surface's tangent frame `(e1, e2)` with `n` towards the moving
 //! surface, the fixed surface is `z = x^T A x / 2` and the moving one `z = x^T C x / 2`, `A` and
-//! `C` their second fundamental forms with respect to `n`. The moving surface stays on its side
-//! to second order iff the relative curvature `C - A` is positive semidefinite.
+//! `C` their second fundamental forms with respect to `n` ([`ContactCurvature`]). The moving
+//! surface stays on its side to second order iff the relative curvature `C - A` is positive
+//! semidefinite.
 
-use super::Gliding;
+use super::relative_curvature::{contact_curvature, ContactCurvature};
+use super::{ContactJets, Gliding};
 use crate::kinematics::Pose;
 use crate::scene::{ContactParams, Note};
-use crate::surface::{Jet, Surface};
-use nalgebra::{Matrix2, Matrix3x2, UnitQuaternion, Vector3};
+use crate::surface::Surface;
 
 /// Relative tolerance of the gouging test: a negative relative curvature counts once it exceeds
 /// this times `1 + |A| + |C|` (osculating surfaces, e.g. a plane on a plane, do not gouge).
@@ -20,24 +21,6 @@ pub const GOUGING_TOLERANCE: f64 = 1e-9;
 
 /// Most notes one solve gets about gouging; the rest are summed up in one more.
 pub const MAX_GOUGING_NOTES: usize = 16;
-
-/// The second fundamental form of `jet` (its derivatives turned by `rot`) with respect to `n`,
-/// in the orthonormal tangent frame `f`.
-fn second_form(
-    jet: &Jet,
-    rot: &UnitQuaternion<f64>,
-    n: &Vector3<f64>,
-    f: &Matrix3x2<f64>,
-) -> Option<Matrix2<f64>> {
-    let t = Matrix3x2::from_columns(&[rot * jet.su, rot * jet.sv]);
-    let p = (t.transpose() * t).try_inverse()? * t.transpose() * f;
-    let (uu, uv, vv) = (
-        n.dot(&(rot * jet.suu)),
-        n.dot(&(rot * jet.suv)),
-        n.dot(&(rot * jet.svv)),
-    );
-    Some(p.transpose() * Matrix2::new(uu, uv, uv, vv) * p)
-}
 
 /// The smallest eigenvalue of the relative curvature `C - A` at a contact, and the tolerance
 /// below which (below minus which) it means gouging; `None` where a surface has no normal.
@@ -47,13 +30,13 @@ pub fn relative_curvature_min<F: Surface + ?Sized, M: Surface + ?Sized>(
     pose: &Pose,
     contact: &ContactParams,
 ) -> Option<(f64, f64)> {
-    let pj = fixed.jet(contact.fixed_uv);
-    let frame = pj.frame()?;
-    let mj = moving.jet(contact.moving_uv);
-    mj.normal()?;
-    let f = Matrix3x2::from_columns(&[frame.e1, frame.e2]);
-    let a = second_form(&pj, &UnitQuaternion::identity(), &frame.n, &f)?;
-    let c = second_form(&mj, &pose.rotation, &frame.n, &f)?;
+    let jets = ContactJets::at(fixed, moving, contact);
+    jets.moving.normal()?;
+    let ContactCurvature {
+        fixed: a,
+        moving: c,
+        ..
+    } = contact_curvature(&jets, &pose.rotation)?;
     let m = c - a;
     let (mean, half) = ((m[(0, 0)] + m[(1, 1)]) / 2.0, (m[(0, 0)] - m[(1, 1)]) / 2.0);
     let off = (m[(0, 1)] + m[(1, 0)]) / 2.0;

@@ -6,26 +6,61 @@
 
 use super::ContactJets;
 use crate::kinematics::Pose;
-use crate::surface::Jet;
-use nalgebra::{Matrix2, Matrix3x2, SMatrix, Vector3};
+use crate::surface::{Frame, Jet};
+use nalgebra::{Matrix2, SMatrix, UnitQuaternion, Vector3};
 
-/// Second fundamental form at a jet with respect to the unit normal `n`, in the orthonormal
-/// tangent frame `f` (columns `t1, t2`); `rot` maps the jet's derivatives to world space.
+/// The second fundamental form, with respect to the unit normal `n`, of the surface of `jet` in
+/// the orthonormal tangent frame `(t1, t2)`, all in the jet's own coordinates: with
+/// `T = (S_u, S_v)` and `P = (T^T T)^-1 T^T (t1, t2)` (the parameter change along `t1` and
+/// `t2`), it is `P^T II P`. `None` where the parametrisation is singular.
 fn second_form(
     jet: &Jet,
-    rot: &nalgebra::UnitQuaternion<f64>,
     n: &Vector3<f64>,
-    f: &Matrix3x2<f64>,
+    t1: &Vector3<f64>,
+    t2: &Vector3<f64>,
 ) -> Option<Matrix2<f64>> {
-    let t = Matrix3x2::from_columns(&[rot * jet.su, rot * jet.sv]);
-    let p = (t.transpose() * t).try_inverse()? * t.transpose() * f;
-    let ii = Matrix2::new(
-        n.dot(&(rot * jet.suu)),
-        n.dot(&(rot * jet.suv)),
-        n.dot(&(rot * jet.suv)),
-        n.dot(&(rot * jet.svv)),
-    );
-    Some(p.transpose() * ii * p)
+    let (su, sv) = (&jet.su, &jet.sv);
+    let first = Matrix2::new(su.dot(su), su.dot(sv), su.dot(sv), sv.dot(sv));
+    let along = Matrix2::new(su.dot(t1), su.dot(t2), sv.dot(t1), sv.dot(t2));
+    let p = first.try_inverse()? * along;
+    let uv = n.dot(&jet.suv);
+    Some(p.transpose() * Matrix2::new(n.dot(&jet.suu), uv, uv, n.dot(&jet.svv)) * p)
+}
+
+/// Both surfaces' second fundamental forms at a contact, with respect to the fixed surface's
+/// normal `n` (towards the moving surface) in its tangent frame `(e1, e2)`: near the contact
+/// the fixed surface is `z = x^T A x / 2` and the moving one `z = x^T C x / 2`.
+pub struct ContactCurvature {
+    /// The fixed surface's frame at the contact.
+    pub frame: Frame,
+    /// `A`.
+    pub fixed: Matrix2<f64>,
+    /// `C`.
+    pub moving: Matrix2<f64>,
+}
+
+/// The [`ContactCurvature`] of a contact with the moving surface turned by `rotation`; `None`
+/// where the fixed surface has no normal or a parametrisation is singular.
+pub fn contact_curvature(
+    jets: &ContactJets,
+    rotation: &UnitQuaternion<f64>,
+) -> Option<ContactCurvature> {
+    let frame = jets.fixed.frame()?;
+    let fixed = second_form(&jets.fixed, &frame.n, &frame.e1, &frame.e2)?;
+    // The moving jet is in the body's coordinates: the frame is turned back into them (three
+    // vectors), not the jet's five derivatives forward.
+    let back = rotation.inverse();
+    let moving = second_form(
+        &jets.moving,
+        &(back * frame.n),
+        &(back * frame.e1),
+        &(back * frame.e2),
+    )?;
+    Some(ContactCurvature {
+        frame,
+        fixed,
+        moving,
+    })
 }
 
 /// The Hessian, in the twist `(c, cbar)` about `origin`, of the gap between the surfaces after
@@ -38,16 +73,15 @@ pub fn gap_hessian(
     pose: &Pose,
     origin: &Vector3<f64>,
 ) -> Option<SMatrix<f64, 6, 6>> {
-    let pj = &jets.fixed;
-    let frame = pj.frame()?;
-    let f = Matrix3x2::from_columns(&[frame.e1, frame.e2]);
-    let id = nalgebra::UnitQuaternion::identity();
-    let a = second_form(pj, &id, &frame.n, &f)?;
-    let c = second_form(&jets.moving, &pose.rotation, &frame.n, &f)?;
+    let ContactCurvature {
+        frame,
+        fixed: a,
+        moving: c,
+    } = contact_curvature(jets, &pose.rotation)?;
     let m = c - a;
     let m_inv = m.cholesky()?.inverse();
     // z = (w1, w2, v1, v2): the angular velocity and the contact point's velocity, tangential parts.
-    let p = pj.p - origin;
+    let p = jets.fixed.p - origin;
     let mut z = SMatrix::<f64, 4, 6>::zeros();
     for (row, t) in [frame.e1, frame.e2].iter().enumerate() {
         z.fixed_view_mut::<1, 3>(row, 0).copy_from(&t.transpose());
