@@ -9,7 +9,7 @@
 //! surface stays on its side to second order iff the relative curvature `C - A` is positive
 //! semidefinite.
 
-use super::relative_curvature::{contact_curvature, ContactCurvature};
+use super::relative_curvature::{contact_curvature, lowest_eigenvalue, ContactCurvature};
 use super::{ContactJets, Gliding};
 use crate::kinematics::Pose;
 use crate::scene::{ContactParams, Note};
@@ -37,10 +37,7 @@ pub fn relative_curvature_min<F: Surface + ?Sized, M: Surface + ?Sized>(
         moving: c,
         ..
     } = contact_curvature(&jets, &pose.rotation)?;
-    let m = c - a;
-    let (mean, half) = ((m[(0, 0)] + m[(1, 1)]) / 2.0, (m[(0, 0)] - m[(1, 1)]) / 2.0);
-    let off = (m[(0, 1)] + m[(1, 0)]) / 2.0;
-    let lowest = mean - half.hypot(off);
+    let lowest = lowest_eigenvalue(&(c - a));
     let tol = GOUGING_TOLERANCE * (1.0 + a.norm() + c.norm());
     (lowest.is_finite() && tol.is_finite()).then_some((lowest, tol))
 }

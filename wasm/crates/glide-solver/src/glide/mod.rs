@@ -25,7 +25,7 @@ pub use gouging::{
     MAX_GOUGING_NOTES,
 };
 pub use insertion::{insert_contact_poses, Inserted};
-pub use relative_curvature::gap_hessian;
+pub use relative_curvature::{gap_model, GapModel};
 
 use crate::curve::CurveOptions;
 use crate::error::{NumericError, SolveError};
@@ -39,9 +39,10 @@ use crate::scene::{
     Common, ContactParams, CurveMethod, GlideInput, Level, Mode, Note, Options, SolveResult, Stats,
     PAPER_CONSTRAINED_FROM_STEP,
 };
-use crate::surface::{Jet, Surface};
+use crate::surface::{Domain, Jet, Surface};
 use crate::variational::interleave;
 use crate::Budget;
+use nalgebra::Vector2;
 
 /// A gliding motion: poses and their contact parameters.
 #[derive(Clone, Debug, PartialEq)]
@@ -83,6 +84,29 @@ fn normal_line(jet: &Jet, body: &Homologous) -> Option<Line> {
         .map(|n| Line::through(&(jet.p - body.origin), &n))
 }
 
+/// Where Newton's method for the common normal starts after a step: the contact parameters
+/// moved by their first-order change `d` (`GapModel::drift` times the step), each side where
+/// that stays in its domain (else as they were).
+fn drifted(
+    fd: &Domain,
+    md: &Domain,
+    c: &ContactParams,
+    d: &nalgebra::Vector4<f64>,
+) -> (Vector2<f64>, Vector2<f64>) {
+    let moved = |domain: &Domain, uv: Vector2<f64>, by: Vector2<f64>| {
+        let to = domain.canonicalize(uv + by);
+        if domain.contains(to) {
+            to
+        } else {
+            uv
+        }
+    };
+    (
+        moved(fd, c.fixed_uv, Vector2::new(d[0], d[1])),
+        moved(md, c.moving_uv, Vector2::new(d[2], d[3])),
+    )
+}
+
 /// One step of Alg. 3; with a `budget`, its optimisations also stop once it is spent: the poses
 /// so far (each in exact contact) are returned, not converged, with `budget_exceeded` set.
 pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
@@ -116,6 +140,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         budget,
     )?;
     let mut cut = false;
+    let (fd, md) = (fixed.domain(), moving.domain());
     let body = Homologous::centred(features, &motion.poses);
     let old = &motion.poses;
     let singular = |what: &str| NumericError::NotPositiveDefinite {
@@ -180,10 +205,11 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
             // The contact-restoring translation -gap n is of second order in the step: its
             // curvature completes the Newton step (None where the contact is not isolated).
             let gaps: Vec<_> = (0..new.len())
-                .map(|i| gap_hessian(&new_jets[i], &new[i], &body.origin).map(|h| (axes[i].dir, h)))
+                .map(|i| gap_model(&new_jets[i], &new[i], &body.origin))
                 .collect();
-            let restore_term =
-                |i: usize, g: &nalgebra::Vector3<f64>| gaps[i].map(|(n, h)| -g.dot(&n) * h);
+            let restore_term = |i: usize, g: &nalgebra::Vector3<f64>| {
+                gaps[i].as_ref().map(|m| -g.dot(&axes[i].dir) * m.hessian)
+            };
             let twists = solve_twists::<5>(
                 &body,
                 old,
@@ -211,7 +237,11 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 apply_twists(&body, poses, &twists, scale);
                 for i in 0..poses.len() {
                     let c = contacts[i];
-                    match restore_contact(fixed, moving, &poses[i], c.fixed_uv, c.moving_uv) {
+                    let (a, b) = match &gaps[i] {
+                        Some(m) => drifted(&fd, &md, &c, &(m.drift * (twists[i] * scale))),
+                        None => (c.fixed_uv, c.moving_uv),
+                    };
+                    match restore_contact(fixed, moving, &poses[i], a, b) {
                         Ok(r) => {
                             poses[i] = r.pose;
                             contacts[i] = ContactParams {

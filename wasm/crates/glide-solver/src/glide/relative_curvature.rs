@@ -10,21 +10,23 @@ use crate::surface::{Frame, Jet};
 use nalgebra::{Matrix2, SMatrix, UnitQuaternion, Vector3};
 
 /// The second fundamental form, with respect to the unit normal `n`, of the surface of `jet` in
-/// the orthonormal tangent frame `(t1, t2)`, all in the jet's own coordinates: with
-/// `T = (S_u, S_v)` and `P = (T^T T)^-1 T^T (t1, t2)` (the parameter change along `t1` and
-/// `t2`), it is `P^T II P`. `None` where the parametrisation is singular.
+/// the orthonormal tangent frame `(t1, t2)`, all in the jet's own coordinates, and the map `P`
+/// from tangent coordinates to parameter changes: with `T = (S_u, S_v)`,
+/// `P = (T^T T)^-1 T^T (t1, t2)` and the form is `P^T II P`. `None` where the parametrisation is
+/// singular.
 fn second_form(
     jet: &Jet,
     n: &Vector3<f64>,
     t1: &Vector3<f64>,
     t2: &Vector3<f64>,
-) -> Option<Matrix2<f64>> {
+) -> Option<(Matrix2<f64>, Matrix2<f64>)> {
     let (su, sv) = (&jet.su, &jet.sv);
     let first = Matrix2::new(su.dot(su), su.dot(sv), su.dot(sv), sv.dot(sv));
     let along = Matrix2::new(su.dot(t1), su.dot(t2), sv.dot(t1), sv.dot(t2));
     let p = first.try_inverse()? * along;
     let uv = n.dot(&jet.suv);
-    Some(p.transpose() * Matrix2::new(n.dot(&jet.suu), uv, uv, n.dot(&jet.svv)) * p)
+    let form = p.transpose() * Matrix2::new(n.dot(&jet.suu), uv, uv, n.dot(&jet.svv)) * p;
+    Some((form, p))
 }
 
 /// Both surfaces' second fundamental forms at a contact, with respect to the fixed surface's
@@ -37,6 +39,9 @@ pub struct ContactCurvature {
     pub fixed: Matrix2<f64>,
     /// `C`.
     pub moving: Matrix2<f64>,
+    /// The maps from a displacement `x1 e1 + x2 e2` along each surface to its parameters.
+    pub fixed_map: Matrix2<f64>,
+    pub moving_map: Matrix2<f64>,
 }
 
 /// The [`ContactCurvature`] of a contact with the moving surface turned by `rotation`; `None`
@@ -46,11 +51,11 @@ pub fn contact_curvature(
     rotation: &UnitQuaternion<f64>,
 ) -> Option<ContactCurvature> {
     let frame = jets.fixed.frame()?;
-    let fixed = second_form(&jets.fixed, &frame.n, &frame.e1, &frame.e2)?;
+    let (fixed, fixed_map) = second_form(&jets.fixed, &frame.n, &frame.e1, &frame.e2)?;
     // The moving jet is in the body's coordinates: the frame is turned back into them (three
     // vectors), not the jet's five derivatives forward.
     let back = rotation.inverse();
-    let moving = second_form(
+    let (moving, moving_map) = second_form(
         &jets.moving,
         &(back * frame.n),
         &(back * frame.e1),
@@ -60,23 +65,52 @@ pub fn contact_curvature(
         frame,
         fixed,
         moving,
+        fixed_map,
+        moving_map,
     })
 }
 
-/// The Hessian, in the twist `(c, cbar)` about `origin`, of the gap between the surfaces after
-/// the helical displacement of the twist, for twists that keep contact to first order. `None`
-/// when the contact is not isolated to second order (the relative curvature is not positive
-/// definite: the surfaces osculate or the moving surface would gouge the fixed one).
-/// `jets` are the surfaces' jets at the contact of `pose`.
-pub fn gap_hessian(
-    jets: &ContactJets,
-    pose: &Pose,
-    origin: &Vector3<f64>,
-) -> Option<SMatrix<f64, 6, 6>> {
+/// The smallest eigenvalue of a symmetric 2 x 2 matrix.
+pub fn lowest_eigenvalue(m: &Matrix2<f64>) -> f64 {
+    let (mean, half) = ((m[(0, 0)] + m[(1, 1)]) / 2.0, (m[(0, 0)] - m[(1, 1)]) / 2.0);
+    mean - half.hypot((m[(0, 1)] + m[(1, 0)]) / 2.0)
+}
+
+/// Smallest relative curvature `C - A` (its lowest eigenvalue), as a fraction of the curvatures
+/// `|A| + |C|`, at which [`GapModel::drift`] is given. Nearer to osculation the common normal's
+/// first-order motion `M^-1 b` grows without bound and its second-order error with it, so a
+/// start there could lead the common-normal iteration to another of the contact's nearly
+/// coincident normals; the drift is then zero (the iteration starts where the contact was).
+pub const WELL_ISOLATED: f64 = 0.05;
+
+/// How an isolated contact responds to a small twist `xi = (c, cbar)` (about the working
+/// origin) of the moving surface that keeps contact to first order.
+pub struct GapModel {
+    /// The Hessian in `xi` of the gap between the surfaces after the helical displacement.
+    pub hessian: SMatrix<f64, 6, 6>,
+    /// The first-order change of the contact parameters `(fixed_uv, moving_uv)` per unit `xi`:
+    /// where the common normal moves to (a starting point for restoring contact); zero where
+    /// the contact is not [`WELL_ISOLATED`].
+    pub drift: SMatrix<f64, 4, 6>,
+}
+
+/// The [`GapModel`] of the contact of `pose` (`jets` are the surfaces' jets there), twists
+/// taken about `origin`. `None` when the contact is not isolated to second order (the relative
+/// curvature is not positive definite: the surfaces osculate or the moving surface would gouge
+/// the fixed one).
+///
+/// In the tangent frame, after the displacement `eps xi` the gap over `x` is
+/// `x^T M x / 2 - eps b . x + O(eps^2, eps |x|^2)` with `M = C - A`, `b = C v - (-w2, w1)`, `w`
+/// and `v` the tangential parts of the angular velocity and of the velocity of the body point at
+/// the contact. The common normal moves to the gap's stationary point `x = eps M^-1 b`; the body
+/// point that arrives there started at `x - eps v`.
+pub fn gap_model(jets: &ContactJets, pose: &Pose, origin: &Vector3<f64>) -> Option<GapModel> {
     let ContactCurvature {
         frame,
         fixed: a,
         moving: c,
+        fixed_map,
+        moving_map,
     } = contact_curvature(jets, &pose.rotation)?;
     let m = c - a;
     let m_inv = m.cholesky()?.inverse();
@@ -109,7 +143,19 @@ pub fn gap_hessian(
     hq[(3, 0)] -= 0.5;
     hq[(1, 2)] += 0.5;
     hq[(2, 1)] += 0.5;
-    Some(z.transpose() * hq * z)
+    let x = m_inv * k * z;
+    let start = x - z.fixed_rows::<2>(2);
+    let mut drift = SMatrix::<f64, 4, 6>::zeros();
+    if lowest_eigenvalue(&m) >= WELL_ISOLATED * (a.norm() + c.norm()) {
+        drift.fixed_rows_mut::<2>(0).copy_from(&(fixed_map * x));
+        drift
+            .fixed_rows_mut::<2>(2)
+            .copy_from(&(moving_map * start));
+    }
+    Some(GapModel {
+        hessian: z.transpose() * hq * z,
+        drift,
+    })
 }
 
 #[cfg(test)]
@@ -137,7 +183,8 @@ mod tests {
             moving_uv: b,
         };
         let origin = Vector3::new(0.3, -0.2, 0.1);
-        let h = gap_hessian(&ContactJets::at(fixed, moving, &c), &pose, &origin).unwrap();
+        let model = gap_model(&ContactJets::at(fixed, moving, &c), &pose, &origin).unwrap();
+        let h = model.hessian;
         let pj = fixed.jet(a);
         let n = pj.normal().unwrap();
         let basis = gliding_basis(&Line::through(&(pj.p - origin), &n));
@@ -146,7 +193,7 @@ mod tests {
             Vector5::new(-0.2, 1.0, 0.4, -0.8, 0.1),
         ] {
             let x: Vector6<f64> = basis * dir.normalize();
-            let mut errs = Vec::new();
+            let (mut errs, mut drift_errs) = (Vec::new(), Vec::new());
             for s in [2e-3, 1e-3] {
                 let t = x * s;
                 // exp(t): the helical displacement with rotation |c| (not arctan |c|).
@@ -162,9 +209,20 @@ mod tests {
                 let gap = -(r.pose.translation.vector - moved.translation.vector).dot(&n);
                 let predicted = 0.5 * t.dot(&(h * t));
                 errs.push((gap - predicted).abs() / predicted.abs().max(1e-300));
+                // The contact parameters move as the drift says, to second order.
+                let d = model.drift * t;
+                let moved_a = fixed.domain().unwrap_near(a, r.fixed_uv) - a - d.fixed_rows::<2>(0);
+                let moved_b =
+                    moving.domain().unwrap_near(b, r.moving_uv) - b - d.fixed_rows::<2>(2);
+                drift_errs.push(moved_a.norm().max(moved_b.norm()) / d.norm());
             }
             // Third-order remainder: the relative error halves with the step.
             assert!(errs[1] < 0.05 && errs[1] < 0.7 * errs[0] + 1e-6, "{errs:?}");
+            // Second-order remainder of the drift: its relative error halves with the step.
+            assert!(
+                drift_errs[1] < 0.05 && drift_errs[1] < 0.7 * drift_errs[0],
+                "{drift_errs:?}"
+            );
         }
     }
 
@@ -203,7 +261,7 @@ mod tests {
         };
         let along = contact_pose(&torus, &cutter, a, b, 0.0).unwrap();
         let jets = ContactJets::at(&torus, &cutter, &c);
-        assert!(gap_hessian(&jets, &along, &Vector3::zeros()).is_none());
+        assert!(gap_model(&jets, &along, &Vector3::zeros()).is_none());
         // The same cutter on the outer equator, convex there: isolated.
         let a = Vector2::new(0.0, 0.0);
         let c = ContactParams {
@@ -212,6 +270,6 @@ mod tests {
         };
         let outer = contact_pose(&torus, &cutter, a, b, 0.0).unwrap();
         let jets = ContactJets::at(&torus, &cutter, &c);
-        assert!(gap_hessian(&jets, &outer, &Vector3::zeros()).is_some());
+        assert!(gap_model(&jets, &outer, &Vector3::zeros()).is_some());
     }
 }
