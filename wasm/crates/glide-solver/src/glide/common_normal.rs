@@ -54,23 +54,26 @@ pub fn restore_contact<F: Surface + ?Sized, M: Surface + ?Sized>(
     let (mut a, mut b) = (a, b);
     let mut found = None;
     let mut stepped = false;
+    // The equations are dot products, the same in the moving body's coordinates: the fixed jet
+    // is turned back into them (six vectors, by a matrix) and the moving jet is used as it is.
+    let back = rot.inverse().to_rotation_matrix().into_inner();
+    let t = pose.translation.vector;
     for _ in 0..MAX_COMMON_NORMAL_ITERATIONS {
         let p = fixed.jet(a);
         let q = moving.jet(b);
-        let x = (pose * Point3::from(q.p)).coords;
-        let (xu, xv) = (rot * q.su, rot * q.sv);
-        let (xuu, xuv, xvv) = (rot * q.suu, rot * q.suv, rot * q.svv);
-        let nw = rot * q.normal_raw();
+        let (pu, pv) = (back * p.su, back * p.sv);
+        let (puu, puv, pvv) = (back * p.suu, back * p.suv, back * p.svv);
+        let (xu, xv) = (&q.su, &q.sv);
+        let nw = q.normal_raw();
         let (nu, nv) = q.normal_raw_derivatives();
-        let (nu, nv) = (rot * nu, rot * nv);
-        let d = p.p - x;
-        let e = Vector4::new(nw.dot(&p.su), nw.dot(&p.sv), d.dot(&xu), d.dot(&xv));
+        let d = back * (p.p - t) - q.p;
+        let e = Vector4::new(nw.dot(&pu), nw.dot(&pv), d.dot(xu), d.dot(xv));
         #[rustfmt::skip]
         let j = Matrix4::new(
-            nw.dot(&p.suu), nw.dot(&p.suv), nu.dot(&p.su), nv.dot(&p.su),
-            nw.dot(&p.suv), nw.dot(&p.svv), nu.dot(&p.sv), nv.dot(&p.sv),
-            p.su.dot(&xu), p.sv.dot(&xu), -xu.dot(&xu) + d.dot(&xuu), -xv.dot(&xu) + d.dot(&xuv),
-            p.su.dot(&xv), p.sv.dot(&xv), -xu.dot(&xv) + d.dot(&xuv), -xv.dot(&xv) + d.dot(&xvv),
+            nw.dot(&puu), nw.dot(&puv), nu.dot(&pu), nv.dot(&pu),
+            nw.dot(&puv), nw.dot(&pvv), nu.dot(&pv), nv.dot(&pv),
+            pu.dot(xu), pv.dot(xu), -xu.dot(xu) + d.dot(&q.suu), -xv.dot(xu) + d.dot(&q.suv),
+            pu.dot(xv), pv.dot(xv), -xu.dot(xv) + d.dot(&q.suv), -xv.dot(xv) + d.dot(&q.svv),
         );
         let step = j.lu().solve(&(-e)).ok_or(ContactLost::Singular)?;
         if !step.iter().all(|s| s.is_finite()) {

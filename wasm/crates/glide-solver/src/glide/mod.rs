@@ -151,7 +151,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         jets.iter()
             .enumerate()
             .map(|(i, j)| {
-                normal_line(&j.fixed, &body).ok_or(NumericError::Pose {
+                normal_line(&j.fixed, &body).ok_or_else(|| NumericError::Pose {
                     step,
                     index: i,
                     reason: "the fixed surface has no normal at the contact point".into(),
