@@ -36,12 +36,17 @@ fn entries(p: &Problem, n: usize) -> Vec<usize> {
     (0..len).map(|k| (p.from + k) % n).collect()
 }
 
-fn final_motion(r: &SolveResult) -> Gliding {
+fn final_motion(s: &Scene, r: &SolveResult) -> Gliding {
+    let Input::Glide(g) = &s.input else {
+        panic!("a glide")
+    };
     let last = r.levels.last().unwrap();
-    Gliding {
-        poses: last.poses.clone(),
-        contacts: last.contacts.clone(),
-    }
+    Gliding::new(
+        &g.fixed.surface,
+        &g.moving.surface,
+        last.poses.clone(),
+        last.contacts.clone(),
+    )
 }
 
 fn glide_scene(fixed: Value, moving: Value, contacts: Value) -> Value {
@@ -55,7 +60,7 @@ fn gouging_runs_are_exactly_the_poses_whose_relative_curvature_is_negative() {
         panic!("a glide")
     };
     assert!(r.stats.converged, "{:?}", r.stats.notes);
-    let m = final_motion(&r);
+    let m = final_motion(&s, &r);
     let n = m.poses.len();
     // Independently: the smallest eigenvalue of C - A at every final pose.
     let mut expected: Vec<Option<f64>> = Vec::new();
@@ -146,8 +151,8 @@ fn key_contacts_on_the_wave_s_edge_are_domain_edge_runs() {
             {"fixed_uv": [3.0, 0.5], "moving_uv": [0.8, -1.0], "angle": 0.4},
         ]),
     );
-    let (_, r) = solved(&v);
-    let m = final_motion(&r);
+    let (s, r) = solved(&v);
+    let m = final_motion(&s, &r);
     let n = m.poses.len();
     let runs = of_kind(&r, ProblemKind::DomainEdge);
     assert!(!runs.is_empty(), "{:?}", r.stats.problems);
@@ -173,11 +178,10 @@ fn poses_moved_off_the_surface_lose_contact_in_exact_runs() {
     let Input::Glide(g) = &s.input else {
         panic!("a glide")
     };
-    let mut m = final_motion(&r);
+    let mut m = final_motion(&s, &r);
     let n = m.poses.len();
     let (fixed, moving) = (&g.fixed.surface, &g.moving.surface);
-    let problems =
-        |m: &Gliding| contact_problems(fixed, moving, m, &contact_errors(fixed, moving, m), true);
+    let problems = |m: &Gliding| contact_problems(fixed, moving, m, &contact_errors(m), true);
     assert!(problems(&m).is_empty());
     // Lift the last two and the first pose off: one run wrapping past the end.
     for (i, lift) in [(n - 2, 1e-4), (n - 1, 3e-4), (0, 2e-4)] {

@@ -84,8 +84,16 @@ pub fn contact_error<F: Surface + ?Sized, M: Surface + ?Sized>(
     fixed_uv: Vector2<f64>,
     moving_uv: Vector2<f64>,
 ) -> (f64, f64) {
-    let pj = fixed.jet(fixed_uv);
-    let qj = moving.jet(moving_uv);
+    let c = ContactParams {
+        fixed_uv,
+        moving_uv,
+    };
+    contact_error_at(&ContactJets::at(fixed, moving, &c), pose)
+}
+
+/// [`contact_error`] from the surfaces' jets at the contact parameters.
+pub fn contact_error_at(jets: &ContactJets, pose: &Pose) -> (f64, f64) {
+    let (pj, qj) = (&jets.fixed, &jets.moving);
     let gap = (pj.p - (pose * Point3::from(qj.p)).coords).norm();
     let angle = match (pj.normal(), qj.normal()) {
         (Some(n), Some(m)) => {

@@ -51,11 +51,11 @@ pub fn contact_problems<F: Surface + ?Sized, M: Surface + ?Sized>(
     closed: bool,
 ) -> Vec<Problem> {
     let gaps: Vec<_> = motion
-        .contacts
+        .jets
         .iter()
         .zip(errors)
-        .map(|(c, &(gap, _))| {
-            let tol = CONTACT_GAP_TOLERANCE * (1.0 + fixed.point(c.fixed_uv).norm());
+        .map(|(j, &(gap, _))| {
+            let tol = CONTACT_GAP_TOLERANCE * (1.0 + j.fixed.p.norm());
             // A non-finite gap is lost contact too.
             (gap.is_nan() || gap > tol).then_some(gap)
         })
@@ -122,20 +122,18 @@ mod tests {
                 moving_uv: b,
             })
             .collect();
-        Gliding {
-            poses: contacts
-                .iter()
-                .map(|c2| contact_pose(&w, &c, c2.fixed_uv, b, 0.0).unwrap())
-                .collect(),
-            contacts,
-        }
+        let poses = contacts
+            .iter()
+            .map(|c2| contact_pose(&w, &c, c2.fixed_uv, b, 0.0).unwrap())
+            .collect();
+        Gliding::new(&w, &c, poses, contacts)
     }
 
     #[test]
     fn exact_contact_away_from_the_edges_has_no_problems() {
         let m = motion(&[[-1.0, 0.0], [0.0, 0.5], [1.0, 1.0]]);
         let (w, c) = (Wave::default(), Torus::preset_cutter());
-        assert!(contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), false).is_empty());
+        assert!(contact_problems(&w, &c, &m, &contact_errors(&m), false).is_empty());
     }
 
     #[test]
@@ -145,12 +143,12 @@ mod tests {
         m.poses[3] = lift(1e-3) * m.poses[3];
         m.poses[0] = lift(2e-3) * m.poses[0];
         let (w, c) = (Wave::default(), Torus::preset_cutter());
-        let open = contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), false);
+        let open = contact_problems(&w, &c, &m, &contact_errors(&m), false);
         assert_eq!(open.len(), 2);
         assert!(open.iter().all(|p| p.kind == ProblemKind::ContactLost));
         assert_eq!((open[0].from, open[0].to), (0, 0));
         assert!((open[0].worst - 2e-3).abs() < 1e-12);
-        let closed = contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), true);
+        let closed = contact_problems(&w, &c, &m, &contact_errors(&m), true);
         assert_eq!(closed.len(), 1);
         assert_eq!((closed[0].from, closed[0].to), (3, 0));
         assert!((closed[0].worst - 2e-3).abs() < 1e-12, "{:?}", closed[0]);
@@ -166,7 +164,7 @@ mod tests {
         // The wave's domain is [-3, 3]^2: poses 2 and 3 sit on its edge u = 3, pose 4 inside.
         let m = motion(&[[1.0, 0.0], [2.5, 0.0], [3.0, 0.2], [3.0, 0.6], [2.9, 1.0]]);
         let (w, c) = (Wave::default(), Torus::preset_cutter());
-        let p = contact_problems(&w, &c, &m, &contact_errors(&w, &c, &m), false);
+        let p = contact_problems(&w, &c, &m, &contact_errors(&m), false);
         assert_eq!(p.len(), 1, "{p:?}");
         assert_eq!(p[0].kind, ProblemKind::DomainEdge);
         assert_eq!((p[0].from, p[0].to, p[0].worst), (2, 3, 0.0));
@@ -178,7 +176,7 @@ mod tests {
         );
         // Within the tolerance of the edge counts; a little more inside does not.
         let near = motion(&[[3.0 - 3e-6, 0.0], [3.0 - 1e-4, 0.0]]);
-        let p = contact_problems(&w, &c, &near, &contact_errors(&w, &c, &near), false);
+        let p = contact_problems(&w, &c, &near, &contact_errors(&near), false);
         assert_eq!(p.len(), 1);
         assert_eq!((p[0].from, p[0].to), (0, 0));
         assert!((p[0].worst - 3e-6).abs() < 1e-12);

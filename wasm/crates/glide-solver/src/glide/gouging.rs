@@ -30,13 +30,17 @@ pub fn relative_curvature_min<F: Surface + ?Sized, M: Surface + ?Sized>(
     pose: &Pose,
     contact: &ContactParams,
 ) -> Option<(f64, f64)> {
-    let jets = ContactJets::at(fixed, moving, contact);
+    relative_curvature_min_at(&ContactJets::at(fixed, moving, contact), pose)
+}
+
+/// [`relative_curvature_min`] from the surfaces' jets at the contact.
+pub fn relative_curvature_min_at(jets: &ContactJets, pose: &Pose) -> Option<(f64, f64)> {
     jets.moving.normal()?;
     let ContactCurvature {
         fixed: a,
         moving: c,
         ..
-    } = contact_curvature(&jets, &pose.rotation)?;
+    } = contact_curvature(jets, &pose.rotation)?;
     let lowest = lowest_eigenvalue(&(c - a));
     let tol = GOUGING_TOLERANCE * (1.0 + a.norm() + c.norm());
     (lowest.is_finite() && tol.is_finite()).then_some((lowest, tol))
@@ -54,15 +58,11 @@ pub fn gouges<F: Surface + ?Sized, M: Surface + ?Sized>(
 
 /// [`relative_curvature_min`] at every pose of `m`: what the gouging notes and the gouging
 /// problems read, evaluated once.
-pub fn relative_curvatures<F: Surface + ?Sized, M: Surface + ?Sized>(
-    fixed: &F,
-    moving: &M,
-    m: &Gliding,
-) -> Vec<Option<(f64, f64)>> {
+pub fn relative_curvatures(m: &Gliding) -> Vec<Option<(f64, f64)>> {
     m.poses
         .iter()
-        .zip(&m.contacts)
-        .map(|(p, c)| relative_curvature_min(fixed, moving, p, c))
+        .zip(&m.jets)
+        .map(|(p, j)| relative_curvature_min_at(j, p))
         .collect()
 }
 

@@ -17,7 +17,9 @@ pub use common_normal::{
     restore_contact, Contact, ContactLost, COMMON_NORMAL_TOLERANCE, MAX_COMMON_NORMAL_ITERATIONS,
 };
 pub use constraint::{gliding_basis, rotation_basis};
-pub use contact::{contact_error, contact_pose, contact_pose_at, ContactError, ContactJets};
+pub use contact::{
+    contact_error, contact_error_at, contact_pose, contact_pose_at, ContactError, ContactJets,
+};
 pub use contact_problems::{contact_problems, CONTACT_GAP_TOLERANCE, DOMAIN_EDGE_TOLERANCE};
 pub use features::{surface_features, SURFACE_SAMPLES};
 pub use gouging::{
@@ -44,11 +46,33 @@ use crate::variational::interleave;
 use crate::Budget;
 use nalgebra::Vector2;
 
-/// A gliding motion: poses and their contact parameters.
+/// A gliding motion: poses, their contact parameters and the surfaces' jets there (what the
+/// next step and the final level's checks read, kept from where they were found).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Gliding {
     pub poses: Vec<Pose>,
     pub contacts: Vec<ContactParams>,
+    pub jets: Vec<ContactJets>,
+}
+
+impl Gliding {
+    /// The motion of `poses` with these contacts, the jets evaluated there.
+    pub fn new<F: Surface + ?Sized, M: Surface + ?Sized>(
+        fixed: &F,
+        moving: &M,
+        poses: Vec<Pose>,
+        contacts: Vec<ContactParams>,
+    ) -> Gliding {
+        let jets = contacts
+            .iter()
+            .map(|c| ContactJets::at(fixed, moving, c))
+            .collect();
+        Gliding {
+            poses,
+            contacts,
+            jets,
+        }
+    }
 }
 
 /// What one subdivision step of Alg. 3 did.
@@ -311,6 +335,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         motion: Gliding {
             poses: interleave(&motion.poses, &new),
             contacts: interleave(&motion.contacts, &new_contacts),
+            jets: interleave(&motion.jets, &new_jets),
         },
         iterations: [j1, j2],
         converged: converged1 && converged2 && failures.is_empty() && !cut,
@@ -323,15 +348,11 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
 
 /// The contact gap and normal angle ([`contact_error`]) at every pose of a motion: what its
 /// stats and its `contact_lost` check read, evaluated once.
-pub fn contact_errors<F: Surface + ?Sized, M: Surface + ?Sized>(
-    fixed: &F,
-    moving: &M,
-    m: &Gliding,
-) -> Vec<(f64, f64)> {
+pub fn contact_errors(m: &Gliding) -> Vec<(f64, f64)> {
     m.poses
         .iter()
-        .zip(&m.contacts)
-        .map(|(p, c)| contact_error(fixed, moving, p, c.fixed_uv, c.moving_uv))
+        .zip(&m.jets)
+        .map(|(p, j)| contact_error_at(j, p))
         .collect()
 }
 
@@ -340,21 +361,19 @@ pub fn key_motion(input: &GlideInput) -> Result<Gliding, SolveError> {
     let mut m = Gliding {
         poses: Vec::new(),
         contacts: Vec::new(),
+        jets: Vec::new(),
     };
     for (i, c) in input.contacts.iter().enumerate() {
-        let pose = contact_pose(
-            &input.fixed.surface,
-            &input.moving.surface,
-            c.fixed_uv,
-            c.moving_uv,
-            c.angle,
-        )
-        .map_err(|e| crate::InputError::new(format!("contacts[{i}]"), e.to_string()))?;
-        m.poses.push(pose);
-        m.contacts.push(ContactParams {
+        let contact = ContactParams {
             fixed_uv: c.fixed_uv,
             moving_uv: c.moving_uv,
-        });
+        };
+        let jets = ContactJets::at(&input.fixed.surface, &input.moving.surface, &contact);
+        let pose = contact_pose_at(&jets, c.angle)
+            .map_err(|e| crate::InputError::new(format!("contacts[{i}]"), e.to_string()))?;
+        m.poses.push(pose);
+        m.contacts.push(contact);
+        m.jets.push(jets);
     }
     Ok(m)
 }
@@ -449,13 +468,13 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Subdivision for GlideLevels<'_, F
     }
 
     fn finish(&self, m: &Gliding, stats: &mut Stats) {
-        let errors = contact_errors(self.fixed, self.moving, m);
+        let errors = contact_errors(m);
         let (gap, angle) = errors.iter().fold((0.0, 0.0), |(g, a), &(gap, angle)| {
             (f64::max(g, gap), f64::max(a, angle))
         });
         stats.max_contact_gap = Some(gap);
         stats.max_normal_angle = Some(angle);
-        let curvatures = relative_curvatures(self.fixed, self.moving, m);
+        let curvatures = relative_curvatures(m);
         stats.notes.extend(gouging_notes(&curvatures));
         let (moving, tool, closed) = (&self.input.moving, self.input.tool, self.common.closed);
         stats.problems = crate::cam::problems(self.fixed, moving, tool, m, &curvatures, closed);

@@ -149,15 +149,13 @@ pub fn tool_path(
     let refined = refine(&scene, &tool, opts.tolerance, clock)?;
     let level = &refined.result.levels[refined.steps];
     let fixed = &g.fixed.surface;
-    let motion = crate::glide::Gliding {
-        poses: level.poses.clone(),
-        contacts: level.contacts.clone(),
-    };
+    let moving = &g.moving.surface;
+    let motion =
+        crate::glide::Gliding::new(fixed, moving, level.poses.clone(), level.contacts.clone());
     // The exported level's problems, of every kind (the refinement's solve is one level finer).
     let closed = scene.common.closed;
-    let moving = &g.moving.surface;
-    let curvatures = crate::glide::relative_curvatures(fixed, moving, &motion);
-    let errors = crate::glide::contact_errors(fixed, moving, &motion);
+    let curvatures = crate::glide::relative_curvatures(&motion);
+    let errors = crate::glide::contact_errors(&motion);
     let mut problems = super::problems(fixed, &g.moving, g.tool, &motion, &curvatures, closed);
     problems.extend(crate::glide::contact_problems(
         fixed, moving, &motion, &errors, closed,
