@@ -32,6 +32,7 @@ pub fn subdivide<S: Surface + ?Sized>(
     let mut jets: Vec<Jet> = q_uv.iter().map(|&p| surface.jet(p)).collect();
     let mut q: Vec<Vector3<f64>> = jets.iter().map(|j| j.p).collect();
     let mut basis = Vec::with_capacity(q.len());
+    let mut rhs = Vec::with_capacity(q.len());
     let (max_iterations, tolerance) = (opts.max_iterations, opts.tolerance);
     let mut iterations = 0;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
@@ -63,13 +64,14 @@ pub fn subdivide<S: Surface + ?Sized>(
             closed,
         };
         let system = seq.normal_equations::<2>(|i, _| basis[i]);
+        rhs.clone_from(&system.rhs);
         let x = system
-            .solve()
+            .into_solution()
             .map_err(|_| not_positive_definite(step, "tangent-plane minimisation of F_2"))?;
         iterations += 1;
         // F_2 is exactly quadratic in x, minimised where H x = b, so F_2(q) - F_2(q*) = b . x:
         // no cancellation between two nearly equal sums.
-        let decrease: f64 = system.rhs.iter().zip(&x).map(|(b, x)| b.dot(x)).sum();
+        let decrease: f64 = rhs.iter().zip(&x).map(|(b, x)| b.dot(x)).sum();
         if decrease.abs() <= tolerance {
             return Ok(StepOutcome {
                 inserted: q_uv,

@@ -69,7 +69,11 @@ impl FeatureSet {
 
     /// `sum_k w_k (x_k - s)(x_k - s)^T`.
     pub fn central_moment(&self) -> Matrix3<f64> {
-        let s = self.barycentre();
+        self.moment_about(&self.barycentre())
+    }
+
+    /// `sum_k w_k (x_k - s)(x_k - s)^T` for a given `s`.
+    fn moment_about(&self, s: &Point3<f64>) -> Matrix3<f64> {
         self.points
             .iter()
             .zip(&self.weights)
@@ -90,12 +94,13 @@ impl FeatureSet {
                 spread: Matrix3::zeros(),
             };
         }
-        let central = self.central_moment();
+        let barycentre = self.barycentre();
+        let central = self.moment_about(&barycentre);
         let eig = SymmetricEigen::new(central);
         let roots = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
         Moments {
             mass: self.mass(),
-            barycentre: self.barycentre().coords,
+            barycentre: barycentre.coords,
             central,
             spread: eig.eigenvectors * Matrix3::from_diagonal(&roots),
         }
@@ -120,7 +125,7 @@ impl FeatureSet {
     pub fn inertia_points(&self) -> FeatureSet {
         let m = self.mass();
         let s = self.barycentre();
-        let eig = SymmetricEigen::new(self.central_moment());
+        let eig = SymmetricEigen::new(self.moment_about(&s));
         let mut points = Vec::with_capacity(6);
         for i in 0..3 {
             let a = (3.0 * eig.eigenvalues[i].max(0.0) / m).sqrt();
