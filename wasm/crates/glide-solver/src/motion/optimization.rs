@@ -249,7 +249,7 @@ fn assemble(
     old: &[Placed],
     new: &[Pose],
     closed: bool,
-    mut f: impl FnMut(usize, &PoseBlocks),
+    mut f: impl FnMut(usize, PoseBlocks),
 ) {
     let m = &body.moments;
     let (n, n_old) = (new.len(), old.len());
@@ -292,7 +292,7 @@ fn assemble(
         let pull = -gradient_v;
         f(
             i,
-            &PoseBlocks {
+            PoseBlocks {
                 gauss_newton: PairSums::of(m, coefficient, &cur, &cur).block(),
                 curvature: summed_curvature(&gq, &pull),
                 gradient: TwistVector::new(
