@@ -161,49 +161,49 @@ impl Domain {
     /// that makes a polygon through neighbouring points continuous across periodic seams.
     /// (Candidates are visited in place, not collected: curves call this for every point.)
     pub fn unwrap_near(&self, reference: Vector2<f64>, uv: Vector2<f64>) -> Vector2<f64> {
-        let mut best = uv;
-        let mut best_d = f64::INFINITY;
-        let mut consider = |cand: Vector2<f64>| {
-            let d = (cand - reference).norm_squared();
-            if d < best_d {
-                best_d = d;
-                best = cand;
-            }
-        };
-        let uv = self.canonicalize(uv);
-        match self.seam {
-            Seam::MoebiusFlip => {
-                if let ParamRange::Periodic { period, .. } = self.u {
-                    let k0 = ((reference.x - uv.x) / period).round() as i64;
-                    for k in k0 - 1..=k0 + 1 {
-                        let v = if k.rem_euclid(2) == 1 { -uv.y } else { uv.y };
-                        consider(Vector2::new(uv.x + k as f64 * period, v));
+        let c = self.canonicalize(uv);
+        match (self.seam, self.u) {
+            // Each turn round u flips v: the three turns nearest the reference's.
+            (Seam::MoebiusFlip, ParamRange::Periodic { period, .. }) => {
+                let k0 = ((reference.x - c.x) / period).round() as i64;
+                let mut best = uv;
+                let mut best_d = f64::INFINITY;
+                for k in k0 - 1..=k0 + 1 {
+                    let v = if k.rem_euclid(2) == 1 { -c.y } else { c.y };
+                    let cand = Vector2::new(c.x + k as f64 * period, v);
+                    let d = (cand - reference).norm_squared();
+                    if d < best_d {
+                        (best, best_d) = (cand, d);
                     }
                 }
+                best
             }
-            Seam::PoleReflection | Seam::None => {
-                let (us, nu) = shifts(self.u, uv.x, reference.x);
-                let (vs, nv) = shifts(self.v, uv.y, reference.y);
-                for &u in &us[..nu] {
-                    for &v in &vs[..nv] {
-                        consider(Vector2::new(u, v));
-                    }
-                }
-            }
+            (Seam::MoebiusFlip, _) => uv,
+            // Independent shifts of u and v: the nearest representative in each coordinate.
+            (Seam::PoleReflection | Seam::None, _) => Vector2::new(
+                nearest_shift(self.u, c.x, reference.x),
+                nearest_shift(self.v, c.y, reference.y),
+            ),
         }
-        best
     }
 }
 
-/// The representatives of the coordinate `x` near `r`: shifted by the three whole periods
-/// nearest `r - x` when periodic, `x` alone when bounded (the first `n` of the array).
-fn shifts(range: ParamRange, x: f64, r: f64) -> ([f64; 3], usize) {
+/// The representative of the coordinate `x` nearest `r`: of the three shifts by whole periods
+/// nearest `r - x` when periodic (the first of equally near ones), `x` itself when bounded.
+fn nearest_shift(range: ParamRange, x: f64, r: f64) -> f64 {
     match range {
         ParamRange::Periodic { period, .. } => {
             let k0 = ((r - x) / period).round() as i64;
-            ([k0 - 1, k0, k0 + 1].map(|k| x + k as f64 * period), 3)
+            let mut best = x + (k0 - 1) as f64 * period;
+            for k in [k0, k0 + 1] {
+                let c = x + k as f64 * period;
+                if (c - r).abs() < (best - r).abs() {
+                    best = c;
+                }
+            }
+            best
         }
-        ParamRange::Bounded { .. } => ([x; 3], 1),
+        ParamRange::Bounded { .. } => x,
     }
 }
 
