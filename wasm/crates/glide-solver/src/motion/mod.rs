@@ -12,7 +12,7 @@ pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses};
 pub use optimization::{
     apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
-    solve_twists, ExtraCurvature, Frame, Step, TwistVector,
+    solve_twists, ExtraCurvature, Frame, Step, TwistVector, Twists,
 };
 
 use crate::error::{NumericError, SolveError};
