@@ -194,21 +194,19 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
             cut = true;
             break;
         }
-        let before = new.clone();
-        energy = Some(
-            optimisation_step::<1>(
-                &body,
-                old,
-                &mut new,
-                opts.closed,
-                Step::Newton,
-                |i| rotation_basis(&axes[i]),
-                energy,
-            )
-            .map_err(|_| singular("rotations about the common normals"))?,
-        );
+        let stepped = optimisation_step::<1>(
+            &body,
+            old,
+            &mut new,
+            opts.closed,
+            Step::Newton,
+            |i| rotation_basis(&axes[i]),
+            energy,
+        )
+        .map_err(|_| singular("rotations about the common normals"))?;
+        energy = Some(stepped.energy);
         j1 += 1;
-        if body.squared_moves(&before, &new) < opts.tolerance {
+        if stepped.moved < opts.tolerance {
             converged1 = true;
             break;
         }

@@ -12,7 +12,7 @@ pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses};
 pub use optimization::{
     apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
-    solve_twists, ExtraCurvature, Frame, Step, TwistVector, Twists,
+    solve_twists, ExtraCurvature, Frame, Step, Stepped, TwistVector, Twists,
 };
 
 use crate::error::{NumericError, SolveError};
@@ -84,21 +84,19 @@ pub fn subdivide_motion(
     let mut converged = false;
     let mut energy = None;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
-        let before = new.clone();
-        energy = Some(
-            optimisation_step::<6>(
-                &body,
-                poses,
-                &mut new,
-                closed,
-                Step::Newton,
-                |_| SMatrix::<f64, 6, 6>::identity(),
-                energy,
-            )
-            .map_err(|_| singular("velocity fields of the inserted poses"))?,
-        );
+        let stepped = optimisation_step::<6>(
+            &body,
+            poses,
+            &mut new,
+            closed,
+            Step::Newton,
+            |_| SMatrix::<f64, 6, 6>::identity(),
+            energy,
+        )
+        .map_err(|_| singular("velocity fields of the inserted poses"))?;
+        energy = Some(stepped.energy);
         iterations += 1;
-        let val = body.squared_moves(&before, &new);
+        let val = stepped.moved;
         if !val.is_finite() {
             return Err(NumericError::Pose {
                 step,

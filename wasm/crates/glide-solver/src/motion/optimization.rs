@@ -443,8 +443,7 @@ pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f
 
 /// One optimisation step of Alg. 2: twists of the inserted poses `new` minimising F_2, taken
 /// in full where that lowers F_2 (always near the minimum), else shortened until it does.
-/// Returns F_2 of the refined sequence after the step (as before it when no step lowers it).
-/// `energy` is F_2 before the step where the caller knows it (the previous step returned it),
+/// Returns F_2 after the step and how far it moved the poses. `energy` is F_2 before the step where the caller knows it (the previous step returned it),
 /// else the assembly's sum is used.
 #[allow(clippy::too_many_arguments)]
 pub fn optimisation_step<const D: usize>(
@@ -455,7 +454,7 @@ pub fn optimisation_step<const D: usize>(
     step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
     energy: Option<f64>,
-) -> Result<f64, NotPositiveDefinite> {
+) -> Result<Stepped, NotPositiveDefinite> {
     let Twists { twists, energy: e0 } =
         solve_twists(body, old, new, closed, step, basis, None, energy)?;
     let base = new.to_vec();
@@ -468,11 +467,26 @@ pub fn optimisation_step<const D: usize>(
         Some(last)
     });
     Ok(if accepted.is_some() {
-        last
+        Stepped {
+            energy: last,
+            moved: body.squared_moves(&base, new),
+        }
     } else {
         new.copy_from_slice(&base);
-        e0
+        Stepped {
+            energy: e0,
+            moved: 0.0,
+        }
     })
+}
+
+/// What one optimisation step did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stepped {
+    /// F_2 of the refined sequence after the step (as before it when no step lowers it).
+    pub energy: f64,
+    /// How far it moved the feature points (eq. 28, [`Homologous::squared_moves`]).
+    pub moved: f64,
 }
 
 #[cfg(test)]
