@@ -35,7 +35,7 @@ use crate::kinematics::{Line, Pose};
 use crate::levels::{subdivide_levels, Refined, Subdivision};
 use crate::motion::{
     apply_twists, backtrack, motion_energy, optimisation_step, refined_energy, scene_features,
-    solve_twists, FeatureSet, Homologous, Step, Twists,
+    solve_twists, FeatureSet, Homologous, Step,
 };
 use crate::scene::{
     Common, ContactParams, CurveMethod, GlideInput, Level, Mode, Note, Options, SolveResult, Stats,
@@ -232,8 +232,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
             let restore_term = |i: usize, g: &nalgebra::Vector3<f64>| {
                 gaps[i].as_ref().map(|m| -g.dot(&axes[i].dir) * m.hessian)
             };
-            // e0: F_2 of the poses as they are (what the last step returned, if one ran).
-            let Twists { twists, energy: e0 } = solve_twists::<5>(
+            let twists = solve_twists::<5>(
                 &body,
                 old,
                 &new,
@@ -241,11 +240,12 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
                 Step::Newton,
                 |i| gliding_basis(&axes[i]),
                 Some(&restore_term),
-                energy,
             )
             .map_err(|_| singular("twists under the gliding constraint"))?;
             let (base, base_contacts, base_jets) =
                 (new.clone(), new_contacts.clone(), new_jets.clone());
+            // F_2 of the poses as they are: what the last step returned, if one ran.
+            let e0 = energy.unwrap_or_else(|| refined_energy(&body, old, &base, opts.closed));
             let mut last = e0;
             let mut lost = None;
             // A trial: the scaled helical motions, then contact restored along the common normals.

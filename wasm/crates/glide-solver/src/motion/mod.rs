@@ -12,7 +12,7 @@ pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses};
 pub use optimization::{
     apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
-    solve_twists, ExtraCurvature, Frame, Step, Stepped, TwistVector, Twists,
+    solve_twists, ExtraCurvature, Frame, Step, Stepped, TwistVector,
 };
 
 use crate::error::{NumericError, SolveError};

@@ -129,18 +129,8 @@ fn summed_curvature(gq: &Matrix3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
     h
 }
 
-/// An optimisation step's twists, one per inserted pose, and F_2 of the poses they start from.
-pub struct Twists {
-    pub twists: Vec<TwistVector>,
-    /// F_2 of the refined sequence at the linearisation point: the one given, or else summed
-    /// while the system is assembled from the same second differences (no pass of its own).
-    pub energy: f64,
-}
-
 /// The twists `basis(i) x_i` of the inserted poses `new` (between the fixed `old` poses) that
-/// minimise F_2 to second order (`Step::Newton`) or its linearisation (`Step::GaussNewton`),
-/// and F_2 of `new` (`energy` where the caller knows it).
-#[allow(clippy::too_many_arguments)]
+/// minimise F_2 to second order (`Step::Newton`) or its linearisation (`Step::GaussNewton`).
 pub fn solve_twists<const D: usize>(
     body: &Homologous,
     old: &[Pose],
@@ -149,14 +139,10 @@ pub fn solve_twists<const D: usize>(
     step: Step,
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
     extra: Option<ExtraCurvature>,
-    energy: Option<f64>,
-) -> Result<Twists, NotPositiveDefinite> {
+) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
     let n = new.len();
     if n == 0 {
-        return Ok(Twists {
-            twists: Vec::new(),
-            energy: energy.unwrap_or(0.0),
-        });
+        return Ok(Vec::new());
     }
     let old: Vec<_> = old.iter().map(|p| Placed::of(body, p)).collect();
     // The whole twist space (Alg. 2) needs no reduction and no stored bases.
@@ -185,7 +171,7 @@ pub fn solve_twists<const D: usize>(
         let mut rhs = Vec::with_capacity(n);
         let mut upper = Vec::with_capacity(n);
         let mut wrap = None;
-        let summed = assemble(body, &old, new, closed, energy.is_none(), |i, blocks| {
+        assemble(body, &old, new, closed, |i, blocks| {
             let mut h = blocks.gauss_newton;
             if newton {
                 h += blocks.curvature;
@@ -216,32 +202,22 @@ pub fn solve_twists<const D: usize>(
             cyclic: closed,
         };
         sys.damp(DAMPING);
-        (sys, summed)
+        sys
     };
     let newton = match step {
-        Step::Newton => {
-            let (sys, energy) = system(true);
-            sys.into_solution().ok().map(|x| (x, energy))
-        }
+        Step::Newton => system(true).into_solution().ok(),
         Step::GaussNewton => None,
     };
-    let (x, summed) = match newton {
-        Some(solved) => solved,
-        None => {
-            let (sys, summed) = system(false);
-            (sys.into_solution()?, summed)
-        }
+    let x = match newton {
+        Some(x) => x,
+        None => system(false).into_solution()?,
     };
-    let twists = if whole {
+    Ok(if whole {
         x.iter()
             .map(|x| TwistVector::from_fn(|r, _| if r < D { x[r] } else { 0.0 }))
             .collect()
     } else {
         bases.iter().zip(&x).map(|(b, x)| b * x).collect()
-    };
-    Ok(Twists {
-        twists,
-        energy: energy.or(summed).unwrap_or_default(),
     })
 }
 
@@ -273,15 +249,13 @@ fn assemble(
     old: &[Placed],
     new: &[Pose],
     closed: bool,
-    with_energy: bool,
     mut f: impl FnMut(usize, PoseBlocks),
-) -> Option<f64> {
+) {
     let m = &body.moments;
     let (n, n_old) = (new.len(), old.len());
     // The second difference centred at old entry m, between inserted a and b, exists for every
     // m when closed and for 1 <= m <= n_old - 2 when open.
     let centred_at_old = |m: usize| closed || (m >= 1 && m + 1 < n_old);
-    let mut energy = 0.0;
     // Each inserted pose is placed once: the previous, the current and the next are kept.
     let first = Placed::of(body, &new[0]);
     let mut prev = Placed::of(body, &new[n - 1]);
@@ -299,13 +273,6 @@ fn assemble(
         let (f0, f1) = (&old[i], &old[next]);
         let left = centred_at_old(i);
         let right = centred_at_old(next);
-        // F_2's residuals centred at this pose and at its old predecessor (each counted once).
-        if with_energy {
-            energy += squared_second_difference(m, f0, &cur, f1);
-            if left {
-                energy += squared_second_difference(m, &prev, f0, &cur);
-            }
-        }
         let coefficient = 4.0 + f64::from(u8::from(left)) + f64::from(u8::from(right));
         // e = 2 r_centre - r_left - r_right, as the barycentre's part and the rotations' part.
         let mut e = 2.0 * (f0.q + f1.q - 2.0 * cur.q);
@@ -344,16 +311,6 @@ fn assemble(
         prev = cur;
         cur = following;
     }
-    with_energy.then_some(energy)
-}
-
-/// `sum_j w_j |a_j - 2 b_j + c_j|^2` over the feature points of three placed poses: with
-/// `A = R_a - 2 R_b + R_c` and the barycentres' second difference `d`, it is
-/// `|A G|_F^2 + m |d|^2` (see [`Moments::squared_sum`]).
-#[inline]
-fn squared_second_difference(m: &Moments, a: &Placed, b: &Placed, c: &Placed) -> f64 {
-    let big_a = a.r - 2.0 * b.r + c.r;
-    (big_a * m.spread).norm_squared() + m.mass * (a.q - 2.0 * b.q + c.q).norm_squared()
 }
 
 /// Moves each pose by the helical motion of `scale` times its twist (eqs. 25-27), the twists
@@ -444,7 +401,7 @@ pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f
 /// One optimisation step of Alg. 2: twists of the inserted poses `new` minimising F_2, taken
 /// in full where that lowers F_2 (always near the minimum), else shortened until it does.
 /// Returns F_2 after the step and how far it moved the poses. `energy` is F_2 before the step where the caller knows it (the previous step returned it),
-/// else the assembly's sum is used.
+/// else it is computed.
 #[allow(clippy::too_many_arguments)]
 pub fn optimisation_step<const D: usize>(
     body: &Homologous,
@@ -455,10 +412,12 @@ pub fn optimisation_step<const D: usize>(
     basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
     energy: Option<f64>,
 ) -> Result<Stepped, NotPositiveDefinite> {
-    let Twists { twists, energy: e0 } =
-        solve_twists(body, old, new, closed, step, basis, None, energy)?;
+    let twists = solve_twists(body, old, new, closed, step, basis, None)?;
     let base = new.to_vec();
     let old: Vec<_> = old.iter().map(frame).collect();
+    // Computed as the trials' energies are, so that the comparison is not between two
+    // roundings of nearly equal sums (near the minimum they differ by more than the step).
+    let e0 = energy.unwrap_or_else(|| energy_with_old_frames(body, &old, &base, closed));
     let mut last = e0;
     let accepted = backtrack(e0, |scale| {
         new.copy_from_slice(&base);
@@ -618,7 +577,7 @@ mod tests {
     }
 
     /// The closed form in the poses and the features' moments is the sum over the feature
-    /// points it replaces, open and closed, with unequal masses; so is the energy it sums.
+    /// points it replaces, open and closed, with unequal masses.
     #[test]
     fn assembly_from_the_moments_matches_the_pointwise_sums() {
         let f = FeatureSet {
@@ -647,7 +606,7 @@ mod tests {
             let placed: Vec<_> = old.iter().map(|p| Placed::of(&body, p)).collect();
             let expected = pointwise_blocks(&body, &old, &new, closed);
             let mut seen = 0;
-            let energy = assemble(&body, &placed, &new, closed, true, |i, b| {
+            assemble(&body, &placed, &new, closed, |i, b| {
                 let (gn, curv, grad, pull, coupling) = &expected[i];
                 let scale = 1.0 + gn.norm();
                 assert!(
@@ -674,12 +633,6 @@ mod tests {
                 seen += 1;
             });
             assert_eq!(seen, n);
-            // The energy summed on the way is F_2 of the refined sequence.
-            let e = refined_energy(&body, &old, &new, closed);
-            assert!(
-                (energy.unwrap() - e).abs() < 1e-12 * e,
-                "{closed}: {energy:?} vs {e}"
-            );
         }
     }
 
