@@ -154,7 +154,7 @@ fn each_level_reaches_a_stationary_point() {
                 .collect();
             let before = new.clone();
             if constrained {
-                optimisation_step::<5>(
+                optimisation_step(
                     &body,
                     &old,
                     &mut new,
@@ -170,7 +170,7 @@ fn each_level_reaches_a_stationary_point() {
                         .pose;
                 }
             } else {
-                optimisation_step::<1>(
+                optimisation_step(
                     &body,
                     &old,
                     &mut new,

@@ -86,13 +86,13 @@ fn each_level_reaches_a_stationary_point() {
             let mut new: Vec<_> = out.poses.iter().skip(1).step_by(2).cloned().collect();
             let before = new.clone();
             let body = Homologous::centred(&features, &old);
-            glide_solver::motion::optimisation_step::<6>(
+            glide_solver::motion::optimisation_step(
                 &body,
                 &old,
                 &mut new,
                 s.common.closed,
                 glide_solver::motion::Step::Newton,
-                |_| nalgebra::SMatrix::<f64, 6, 6>::identity(),
+                |_| glide_solver::motion::WholeSpace,
                 None,
             )
             .unwrap();

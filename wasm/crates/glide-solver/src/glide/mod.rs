@@ -16,7 +16,7 @@ mod relative_curvature;
 pub use common_normal::{
     restore_contact, Contact, ContactLost, COMMON_NORMAL_TOLERANCE, MAX_COMMON_NORMAL_ITERATIONS,
 };
-pub use constraint::{gliding_basis, rotation_basis};
+pub use constraint::{gliding_basis, rotation_basis, GlidingBasis};
 pub use contact::{
     contact_error, contact_error_at, contact_pose, contact_pose_at, ContactError, ContactJets,
 };
@@ -194,7 +194,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
             cut = true;
             break;
         }
-        let stepped = optimisation_step::<1>(
+        let stepped = optimisation_step(
             &body,
             old,
             &mut new,
@@ -232,7 +232,7 @@ pub fn subdivide_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
             let restore_term = |i: usize, g: &nalgebra::Vector3<f64>| {
                 gaps[i].as_ref().map(|m| -g.dot(&axes[i].dir) * m.hessian)
             };
-            let twists = solve_twists::<5>(
+            let twists = solve_twists(
                 &body,
                 old,
                 &new,

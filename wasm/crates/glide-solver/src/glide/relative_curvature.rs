@@ -187,7 +187,7 @@ mod tests {
         let h = model.hessian;
         let pj = fixed.jet(a);
         let n = pj.normal().unwrap();
-        let basis = gliding_basis(&Line::through(&(pj.p - origin), &n));
+        let basis = gliding_basis(&Line::through(&(pj.p - origin), &n)).matrix();
         for dir in [
             Vector5::new(1.0, 0.3, -0.5, 0.2, 0.7),
             Vector5::new(-0.2, 1.0, 0.4, -0.8, 0.1),

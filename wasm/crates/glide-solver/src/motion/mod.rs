@@ -6,6 +6,7 @@ mod features;
 mod homologous;
 mod insertion;
 mod optimization;
+mod subspace;
 
 pub use features::{FeatureSet, Moments};
 pub use homologous::Homologous;
@@ -14,6 +15,7 @@ pub use optimization::{
     apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
     solve_twists, ExtraCurvature, Frame, Step, Stepped, TwistVector,
 };
+pub use subspace::{TwistSubspace, WholeSpace};
 
 use crate::error::{NumericError, SolveError};
 use crate::kinematics::Pose;
@@ -21,7 +23,6 @@ use crate::levels::{subdivide_levels, Refined, Subdivision};
 use crate::scene::{Common, FeatureChoice, Level, Mode, MotionInput, Note, SolveResult};
 use crate::variational::interleave;
 use crate::Budget;
-use nalgebra::SMatrix;
 
 /// Outcome of one subdivision step of a motion.
 pub struct MotionStep {
@@ -84,13 +85,13 @@ pub fn subdivide_motion(
     let mut converged = false;
     let mut energy = None;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
-        let stepped = optimisation_step::<6>(
+        let stepped = optimisation_step(
             &body,
             poses,
             &mut new,
             closed,
             Step::Newton,
-            |_| SMatrix::<f64, 6, 6>::identity(),
+            |_| WholeSpace,
             energy,
         )
         .map_err(|_| singular("velocity fields of the inserted poses"))?;

@@ -1,11 +1,11 @@
 //! Position optimisation (paper Sect. 4.3): velocity fields `(c_i, cbar_i)` of the inserted
 //! poses minimise F_2 of eq. (18) over all feature points at once (a block-banded solve,
 //! eqs. 19-24), then each pose moves by the helical motion of its field (eqs. 10, 25-27).
-//! The twists may be restricted to a subspace per pose (`basis`): the whole space for
-//! Alg. 2, rotations about the contact normal (eq. 36) or the gliding constraint (eq. 44)
-//! for Alg. 3.
+//! The twists may be restricted to a subspace per pose (`basis`, a [`TwistSubspace`]): the
+//! whole space for Alg. 2, rotations about the contact normal (eq. 36) or the gliding
+//! constraint (eq. 44) for Alg. 3.
 
-use super::{Homologous, Moments};
+use super::{Homologous, Moments, TwistSubspace};
 use crate::kinematics::{helical_displacement, Pose, Twist};
 use crate::linalg::{BlockTridiagonal, NotPositiveDefinite};
 use nalgebra::{Matrix3, SMatrix, Translation3, Vector3, Vector6};
@@ -131,13 +131,13 @@ fn summed_curvature(gq: &Matrix3<f64>, g: &Vector3<f64>) -> SMatrix<f64, 6, 6> {
 
 /// The twists `basis(i) x_i` of the inserted poses `new` (between the fixed `old` poses) that
 /// minimise F_2 to second order (`Step::Newton`) or its linearisation (`Step::GaussNewton`).
-pub fn solve_twists<const D: usize>(
+pub fn solve_twists<const D: usize, B: TwistSubspace<D>>(
     body: &Homologous,
     old: &[Pose],
     new: &[Pose],
     closed: bool,
     step: Step,
-    basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
+    basis: impl Fn(usize) -> B,
     extra: Option<ExtraCurvature>,
 ) -> Result<Vec<TwistVector>, NotPositiveDefinite> {
     let n = new.len();
@@ -145,25 +145,7 @@ pub fn solve_twists<const D: usize>(
         return Ok(Vec::new());
     }
     let old: Vec<_> = old.iter().map(|p| Placed::of(body, p)).collect();
-    // The whole twist space (Alg. 2) needs no reduction and no stored bases.
-    // (Compared as slices: a matrix's `==` goes entry by entry through iterators, a tenth of
-    // the motion's solve.)
-    let identity = SMatrix::<f64, 6, D>::identity();
-    let whole = D == 6 && (0..n).all(|i| basis(i).as_slice() == identity.as_slice());
-    let bases: Vec<_> = if whole {
-        Vec::new()
-    } else {
-        (0..n).map(&basis).collect()
-    };
-    // Whole, D = 6 and a block is the full one: copied as its column-major entries (a
-    // fixed view's copy goes entry by entry, a tenth of the assembly).
-    let reduce = |a: usize, m: &SMatrix<f64, 6, 6>, b: usize| -> SMatrix<f64, D, D> {
-        if whole {
-            SMatrix::<f64, D, D>::from_column_slice(m.as_slice())
-        } else {
-            bases[a].transpose() * m * bases[b]
-        }
-    };
+    let bases: Vec<_> = (0..n).map(&basis).collect();
     // Built by pushing, pose by pose (no zero-filled blocks first): pose i's coupling with
     // i - 1 is upper[i - 1]; pose 0's, when closed, the wrap upper[n - 1], pushed last.
     let system = |newton: bool| {
@@ -179,14 +161,10 @@ pub fn solve_twists<const D: usize>(
                     h += more;
                 }
             }
-            diag.push(reduce(i, &h, i));
-            rhs.push(if whole {
-                SMatrix::<f64, D, 1>::from_column_slice(blocks.gradient.as_slice())
-            } else {
-                bases[i].transpose() * blocks.gradient
-            });
+            diag.push(bases[i].reduce(&h, &bases[i]));
+            rhs.push(bases[i].restrict(&blocks.gradient));
             if let Some((a, c)) = blocks.coupling {
-                let block = reduce(a, &c, i);
+                let block = bases[a].reduce(&c, &bases[i]);
                 if i == 0 {
                     wrap = Some(block);
                 } else {
@@ -212,13 +190,7 @@ pub fn solve_twists<const D: usize>(
         Some(x) => x,
         None => system(false).into_solution()?,
     };
-    Ok(if whole {
-        x.iter()
-            .map(|x| TwistVector::from_fn(|r, _| if r < D { x[r] } else { 0.0 }))
-            .collect()
-    } else {
-        bases.iter().zip(&x).map(|(b, x)| b * x).collect()
-    })
+    Ok(bases.iter().zip(&x).map(|(b, x)| b.extend(x)).collect())
 }
 
 /// The parts of the step's system that one inserted pose contributes, in the full twist space.
@@ -403,13 +375,13 @@ pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f
 /// Returns F_2 after the step and how far it moved the poses. `energy` is F_2 before the step where the caller knows it (the previous step returned it),
 /// else it is computed.
 #[allow(clippy::too_many_arguments)]
-pub fn optimisation_step<const D: usize>(
+pub fn optimisation_step<const D: usize, B: TwistSubspace<D>>(
     body: &Homologous,
     old: &[Pose],
     new: &mut [Pose],
     closed: bool,
     step: Step,
-    basis: impl Fn(usize) -> SMatrix<f64, 6, D>,
+    basis: impl Fn(usize) -> B,
     energy: Option<f64>,
 ) -> Result<Stepped, NotPositiveDefinite> {
     let twists = solve_twists(body, old, new, closed, step, basis, None)?;
@@ -666,13 +638,13 @@ mod tests {
         let old: Vec<_> = (0..5).map(|i| at(i as f64)).collect();
         let mut new: Vec<_> = (0..4).map(|i| at(i as f64 + 0.3)).collect();
         let body = Homologous::centred(&f, &old);
-        optimisation_step::<6>(
+        optimisation_step(
             &body,
             &old,
             &mut new,
             false,
             Step::GaussNewton,
-            |_| SMatrix::<f64, 6, 6>::identity(),
+            |_| crate::motion::WholeSpace,
             None,
         )
         .unwrap();
