@@ -75,7 +75,7 @@ export function buildPanel(
   new ViewPanel(panel.gui.addFolder('view'), store, presenter, view, { inset: !narrow });
   new Legend(panel.gui.addFolder('legend'), store);
   const diagnosticsFolder = panel.gui.addFolder('diagnostics');
-  const diagnostics = new Diagnostics(diagnosticsFolder, presenter);
+  const diagnostics = new Diagnostics(diagnosticsFolder, presenter, store);
   new KeyDeviations(diagnosticsFolder, presenter);
   new ComparePanel(diagnosticsFolder, store, edits);
   const shareFolder = panel.gui.addFolder('share & export').close();

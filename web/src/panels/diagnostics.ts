@@ -2,107 +2,23 @@
 // phase and the constrained phase, as in the paper's Table 2), the solver's time to reach the
 // level and the fairness energy; the largest contact gap and normal angle; and a plot along the
 // motion (speed of the contact point, turning rate, or contact gap per pose) with uPlot, with
-// axis titles and units and the key poses marked on its x axis. Columns and rows say what they
-// mean (panels/help.ts).
+// axis titles and units and the key poses marked on its x axis: against s, or against time where
+// the scene has key times (plot-series.ts). Columns and rows say what they mean (panels/help.ts).
 import type GUI from 'lil-gui';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './diagnostics.css';
 import type { ResultReads } from '../app/ports';
-import * as THREE from 'three';
-import { entryParameter, rotationAngle } from '../motion/poses';
 import { BASELINE_COLOR, PALETTE, cssColor } from '../render/palette';
-import type { AvoidStatsJson, ResultJson } from '../scene/types';
-import type { ContactCurves } from '../worker/protocol';
+import type { AvoidStatsJson, ResultJson, SceneJson } from '../scene/types';
 import { COLUMN_HELP, STAT_HELP, describe } from './help';
-
-type Series = 'speed' | 'turning' | 'gap';
-
-const SERIES_LABELS: Record<Series, string> = {
-  speed: 'speed of the contact point',
-  turning: 'turning rate (° per unit of motion)',
-  gap: 'contact gap per pose (log)',
-};
+import { type PlotAxis, SERIES_LABELS, type Series, axisAt, baselineSeries, plotAxis, plotTimes, seriesData, yTitle } from './plot-series';
 
 /** The baseline's series in the plot: the ghost's colour. */
 const BASELINE_CSS = cssColor(BASELINE_COLOR);
 
-/** The y axis' title and unit for each series (x is the parameter s along the motion). */
-const Y_TITLES: Record<Series, string> = {
-  speed: 'speed (length per unit s)',
-  turning: 'turning (° per unit s)',
-  gap: 'gap (length, log)',
-};
-
-/** Where the input entries (the key poses) lie along the final level: s of entry i · 2^S. */
-export function keyParameters(result: ResultJson): number[] {
-  const first = result.levels[0];
-  const last = result.levels[result.levels.length - 1];
-  if (!first || !last) return [];
-  const keys = (first.poses ?? first.points ?? []).length;
-  const n = (last.poses ?? last.points ?? []).length;
-  const stride = 2 ** (result.levels.length - 1);
-  return Array.from({ length: keys }, (_, i) => entryParameter(i * stride, n, result.closed));
-}
-
 const fmtMs = (x: number) => (x < 10 ? x.toFixed(2) : x.toFixed(1));
 const fmtE = (x: number | undefined) => (x === undefined ? '–' : x === 0 ? '0' : x.toExponential(2));
-
-/** The plot's data along the final level: x is the parameter along the motion in [0, 1]. */
-export function seriesData(result: ResultJson, curves: ContactCurves | null, which: Series): [number[], number[]] {
-  const last = result.levels[result.levels.length - 1];
-  const closed = result.closed;
-  if (!last) return [[], []];
-  if (which === 'gap') {
-    const gaps = curves?.gaps ?? [];
-    return [gaps.map((_, i) => entryParameter(i, gaps.length, closed)), gaps.map((g) => Math.max(g, 1e-18))];
-  }
-  const n = (last.poses ?? last.points ?? []).length;
-  const segments = closed ? n : n - 1;
-  if (segments <= 0) return [[], []];
-  const xs: number[] = [];
-  const ys: number[] = [];
-  for (let j = 0; j < segments; j++) {
-    const k = (j + 1) % n;
-    let y: number;
-    if (which === 'turning') {
-      if (!last.poses) return [[], []];
-      y = (rotationAngle(last.poses[j].q, last.poses[k].q) * 180) / Math.PI;
-    } else {
-      const pts = curves?.fixed ?? last.points ?? last.poses?.map((p) => p.t) ?? [];
-      y = new THREE.Vector3(...pts[j]).distanceTo(new THREE.Vector3(...pts[k]));
-    }
-    xs.push((j + 0.5) / segments);
-    ys.push(y * segments);
-  }
-  return [xs, ys];
-}
-
-/** The same series measured on the result's baseline (same entries, same x), or null without one. */
-export function baselineSeries(result: ResultJson, curves: ContactCurves | null, which: Series): number[] | null {
-  const b = result.baseline;
-  if (!b || which === 'gap' || (result.mode === 'glide' && !curves?.baseline)) return null;
-  const ghost = curves?.baseline ? { ...curves, fixed: curves.baseline } : null;
-  return seriesData(
-    {
-      ...result,
-      // The baseline is sampled at the final level's times (docs/timing.md).
-      levels: [
-        {
-          points: b.points,
-          poses: b.poses,
-          iterations: [],
-          converged: true,
-          energy: b.energy,
-          time_ms: 0,
-          times: result.levels[result.levels.length - 1]?.times ?? [],
-        },
-      ],
-    },
-    ghost,
-    which,
-  )[1];
-}
 
 export class Diagnostics {
   private readonly table: HTMLTableElement;
@@ -114,9 +30,11 @@ export class Diagnostics {
   private plotKind: Series | null = null;
   private plotGhost = false;
   private marker: HTMLElement | null = null;
-  /** The key poses' marks on the plot's x axis, and their parameters s. */
+  /** The key poses' marks on the plot's x axis. */
   private keyMarks: HTMLElement | null = null;
-  private keyAt: number[] = [];
+  /** The x axis drawn: s, or the scene's time (plot-series.ts). */
+  private axis: PlotAxis | null = null;
+  private plotUnit: PlotAxis['unit'] | null = null;
   /** The y axis' title, above the plot (a rotated axis label is cut off at the plot's height). */
   private readonly yTitle: HTMLElement;
   /** Under the contact-gap plot: what its values mean. */
@@ -126,6 +44,7 @@ export class Diagnostics {
   constructor(
     private readonly folder: GUI,
     private readonly app: ResultReads,
+    private readonly scene: { readonly state: Pick<SceneJson, 'times'> },
   ) {
     const box = document.createElement('div');
     box.className = 'diagnostics';
@@ -153,7 +72,10 @@ export class Diagnostics {
     this.gapNote.dataset.testid = 'plot-note';
     this.gapNote.textContent = 'Values near 1e-16 (the rounding of double precision) mean the contact is exact.';
     this.gapNote.hidden = true;
-    describe(this.select, 'What the plot shows along the motion s ∈ [0, 1] of the final level; the marks on its x axis are the key poses');
+    describe(
+      this.select,
+      'What the plot shows along the final level: against s ∈ [0, 1], or against time where the scene has key times; the marks on its x axis are the key poses',
+    );
     box.append(this.table, this.stats, this.notes, this.select, this.yTitle, this.plotBox, this.gapNote);
     folder.$children.append(box);
     folder.onOpenClose(() => this.update());
@@ -161,10 +83,10 @@ export class Diagnostics {
     app.on('solve-error', () => this.update());
   }
 
-  /** Moves the plot's marker to the glider's place. */
+  /** Moves the plot's marker to the glider's place (its entry parameter `s` along the final level). */
   setPlayhead(s: number): void {
-    if (!this.plot || !this.marker) return;
-    this.marker.style.transform = `translateX(${this.plot.valToPos(s, 'x').toFixed(1)}px)`;
+    if (!this.plot || !this.marker || !this.axis) return;
+    this.marker.style.transform = `translateX(${this.plot.valToPos(axisAt(this.axis, s), 'x').toFixed(1)}px)`;
   }
 
   private get open(): boolean {
@@ -281,19 +203,22 @@ export class Diagnostics {
       );
     }
     this.select.value = current;
-    const data = seriesData(r, this.app.lastCurves, current);
-    const ghost = baselineSeries(r, this.app.lastCurves, current);
+    const axis = plotAxis(r, plotTimes(r, this.scene.state));
+    this.axis = axis;
+    const data = seriesData(r, this.app.lastCurves, current, axis);
+    const ghost = baselineSeries(r, this.app.lastCurves, current, axis);
     const columns: uPlot.AlignedData = ghost ? [data[0], data[1], ghost] : [data[0], data[1]];
     this.gapNote.hidden = current !== 'gap';
-    this.yTitle.textContent = `↑ ${Y_TITLES[current]}`;
-    if (this.plot && this.plotKind === current && this.plotGhost === (ghost !== null)) {
+    this.yTitle.textContent = `↑ ${yTitle(current, axis)}`;
+    if (this.plot && this.plotKind === current && this.plotGhost === (ghost !== null) && this.plotUnit === axis.unit) {
       this.plot.setData(columns);
-      this.markKeys(r);
+      this.markKeys();
       return;
     }
     this.plot?.destroy();
     this.plotKind = current;
     this.plotGhost = ghost !== null;
+    this.plotUnit = axis.unit;
     const width = Math.max(200, this.plotBox.clientWidth || 250);
     this.plot = new uPlot(
       {
@@ -304,7 +229,10 @@ export class Diagnostics {
         // (uPlot lays out after the constructor returns).
         hooks: { draw: [() => this.placeKeys()] },
         cursor: { y: false, points: { size: 6 } },
-        scales: { x: { time: false, range: [0, 1] }, y: current === 'gap' ? { distr: 3 } : { range: (_u, _a, b) => [0, b * 1.1 || 1] } },
+        scales: {
+          x: { time: false, range: () => this.axis?.range ?? [0, 1] },
+          y: current === 'gap' ? { distr: 3 } : { range: (_u, _a, b) => [0, b * 1.1 || 1] },
+        },
         axes: [
           {
             stroke: '#8796ab',
@@ -312,7 +240,7 @@ export class Diagnostics {
             ticks: { show: false },
             size: 26,
             font: '10px system-ui',
-            label: 's along the motion (0 to 1) · ▲ key poses',
+            label: axis.title,
             labelSize: 14,
             labelFont: '10px system-ui',
           },
@@ -342,20 +270,23 @@ export class Diagnostics {
     this.marker = document.createElement('div');
     this.marker.className = 'plot-marker';
     this.plotBox.setAttribute('role', 'img');
-    this.plotBox.setAttribute('aria-label', `${Y_TITLES[current]} against s along the motion (0 to 1); ▲ marks the key poses`);
+    this.plotBox.setAttribute(
+      'aria-label',
+      `${yTitle(current, axis)} against ${axis.unit === 'time' ? 'time' : 's along the motion (0 to 1)'}; ▲ marks the key poses`,
+    );
     this.keyMarks = document.createElement('div');
     this.keyMarks.className = 'plot-keys';
     this.keyMarks.setAttribute('aria-hidden', 'true');
     this.plot.over.append(this.marker, this.keyMarks);
-    this.markKeys(r);
+    this.markKeys();
   }
 
   /** A mark on the x axis at each key pose, numbered as in the key list. */
-  private markKeys(r: ResultJson): void {
+  private markKeys(): void {
     const box = this.keyMarks;
-    if (!box) return;
-    const at = keyParameters(r);
-    this.keyAt = at;
+    const axis = this.axis;
+    if (!box || !axis) return;
+    const at = axis.keys;
     while (box.children.length > at.length) box.lastElementChild!.remove();
     while (box.children.length < at.length) {
       const mark = document.createElement('span');
@@ -365,20 +296,20 @@ export class Diagnostics {
       mark.style.color = cssColor(PALETTE.body);
       box.append(mark);
     }
-    at.forEach((s, i) => {
-      (box.children[i] as HTMLElement).title = `key ${i + 1} at s = ${s.toFixed(3)}`;
+    at.forEach((x, i) => {
+      (box.children[i] as HTMLElement).title = `key ${i + 1} at ${axis.symbol} = ${x.toFixed(3)}`;
     });
     this.placeKeys();
   }
 
-  /** The key marks at their s on the x scale as drawn. */
+  /** The key marks at their s (or time) on the x scale as drawn. */
   private placeKeys(): void {
     const plot = this.plot;
     const box = this.keyMarks;
     if (!plot || !box || plot.scales.x.min == null) return;
-    this.keyAt.forEach((s, i) => {
+    (this.axis?.keys ?? []).forEach((x, i) => {
       const mark = box.children[i] as HTMLElement | undefined;
-      if (mark) mark.style.left = `${plot.valToPos(s, 'x').toFixed(1)}px`;
+      if (mark) mark.style.left = `${plot.valToPos(x, 'x').toFixed(1)}px`;
     });
   }
 }

@@ -221,6 +221,31 @@ export function typeKeyTime(mode: Mode, i: number, t: number, times: number[]): 
   };
 }
 
+/** What the history calls the last entry of a closed motion's times, the period's end. */
+export const PERIOD_END = 'the period’s end';
+
+/**
+ * A closed motion's period end (the last of its `times`, docs/timing.md) to `t`, kept after the
+ * last key (a drag, as {@link setKeyTime}): the timing becomes custom times.
+ */
+export function setPeriodEnd(t: number, times: number[]): Command {
+  return {
+    label: `time of ${PERIOD_END}`,
+    apply: (s) => timing.withTimes(periodic(s, times), timing.clampedTimes(times, times.length - 1, t)),
+  };
+}
+
+/** A closed motion's period end typed: taken as it is (the solver refuses one not after the last key, naming it). */
+export function typePeriodEnd(t: number, times: number[]): Command {
+  return { label: `time of ${PERIOD_END}`, apply: (s) => timing.withTimes(periodic(s, times), [...times.slice(0, -1), t]) };
+}
+
+/** `s`, which must be closed with `times` one per key and the period's end. */
+function periodic(s: SceneState, times: number[]): SceneState {
+  if (!s.closed || times.length !== timing.timeCount(s)) throw new Error('only a closed motion’s times end with its period');
+  return s;
+}
+
 /** A timing rule (`times` of that word), or custom times (`times`: those shown now). */
 export function setTiming(choice: timing.Timing, times: number[] | null): Command {
   return {
