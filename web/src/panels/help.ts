@@ -34,6 +34,8 @@ export const CONTROL_HELP: Readonly<Record<string, string>> = {
   'key-time-value':
     't_i: the selected key’s time; the motion reaches that key then (custom timing; it must lie between its neighbours’ times)',
   'key-time': 'The key’s time on the timeline: drag it to change it (never past a neighbour), click to select the key',
+  'period-end-value':
+    't_N₀: a closed motion’s period end, when it is back at key 1 (the period is t_N₀ − t₀; custom timing; it must come after the last key’s time)',
   approximate:
     'λ: approximate the keys with this stiffness instead of interpolating them (logarithmic; at the right end: interpolate); small λ smooths more, large λ holds the keys',
   pin: 'Pin: this key is interpolated exactly while the others are approximated',

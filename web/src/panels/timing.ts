@@ -1,5 +1,6 @@
 // The key times folder (docs/timing.md, "In the app"): the timing rule of the key times (uniform,
-// chord, centripetal, custom), the selected key's time typed, the approximation's stiffness on
+// chord, centripetal, custom), the selected key's time typed (and a closed motion's period end),
+// the approximation's stiffness on
 // a logarithmic slider whose right end interpolates, and a pin per key while approximating.
 // Each control has its help line (panels/help.ts); every edit is a scene command.
 import type GUI from 'lil-gui';
@@ -30,9 +31,10 @@ export function sliderOf(stiffness: number | null): number {
 }
 
 export class TimingPanel {
-  private readonly params = { timing: 'uniform' as Timing, time: 0 };
+  private readonly params = { timing: 'uniform' as Timing, time: 0, end: 0 };
   private readonly timingController: Controller;
   private readonly timeController: NumberController;
+  private readonly endController: NumberController;
   private readonly slider = document.createElement('input');
   private readonly sliderText = document.createElement('span');
   private readonly pins = document.createElement('div');
@@ -54,6 +56,12 @@ export class TimingPanel {
       const times = this.times();
       if (i !== null && times && Number.isFinite(t) && t !== times[i])
         this.run(() => commands.typeKeyTime(this.scene.state.mode, i, t, times));
+    });
+    this.endController = testId(folder.add(this.params, 'end').name('period end t'), 'period-end-value') as NumberController;
+    this.endController.onFinishChange((t: number) => {
+      const times = this.times();
+      if (this.scene.state.closed && times && Number.isFinite(t) && t !== times[times.length - 1])
+        this.run(() => commands.typePeriodEnd(t, times));
     });
 
     const row = document.createElement('label');
@@ -122,6 +130,13 @@ export class TimingPanel {
       this.params.time = Number(times[i].toFixed(4));
       this.timeController.name(`time t of ${KEY_WORDS[s.mode].one} ${i + 1}`);
       this.timeController.updateDisplay();
+    }
+    // Closed: the times end with the period's end (scene/timing.ts, keyTimes).
+    const closed = s.closed && times !== null;
+    this.endController.show(closed);
+    if (closed) {
+      this.params.end = Number(times[times.length - 1].toFixed(4));
+      this.endController.updateDisplay();
     }
     const k = stiffnessOf(s);
     if (document.activeElement !== this.slider) this.slider.value = String(sliderOf(k));

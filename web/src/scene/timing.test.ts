@@ -8,7 +8,18 @@ import { keyEntryIndex } from '../render/ghosts';
 import { loadWasm } from '../testing/load-wasm';
 import { makeHandlers } from '../worker/handlers';
 import { decodeSolution } from '../worker/solution';
-import { addKey, removeKey, setClosed, setKeyTime, setPin, setStiffness, setTiming, typeKeyTime } from './commands';
+import {
+  addKey,
+  removeKey,
+  setClosed,
+  setKeyTime,
+  setPeriodEnd,
+  setPin,
+  setStiffness,
+  setTiming,
+  typeKeyTime,
+  typePeriodEnd,
+} from './commands';
 import { History } from './history';
 import { type SceneState, defaultScene, toScene } from './state';
 import { clampedTimes, keyTimes, stiffnessOf, timeRange, timingOf } from './timing';
@@ -92,6 +103,37 @@ describe('the commands of key times', () => {
     expect(h.redo()!.after).toBe(s);
     expect(clampedTimes(shown, 0, -5)).toEqual([-5, 1, 2, 3]);
     expect(clampedTimes(shown, 2, 0)[2]).toBeGreaterThan(1);
+  });
+
+  it('a closed motion’s period end is dragged as one undo step, kept after the last key, and typed', () => {
+    const closed: SceneState = { ...s0, closed: true };
+    const times = keyTimes(closed, null)!;
+    expect(times).toEqual([0, 1, 2, 3, 4]);
+    const h = new History();
+    const gesture = { key: 'gesture 1: time of the period’s end', windowMs: Infinity };
+    let s = closed;
+    for (const [k, t] of [5, 6.5, 2].entries()) {
+      const next = setPeriodEnd(t, times).apply(s);
+      h.record(setPeriodEnd(t, times).label, s, next, gesture, k * 10);
+      s = next;
+    }
+    expect(setPeriodEnd(0, times).label).toBe('time of the period’s end');
+    expect(timingOf(s)).toBe('custom');
+    // Dragged before the last key, it stops short of it.
+    const [lo, hi] = timeRange(times, 4);
+    expect(s.times).toEqual([0, 1, 2, 3, lo]);
+    expect(lo).toBeGreaterThan(3);
+    expect(hi).toBe(Number.POSITIVE_INFINITY);
+    expect(h.toJSON().undo).toHaveLength(1);
+    expect(h.undo()!.before).toBe(closed);
+    const later = setPeriodEnd(6.5, times).apply(closed);
+    expect(later.times).toEqual([0, 1, 2, 3, 6.5]);
+    expect(playbackTimes(solve(later), toScene(later))?.end).toBe(6.5);
+    // Typed: taken as it is; the solver refuses one before the last key, naming it.
+    const typed = typePeriodEnd(2.5, times).apply(closed);
+    expect(typed.times).toEqual([0, 1, 2, 3, 2.5]);
+    expect(handlers.validate({ scene: toScene(typed) }).error?.path).toMatch(/^times/);
+    expect(() => setPeriodEnd(5, [0, 1, 2, 3]).apply(s0)).toThrow(/closed/);
   });
 
   it('a typed time is taken as it is, for the solver to judge', () => {
