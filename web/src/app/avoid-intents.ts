@@ -1,9 +1,10 @@
 // The edits of collision-free gliding (docs/avoid.md) that the tool panel, the obstacle list and
 // the pointer make: avoid on or off with its clearance (checked by the solver first: a refused
 // value rejects with its message, naming the field, and the scene stays as it was), obstacles
-// added, dragged (one history step per drag) and deleted.
+// added, dragged (one history step per drag), resized (checked by the solver first, as avoid is)
+// and deleted.
 import * as commands from '../scene/commands';
-import { type ObstacleKind, type Region, obstacleIn, obstacleKind } from '../scene/avoid';
+import { type ObstacleKind, type ObstacleSize, type Region, obstacleIn, obstacleKind } from '../scene/avoid';
 import { toScene } from '../scene/state';
 import type { Vec3 } from '../scene/types';
 import { SolverError } from '../worker/client';
@@ -15,13 +16,30 @@ export class AvoidIntents {
 
   /** Avoid collisions keeping `clearance`, or not (`null`); rejects with the solver's message. */
   setAvoid(clearance: number | null): Promise<void> {
+    return this.checked(() => commands.setAvoid(clearance));
+  }
+
+  /**
+   * Obstacle `i` of `size` (`what` names the field typed): one history step; a size the solver
+   * refuses rejects with its message, naming the field, and the scene stays as it was.
+   */
+  resizeObstacle(i: number, size: ObstacleSize, what: string): Promise<void> {
+    return this.checked(() => {
+      const o = this.p.store.state.obstacles?.[i];
+      if (!o) throw new Error(`there is no obstacle ${i + 1}`);
+      return commands.resizeObstacle(i, obstacleKind(o), size, what);
+    });
+  }
+
+  /** Runs the command once the solver has checked the scene it makes; rejects with its refusal. */
+  private checked(command: () => commands.Command): Promise<void> {
     const { store, service, work } = this.p;
     return work.track(
       (async () => {
-        const command = commands.setAvoid(clearance);
-        const { error } = await service.request('validate', { scene: toScene(command.apply(store.state)) });
+        const c = command();
+        const { error } = await service.request('validate', { scene: toScene(c.apply(store.state)) });
         if (error) throw new SolverError(error);
-        store.edit(command);
+        store.edit(c);
       })(),
     );
   }

@@ -1,6 +1,6 @@
 // Collision-free gliding in the panel (docs/avoid.md): *avoid collisions* with its clearance in
 // the tool folder, and the obstacles folder (glide and motion) that adds a sphere or a box
-// where the key poses are and deletes one. Each change is one named command; a value the solver
+// where the key poses are, edits one's size (obstacle-size.ts) and deletes one. Each change is one named command; a value the solver
 // refuses is said in its words (naming the field) and not kept: the controls go back to the
 // scene's values and the motion drawn stays the last good one.
 import type GUI from 'lil-gui';
@@ -12,6 +12,7 @@ import { obstacleName } from '../scene/commands';
 import { SOLVER } from '../scene/solver';
 import type { SceneJson } from '../scene/types';
 import { describe } from './help';
+import { ObstacleSizeEditor } from './obstacle-size';
 import { testId } from './panel';
 import './avoid.css';
 
@@ -63,7 +64,7 @@ export class AvoidControls {
   }
 }
 
-/** The obstacles folder: add a sphere or a box, delete one (shown in glide and motion mode). */
+/** The obstacles folder: add a sphere or a box, edit one's size, delete one (shown in glide and motion mode). */
 export class ObstaclesPanel {
   private readonly list: HTMLElement;
   private shown = '';
@@ -71,7 +72,7 @@ export class ObstaclesPanel {
   constructor(
     private readonly folder: GUI,
     reads: SceneReads,
-    private readonly edits: Pick<AvoidIntents, 'addObstacle' | 'removeObstacle'>,
+    private readonly edits: Pick<AvoidIntents, 'addObstacle' | 'removeObstacle' | 'resizeObstacle'>,
     region: () => Region,
   ) {
     folder.domElement.dataset.testid = 'obstacles-panel';
@@ -81,6 +82,7 @@ export class ObstaclesPanel {
     this.list = document.createElement('div');
     this.list.className = 'obstacle-list';
     folder.$children.append(this.list);
+    new ObstacleSizeEditor(folder, reads, edits);
     reads.on('change', (scene) => this.sync(scene));
     this.sync(reads.getScene());
   }

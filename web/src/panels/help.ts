@@ -55,6 +55,16 @@ export const CONTROL_HELP: Readonly<Record<string, string>> = {
   'obstacle-add-sphere':
     'Add a ball obstacle in the middle of the key poses (drag it in the view to move it); the motion keeps clear of it',
   'obstacle-add-box': 'Add an axis-aligned box obstacle in the middle of the key poses (drag it in the view to move it)',
+  'obstacle-edit': 'The obstacle whose size the fields below edit (a new obstacle is chosen when added)',
+  'obstacle-radius': 'r > 0: the sphere’s radius about its centre (scene units); the motion keeps the clearance c outside it',
+  ...Object.fromEntries(
+    (['min', 'max'] as const).flatMap((corner) =>
+      (['x', 'y', 'z'] as const).map((axis) => [
+        `obstacle-${corner}-${axis}`,
+        `${corner}_${axis}: the box’s ${corner === 'min' ? 'lowest' : 'highest'} ${axis} (scene units; min ≤ max on each axis); the box is axis-aligned in the fixed frame`,
+      ]),
+    ),
+  ),
 };
 
 /** Help of a surface editor's controls, by their test id without the `fixed-` / `moving-` prefix. */

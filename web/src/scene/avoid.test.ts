@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { movedTo, obstacleCenter, obstacleIn, withAvoid } from './avoid';
-import { addObstacle, moveObstacle, removeObstacle, setAvoid } from './commands';
+import { loadWasm } from '../testing/load-wasm';
+import { makeHandlers } from '../worker/handlers';
+import { movedTo, obstacleCenter, obstacleIn, obstacleSize, withAvoid } from './avoid';
+import { addObstacle, moveObstacle, removeObstacle, resizeObstacle, setAvoid } from './commands';
 import { History } from './history';
 import { defaultScene, type SceneState, toScene, withMode } from './state';
 import type { DomainJson, ObstacleJson } from './types';
@@ -101,5 +103,30 @@ describe('obstacles', () => {
     const region = { min: [0, 0, 0] as [number, number, number], max: [3, 4, 0] as [number, number, number] };
     expect(obstacleIn('sphere', region)).toEqual({ sphere: { center: [1.5, 2, 0], radius: 0.5 } });
     expect(obstacleIn('box', region)).toEqual({ box: { min: [1, 1.5, -0.5], max: [2, 2.5, 0.5] } });
+  });
+
+  it('are resized, one history step per edit, and the solver refuses a radius <= 0 or min > max naming the field', () => {
+    const validate = makeHandlers(loadWasm()).validate;
+    const s: SceneState = { ...defaultScene(), obstacles: [BALL, BOX] };
+    const c = resizeObstacle(0, 'sphere', { radius: 0.45 }, 'radius');
+    expect(c.label).toBe('obstacle 1 (sphere): radius');
+    const bigger = c.apply(s);
+    expect(bigger.obstacles).toEqual([{ sphere: { center: [0.5, -0.25, 1], radius: 0.45 } }, BOX]);
+    expect(validate({ scene: toScene(bigger) }).error).toBeNull();
+    const box = resizeObstacle(1, 'box', { min: [-1, -1, 0], max: [1, 0.5, 3] }, 'max z').apply(bigger);
+    expect(obstacleSize(box.obstacles![1])).toEqual({ min: [-1, -1, 0], max: [1, 0.5, 3] });
+    const h = new History();
+    expect(h.record(c.label, s, bigger, null, 0)).toBe(true);
+    expect(h.undo()?.before).toBe(s);
+    expect(s.obstacles).toEqual([BALL, BOX]);
+    // The solver judges the values; the app keeps none of its limits.
+    for (const radius of [0, -0.2]) {
+      const bad = resizeObstacle(0, 'sphere', { radius }, 'radius').apply(s);
+      expect(validate({ scene: toScene(bad) }).error?.path).toBe('obstacles[0].sphere.radius');
+    }
+    const inverted = resizeObstacle(1, 'box', { min: [2, -1, 0], max: [1, 0.5, 2] }, 'min x').apply(s);
+    expect(validate({ scene: toScene(inverted) }).error?.path).toMatch(/^obstacles\[1\]\.box/);
+    expect(() => resizeObstacle(0, 'sphere', { min: [0, 0, 0], max: [1, 1, 1] }, 'min x').apply(s)).toThrow(/radius/);
+    expect(() => resizeObstacle(2, 'sphere', { radius: 1 }, 'radius').apply(s)).toThrow('there is no obstacle 3');
   });
 });

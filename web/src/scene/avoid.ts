@@ -1,6 +1,7 @@
 // Collision-free gliding in the scene (docs/avoid.md): the `avoid` field (on with a clearance,
 // or off) and the `obstacles` list (spheres and axis-aligned boxes in the fixed frame), and
-// where the editor puts a new obstacle. Pure bookkeeping: the solver checks the values (a
+// where the editor puts a new obstacle, and an obstacle's size (a sphere's radius, a box's
+// corners) as the panel edits it. Pure bookkeeping: the solver checks the values (a
 // clearance below 0, a radius not above 0 are its to refuse) and measures every distance.
 import type { SceneState } from './state';
 import type { ObstacleJson, Vec3 } from './types';
@@ -55,6 +56,31 @@ export function obstacleIn(kind: ObstacleKind, region: Region): ObstacleJson {
   const size = Number((0.1 * (diagonal > 0 ? diagonal : 1)).toPrecision(2));
   if (kind === 'sphere') return { sphere: { center, radius: size } };
   return { box: { min: center.map((x) => x - size) as Vec3, max: center.map((x) => x + size) as Vec3 } };
+}
+
+/** An obstacle's size: a sphere's radius, or a box's corners. */
+export type ObstacleSize = { radius: number } | { min: Vec3; max: Vec3 };
+
+/** Its size (a copy). */
+export function obstacleSize(o: ObstacleJson): ObstacleSize {
+  return 'sphere' in o ? { radius: o.sphere.radius } : { min: [...o.box.min], max: [...o.box.max] };
+}
+
+/** The same obstacle with `size` (a sphere keeps its centre; the size must be of its kind). */
+export function resized(o: ObstacleJson, size: ObstacleSize): ObstacleJson {
+  if ('sphere' in o) {
+    if (!('radius' in size)) throw new Error('a sphere’s size is its radius');
+    return { sphere: { center: [...o.sphere.center], radius: size.radius } };
+  }
+  if (!('min' in size)) throw new Error('a box’s size is its corners min and max');
+  return { box: { min: [...size.min], max: [...size.max] } };
+}
+
+/** The state with obstacle `k` of size `size`, as given: the solver judges it (a radius <= 0, min > max). */
+export function withObstacleSize(s: SceneState, k: number, size: ObstacleSize): SceneState {
+  const obstacles = s.obstacles ?? [];
+  if (k < 0 || k >= obstacles.length) throw new Error(`there is no obstacle ${k + 1}`);
+  return { ...s, obstacles: obstacles.map((o, i) => (i === k ? resized(o, size) : o)) };
 }
 
 /** The state with `o` after its obstacles. */

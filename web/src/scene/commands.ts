@@ -2,7 +2,16 @@
 // a pure function from the state before to the state after. The app runs them and keeps them
 // in its History; the worker runs a drag step's command on its copy of the scene, so both
 // apply the same edit. States are immutable: a command never changes the state it is given.
-import { type ObstacleKind, obstacleKind, withAvoid, withObstacle, withObstacleAt, withoutObstacle } from './avoid';
+import {
+  type ObstacleKind,
+  type ObstacleSize,
+  obstacleKind,
+  withAvoid,
+  withObstacle,
+  withObstacleAt,
+  withObstacleSize,
+  withoutObstacle,
+} from './avoid';
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
 import { nudgeTranslation } from './nudge';
 import { surfaceInfoOf } from './presets';
@@ -194,6 +203,11 @@ export function addObstacle(o: ObstacleJson, at: number): Command {
 /** Obstacle `i` (of `kind`) moved to `center`. */
 export function moveObstacle(i: number, kind: ObstacleKind, center: Vec3): Command {
   return { label: `move ${obstacleName(i, kind)}`, apply: (s) => withObstacleAt(s, i, center) };
+}
+
+/** Obstacle `i` (of `kind`) resized: a sphere's radius, a box's corners (`what` names the field, "radius"). */
+export function resizeObstacle(i: number, kind: ObstacleKind, size: ObstacleSize, what: string): Command {
+  return { label: `${obstacleName(i, kind)}: ${what}`, apply: (s) => withObstacleSize(s, i, size) };
 }
 
 /** Obstacle `i` (of `kind`) removed. */
