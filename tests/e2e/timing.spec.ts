@@ -2,7 +2,9 @@
 // markers sit in proportion to the times; dragging one is one step (undone and redone), never
 // past its neighbour, and makes the timing custom; the stiffness slider approximates (its end
 // interpolates) and a pin keeps its key exact, the others off it; a glTF export's keyframes lie
-// at the level times; the noisy example is smoothed. All on one page: each check is a step.
+// at the level times; the diagnostics plot is in time with key times, its key marks at the key
+// times; a closed motion's period end has its own marker, dragged (one step, kept after the last
+// key) and typed; the noisy example is smoothed. All on one page: each check is a step.
 import type { Page } from '@playwright/test';
 import { expect, openApp, openFolder, result, step, test, undoAll } from './helpers';
 
@@ -175,6 +177,88 @@ test('key times and approximation, on one page', async ({ page, problems }) => {
     await undoAll(page, opened);
     expect((await result(page)).levels.at(-1)!.poses).toEqual(before.levels.at(-1)!.poses);
   });
+
+  await step(problems, 'with key times the diagnostics plot is in time: its x axis “time”, the key marks at the key times', async () => {
+    await page.evaluate((s) => window.glide.setScene({ ...s, times: [0, 0.4, 2, 3] }), opened);
+    await idle(page);
+    await openFolder(page, 'diagnostics');
+    // The plot is redrawn at most once a frame.
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+    const plot = page.getByTestId('diag-plot');
+    await expect(plot).toHaveAttribute('data-x-title', 'time · ▲ key poses');
+    await expect(plot).toHaveAttribute('aria-label', /against time;/);
+    await expect(page.getByTestId('plot-y-title')).toHaveText('↑ speed (length per unit time)');
+    const marks = await page.evaluate(() => {
+      const over = document.querySelector('[data-testid="diag-plot"] .u-over')!.getBoundingClientRect();
+      return [...document.querySelectorAll<HTMLElement>('[data-testid="plot-key"]')].map((m) => {
+        const r = m.getBoundingClientRect();
+        return { at: (r.x + r.width / 2 - over.x) / over.width, title: m.title };
+      });
+    });
+    expect(marks.map((m) => m.title)).toEqual(['key 1 at t = 0.000', 'key 2 at t = 0.400', 'key 3 at t = 2.000', 'key 4 at t = 3.000']);
+    for (const [i, t] of [0, 0.4, 2, 3].entries()) expect(Math.abs(marks[i].at - t / 3), `key ${i + 1}`).toBeLessThan(0.02);
+    // Uniform again: s along the motion.
+    expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+    await idle(page);
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+    await expect(plot).toHaveAttribute('data-x-title', /^s along the motion/);
+    await expect(page.getByTestId('plot-key').nth(1)).toHaveAttribute('title', 'key 2 at s = 0.333');
+  });
+  await undoAll(page, opened);
+
+  await step(problems, 'a closed motion’s period end has its own marker: dragged as one step, kept after the last key, typed', async () => {
+    // Custom times from the start, so that the timeline's label (t = ...) keeps its width during the drag.
+    await page.evaluate((s) => window.glide.setScene({ ...s, closed: true, times: [0, 1, 2, 3, 4] }), opened);
+    await idle(page);
+    const closed = await scene(page);
+    const end = page.getByTestId('period-end');
+    await expect(end).toBeVisible();
+    await expect(end).toHaveAttribute('data-time', '4');
+    await expect(page.getByTestId('key-time')).toHaveCount(4);
+    const xs = await markerXs(page);
+    const box = (await end.boundingBox())!;
+    const x = box.x + box.width / 2;
+    const y = box.y + box.height / 2;
+    // Evenly spaced: the period's end one key spacing after key 4.
+    expect(Math.abs(x - xs[3] - (xs[3] - xs[2]))).toBeLessThan(1.5);
+    const perUnit = xs[1] - xs[0];
+    const dragTo = async (to: number) => {
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      for (let k = 1; k <= 8; k++) await page.mouse.move(x + (k / 8) * (to - x), y);
+      await page.mouse.up();
+      await idle(page);
+    };
+    await dragTo(x + perUnit);
+    const later = (await scene(page)).times as number[];
+    expect(later.slice(0, 4)).toEqual([0, 1, 2, 3]);
+    expect(later[4]).toBeGreaterThan(4.8);
+    expect(later[4]).toBeLessThan(5.2);
+    await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: time of the period’s end');
+    expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+    await idle(page);
+    expect(await scene(page)).toEqual(closed);
+    // Dragged far before key 4, it stops just after it.
+    await dragTo(xs[0]);
+    const clamped = (await scene(page)).times as number[];
+    expect(clamped[4]).toBeGreaterThan(3);
+    expect(clamped[4]).toBeLessThan(3.05);
+    expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+    await idle(page);
+    // Typed in the key times folder: the motion lasts the period (t_0 to the end).
+    await openFolder(page, 'key times');
+    const field = page.getByTestId('period-end-value').locator('input');
+    await expect(field).toHaveValue('4');
+    await expect(page.getByTestId('period-end-value')).toHaveAttribute('title', /period/);
+    await field.fill('6');
+    await field.press('Enter');
+    await idle(page);
+    expect((await scene(page)).times).toEqual([0, 1, 2, 3, 6]);
+    await expect(end).toHaveAttribute('data-time', '6');
+    await page.evaluate(() => window.glide.seek(0.5));
+    await expect(page.getByTestId('timeline-label')).toHaveText('t = 3.00');
+  });
+  await undoAll(page, opened);
 
   await step(problems, 'the example of noisy poses is smoothed: pinned ends exact, the keys between near', async () => {
     await page.evaluate(() => window.glide.loadExample('gripper-noisy-smoothed'));

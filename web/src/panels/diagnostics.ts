@@ -270,6 +270,8 @@ export class Diagnostics {
     this.marker = document.createElement('div');
     this.marker.className = 'plot-marker';
     this.plotBox.setAttribute('role', 'img');
+    // The x axis' title as drawn on the canvas (for readers and tests).
+    this.plotBox.dataset.xTitle = axis.title;
     this.plotBox.setAttribute(
       'aria-label',
       `${yTitle(current, axis)} against ${axis.unit === 'time' ? 'time' : 's along the motion (0 to 1)'}; ▲ marks the key poses`,
