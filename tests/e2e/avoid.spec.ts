@@ -3,7 +3,9 @@
 // on again, gone, every final pose keeping the clearance by the result), the poses the
 // avoidance moved drawn in their own shade with their clearance on hover, a refused clearance
 // said naming the field, and an obstacle added, dragged (one undo step), kept in a link and in
-// the saved scene file, and deleted. All on one page: each check is a step.
+// the saved scene file, and deleted; a sphere's radius edited in the obstacles folder (one undo
+// step, solved with it; a radius of 0 refused naming the field). All on one page: each check is a
+// step.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
@@ -195,6 +197,53 @@ test('avoid collisions, moved poses and obstacles, on one page', async ({ page, 
       await page.evaluate(() => window.glide.idle());
       expect((await page.evaluate(() => window.glide.getScene())).obstacles).toBeUndefined();
       expect(await page.evaluate(() => window.glide.debug.obstacleScreenPoints())).toEqual([]);
+    },
+  );
+
+  await step(
+    problems,
+    'a sphere’s radius is edited (one undo step, solved with it); a radius of 0 is refused naming the field',
+    async () => {
+      const before = await page.evaluate(() => window.glide.getScene());
+      await openPanelFolder(page, 'obstacles-panel', 'obstacles');
+      await page.getByTestId('obstacle-add-sphere').locator('button').click();
+      await page.evaluate(() => window.glide.idle());
+      const added = await page.evaluate(() => window.glide.getScene());
+      const ball = added.obstacles![0];
+      if (!('sphere' in ball)) throw new Error('a sphere was added');
+      await expect(page.getByTestId('obstacle-edit')).toHaveValue('0');
+      const radius = page.getByTestId('obstacle-radius');
+      await expect(radius).toHaveAttribute('title', /radius/);
+      await expect(page.getByTestId('obstacle-min-x')).toBeHidden();
+      const input = radius.locator('input');
+      await expect(input).toHaveValue(String(ball.sphere.radius));
+      const r2 = Number((ball.sphere.radius * 1.5).toPrecision(3));
+      await input.fill(String(r2));
+      await input.press('Enter');
+      await page.evaluate(() => window.glide.idle());
+      const resized = await page.evaluate(() => window.glide.getScene());
+      expect(resized.obstacles).toEqual([{ sphere: { center: ball.sphere.center, radius: r2 } }]);
+      await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: obstacle 1 (sphere): radius');
+      // Solved with the bigger sphere.
+      const r = await result(page);
+      expect(r.stats.avoid).toBeDefined();
+      expect((await page.evaluate(() => window.glide.status())).solve).not.toBe('error');
+      // Refused: said naming the field, the field back to the last good radius, the scene unchanged.
+      await input.fill('0');
+      await input.press('Enter');
+      await page.evaluate(() => window.glide.idle());
+      await expect(page.getByTestId('obstacle-error')).toContainText('obstacles[0].sphere.radius');
+      await expect(page.getByTestId('obstacle-error')).toContainText('the value was not taken');
+      await expect(input).toHaveValue(String(r2));
+      expect(await page.evaluate(() => window.glide.getScene())).toEqual(resized);
+      // One undo step puts the radius back.
+      expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+      await page.evaluate(() => window.glide.idle());
+      expect(await page.evaluate(() => window.glide.getScene())).toEqual(added);
+      await expect(input).toHaveValue(String(ball.sphere.radius));
+      expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+      await page.evaluate(() => window.glide.idle());
+      expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
     },
   );
 });
