@@ -4,7 +4,7 @@
 // avoidance moved drawn in their own shade with their clearance on hover, a refused clearance
 // said naming the field, and an obstacle added, dragged (one undo step), kept in a link and in
 // the saved scene file, and deleted; a sphere's radius edited in the obstacles folder (one undo
-// step, solved with it; a radius of 0 refused naming the field). All on one page: each check is a
+// step, solved with it; a radius of 0 refused naming the field; a box's corners likewise). All on one page: each check is a
 // step.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
@@ -202,7 +202,7 @@ test('avoid collisions, moved poses and obstacles, on one page', async ({ page, 
 
   await step(
     problems,
-    'a sphere’s radius is edited (one undo step, solved with it); a radius of 0 is refused naming the field',
+    'a sphere’s radius is edited (one undo step, solved with it); a radius of 0 is refused naming the field; a box’s corners likewise',
     async () => {
       const before = await page.evaluate(() => window.glide.getScene());
       await openPanelFolder(page, 'obstacles-panel', 'obstacles');
@@ -241,6 +241,35 @@ test('avoid collisions, moved poses and obstacles, on one page', async ({ page, 
       await page.evaluate(() => window.glide.idle());
       expect(await page.evaluate(() => window.glide.getScene())).toEqual(added);
       await expect(input).toHaveValue(String(ball.sphere.radius));
+      expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+      await page.evaluate(() => window.glide.idle());
+      expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);
+
+      // A box: its corners typed; a min above its max refused naming the field.
+      await page.getByTestId('obstacle-add-box').locator('button').click();
+      await page.evaluate(() => window.glide.idle());
+      const boxed = await page.evaluate(() => window.glide.getScene());
+      const box = boxed.obstacles![0];
+      if (!('box' in box)) throw new Error('a box was added');
+      await expect(radius).toBeHidden();
+      const minX = page.getByTestId('obstacle-min-x').locator('input');
+      await expect(minX).toHaveValue(String(box.box.min[0]));
+      await minX.fill(String(box.box.max[0] + 1));
+      await minX.press('Enter');
+      await page.evaluate(() => window.glide.idle());
+      await expect(page.getByTestId('obstacle-error')).toContainText('obstacles[0].box.min');
+      await expect(minX).toHaveValue(String(box.box.min[0]));
+      expect(await page.evaluate(() => window.glide.getScene())).toEqual(boxed);
+      const maxZ = page.getByTestId('obstacle-max-z').locator('input');
+      const z = Number((box.box.max[2] + 0.5).toPrecision(4));
+      await maxZ.fill(String(z));
+      await maxZ.press('Enter');
+      await page.evaluate(() => window.glide.idle());
+      expect((await page.evaluate(() => window.glide.getScene())).obstacles).toEqual([
+        { box: { min: box.box.min, max: [box.box.max[0], box.box.max[1], z] } },
+      ]);
+      await expect(page.getByTestId('panel').getByTestId('undo')).toHaveAttribute('title', 'Undo: obstacle 1 (box): max z');
+      expect(await page.evaluate(() => window.glide.undo())).toBe(true);
       expect(await page.evaluate(() => window.glide.undo())).toBe(true);
       await page.evaluate(() => window.glide.idle());
       expect(await page.evaluate(() => window.glide.getScene())).toEqual(before);

@@ -125,7 +125,7 @@ describe('obstacles', () => {
       expect(validate({ scene: toScene(bad) }).error?.path).toBe('obstacles[0].sphere.radius');
     }
     const inverted = resizeObstacle(1, 'box', { min: [2, -1, 0], max: [1, 0.5, 2] }, 'min x').apply(s);
-    expect(validate({ scene: toScene(inverted) }).error?.path).toMatch(/^obstacles\[1\]\.box/);
+    expect(validate({ scene: toScene(inverted) }).error?.path).toBe('obstacles[1].box.min');
     expect(() => resizeObstacle(0, 'sphere', { min: [0, 0, 0], max: [1, 1, 1] }, 'min x').apply(s)).toThrow(/radius/);
     expect(() => resizeObstacle(2, 'sphere', { radius: 1 }, 'radius').apply(s)).toThrow('there is no obstacle 3');
   });
