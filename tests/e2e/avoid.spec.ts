@@ -4,8 +4,8 @@
 // avoidance moved drawn in their own shade with their clearance on hover, a refused clearance
 // said naming the field, and an obstacle added, dragged (one undo step), kept in a link and in
 // the saved scene file, and deleted; a sphere's radius edited in the obstacles folder (one undo
-// step, solved with it; a radius of 0 refused naming the field; a box's corners likewise). All on one page: each check is a
-// step.
+// step, solved with it; a radius of 0 refused naming the field; a box's corners likewise). All
+// on one page: each check is a step.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
