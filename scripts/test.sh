@@ -18,8 +18,16 @@ run cargo clippy --manifest-path wasm/Cargo.toml --workspace --all-targets --rel
 step "cargo test (Rust workspace)"
 # The `ci` profile: release speed without LTO and one codegen unit (a quarter of the compile time).
 run cargo test --manifest-path wasm/Cargo.toml --workspace --profile ci
-step "fuzzing (every fuzz target, its seeds and 3 s of mutations each, stable harness; docs/testing.md)"
-run bash scripts/fuzz.sh
+# libFuzzer's instrumented build (its own target folder) runs in the background, at low priority,
+# beside the TypeScript checks below, which leave a core free much of the time (docs/testing.md).
+fuzz_build_log=$(mktemp)
+trap 'rm -f "$log" "$fuzz_build_log"' EXIT
+libfuzzer=0
+if bash scripts/fuzz.sh --libfuzzer-available; then
+  libfuzzer=1
+  nice -n 19 bash scripts/fuzz.sh --libfuzzer-build >"$fuzz_build_log" 2>&1 &
+  fuzz_build=$!
+fi
 # ---- lint gate (TypeScript): Biome's linter and formatter check over web/ and tests/ (biome.json) ----
 step "TypeScript lint and format check (Biome)"
 run npx biome ci --reporter=summary
@@ -27,6 +35,19 @@ step "TypeScript type check"
 run npx tsc --noEmit
 step "web unit tests (vitest)"
 run npx vitest run
+if [ "$libfuzzer" = 1 ]; then
+  step "fuzzing (every fuzz target under libFuzzer, its seeds and 3 s of mutations each; docs/testing.md)"
+  if ! wait "$fuzz_build"; then
+    cat "$fuzz_build_log"
+    echo "[fuzz] FAILED: libFuzzer's build of the fuzz targets"
+    exit 1
+  fi
+  run cat "$fuzz_build_log"
+  run bash scripts/fuzz.sh --libfuzzer 3
+else
+  step "fuzzing (every fuzz target, its seeds and 3 s of mutations each, stable harness: no C++ compiler for libFuzzer; docs/testing.md)"
+  run bash scripts/fuzz.sh
+fi
 step "end-to-end tests (Playwright, headless Chromium)"
 run npx playwright test
 # Counts: cargo's "test result: ok. N passed; M failed", vitest's "Tests  N passed",

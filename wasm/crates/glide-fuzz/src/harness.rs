@@ -2,7 +2,7 @@
 //! mutations of them for a bounded time, in a worker thread watched for hangs. A panic or an
 //! input that takes longer than the hang limit is a [`Failure`] holding the exact input (saved
 //! to a file for a regression test). Without coverage feedback it finds less than libFuzzer in
-//! the same time; it needs no nightly toolchain and no C++ runtime (docs/testing.md, Fuzzing).
+//! the same time; it needs no C++ compiler and no instrumented build (docs/testing.md, Fuzzing).
 
 use crate::mutate::{dictionary, mutate, Rng};
 use crate::Target;

@@ -1,8 +1,8 @@
 //! The fuzz targets of the project's parsers and the stages they feed (docs/testing.md,
 //! Fuzzing), one module per target, each a `run(data)` that panics on a failure: libFuzzer runs
-//! them through the cargo-fuzz crate `wasm/fuzz` (nightly), and [`harness`] runs the same
-//! functions on the stable toolchain, over the committed seeds and bounded random mutations of
-//! them, in the test command.
+//! them through the cargo-fuzz crate `wasm/fuzz` (the test command's bounded run), and
+//! [`harness`] runs the same functions without libFuzzer, over the committed seeds (every
+//! `cargo test`) and bounded random mutations of them (where no C++ compiler builds libFuzzer).
 
 pub mod bspline;
 pub mod cad_iges;
