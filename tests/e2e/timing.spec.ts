@@ -32,6 +32,9 @@ test('key times and approximation, on one page', async ({ page, problems }) => {
     expect(d).toBeGreaterThan(20);
     for (let i = 1; i < 4; i++) expect(Math.abs(xs[i] - xs[i - 1] - d)).toBeLessThan(1.5);
 
+    const trackWidth = () => page.locator('#timeline .track').evaluate((e) => e.getBoundingClientRect().width);
+    const track = await trackWidth();
+
     // Key 2 dragged far past key 3: it stops just before key 3's time.
     const box = (await markers.nth(1).boundingBox())!;
     const y = box.y + box.height / 2;
@@ -52,6 +55,8 @@ test('key times and approximation, on one page', async ({ page, problems }) => {
     // The marker followed: now next to key 3's.
     const after = await markerXs(page);
     expect(after[2] - after[1]).toBeLessThan(0.1 * d);
+    // The label's change from "0 %" to a time did not shorten the track under the pointer.
+    expect(Math.abs((await trackWidth()) - track)).toBeLessThan(0.5);
 
     expect(await page.evaluate(() => window.glide.undo())).toBe(true);
     await idle(page);

@@ -9,6 +9,9 @@ import { type PlaybackTimes, fractionAtParameter, parameterAtFraction, playbackT
 import type { Viewport } from '../render/viewport';
 import type { ResultJson, SceneJson } from '../scene/types';
 
+/** The label's least width in characters: a time such as "t = 10.00". */
+const LABEL_MIN_CHARS = 9;
+
 export const PASS_SECONDS = 6;
 const REST_SECONDS = 0.6;
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
@@ -172,8 +175,14 @@ export class Timeline {
     if (this.scrubber.value !== value && (!this.playing || this.view.frames % (this.view.software ? 3 : 1) === 0)) {
       this.scrubber.value = value;
     }
-    const label = times ? `t = ${(times.times[0] + this.s * span(times)).toFixed(2)}` : `${Math.round(this.s * 100)} %`;
+    const text = (s: number) => (times ? `t = ${(times.times[0] + s * span(times)).toFixed(2)}` : `${Math.round(s * 100)} %`);
+    const label = text(this.s);
     if (this.label.textContent !== label) this.label.textContent = label;
+    // As wide as the widest label of this timing and at least a time's "t = 10.00", so the track
+    // keeps its length while the label changes (a drag that makes uniform times custom would
+    // otherwise shorten the track and move the markers under the pointer).
+    const width = `${Math.max(LABEL_MIN_CHARS, text(0).length, text(1).length)}ch`;
+    if (this.label.style.minWidth !== width) this.label.style.minWidth = width;
     this.events.emit('change', at);
   }
 
