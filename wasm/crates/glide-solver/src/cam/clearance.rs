@@ -81,6 +81,10 @@ pub struct Tracked {
     pub list: Vec<Witness>,
     /// Per tool part (empty until the first search): its last search's pose and slack.
     searched: Vec<Option<(Pose, f64)>>,
+    /// Per witness: the pose it was last measured at and a lower bound of its constraint
+    /// there (its value), for [`Clearance::bounded_constraints`] to bound it by at a pose
+    /// nearby; `None` while it is unmeasured or stopped.
+    measured: Vec<Option<(Pose, f64)>>,
 }
 
 /// The moving body as the clearance sees it.
@@ -160,6 +164,8 @@ pub struct BodyClearance<'a, F: ?Sized, M: ?Sized> {
     chunks: Vec<Chunk>,
     /// The fixed surface's projection tolerance.
     projection: f64,
+    /// See [`Clearance::reach`].
+    reach: f64,
 }
 
 impl<'a, F: Surface + ?Sized, M: Surface + ?Sized> BodyClearance<'a, F, M> {
@@ -195,7 +201,13 @@ impl<'a, F: Surface + ?Sized, M: Surface + ?Sized> BodyClearance<'a, F, M> {
             }
         };
         let projection = PROJECTION_TOLERANCE * body_scale(&body);
+        let balls: Vec<_> = match &body {
+            Body::Tool { solids, .. } => solids.iter().map(Solid::ball).collect(),
+            Body::Surface { .. } => chunks.iter().map(|c| (c.centre, c.radius)).collect(),
+        };
+        let reach = balls.iter().map(|(c, r)| c.norm() + r).fold(0.0, f64::max);
         BodyClearance {
+            reach,
             fixed,
             moving,
             body,
@@ -653,6 +665,143 @@ impl<'a, F: Surface + ?Sized, M: Surface + ?Sized> BodyClearance<'a, F, M> {
         }
     }
 
+    /// The constraints of the witnesses of `t` at `at` (see [`Clearance::constraints`]); with
+    /// `floors`, bounded where they may be (see [`Clearance::bounded_constraints`]).
+    fn measure(
+        &self,
+        at: &PoseAt,
+        origin: &Vector3<f64>,
+        t: &mut Tracked,
+        floors: Option<&[f64]>,
+        out: &mut Vec<Linearised>,
+    ) {
+        let ws = &mut t.list;
+        t.measured.resize(ws.len(), None);
+        // Only a witness that runs into the contact's neighbourhood needs the contact point,
+        // and the witnesses measured together share their pose's displacement.
+        let on_body = std::cell::OnceCell::new();
+        let mut moved: Option<(Pose, f64)> = None;
+        let near = 1e-6 * body_scale(&self.body);
+        for k in 0..ws.len() {
+            let (done, rest) = ws.split_at_mut(k);
+            let wit = &mut rest[0];
+            if let (Some(floors), Some((was, value))) = (floors, t.measured[k]) {
+                let delta = match moved {
+                    Some((p, d)) if p == was => d,
+                    _ => {
+                        let d = displacement(&was, at.pose, self.reach);
+                        moved = Some((was, d));
+                        d
+                    }
+                };
+                let bound = value - delta;
+                if bound > floors.get(k).copied().unwrap_or(0.0) {
+                    out.push(Linearised {
+                        value: bound,
+                        gradient: TwistVector::zeros(),
+                        hessian: SMatrix::zeros(),
+                    });
+                    continue;
+                }
+            }
+            if let (Source::Obstacle(o), Body::Tool { solids, .. }) = (wit.source, &self.body) {
+                let c = self.solid_constraint(at.pose, origin, &solids[wit.part], o, wit);
+                t.measured[k] = Some((*at.pose, c.value));
+                out.push(c);
+                continue;
+            }
+            let found = if wit.alive {
+                self.refine(at.pose, wit)
+            } else {
+                None
+            };
+            // Two witnesses that met are one: the later one stops.
+            let found = found.filter(|l| {
+                !done.iter().any(|d| {
+                    d.alive
+                        && d.source == wit.source
+                        && d.part == wit.part
+                        && (self.jet(d.part, d.w).p - l.local).norm() < near
+                })
+            });
+            let zone = self.contact_zone(wit.source, wit.part);
+            let l = match found {
+                Some(l)
+                    if zone.is_none_or(|z| {
+                        let on_body =
+                            on_body.get_or_init(|| self.moving.point(at.contact.moving_uv));
+                        (l.local - on_body).norm() >= z
+                    }) =>
+                {
+                    l
+                }
+                _ => {
+                    wit.alive = false;
+                    t.measured[k] = None;
+                    out.push(Linearised {
+                        value: f64::INFINITY,
+                        gradient: TwistVector::zeros(),
+                        hessian: SMatrix::zeros(),
+                    });
+                    continue;
+                }
+            };
+            let n = l.field.normal;
+            let q = l.x - origin;
+            let mut gradient = TwistVector::zeros();
+            gradient.fixed_rows_mut::<3>(0).copy_from(&q.cross(&n));
+            gradient.fixed_rows_mut::<3>(3).copy_from(&n);
+            let v = velocity(&q);
+            let mut hessian =
+                v.transpose() * l.field.hessian * v + summed_curvature(&(n * q.transpose()), &n);
+            // The minimum moves with the pose: `g = min_w f(xi, w)` has the Hessian
+            // `f_xixi - f_xiw f_ww^-1 f_wxi` over the witness's free coordinates, with
+            // `f_xiw_a = V^T H_d X_a + ((X_a x n), 0)` (the point moves, its tangent turns).
+            let domain = self.domain(wit.part);
+            let free = [
+                free_coordinate(&domain.u, l.w.x, l.g.x),
+                free_coordinate(&domain.v, l.w.y, l.g.y),
+            ];
+            let mixed: Vec<TwistVector> = l
+                .tangents
+                .iter()
+                .map(|xa| {
+                    let mut m = v.transpose() * (l.field.hessian * xa);
+                    let turn = xa.cross(&n);
+                    for k in 0..3 {
+                        m[k] += turn[k];
+                    }
+                    m
+                })
+                .collect();
+            match (free[0], free[1]) {
+                (true, true) => {
+                    if let Some(inv) = l.h.cholesky().map(|c| c.inverse()) {
+                        for a in 0..2 {
+                            for b in 0..2 {
+                                hessian -= inv[(a, b)] * mixed[a] * mixed[b].transpose();
+                            }
+                        }
+                    }
+                }
+                (true, false) | (false, true) => {
+                    let a = usize::from(!free[0]);
+                    if l.h[(a, a)] > 0.0 {
+                        hessian -= (1.0 / l.h[(a, a)]) * mixed[a] * mixed[a].transpose();
+                    }
+                }
+                (false, false) => {}
+            }
+            let value = l.field.value - self.level(wit.source, wit.part);
+            t.measured[k] = Some((*at.pose, value));
+            out.push(Linearised {
+                value,
+                gradient,
+                hessian,
+            });
+        }
+    }
+
     /// Whether `w` on `part` is within a tenth of the body's scale of a live witness of
     /// `source` there (it would find the same minimum).
     fn known(&self, ws: &[Witness], source: Source, part: usize, w: Vector2<f64>) -> bool {
@@ -764,95 +913,21 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Clearance for BodyClearance<'_, F
         t: &mut Tracked,
         out: &mut Vec<Linearised>,
     ) {
-        let ws = &mut t.list;
-        let on_body = self.moving.point(at.contact.moving_uv);
-        let near = 1e-6 * body_scale(&self.body);
-        for k in 0..ws.len() {
-            let (done, rest) = ws.split_at_mut(k);
-            let wit = &mut rest[0];
-            if let (Source::Obstacle(o), Body::Tool { solids, .. }) = (wit.source, &self.body) {
-                out.push(self.solid_constraint(at.pose, origin, &solids[wit.part], o, wit));
-                continue;
-            }
-            let found = if wit.alive {
-                self.refine(at.pose, wit)
-            } else {
-                None
-            };
-            // Two witnesses that met are one: the later one stops.
-            let found = found.filter(|l| {
-                !done.iter().any(|d| {
-                    d.alive
-                        && d.source == wit.source
-                        && d.part == wit.part
-                        && (self.jet(d.part, d.w).p - l.local).norm() < near
-                })
-            });
-            let zone = self.contact_zone(wit.source, wit.part);
-            let l = match found {
-                Some(l) if zone.is_none_or(|z| (l.local - on_body).norm() >= z) => l,
-                _ => {
-                    wit.alive = false;
-                    out.push(Linearised {
-                        value: f64::INFINITY,
-                        gradient: TwistVector::zeros(),
-                        hessian: SMatrix::zeros(),
-                    });
-                    continue;
-                }
-            };
-            let n = l.field.normal;
-            let q = l.x - origin;
-            let mut gradient = TwistVector::zeros();
-            gradient.fixed_rows_mut::<3>(0).copy_from(&q.cross(&n));
-            gradient.fixed_rows_mut::<3>(3).copy_from(&n);
-            let v = velocity(&q);
-            let mut hessian =
-                v.transpose() * l.field.hessian * v + summed_curvature(&(n * q.transpose()), &n);
-            // The minimum moves with the pose: `g = min_w f(xi, w)` has the Hessian
-            // `f_xixi - f_xiw f_ww^-1 f_wxi` over the witness's free coordinates, with
-            // `f_xiw_a = V^T H_d X_a + ((X_a x n), 0)` (the point moves, its tangent turns).
-            let domain = self.domain(wit.part);
-            let free = [
-                free_coordinate(&domain.u, l.w.x, l.g.x),
-                free_coordinate(&domain.v, l.w.y, l.g.y),
-            ];
-            let mixed: Vec<TwistVector> = l
-                .tangents
-                .iter()
-                .map(|xa| {
-                    let mut m = v.transpose() * (l.field.hessian * xa);
-                    let turn = xa.cross(&n);
-                    for k in 0..3 {
-                        m[k] += turn[k];
-                    }
-                    m
-                })
-                .collect();
-            match (free[0], free[1]) {
-                (true, true) => {
-                    if let Some(inv) = l.h.cholesky().map(|c| c.inverse()) {
-                        for a in 0..2 {
-                            for b in 0..2 {
-                                hessian -= inv[(a, b)] * mixed[a] * mixed[b].transpose();
-                            }
-                        }
-                    }
-                }
-                (true, false) | (false, true) => {
-                    let a = usize::from(!free[0]);
-                    if l.h[(a, a)] > 0.0 {
-                        hessian -= (1.0 / l.h[(a, a)]) * mixed[a] * mixed[a].transpose();
-                    }
-                }
-                (false, false) => {}
-            }
-            out.push(Linearised {
-                value: l.field.value - self.level(wit.source, wit.part),
-                gradient,
-                hessian,
-            });
-        }
+        self.measure(at, origin, t, None, out);
+    }
+
+    /// A witness's distance changes by at most the pose's displacement (no point of the body
+    /// moves farther, and the distances are 1-Lipschitz in the point): one whose last measured
+    /// value less the displacement since stays above its floor is bounded so, not moved.
+    fn bounded_constraints(
+        &self,
+        at: &PoseAt,
+        origin: &Vector3<f64>,
+        t: &mut Tracked,
+        floors: &[f64],
+        out: &mut Vec<Linearised>,
+    ) {
+        self.measure(at, origin, t, Some(floors), out);
     }
 
     fn summarise(&self, t: &Tracked, constraints: &[Linearised]) -> PoseReport {
@@ -875,11 +950,7 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized> Clearance for BodyClearance<'_, F
     }
 
     fn reach(&self) -> f64 {
-        let balls: Vec<_> = match &self.body {
-            Body::Tool { solids, .. } => solids.iter().map(Solid::ball).collect(),
-            Body::Surface { .. } => self.chunks.iter().map(|c| (c.centre, c.radius)).collect(),
-        };
-        balls.iter().map(|(c, r)| c.norm() + r).fold(0.0, f64::max)
+        self.reach
     }
 }
 

@@ -81,6 +81,24 @@ pub trait Clearance {
         out: &mut Vec<Linearised>,
     );
 
+    /// [`Clearance::constraints`] where they need be exact only below their floors: witness
+    /// `k`'s constraint may instead be a lower bound of it above `floors[k]` (0 past the end),
+    /// with no gradient nor curvature (its last measured value less the pose's displacement
+    /// since, see [`displacement`]). Above `lambda / mu` a constraint's merit term is constant
+    /// and it adds nothing to the step's system, so the merit and the step are those of the
+    /// exact constraints. By default they are all measured.
+    fn bounded_constraints(
+        &self,
+        at: &PoseAt,
+        origin: &Vector3<f64>,
+        w: &mut Self::Witnesses,
+        floors: &[f64],
+        out: &mut Vec<Linearised>,
+    ) {
+        let _ = floors;
+        self.constraints(at, origin, w, out);
+    }
+
     /// The clearance at a pose from its witnesses and their constraints (as
     /// [`Clearance::constraints`] wrote them).
     fn summarise(&self, w: &Self::Witnesses, constraints: &[Linearised]) -> PoseReport;
@@ -119,6 +137,9 @@ pub struct LevelAvoidance<'a, C: Clearance> {
     system: Vec<Vec<Linearised>>,
     /// Where each pose was when the body was last searched there.
     searched: Vec<Option<Pose>>,
+    /// Whether `current` holds bounds (see [`Clearance::bounded_constraints`]) rather than the
+    /// measured constraints.
+    bounded: bool,
 }
 
 /// What a copy of the state needs to go back to it (a rejected step).
@@ -146,15 +167,32 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             current: vec![Vec::new(); n],
             system: Vec::new(),
             searched: vec![None; n],
+            bounded: false,
         };
-        a.evaluate(new);
+        a.measure(new);
         a
     }
 
     /// The constraints at `m` (the inserted poses as they are now) become the current ones;
-    /// returns their merit (the sum of the augmented Lagrangian terms).
+    /// returns their merit (the sum of the augmented Lagrangian terms). A constraint that
+    /// cannot have come below `lambda / mu` since it was last measured is bounded instead (see
+    /// [`Clearance::bounded_constraints`]): the merit and the step's system are the same, and
+    /// [`Self::outer`] measures every constraint again.
     pub fn evaluate(&mut self, m: Poses) -> f64 {
+        self.evaluate_with(m, false)
+    }
+
+    /// Every constraint at `m` measured (see [`Self::evaluate`]).
+    fn measure(&mut self, m: Poses) -> f64 {
+        self.evaluate_with(m, true)
+    }
+
+    /// [`Self::evaluate`], or with `exact` [`Self::measure`].
+    fn evaluate_with(&mut self, m: Poses, exact: bool) -> f64 {
+        let ranged = usize::from(self.clearance.contact_range().is_some()) * 2;
+        let mut floors = Vec::new();
         let mut merit = 0.0;
+        self.bounded = !exact;
         for i in 0..m.poses.len() {
             let at = at(&m, i);
             let cs = &mut self.current[i];
@@ -169,8 +207,21 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
                     });
                 }
             }
-            self.clearance
-                .constraints(&at, &self.origin, &mut self.witnesses[i], cs);
+            if exact {
+                self.clearance
+                    .constraints(&at, &self.origin, &mut self.witnesses[i], cs);
+            } else {
+                let mu = self.penalty.mu;
+                floors.clear();
+                floors.extend(self.penalty.lambda[i].iter().skip(ranged).map(|l| l / mu));
+                self.clearance.bounded_constraints(
+                    &at,
+                    &self.origin,
+                    &mut self.witnesses[i],
+                    &floors,
+                    cs,
+                );
+            }
             merit += self.penalty.merit(i, cs);
         }
         merit
@@ -245,6 +296,11 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
     /// witnesses where it comes near; each part's lowest point is a witness, so once they all
     /// hold, the pose keeps its clearance), then the multipliers updated.
     pub fn outer(&mut self, m: Poses) -> Outer {
+        // The witnesses where the measured constraints would have moved them, for the
+        // searches to tell the new ones from them.
+        if self.bounded {
+            self.measure(m);
+        }
         let mut found = 0;
         let (tolerance, reach) = (self.clearance.tolerance(), self.clearance.reach());
         for i in 0..m.poses.len() {
@@ -259,13 +315,14 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
                 .discover(&at(&m, i), DISCOVERY_MARGIN, &mut self.witnesses[i]);
         }
         if found > 0 {
-            self.evaluate(m);
+            self.measure(m);
         }
         let out = self
             .penalty
             .update(&self.current, 0.5 * self.clearance.tolerance());
-        // The multipliers changed: so did the merit of the poses as they are.
-        self.evaluate(m);
+        // The multipliers changed: so did the merit of the poses as they are (measured: the
+        // level's summary reads these constraints).
+        self.measure(m);
         out
     }
 
