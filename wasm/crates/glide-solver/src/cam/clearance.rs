@@ -633,26 +633,29 @@ impl<'a, F: Surface + ?Sized, M: Surface + ?Sized> BodyClearance<'a, F, M> {
         gradient.fixed_rows_mut::<3>(3).copy_from(&(-n));
         let mut hessian =
             v.transpose() * f.hessian * v + summed_curvature(&(n * q.transpose()), &n);
-        let index: Vec<usize> = (0..3).filter(|&i| free[i]).collect();
-        if !index.is_empty() {
-            let m = index.len();
-            let hh = nalgebra::DMatrix::from_fn(m, m, |a, b| f.hessian[(index[a], index[b])]);
+        if free.contains(&true) {
+            // The free coordinates' block of the Hessian, the identity elsewhere: its inverse
+            // is the block's inverse there (no allocation for a 3 x 3 at most).
+            let hh = Matrix3::from_fn(|a, b| {
+                if free[a] && free[b] {
+                    f.hessian[(a, b)]
+                } else {
+                    f64::from(u8::from(a == b))
+                }
+            });
             if let Some(c) = hh.cholesky() {
                 let inv = c.inverse();
-                let mixed: Vec<TwistVector> = index
-                    .iter()
-                    .map(|&i| {
-                        let e = Vector3::from_fn(|r, _| f64::from(u8::from(r == i)));
-                        let mut t = -(v.transpose() * (f.hessian * e));
-                        let turn = n.cross(&e);
-                        for r in 0..3 {
-                            t[r] += turn[r];
-                        }
-                        t
-                    })
-                    .collect();
-                for a in 0..m {
-                    for b in 0..m {
+                let mixed = [0, 1, 2].map(|i| {
+                    let e = Vector3::from_fn(|r, _| f64::from(u8::from(r == i)));
+                    let mut t = -(v.transpose() * (f.hessian * e));
+                    let turn = n.cross(&e);
+                    for r in 0..3 {
+                        t[r] += turn[r];
+                    }
+                    t
+                });
+                for a in (0..3).filter(|&a| free[a]) {
+                    for b in (0..3).filter(|&b| free[b]) {
                         hessian -= inv[(a, b)] * mixed[a] * mixed[b].transpose();
                     }
                 }

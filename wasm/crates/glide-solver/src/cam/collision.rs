@@ -142,8 +142,7 @@ fn signed_distance<F: Surface + ?Sized>(
 ) -> Option<(f64, Vector2<f64>, Option<Vector3<f64>>)> {
     match foot(fixed, x, seed, tolerance) {
         Ok(p) => {
-            let jet = fixed.jet(p.uv);
-            let (d, n) = (x - jet.p, jet.normal()?);
+            let (d, n) = (x - p.jet.p, p.jet.normal()?);
             Some((d.norm().copysign(d.dot(&n)), p.uv, Some(n)))
         }
         Err(ProjectionError::LeftDomain { uv }) => Some((

@@ -251,6 +251,10 @@ pub(super) fn obstacle_witness(
                     None => -g * span,
                 }
                 .component_mul(&mask);
+                // Converged where it is (the witness of a pose that moved little): no trial.
+                if step.norm() <= 1e-13 * (1.0 + y.norm()) {
+                    break;
+                }
                 let mut scale = 1.0;
                 let mut moved = None;
                 for _ in 0..40 {
