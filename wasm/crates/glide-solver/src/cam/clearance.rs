@@ -207,7 +207,6 @@ impl<'a, F: Surface + ?Sized, M: Surface + ?Sized> BodyClearance<'a, F, M> {
         };
         let reach = balls.iter().map(|(c, r)| c.norm() + r).fold(0.0, f64::max);
         BodyClearance {
-            reach,
             fixed,
             moving,
             body,
@@ -215,6 +214,7 @@ impl<'a, F: Surface + ?Sized, M: Surface + ?Sized> BodyClearance<'a, F, M> {
             clearance,
             chunks,
             projection,
+            reach,
         }
     }
 

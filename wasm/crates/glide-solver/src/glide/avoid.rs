@@ -140,6 +140,8 @@ pub struct LevelAvoidance<'a, C: Clearance> {
     /// Whether `current` holds bounds (see [`Clearance::bounded_constraints`]) rather than the
     /// measured constraints.
     bounded: bool,
+    /// The pose that rejected the last trial (see [`Self::evaluate_trial`]): measured first.
+    first: usize,
 }
 
 /// What a copy of the state needs to go back to it (a rejected step).
@@ -168,6 +170,7 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             system: Vec::new(),
             searched: vec![None; n],
             bounded: false,
+            first: 0,
         };
         a.measure(new);
         a
@@ -179,21 +182,45 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
     /// [`Clearance::bounded_constraints`]): the merit and the step's system are the same, and
     /// [`Self::outer`] measures every constraint again.
     pub fn evaluate(&mut self, m: Poses) -> f64 {
-        self.evaluate_with(m, false)
+        self.evaluate_with(m, false, None)
+    }
+
+    /// [`Self::evaluate`] at a line search's trial `m` whose fairness energy is `energy`, which
+    /// is rejected where its merit exceeds `allowed`: the poses are measured, from the one that
+    /// rejected the last trial on, until the merit cannot come to `allowed` (the energy, the
+    /// terms so far and the least term of each pose left, `-lambda^2 / (2 mu)` per constraint,
+    /// exceed it beyond rounding), and that bound on the constraints' merit is returned (the
+    /// poses left keep their constraints: the trial is rejected). Else the merit, as
+    /// [`Self::evaluate`] returns it.
+    pub fn evaluate_trial(&mut self, m: Poses, energy: f64, allowed: f64) -> f64 {
+        self.evaluate_with(m, false, Some((energy, allowed)))
     }
 
     /// Every constraint at `m` measured (see [`Self::evaluate`]).
     fn measure(&mut self, m: Poses) -> f64 {
-        self.evaluate_with(m, true)
+        self.evaluate_with(m, true, None)
     }
 
-    /// [`Self::evaluate`], or with `exact` [`Self::measure`].
-    fn evaluate_with(&mut self, m: Poses, exact: bool) -> f64 {
+    /// [`Self::evaluate`], with `exact` [`Self::measure`], with `stop` (the trial's energy and
+    /// allowed merit) [`Self::evaluate_trial`].
+    fn evaluate_with(&mut self, m: Poses, exact: bool, stop: Option<(f64, f64)>) -> f64 {
         let ranged = usize::from(self.clearance.contact_range().is_some()) * 2;
+        let n = m.poses.len();
         let mut floors = Vec::new();
+        let mu = self.penalty.mu;
+        let least = |l: &Vec<f64>| -l.iter().map(|l| l * l).sum::<f64>() / (2.0 * mu);
+        // The least the poses not yet measured can add, and the size of the sum, for rounding.
+        let (mut rest, mut size) = match stop {
+            Some((energy, _)) => {
+                let rest: f64 = self.penalty.lambda.iter().map(least).sum();
+                (rest, energy.abs() + rest.abs())
+            }
+            None => (0.0, 0.0),
+        };
         let mut merit = 0.0;
         self.bounded = !exact;
-        for i in 0..m.poses.len() {
+        let first = self.first.min(n.saturating_sub(1));
+        for i in (first..n).chain(0..first) {
             let at = at(&m, i);
             let cs = &mut self.current[i];
             cs.clear();
@@ -222,9 +249,20 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
                     cs,
                 );
             }
-            merit += self.penalty.merit(i, cs);
+            let term = self.penalty.merit(i, cs);
+            merit += term;
+            if let Some((energy, allowed)) = stop {
+                rest -= least(&self.penalty.lambda[i]);
+                size += term.abs();
+                let bound = energy + merit + rest;
+                if bound > allowed + 1e-9 * (size + allowed.abs()) {
+                    self.first = i;
+                    return merit + rest;
+                }
+            }
         }
-        merit
+        // Summed in the poses' order, as `merit` sums it.
+        self.merit()
     }
 
     /// The merit of the current constraints (those of the poses [`Self::evaluate`] last saw,

@@ -12,8 +12,8 @@ use crate::budget::Budget;
 use crate::error::NumericError;
 use crate::kinematics::{Line, Pose};
 use crate::motion::{
-    apply_twists, backtrack, optimisation_step, solve_twists_with, Outer, PoseObjective, Step,
-    MAX_OUTER_STEPS,
+    allowed, apply_twists, backtrack, optimisation_step, solve_twists_with, Outer, PoseObjective,
+    Step, MAX_OUTER_STEPS,
 };
 use crate::scene::{ContactParams, Note};
 use crate::surface::{Domain, Jet, Surface};
@@ -261,11 +261,12 @@ pub fn optimise_contacts<
                         last = objective.energy(new);
                         Some(match avoiding.as_mut() {
                             Some(a) => {
-                                last + a.evaluate(Poses {
+                                let m = Poses {
                                     poses: new,
                                     contacts: new_contacts,
                                     jets: new_jets,
-                                })
+                                };
+                                last + a.evaluate_trial(m, last, allowed(merit0))
                             }
                             None => last,
                         })

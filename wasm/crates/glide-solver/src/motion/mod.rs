@@ -21,7 +21,7 @@ pub use homologous::Homologous;
 pub use insertion::{half_rotation, insert_poses};
 pub use obstacles::{obstacle_distance, FieldPoint};
 pub use optimization::{
-    apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
+    allowed, apply_twists, backtrack, frame, optimisation_step, refined_energy, second_difference,
     solve_twists, solve_twists_with, summed_curvature, ExtraCurvature, Frame, PoseObjective,
     PoseTerms, Refinement, Step, Stepped, TwistVector,
 };

@@ -520,12 +520,17 @@ fn energy_with_old_frames(
 /// Halvings of the step tried before giving up on decreasing the objective.
 pub(super) const MAX_STEP_HALVINGS: usize = 12;
 
+/// The largest objective [`backtrack`] accepts after a step from `e0`: `e0` to rounding.
+pub fn allowed(e0: f64) -> f64 {
+    e0 + 1e-13 * e0.abs()
+}
+
 /// Backtracking: the largest of `1, 1/2, 1/4, ...` at which `trial(scale)` (the energy after the
 /// scaled step, `None` if the step cannot be taken) does not exceed `e0`. `None` when no scale
 /// decreases the energy: the poses are at a minimum to working precision. The last call of
 /// `trial` is at the returned scale, so whatever it left behind is the accepted step.
 pub fn backtrack(e0: f64, mut trial: impl FnMut(f64) -> Option<f64>) -> Option<f64> {
-    let allowed = e0 + 1e-13 * e0.abs();
+    let allowed = allowed(e0);
     let mut scale = 1.0;
     for _ in 0..=MAX_STEP_HALVINGS {
         if trial(scale).is_some_and(|e| e <= allowed) {
