@@ -9,8 +9,8 @@ use crate::budget::Budget;
 use crate::error::SolveError;
 use crate::glide::{Clearance as _, Gliding, PoseAt, PoseReport, Source, StepAvoidance};
 use crate::scene::{
-    cutter_radii, problem_list, Avoid, AvoidStats, Common, GlideInput, MovedPose, Note,
-    ProblemKind, SolveResult,
+    cutter_radii, problem_list, Avoid, AvoidStats, Common, ContactParams, GlideInput, KeyRule,
+    MovedPose, Note, ProblemKind, SolveResult,
 };
 use crate::surface::AnySurface;
 use crate::timing::Timing;
@@ -33,8 +33,10 @@ pub fn scene_clearance<'a>(
     )
 }
 
-/// Mode `glide` with `avoid` at the key times of `timing`; `check` runs the final level's checks on the avoiding motion
-/// (before its `collision` runs are replaced by the clearance's).
+/// Mode `glide` with `avoid` at the key times and approximation of `timing`; `check` runs the
+/// final level's checks on the avoiding motion (before its `collision` runs are replaced by the
+/// clearance's). With `"keys": "tilt"`, each kept key pose that collides is tilted first
+/// ([`crate::glide::tilt_key`]) where that clears it; the levels then keep the tilted keys.
 pub fn solve(
     common: &Common,
     input: &GlideInput,
@@ -46,17 +48,64 @@ pub fn solve(
     let clearance = scene_clearance(input, avoid.clearance);
     let keys = crate::glide::key_motion(input)?;
     let tolerance = clearance_tolerance(avoid.clearance);
+    let approximation = timing.approximation.as_ref();
+    // The key poses the levels keep: every one when interpolating, the pinned ones when
+    // approximating (the others are free poses of every level, and avoid like inserted ones).
+    let kept = |k: usize| approximation.is_none_or(|a| a.pinned(k));
+    let mut key_reports = reports(&clearance, &keys);
+    let tilt = avoid.keys == KeyRule::Tilt;
+    let mut tilted = Vec::new();
+    let mut contacts = input.contacts.clone();
+    if tilt {
+        let features = crate::glide::glide_features(input, &common.options);
+        for (k, key) in input.contacts.iter().enumerate() {
+            if !kept(k) || key_reports[k].lowest >= -tolerance {
+                continue;
+            }
+            let Some(t) = crate::glide::tilt_key(
+                &input.fixed.surface,
+                &input.moving.surface,
+                &clearance,
+                &features,
+                key,
+                common.tolerance,
+                common.max_iterations,
+            ) else {
+                continue;
+            };
+            // The tilted key is searched afresh: it replaces the key only where that clears it.
+            let one = Gliding::new(
+                &input.fixed.surface,
+                &input.moving.surface,
+                vec![t.pose],
+                vec![ContactParams {
+                    fixed_uv: t.contact.fixed_uv,
+                    moving_uv: t.contact.moving_uv,
+                }],
+            );
+            let report = clearance.report(&at(&one, 0));
+            if report.lowest >= -tolerance {
+                contacts[k] = t.contact;
+                key_reports[k] = report;
+                tilted.push(k);
+            }
+        }
+    }
+    let tilted_input = (!tilted.is_empty()).then(|| GlideInput {
+        contacts,
+        ..input.clone()
+    });
+    let solved_input = tilted_input.as_ref().unwrap_or(input);
     let mut notes = Vec::new();
-    let key_reports = reports(&clearance, &keys);
     for (k, r) in key_reports.iter().enumerate() {
-        if r.lowest < -tolerance {
+        if kept(k) && r.lowest < -tolerance {
             notes.push(Note::KeyCollides {
                 key: k,
                 part: r.part,
                 what: what(r.source),
                 short: -r.lowest,
                 required: level_of(&clearance, r, avoid.clearance),
-                tilt: false,
+                tilt,
             });
         }
     }
@@ -65,19 +114,35 @@ pub fn solve(
         .stats
         .energy;
     let (solved, steps) =
-        crate::glide::solve_with(common, input, timing, budget, Some(&clearance))?;
+        crate::glide::solve_with(common, solved_input, timing, budget, Some(&clearance))?;
     let (mut result, motion) = (solved.result, solved.last);
     check(&motion, &mut result);
     let done = result.levels.len() - 1;
-    // Each final pose's clearance as it was last checked: a key pose's at the start, an inserted
-    // pose's at the end of its level (which searched the whole body there), neither moved since.
-    let mut finals = vec![None; motion.poses.len()];
+    let n = motion.poses.len();
+    let kept_final = |i: usize| is_key(i, done) && kept(i >> done);
+    // Each final pose's clearance as it was last checked: a kept key pose's at the start, an
+    // inserted pose's at the end of its level (which searched the whole body there), neither
+    // moved since. Approximating, every free pose moves at every level: the final level's
+    // check is the one.
+    let mut finals = vec![None; n];
     for (k, r) in key_reports.iter().enumerate() {
-        finals[k << done] = Some(*r);
+        if kept(k) {
+            finals[k << done] = Some(*r);
+        }
     }
-    for (l, s) in steps.iter().enumerate().take(done) {
-        for (j, (r, _)) in s.poses.iter().enumerate() {
-            finals[(2 * j + 1) << (done - l - 1)] = Some(*r);
+    if approximation.is_some() {
+        if let Some(s) = steps.last().filter(|s| s.poses.len() == n) {
+            for (i, (r, _)) in s.poses.iter().enumerate() {
+                if !kept_final(i) {
+                    finals[i] = Some(*r);
+                }
+            }
+        }
+    } else {
+        for (l, s) in steps.iter().enumerate().take(done) {
+            for (j, (r, _)) in s.poses.iter().enumerate() {
+                finals[(2 * j + 1) << (done - l - 1)] = Some(*r);
+            }
         }
     }
     // A level that ran without the avoidance (none, as it forces the constrained phase) would
@@ -87,7 +152,6 @@ pub fn solve(
         .enumerate()
         .map(|(i, r)| r.unwrap_or_else(|| clearance.report(&at(&motion, i))))
         .collect();
-    let n = finals.len();
     let short = collision_runs(
         &clearance,
         &finals,
@@ -97,7 +161,7 @@ pub fn solve(
     );
     let stats = &mut result.stats;
     let inserted_short: Vec<usize> = (0..n)
-        .filter(|&i| short[i].is_some() && !is_key(i, result.levels.len() - 1))
+        .filter(|&i| short[i].is_some() && !kept_final(i))
         .collect();
     if let Some(&worst) = inserted_short
         .iter()
@@ -123,7 +187,14 @@ pub fn solve(
         .iter()
         .map(|r| r.clearance)
         .fold(f64::INFINITY, f64::min);
-    let moved: Vec<MovedPose> = moved_poses(&steps, done)
+    let mut moved = if approximation.is_some() {
+        moved_free_poses(&steps, n)
+    } else {
+        moved_poses(&steps, done)
+    };
+    moved.extend(tilted.iter().map(|k| k << done));
+    moved.sort_unstable();
+    let moved: Vec<MovedPose> = moved
         .into_iter()
         .map(|pose| {
             let c = finals[pose].clearance;
@@ -230,6 +301,23 @@ fn body_name(c: &BodyClearance<AnySurface, AnySurface>) -> &'static str {
     } else {
         "body"
     }
+}
+
+/// The final poses of an approximating motion whose final level's avoidance had an active
+/// constraint (its poses are the final ones; `n` of them).
+fn moved_free_poses(steps: &[StepAvoidance], n: usize) -> Vec<usize> {
+    steps
+        .last()
+        .filter(|s| s.poses.len() == n)
+        .map(|s| {
+            s.poses
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.1)
+                .map(|(j, _)| j)
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 /// Whether final pose `i` of `steps` subdivision steps is a key pose.

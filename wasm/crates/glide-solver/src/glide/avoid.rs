@@ -119,6 +119,9 @@ pub struct LevelAvoidance<'a, C: Clearance> {
     system: Vec<Vec<Linearised>>,
     /// Where each pose was when the body was last searched there.
     searched: Vec<Option<Pose>>,
+    /// The poses held where they are (an approximating level's pinned ones): they have no
+    /// constraints here; they are kept, and checked with the key poses.
+    held: Vec<bool>,
 }
 
 /// What a copy of the state needs to go back to it (a rejected step).
@@ -128,14 +131,16 @@ pub struct Saved<W> {
 }
 
 impl<'a, C: Clearance> LevelAvoidance<'a, C> {
-    /// The state at the inserted poses `new` (their contacts and jets): no witnesses (the
+    /// The state at the variable poses `new` (their contacts and jets): no witnesses (the
     /// first outer step searches the body at the free optimum), no multipliers. `mass` is the
-    /// feature points' mass, `origin` the working frame's.
+    /// feature points' mass, `origin` the working frame's; the poses `held` marks have no
+    /// constraints (they do not move).
     pub fn start(
         clearance: &'a C,
         new: Poses,
         origin: Vector3<f64>,
         mass: f64,
+        held: impl Fn(usize) -> bool,
     ) -> LevelAvoidance<'a, C> {
         let n = new.poses.len();
         let mut a = LevelAvoidance {
@@ -146,6 +151,7 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             current: vec![Vec::new(); n],
             system: Vec::new(),
             searched: vec![None; n],
+            held: (0..n).map(held).collect(),
         };
         a.evaluate(new);
         a
@@ -159,6 +165,9 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             let at = at(&m, i);
             let cs = &mut self.current[i];
             cs.clear();
+            if self.held[i] {
+                continue;
+            }
             if let Some((lo, hi)) = self.clearance.contact_range() {
                 let v = within_range(m.contacts[i].moving_uv.y, lo, hi);
                 for value in [v - lo, hi - v] {
@@ -221,6 +230,13 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             .collect();
     }
 
+    /// Pose `i`'s constraints at the poses [`Self::evaluate`] last saw, linearised in its twist
+    /// about the working origin (the contact range's two bounds first, with a zero gradient:
+    /// the range is a bound on a contact parameter, not on the pose).
+    pub fn constraints(&self, i: usize) -> &[Linearised] {
+        &self.current[i]
+    }
+
     /// The terms of inserted pose `i` in the step's system (see [`Penalty::terms`]).
     pub fn terms(&self, i: usize, newton: bool) -> Option<(SMatrix<f64, 6, 6>, TwistVector)> {
         self.penalty.terms(i, &self.system[i], newton)
@@ -248,8 +264,9 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
         let mut found = 0;
         let (tolerance, reach) = (self.clearance.tolerance(), self.clearance.reach());
         for i in 0..m.poses.len() {
-            if self.searched[i]
-                .is_some_and(|was| displacement(&was, &m.poses[i], reach) <= tolerance)
+            if self.held[i]
+                || self.searched[i]
+                    .is_some_and(|was| displacement(&was, &m.poses[i], reach) <= tolerance)
             {
                 continue;
             }

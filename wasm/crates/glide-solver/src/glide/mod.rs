@@ -12,6 +12,7 @@ mod contact_problems;
 mod features;
 mod gouging;
 mod insertion;
+mod key_tilt;
 mod phases;
 mod relative_curvature;
 mod sample;
@@ -35,6 +36,7 @@ pub use gouging::{
     MAX_GOUGING_NOTES,
 };
 pub use insertion::{insert_contact_poses, Inserted};
+pub use key_tilt::{tilt_key, TiltedKey};
 pub use phases::{optimise_contacts, GlideOptions, Phases};
 pub use relative_curvature::{gap_model, GapModel};
 pub use sample::sample_glide;
@@ -178,9 +180,11 @@ pub fn subdivide_glide_with<F: Surface + ?Sized, M: Surface + ?Sized, C: Clearan
 /// its stencils: step `step` of `motion` (from step 1 on, refined by the interpolating step of
 /// Alg. 3 first), every pose but the pinned ones optimised as Alg. 3 optimises inserted ones
 /// (turning about its common normal, then gliding with its contact sliding on both surfaces) on
-/// `A_l`, the input poses `given` pulled by `pulls`.
+/// `A_l`, the input poses `given` pulled by `pulls`. With a clearance `avoid` (docs/avoid.md) its
+/// constraints enter that constrained phase at every pose but the pinned ones: the free input
+/// poses are then avoiding poses like the inserted ones, the data term part of their objective.
 #[allow(clippy::too_many_arguments)]
-pub fn smooth_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
+pub fn smooth_glide<F: Surface + ?Sized, M: Surface + ?Sized, C: Clearance>(
     fixed: &F,
     moving: &M,
     motion: &Gliding,
@@ -191,6 +195,7 @@ pub fn smooth_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     opts: &GlideOptions,
     step: usize,
     budget: Option<&Budget>,
+    avoid: Option<&C>,
 ) -> Result<GlideStep, NumericError> {
     let (mut all, notes, mut iterations) = if step == 0 {
         (motion.clone(), Vec::new(), [0, 0])
@@ -214,7 +219,7 @@ pub fn smooth_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         rotations,
         step,
         budget,
-        None::<&NoClearance>,
+        avoid,
     )?;
     iterations[0] += out.iterations[0];
     iterations[1] += out.iterations[1];
@@ -226,7 +231,7 @@ pub fn smooth_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
         notes,
         budget_exceeded: out.budget_exceeded,
         energy: None,
-        avoid: None,
+        avoid: out.avoid,
     })
 }
 
@@ -362,8 +367,8 @@ impl<F: Surface + ?Sized, M: Surface + ?Sized, C: Clearance> Subdivision
                 opts,
                 step,
                 Some(budget),
+                self.avoid,
             ),
-            // A clearance with approximation is refused (io/scene/unsupported.rs).
             None => subdivide_glide_with(
                 fixed,
                 moving,

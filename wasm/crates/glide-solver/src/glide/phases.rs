@@ -167,6 +167,7 @@ pub fn optimise_contacts<
                 poses,
                 body.origin,
                 body.moments.mass,
+                |i| objective.pinned(i),
             ))
         }
         _ => None,

@@ -45,16 +45,22 @@ fn constraint(
     }
 }
 
-/// Every inserted pose's constraints: each of `points` against each obstacle.
+/// Every variable pose's constraints: each of `points` against each obstacle (none at a pose
+/// `pinned` holds where it is: it is kept, and checked with the final poses).
 fn constraints(
     poses: &[Pose],
     points: &[Point3<f64>],
     obstacles: &[Obstacle],
     origin: &Vector3<f64>,
+    pinned: impl Fn(usize) -> bool,
 ) -> Vec<Vec<Linearised>> {
     poses
         .iter()
-        .map(|pose| {
+        .enumerate()
+        .map(|(i, pose)| {
+            if pinned(i) {
+                return Vec::new();
+            }
             points
                 .iter()
                 .flat_map(|p| {
@@ -77,27 +83,28 @@ pub struct Avoided {
     pub energy: f64,
 }
 
-/// The optimisation of the inserted poses `new` between `old` (Alg. 2's, Newton steps with
-/// backtracking on the energy of `spacing`, the refined level's) with `points` (body frame) kept outside `obstacles`: inner loops until a step
-/// moves the feature points by less than `tolerance`, at most `max_iterations` each, and outer
-/// steps on the multipliers until the constraints hold to [`OBSTACLE_TOLERANCE`].
+/// The optimisation of the variable poses `new` of `objective` (Alg. 2's, Newton steps with
+/// backtracking: the inserted poses of an interpolating step, or every free pose of an
+/// approximating one, whose objective adds the data term) with `points` (body frame) kept
+/// outside `obstacles` at every pose the objective does not pin: inner loops until a step moves
+/// the feature points by less than `tolerance`, at most `max_iterations` each, and outer steps
+/// on the multipliers until the constraints hold to [`OBSTACLE_TOLERANCE`].
 #[allow(clippy::too_many_arguments)]
-pub fn optimise_avoiding(
-    body: &Homologous,
-    old: &[Pose],
+pub fn optimise_avoiding<O: PoseObjective>(
+    objective: &O,
     new: &mut [Pose],
-    spacing: &Spacing,
     points: &[Point3<f64>],
     obstacles: &[Obstacle],
     max_iterations: usize,
     tolerance: f64,
     budget: Option<&Budget>,
 ) -> Result<Avoided, NotPositiveDefinite> {
+    let body = objective.body();
     let mut penalty = Penalty::new(new.len(), body.moments.mass);
     let origin = body.origin;
-    let refinement = Refinement::new(*body, old, spacing);
+    let pinned = |i: usize| objective.pinned(i);
     let mut iterations = 0;
-    let mut energy = refinement.energy(new);
+    let mut energy = objective.energy(new);
     for _ in 0..MAX_OUTER_STEPS {
         let mut stationary = false;
         for _ in 0..max_iterations {
@@ -109,14 +116,14 @@ pub fn optimise_avoiding(
                 });
             }
             iterations += 1;
-            let cs = constraints(new, points, obstacles, &origin);
+            let cs = constraints(new, points, obstacles, &origin, pinned);
             let merit = |cs: &[Vec<Linearised>], p: &Penalty| -> f64 {
                 cs.iter().enumerate().map(|(i, c)| p.merit(i, c)).sum()
             };
             let e0 = energy + merit(&cs, &penalty);
             let terms = |i: usize, newton: bool| penalty.terms(i, &cs[i], newton);
             let twists = solve_twists_with(
-                &refinement,
+                objective,
                 new,
                 Step::Newton,
                 |_| WholeSpace,
@@ -128,8 +135,8 @@ pub fn optimise_avoiding(
             let accepted = backtrack(e0, |scale| {
                 new.copy_from_slice(&base);
                 apply_twists(body, new, &twists, scale);
-                last = refinement.energy(new);
-                Some(last + merit(&constraints(new, points, obstacles, &origin), &penalty))
+                last = objective.energy(new);
+                Some(last + merit(&constraints(new, points, obstacles, &origin, pinned), &penalty))
             });
             if accepted.is_none() {
                 new.copy_from_slice(&base);
@@ -145,7 +152,7 @@ pub fn optimise_avoiding(
         if !stationary {
             break;
         }
-        let cs = constraints(new, points, obstacles, &origin);
+        let cs = constraints(new, points, obstacles, &origin, pinned);
         match penalty.update(&cs, 0.5 * OBSTACLE_TOLERANCE) {
             Outer::Done => {
                 return Ok(Avoided {
@@ -220,10 +227,8 @@ pub fn subdivide_motion_avoiding(
         .map_err(|_| singular("barycentre subdivision"))?;
     let body = Homologous::centred(features, poses);
     let out = optimise_avoiding(
-        &body,
-        poses,
+        &Refinement::new(body, poses, spacing),
         &mut new,
-        spacing,
         points,
         obstacles,
         max_iterations,

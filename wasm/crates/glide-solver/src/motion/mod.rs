@@ -162,6 +162,8 @@ pub fn subdivide_motion(
 /// stencils: step `step` of `poses` (from step 1 on with poses inserted between them as Alg. 2
 /// inserts them), every pose but the pinned ones optimised by Newton steps on `A_l`, the input
 /// poses `given` pulled by `pulls`, until the feature points move by less than `tolerance`.
+/// With `obstacles` (docs/avoid.md), `points` (body frame) keep outside them at every free pose:
+/// the data term is then part of the objective the augmented Lagrangian adds the constraints to.
 #[allow(clippy::too_many_arguments)]
 pub fn smooth_motion(
     poses: &[Pose],
@@ -173,6 +175,8 @@ pub fn smooth_motion(
     tolerance: f64,
     step: usize,
     budget: Option<&Budget>,
+    points: &[nalgebra::Point3<f64>],
+    obstacles: &[crate::scene::Obstacle],
 ) -> Result<MotionStep, NumericError> {
     let mut all = if step == 0 {
         poses.to_vec()
@@ -186,6 +190,27 @@ pub fn smooth_motion(
         interleave(poses, &new)
     };
     let objective = Smoothing::new(Homologous::centred(features, poses), spacing, pulls, given);
+    if !obstacles.is_empty() {
+        let out = optimise_avoiding(
+            &objective,
+            &mut all,
+            points,
+            obstacles,
+            max_iterations,
+            tolerance,
+            budget,
+        )
+        .map_err(|_| NumericError::NotPositiveDefinite {
+            step,
+            what: "velocity fields of the poses".into(),
+        })?;
+        return Ok(MotionStep {
+            poses: all,
+            iterations: out.iterations,
+            converged: out.converged || max_iterations == 0,
+            energy: None,
+        });
+    }
     let (iterations, converged, _) = optimise_poses(
         &objective,
         &mut all,
@@ -266,7 +291,6 @@ impl Subdivision for MotionLevels<'_> {
     ) -> Result<Refined<Self::Entries>, NumericError> {
         let spacing = self.timing.timeline.spacing(step);
         let out = match &self.timing.approximation {
-            // Obstacles with approximation are refused (io/scene/unsupported.rs).
             Some(a) => smooth_motion(
                 poses,
                 &self.features,
@@ -277,6 +301,8 @@ impl Subdivision for MotionLevels<'_> {
                 self.tolerance,
                 step,
                 Some(budget),
+                self.points,
+                self.obstacles,
             )?,
             None if self.obstacles.is_empty() => subdivide_motion(
                 poses,

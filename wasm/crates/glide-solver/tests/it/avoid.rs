@@ -571,13 +571,188 @@ proptest! {
     }
 }
 
-/// Tilting the key poses is refused, naming the field, until it is built.
-#[test]
-fn tilting_keys_is_refused_naming_the_field() {
+/// The valley with key pose 1 put in the trough's middle, nearly upright (`v' = -0.15`): its
+/// shank lies in the rising wall, so as a kept key it collides.
+fn valley_with_a_colliding_key() -> Value {
     let mut v = valley();
-    v["avoid"] = json!({"clearance": 0.05, "keys": "tilt"});
-    let e = scene_from_value(&v).unwrap_err();
-    assert_eq!(e.path, "avoid.keys");
+    v["contacts"][1]["fixed_uv"] = json!([-1.5, 0.0]);
+    v["contacts"][1]["moving_uv"] = json!([0.0, -0.15]);
+    v
+}
+
+/// `"keys": "tilt"`: the key pose that collides as a kept key (and is named so) tilts clear: its
+/// contact point on the fixed surface stays where it was given (to 1e-12), its contact on the
+/// tool and its angle change, every final pose keeps the clearance by the independent check,
+/// contact is exact, the cutting region kept, converged, and the other keys are as given, bit
+/// for bit. The tilted key is reported among the moved poses.
+#[test]
+fn a_colliding_key_pose_tilts_clear_keeping_its_fixed_contact() {
+    let v = valley_with_a_colliding_key();
+    let c = 0.05;
+    let kept = solve(&scene(&v, Some((c, KeyRule::Keep)), &[])).unwrap();
+    assert!(kept
+        .stats
+        .notes
+        .iter()
+        .any(|n| n.to_string().starts_with("key pose 1 collides")));
+    let s = scene(&v, Some((c, KeyRule::Tilt)), &[]);
+    let r = solve(&s).unwrap();
+    let notes: Vec<String> = r.stats.notes.iter().map(|n| n.to_string()).collect();
+    assert!(!notes.iter().any(|n| n.contains("collides")), "{notes:?}");
+    let tolerance = 1e-3 * c + 1e-9;
+    let lowest = final_clearances(&s, &r);
+    let worst = lowest.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(worst >= -tolerance - 1e-12, "{worst}: {lowest:?}");
+    assert!(collisions(&r).is_empty(), "{:?}", r.stats.problems);
+    assert!(r.stats.converged, "{notes:?}");
+    assert_contact(&s, &r);
+    assert_cutting(&r);
+    let g = glide(&s);
+    let steps = r.levels.len() - 1;
+    let fixed_point = |uv| glide_solver::surface::Surface::point(&g.fixed.surface, uv);
+    for (l, level) in r.levels.iter().enumerate() {
+        for (k, given) in g.contacts.iter().enumerate() {
+            let (pose, contact) = (&level.poses[k << l], &level.contacts[k << l]);
+            let at = fixed_point(contact.fixed_uv);
+            assert!(
+                (at - fixed_point(given.fixed_uv)).norm() < 1e-12,
+                "level {l}, key {k}: the fixed contact moved"
+            );
+            if k != 1 {
+                assert_eq!(pose, &kept.levels[0].poses[k], "level {l}, key {k}");
+            }
+        }
+    }
+    let tilted = r.levels[0].contacts[1];
+    let given = g.contacts[1];
+    let moved_on_tool = (tilted.moving_uv - given.moving_uv).norm();
+    assert!(moved_on_tool > 1e-3, "the key did not tilt: {tilted:?}");
+    let a = r.stats.avoid.clone().unwrap();
+    assert!(a.moved.iter().any(|m| m.pose == 1 << steps), "{a:?}");
+    let key_clear = a
+        .moved
+        .iter()
+        .find(|m| m.pose == 1 << steps)
+        .and_then(|m| m.clearance)
+        .unwrap();
+    assert!(key_clear >= c - tolerance, "{key_clear}");
+    println!(
+        "tilted key 1: moving contact {:?} -> {:?}, worst clearance {worst:.3e}, key clearance \
+         {key_clear:.6}, {a:?}",
+        given.moving_uv, tilted.moving_uv
+    );
+}
+
+/// `"keys": "tilt"` where every key already keeps the clearance: nothing tilts, the result is
+/// that of `"keep"`, bit for bit.
+#[test]
+fn tilt_leaves_keys_that_are_clear_as_they_are() {
+    let kept = solve(&scene(&valley(), Some((0.05, KeyRule::Keep)), &[])).unwrap();
+    let tilt = solve(&scene(&valley(), Some((0.05, KeyRule::Tilt)), &[])).unwrap();
+    assert_eq!(kept.levels.len(), tilt.levels.len());
+    for (a, b) in kept.levels.iter().zip(&tilt.levels) {
+        assert_eq!(a.poses, b.poses);
+        assert_eq!(a.contacts, b.contacts);
+    }
+    assert_eq!(kept.stats.avoid, tilt.stats.avoid);
+    assert_keys_kept(&tilt);
+}
+
+/// The RMS feature-point distance between two poses (`stats.key_deviation`'s measure).
+fn rms_distance(points: &FeatureSet, a: &Pose, b: &Pose) -> f64 {
+    let total: f64 = points.weights.iter().sum();
+    let sum: f64 = points
+        .points
+        .iter()
+        .zip(&points.weights)
+        .map(|(x, w)| w * (a * x - b * x).norm_squared())
+        .sum();
+    (sum / total).sqrt()
+}
+
+/// `avoid` with `approximate`: the valley approximated with its end keys pinned keeps the
+/// clearance at every final pose (the free key entries included) by the independent check,
+/// contact exact, the cutting region kept, converged; the pinned keys are exact, and
+/// `stats.key_deviation` is each key's RMS feature-point distance from its given pose.
+#[test]
+fn an_approximated_valley_keeps_its_clearance() {
+    let mut v = valley();
+    v["approximate"] = json!([null, 100.0, 100.0, null]);
+    let c = 0.05;
+    let free = solve(&scene(&v, None, &[])).unwrap();
+    let s = scene(&v, Some((c, KeyRule::Keep)), &[]);
+    let free_worst = final_clearances(&s, &free)
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    assert!(free_worst < -0.01, "the free approximation should collide: {free_worst}");
+    let r = solve(&s).unwrap();
+    let tolerance = 1e-3 * c + 1e-9;
+    let lowest = final_clearances(&s, &r);
+    let worst = lowest.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(worst >= -tolerance - 1e-12, "{worst}: {lowest:?}");
+    assert!(collisions(&r).is_empty(), "{:?}", r.stats.problems);
+    assert!(r.stats.converged, "{:?}", r.stats.notes);
+    assert_contact(&s, &r);
+    assert_cutting(&r);
+    let g = glide(&s);
+    let keys = glide_solver::glide::key_motion(g).unwrap();
+    let steps = r.levels.len() - 1;
+    let last = &r.levels[steps];
+    for k in [0, 3] {
+        assert_eq!(last.poses[k << steps], keys.poses[k], "pinned key {k}");
+    }
+    let f = glide_features(g, &s.common.options);
+    let deviation = r.stats.key_deviation.clone().unwrap();
+    for (k, d) in deviation.iter().enumerate() {
+        let want = rms_distance(&f, &last.poses[k << steps], &keys.poses[k]);
+        assert!((d - want).abs() <= 1e-12 * (1.0 + want), "key {k}: {d} vs {want}");
+    }
+    // The avoidance changed the motion (its energy is above the free approximation's); the
+    // moved poses are those active at the final level, which its optimum may leave free.
+    let a = r.stats.avoid.clone().unwrap();
+    assert!(a.energy_ratio > 1.0, "{a:?}");
+    assert_eq!(a.moved.len(), a.active_poses);
+    println!(
+        "approximated valley: worst {worst:.3e}, deviations {deviation:?}, {a:?}, free worst \
+         {free_worst:.4}"
+    );
+}
+
+/// Motion mode, `obstacles` with `approximate`: the gripper's approximated motion (end keys
+/// pinned) keeps every feature point out of the sphere at every final pose, the free key
+/// entries included; the pinned keys are exact.
+#[test]
+fn an_approximated_gripper_keeps_its_feature_points_out_of_a_sphere() {
+    let mut v = example("gripper-open").unwrap();
+    let n = v["poses"].as_array().unwrap().len();
+    let mut stiffness = vec![json!(100.0); n];
+    stiffness[0] = Value::Null;
+    stiffness[n - 1] = Value::Null;
+    v["approximate"] = Value::Array(stiffness);
+    let mut s = scene_from_value(&v).unwrap();
+    let free = solve(&s).unwrap();
+    let Input::Motion(m) = &mut s.input else {
+        panic!("a motion scene")
+    };
+    let points = m.features.clone();
+    let given = m.poses.clone();
+    let steps = free.levels.len() - 1;
+    let mid = free.levels[1].poses[3];
+    let centre = mid * points[0];
+    let radius = 0.15;
+    assert!(
+        sphere_clearance(&free.levels[steps].poses, &points, centre, radius) < -0.1,
+        "the free motion misses it"
+    );
+    let r = solved_clear_of(&mut s, &points, centre, radius);
+    let last = &r.levels[r.levels.len() - 1].poses;
+    for k in [0, n - 1] {
+        assert_eq!(last[k << steps], given[k], "pinned key {k}");
+    }
+    println!(
+        "approximated gripper: energy ratio {}",
+        r.stats.energy / free.stats.energy
+    );
 }
 
 /// The scene fields reach the solve: `avoid` and `obstacles` as JSON give the result of the

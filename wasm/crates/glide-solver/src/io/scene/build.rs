@@ -767,41 +767,9 @@ mod tests {
     }
 
     #[test]
-    fn fields_this_build_does_not_solve_are_refused_naming_them() {
-        let refuse = |example: &str, v: Value| {
-            let mut s = crate::io::example(example).unwrap();
-            for (k, x) in v.as_object().unwrap() {
-                s[k] = x.clone();
-            }
-            crate::io::scene_from_value(&s).unwrap_err()
-        };
+    fn avoidance_combines_with_tilted_keys_obstacles_times_and_approximation() {
         let ball = json!([{"sphere": {"center": [0, 0, 1], "radius": 0.5}}]);
-        let not_yet = "is not supported by this build yet";
-        let with_approximate = "is not supported together with approximate by this build yet";
         let approximate = json!(1);
-        for (example, v, field, reason) in [
-            (
-                "cutter-wave",
-                json!({"avoid": {"keys": "tilt"}}),
-                "avoid.keys",
-                not_yet,
-            ),
-            (
-                "cutter-wave",
-                json!({"avoid": {}, "approximate": approximate}),
-                "avoid",
-                with_approximate,
-            ),
-            (
-                "gripper-open",
-                json!({"obstacles": ball, "approximate": approximate}),
-                "obstacles",
-                with_approximate,
-            ),
-        ] {
-            let e = refuse(example, v);
-            assert_eq!((e.path.as_str(), e.reason.as_str()), (field, reason));
-        }
         let fine = |example: &str, v: Value| {
             let mut s = crate::io::example(example).unwrap();
             for (k, x) in v.as_object().unwrap() {
@@ -816,6 +784,17 @@ mod tests {
         assert!(fine("cutter-wave", json!({"avoid": {}, "times": "chord"})).is_ok());
         assert!(fine("cutter-wave", json!({"times": "chord"})).is_ok());
         assert!(fine("cutter-wave", json!({"approximate": approximate})).is_ok());
+        assert!(fine("cutter-wave", json!({"avoid": {"keys": "tilt"}})).is_ok());
+        assert!(fine(
+            "cutter-wave",
+            json!({"avoid": {}, "approximate": approximate})
+        )
+        .is_ok());
+        assert!(fine(
+            "gripper-open",
+            json!({"obstacles": ball, "approximate": approximate})
+        )
+        .is_ok());
         assert!(fine(
             "cutter-wave",
             json!({"obstacles": ball, "approximate": approximate})

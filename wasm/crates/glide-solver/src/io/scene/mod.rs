@@ -8,7 +8,6 @@ mod checked;
 pub(crate) mod doc;
 mod error;
 mod surface;
-mod unsupported;
 
 pub use checked::{MAX_STIFFNESS, UNIT_QUATERNION_TOLERANCE};
 
@@ -35,7 +34,6 @@ fn read_value<T: DeserializeOwned>(value: &serde_json::Value, root: &str) -> Res
 
 fn scene_from_doc(doc: SceneDoc) -> Result<Scene, InputError> {
     let scene = build::scene(doc)?;
-    unsupported::refuse_unsupported(&scene)?;
     // Chord-like key times come from the input entries' distances: a scene whose distances
     // give none (coincident entries, increments too unequal) is refused here, not at its solve.
     crate::solve::scene_timing(&scene)?;
