@@ -285,8 +285,7 @@ fn the_full_scenes_hold_every_field_of_the_scene_types() {
     let mut keys = BTreeSet::new();
     for s in full_scenes() {
         assert!(
-            scene_from_value(&s).is_err_and(|e| e.reason.contains("not supported"))
-                || scene_from_value(&s).is_ok(),
+            scene_from_value(&s).is_ok(),
             "a full scene is valid: {:?}",
             scene_from_value(&s).err()
         );
@@ -351,14 +350,13 @@ fn every_numeric_field_is_capped() {
                 let got = scene_from_value(&scene);
                 let ok = match (&got, want) {
                     (Ok(_), Legal) => true,
-                    (Err(e), Legal) => e.reason.contains("not supported"),
+                    (Err(_), Legal) => false,
                     (Err(e), Field) => e.path == written(&path),
                     (Err(e), Up(n)) => e.path == written(&path[..path.len() - n]),
                     (Err(e), At(p)) => e.path == p,
                     (Ok(_), _) => false,
                 };
-                let not_yet = matches!(&got, Err(e) if e.reason.contains("not supported"));
-                if !ok || (not_yet && want != Legal) {
+                if !ok {
                     wrong.push(format!(
                         "{} = {x}: want {want:?}, got {got:?}",
                         written(&path)
