@@ -2,8 +2,9 @@
 // tool panel on the example of a long tool in a valley (toggled off, its collision run is back;
 // on again, gone, every final pose keeping the clearance by the result), the poses the
 // avoidance moved drawn in their own shade with their clearance on hover, a refused clearance
-// said naming the field, and an obstacle added, dragged (one undo step), kept in a link and in
-// the saved scene file, and deleted. All on one page: each check is a step.
+// said naming the field, the key rule (key poses may tilt) one undo step, and an obstacle
+// added, dragged (one undo step), kept in a link and in the saved scene file, and deleted. All
+// on one page: each check is a step.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
@@ -121,6 +122,22 @@ test('avoid collisions, moved poses and obstacles, on one page', async ({ page, 
     await expect(input).toHaveValue(String(c));
     expect(await page.evaluate(() => window.glide.getScene())).toEqual(opened);
     expect((await result(page)).levels.at(-1)!.poses).toEqual(before.levels.at(-1)!.poses);
+  });
+
+  await step(problems, 'key poses may tilt: written as avoid.keys, one undo step; the keys are clear, so the motion stays', async () => {
+    const before = await result(page);
+    const keys = page.getByTestId('avoid-keys');
+    await expect(keys).toHaveAttribute('title', /never its contact point/);
+    await keys.locator('input').setChecked(true);
+    await page.evaluate(() => window.glide.idle());
+    expect((await page.evaluate(() => window.glide.getScene())).avoid).toEqual({ ...opened.avoid, keys: 'tilt' });
+    const tilted = await result(page);
+    expectClear(tilted);
+    // The example's key poses keep the clearance: none tilts, the motion is the kept one.
+    expect(tilted.levels.at(-1)!.poses).toEqual(before.levels.at(-1)!.poses);
+    expect(await page.evaluate(() => window.glide.undo())).toBe(true);
+    expect(await page.evaluate(() => window.glide.getScene())).toEqual(opened);
+    await expect(keys.locator('input')).not.toBeChecked();
   });
 
   await step(

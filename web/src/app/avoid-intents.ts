@@ -3,7 +3,7 @@
 // value rejects with its message, naming the field, and the scene stays as it was), obstacles
 // added, dragged (one history step per drag) and deleted.
 import * as commands from '../scene/commands';
-import { type ObstacleKind, type Region, obstacleIn, obstacleKind } from '../scene/avoid';
+import { type KeyRule, type ObstacleKind, type Region, obstacleIn, obstacleKind } from '../scene/avoid';
 import { toScene } from '../scene/state';
 import type { Vec3 } from '../scene/types';
 import { SolverError } from '../worker/client';
@@ -13,12 +13,21 @@ import type { IntentParts } from './key-intents';
 export class AvoidIntents {
   constructor(private readonly p: Pick<IntentParts, 'store' | 'service' | 'work'>) {}
 
-  /** Avoid collisions keeping `clearance`, or not (`null`); rejects with the solver's message. */
-  setAvoid(clearance: number | null): Promise<void> {
+  /** Avoid collisions keeping `clearance` (with the key rule `keys`, where given), or not (`null`); rejects with the solver's message. */
+  setAvoid(clearance: number | null, keys?: KeyRule): Promise<void> {
+    return this.checked(commands.setAvoid(clearance, keys));
+  }
+
+  /** The key poses may tilt (`tilt`) or are kept (`keep`); rejects with the solver's message. */
+  setAvoidKeys(keys: KeyRule): Promise<void> {
+    return this.checked(commands.setAvoidKeys(keys));
+  }
+
+  /** `command` as one step, once the solver has checked the scene it makes. */
+  private checked(command: commands.Command): Promise<void> {
     const { store, service, work } = this.p;
     return work.track(
       (async () => {
-        const command = commands.setAvoid(clearance);
         const { error } = await service.request('validate', { scene: toScene(command.apply(store.state)) });
         if (error) throw new SolverError(error);
         store.edit(command);

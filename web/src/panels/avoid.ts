@@ -18,22 +18,31 @@ import './avoid.css';
 /** The tool folder's *avoid collisions* and clearance, with the line that says why a value was refused. */
 export class AvoidControls {
   readonly error: HTMLElement;
-  private readonly params = { avoid: false, clearance: SOLVER.default_clearance };
+  private readonly params = { avoid: false, clearance: SOLVER.default_clearance, tilt: false };
   private readonly controllers: Controller[];
 
   constructor(
     folder: GUI,
     private readonly reads: SceneReads,
-    private readonly edits: Pick<AvoidIntents, 'setAvoid'>,
+    private readonly edits: Pick<AvoidIntents, 'setAvoid' | 'setAvoidKeys'>,
   ) {
     const toggle = testId(folder.add(this.params, 'avoid').name('avoid collisions'), 'avoid');
-    toggle.onFinishChange((on: boolean) => void this.apply(on ? this.params.clearance : null));
+    // A key rule ticked while avoid is off is taken with the tick.
+    toggle.onFinishChange(
+      (on: boolean) =>
+        void this.apply(() => this.edits.setAvoid(on ? this.params.clearance : null, on && this.params.tilt ? 'tilt' : undefined)),
+    );
     const clearance = testId(folder.add(this.params, 'clearance').name('clearance'), 'clearance');
     // A clearance typed while avoid is off waits for the toggle.
     clearance.onFinishChange((c: number) => {
-      if (this.params.avoid) void this.apply(c);
+      if (this.params.avoid) void this.apply(() => this.edits.setAvoid(c));
     });
-    this.controllers = [toggle, clearance];
+    // The key rule (docs/avoid.md, `avoid.keys`): shown beside the clearance, taken while avoid is on.
+    const tilt = testId(folder.add(this.params, 'tilt').name('key poses may tilt'), 'avoid-keys');
+    tilt.onFinishChange((on: boolean) => {
+      if (this.params.avoid) void this.apply(() => this.edits.setAvoidKeys(on ? 'tilt' : 'keep'));
+    });
+    this.controllers = [toggle, clearance, tilt];
     this.error = document.createElement('div');
     this.error.className = 'field-error';
     this.error.dataset.testid = 'avoid-error';
@@ -49,13 +58,16 @@ export class AvoidControls {
   /** The scene's values (a clearance typed while avoid is off stays). */
   private sync(scene: SceneJson): void {
     this.params.avoid = scene.avoid !== undefined;
-    if (scene.avoid) this.params.clearance = scene.avoid.clearance ?? SOLVER.default_clearance;
+    if (scene.avoid) {
+      this.params.clearance = scene.avoid.clearance ?? SOLVER.default_clearance;
+      this.params.tilt = scene.avoid.keys === 'tilt';
+    }
     for (const c of this.controllers) c.updateDisplay();
   }
 
-  private async apply(clearance: number | null): Promise<void> {
+  private async apply(edit: () => Promise<void>): Promise<void> {
     try {
-      await this.edits.setAvoid(clearance);
+      await edit();
     } catch (e) {
       this.sync(this.reads.getScene());
       this.error.textContent = `${e instanceof Error ? e.message : String(e)}; the value was not taken`;

@@ -48,7 +48,9 @@ export const CONTROL_HELP: Readonly<Record<string, string>> = {
   'tool-holder-diameter': 'd_h: the holder’s diameter, a cylinder above the shank (0 with length 0: no holder)',
   'tool-holder-length': 'L_h: the holder’s length above the stickout (0 with diameter 0: no holder)',
   avoid:
-    'Avoid collisions: the inserted poses tilt and turn (their contact slides, Alg. 3) so that the shank and holder keep the clearance from Ψ and the whole tool from the obstacles; the key poses are kept',
+    'Avoid collisions: the inserted poses tilt and turn (their contact slides, Alg. 3) so that the shank and holder keep the clearance from Ψ and the whole tool from the obstacles; the key poses are kept unless they may tilt',
+  'avoid-keys':
+    'Key poses may tilt: a key pose that collides changes its contact on the tool and its angle (never its contact point on Ψ) to the nearest pose that keeps the clearance; clear keys stay as given',
   clearance: 'c ≥ 0: the distance the tool’s parts above the cutting end keep from Ψ, and the whole tool from every obstacle (scene units)',
   'obstacle-add-sphere':
     'Add a ball obstacle in the middle of the key poses (drag it in the view to move it); the motion keeps clear of it',

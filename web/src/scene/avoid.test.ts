@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { movedTo, obstacleCenter, obstacleIn, withAvoid } from './avoid';
-import { addObstacle, moveObstacle, removeObstacle, setAvoid } from './commands';
+import { movedTo, obstacleCenter, obstacleIn, withAvoid, withAvoidKeys } from './avoid';
+import { addObstacle, moveObstacle, removeObstacle, setAvoid, setAvoidKeys } from './commands';
 import { History } from './history';
 import { defaultScene, type SceneState, toScene, withMode } from './state';
 import type { DomainJson, ObstacleJson } from './types';
@@ -31,6 +31,23 @@ describe('avoid collisions', () => {
   it('another clearance keeps the key rule the scene had', () => {
     const s: SceneState = { ...defaultScene(), avoid: { clearance: 0.1, keys: 'keep' } };
     expect(withAvoid(s, 0.2).avoid).toEqual({ clearance: 0.2, keys: 'keep' });
+  });
+
+  it('setAvoidKeys lets the key poses tilt and keeps them again (the default left out), avoid off stays off', () => {
+    const on = setAvoid(0.05).apply(defaultScene());
+    const tilt = setAvoidKeys('tilt').apply(on);
+    expect(toScene(tilt).avoid).toEqual({ clearance: 0.05, keys: 'tilt' });
+    expect(setAvoidKeys('tilt').label).toBe('avoid collisions: key poses may tilt');
+    // Another clearance keeps the rule; keeping the keys again takes the field out.
+    expect(withAvoid(tilt, 0.1).avoid).toEqual({ clearance: 0.1, keys: 'tilt' });
+    expect(setAvoidKeys('keep').apply(tilt).avoid).toEqual({ clearance: 0.05 });
+    const off = defaultScene();
+    expect(withAvoidKeys(off, 'tilt')).toBe(off);
+    // A rule chosen while avoid was off goes in with the tick, as one command.
+    expect(setAvoid(0.05, 'tilt').apply(off).avoid).toEqual({ clearance: 0.05, keys: 'tilt' });
+    const h = new History();
+    expect(h.record(setAvoidKeys('tilt').label, on, tilt, null, 0)).toBe(true);
+    expect(h.undo()?.before).toBe(on);
   });
 
   it('a change of avoid is one history step: undo restores the scene exactly', () => {

@@ -23,6 +23,19 @@ export function withAvoid(s: SceneState, clearance: number | null): SceneState {
   return { ...s, avoid: { ...s.avoid, clearance } };
 }
 
+/** What key poses may do to keep the clearance (`avoid.keys`). */
+export type KeyRule = 'keep' | 'tilt';
+
+/**
+ * The state whose avoidance lets its key poses tilt or keeps them (`keys`; the default `keep` is
+ * left out of the field). Avoid off stays off: the rule waits for avoid to be ticked.
+ */
+export function withAvoidKeys(s: SceneState, keys: KeyRule): SceneState {
+  if (!s.avoid) return s;
+  const { keys: _, ...rest } = s.avoid;
+  return { ...s, avoid: keys === 'tilt' ? { ...rest, keys } : rest };
+}
+
 /** The obstacle's kind. */
 export function obstacleKind(o: ObstacleJson): ObstacleKind {
   return 'sphere' in o ? 'sphere' : 'box';

@@ -2,7 +2,16 @@
 // a pure function from the state before to the state after. The app runs them and keeps them
 // in its History; the worker runs a drag step's command on its copy of the scene, so both
 // apply the same edit. States are immutable: a command never changes the state it is given.
-import { type ObstacleKind, obstacleKind, withAvoid, withObstacle, withObstacleAt, withoutObstacle } from './avoid';
+import {
+  type KeyRule,
+  type ObstacleKind,
+  obstacleKind,
+  withAvoid,
+  withAvoidKeys,
+  withObstacle,
+  withObstacleAt,
+  withoutObstacle,
+} from './avoid';
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
 import { nudgeTranslation } from './nudge';
 import { surfaceInfoOf } from './presets';
@@ -173,11 +182,25 @@ export function setTool(settings: ToolSettings, label: string): Command {
   return { label: `tool: ${label}`, apply: (s) => withTool(s, settings) };
 }
 
-/** Glide: avoid collisions keeping `clearance` (docs/avoid.md), or not (`null`). */
-export function setAvoid(clearance: number | null): Command {
+/**
+ * Glide: avoid collisions keeping `clearance` (docs/avoid.md), or not (`null`); `keys`, where
+ * given, the key rule taken with it (a rule chosen while avoid was off).
+ */
+export function setAvoid(clearance: number | null, keys?: KeyRule): Command {
   return {
     label: clearance === null ? 'avoid collisions: off' : `avoid collisions: clearance ${clearance}`,
-    apply: (s) => withAvoid(s, clearance),
+    apply: (s) => {
+      const on = withAvoid(s, clearance);
+      return keys ? withAvoidKeys(on, keys) : on;
+    },
+  };
+}
+
+/** Glide: the key poses of the avoidance tilt (`tilt`) or are kept (`keep`) (docs/avoid.md). */
+export function setAvoidKeys(keys: KeyRule): Command {
+  return {
+    label: keys === 'tilt' ? 'avoid collisions: key poses may tilt' : 'avoid collisions: key poses kept',
+    apply: (s) => withAvoidKeys(s, keys),
   };
 }
 

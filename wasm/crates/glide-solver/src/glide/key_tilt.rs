@@ -78,8 +78,8 @@ fn tilt_jacobian<F: Surface + ?Sized, M: Surface + ?Sized>(
         e[j] = DIFFERENCE_STEP;
         let (plus, _, _) = tilted(fixed, moving, fixed_uv, &(p + e))?;
         let (minus, _, _) = tilted(fixed, moving, fixed_uv, &(p - e))?;
-        let omega = (plus.rotation * minus.rotation.inverse()).scaled_axis()
-            / (2.0 * DIFFERENCE_STEP);
+        let omega =
+            (plus.rotation * minus.rotation.inverse()).scaled_axis() / (2.0 * DIFFERENCE_STEP);
         let dt = (plus.translation.vector - minus.translation.vector) / (2.0 * DIFFERENCE_STEP);
         let cbar = dt - omega.cross(&(middle - origin));
         t.fixed_view_mut::<3, 1>(0, j).copy_from(&omega);

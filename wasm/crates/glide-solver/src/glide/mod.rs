@@ -211,15 +211,7 @@ pub fn smooth_glide<F: Surface + ?Sized, M: Surface + ?Sized, C: Clearance>(
     // constrained phase alone finishes it (the rotation phase is its cheap start).
     let rotations = step == 0;
     let out = optimise_contacts(
-        fixed,
-        moving,
-        &objective,
-        &mut all,
-        opts,
-        rotations,
-        step,
-        budget,
-        avoid,
+        fixed, moving, &objective, &mut all, opts, rotations, step, budget, avoid,
     )?;
     iterations[0] += out.iterations[0];
     iterations[1] += out.iterations[1];

@@ -136,7 +136,12 @@ pub fn optimise_avoiding<O: PoseObjective>(
                 new.copy_from_slice(&base);
                 apply_twists(body, new, &twists, scale);
                 last = objective.energy(new);
-                Some(last + merit(&constraints(new, points, obstacles, &origin, pinned), &penalty))
+                Some(
+                    last + merit(
+                        &constraints(new, points, obstacles, &origin, pinned),
+                        &penalty,
+                    ),
+                )
             });
             if accepted.is_none() {
                 new.copy_from_slice(&base);

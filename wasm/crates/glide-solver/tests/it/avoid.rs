@@ -684,7 +684,10 @@ fn an_approximated_valley_keeps_its_clearance() {
     let free_worst = final_clearances(&s, &free)
         .into_iter()
         .fold(f64::INFINITY, f64::min);
-    assert!(free_worst < -0.01, "the free approximation should collide: {free_worst}");
+    assert!(
+        free_worst < -0.01,
+        "the free approximation should collide: {free_worst}"
+    );
     let r = solve(&s).unwrap();
     let tolerance = 1e-3 * c + 1e-9;
     let lowest = final_clearances(&s, &r);
@@ -705,7 +708,10 @@ fn an_approximated_valley_keeps_its_clearance() {
     let deviation = r.stats.key_deviation.clone().unwrap();
     for (k, d) in deviation.iter().enumerate() {
         let want = rms_distance(&f, &last.poses[k << steps], &keys.poses[k]);
-        assert!((d - want).abs() <= 1e-12 * (1.0 + want), "key {k}: {d} vs {want}");
+        assert!(
+            (d - want).abs() <= 1e-12 * (1.0 + want),
+            "key {k}: {d} vs {want}"
+        );
     }
     // The avoidance changed the motion (its energy is above the free approximation's); the
     // moved poses are those active at the final level, which its optimum may leave free.
