@@ -643,6 +643,25 @@ fn a_colliding_key_pose_tilts_clear_keeping_its_fixed_contact() {
     );
 }
 
+/// `"keys": "tilt"` with a clearance no tilt of the colliding key inside the cutting region can
+/// reach: the key is kept as given and the note says that no tilt cleared it.
+#[test]
+fn a_key_no_tilt_can_clear_is_kept_and_named() {
+    let s = scene(&valley_with_a_colliding_key(), Some((0.6, KeyRule::Tilt)), &[]);
+    let r = solve(&s).unwrap();
+    let notes: Vec<String> = r.stats.notes.iter().map(|n| n.to_string()).collect();
+    assert!(
+        notes.iter().any(|n| n.starts_with("key pose 1 collides")
+            && n.contains("no tilt of it inside the cutting region clears it")),
+        "{notes:?}"
+    );
+    assert!(!collisions(&r).is_empty());
+    assert_keys_kept(&r);
+    let keys = glide_solver::glide::key_motion(glide(&s)).unwrap();
+    assert_eq!(r.levels[0].poses, keys.poses);
+    assert_contact(&s, &r);
+}
+
 /// `"keys": "tilt"` where every key already keeps the clearance: nothing tilts, the result is
 /// that of `"keep"`, bit for bit.
 #[test]
