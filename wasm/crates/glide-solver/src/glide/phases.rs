@@ -259,6 +259,9 @@ pub fn optimise_contacts<
                 }
                 match trial(scale, new, new_contacts, new_jets) {
                     Ok(()) => {
+                        // Contact held at this (shorter) step: a longer one that lost it does
+                        // not make the point a failure.
+                        lost = None;
                         last = objective.energy(new);
                         Some(match avoiding.as_mut() {
                             Some(a) => {
@@ -300,7 +303,7 @@ pub fn optimise_contacts<
                         break;
                     }
                     match lost {
-                        // Every trial lost contact somewhere: say where, keep the poses in contact.
+                        // The shortest trial lost contact: say where, keep the poses in contact.
                         Some((i, e)) => failures.push(Note::ContactNotRestored {
                             step,
                             pose: i,

@@ -743,6 +743,55 @@ fn an_approximated_valley_keeps_its_clearance() {
     );
 }
 
+/// Approximating, a colliding key that is free (a stiffness) is one more free pose: it moves
+/// clear with no note; pinned (`null`) it is a kept key: with `"keep"` named, with `"tilt"`
+/// tilted clear, its fixed contact kept, and its deviation the tilt's RMS distance.
+#[test]
+fn approximating_a_free_colliding_key_moves_it_and_a_pinned_one_tilts() {
+    let c = 0.05;
+    let tolerance = 1e-3 * c + 1e-9;
+    let clear = |s: &Scene, r: &SolveResult| {
+        let worst = final_clearances(s, r)
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
+        assert!(worst >= -tolerance - 1e-12, "{worst}");
+        assert!(collisions(r).is_empty(), "{:?}", r.stats.problems);
+        assert!(r.stats.converged, "{:?}", r.stats.notes);
+        assert_contact(s, r);
+        assert_cutting(r);
+    };
+    let notes = |r: &SolveResult| -> Vec<String> {
+        r.stats.notes.iter().map(|n| n.to_string()).collect()
+    };
+    let mut v = valley_with_a_colliding_key();
+    v["approximate"] = json!([null, 100.0, 100.0, null]);
+    let s = scene(&v, Some((c, KeyRule::Keep)), &[]);
+    let r = solve(&s).unwrap();
+    assert!(!notes(&r).iter().any(|n| n.contains("collides")), "{:?}", notes(&r));
+    clear(&s, &r);
+    v["approximate"] = json!([null, null, 100.0, null]);
+    let kept = solve(&scene(&v, Some((c, KeyRule::Keep)), &[])).unwrap();
+    assert!(notes(&kept)
+        .iter()
+        .any(|n| n.starts_with("key pose 1 collides")));
+    let s = scene(&v, Some((c, KeyRule::Tilt)), &[]);
+    let r = solve(&s).unwrap();
+    assert!(!notes(&r).iter().any(|n| n.contains("collides")), "{:?}", notes(&r));
+    clear(&s, &r);
+    let g = glide(&s);
+    let steps = r.levels.len() - 1;
+    let last = &r.levels[steps];
+    assert_eq!(last.contacts[1 << steps].fixed_uv, g.contacts[1].fixed_uv);
+    let keys = glide_solver::glide::key_motion(g).unwrap();
+    assert_eq!(last.poses[0], keys.poses[0]);
+    let f = glide_features(g, &s.common.options);
+    let deviation = r.stats.key_deviation.clone().unwrap();
+    let tilt = rms_distance(&f, &last.poses[1 << steps], &keys.poses[1]);
+    assert!(tilt > 1e-3 && (deviation[1] - tilt).abs() <= 1e-12 * (1.0 + tilt));
+    assert_eq!(deviation[0], 0.0);
+    println!("pinned key 1 tilted: deviation {tilt:.6}, {:?}", r.stats.avoid);
+}
+
 /// Motion mode, `obstacles` with `approximate`: the gripper's approximated motion (end keys
 /// pinned) keeps every feature point out of the sphere at every final pose, the free key
 /// entries included; the pinned keys are exact.
