@@ -34,6 +34,8 @@ export const CONTROL_HELP: Readonly<Record<string, string>> = {
   'key-time-value':
     't_i: the selected key’s time; the motion reaches that key then (custom timing; it must lie between its neighbours’ times)',
   'key-time': 'The key’s time on the timeline: drag it to change it (never past a neighbour), click to select the key',
+  'period-end-value':
+    't_N₀: a closed motion’s period end, when it is back at key 1 (the period is t_N₀ − t₀; custom timing; it must come after the last key’s time)',
   approximate:
     'λ: approximate the keys with this stiffness instead of interpolating them (logarithmic; at the right end: interpolate); small λ smooths more, large λ holds the keys',
   pin: 'Pin: this key is interpolated exactly while the others are approximated',
@@ -55,6 +57,16 @@ export const CONTROL_HELP: Readonly<Record<string, string>> = {
   'obstacle-add-sphere':
     'Add a ball obstacle in the middle of the key poses (drag it in the view to move it); the motion keeps clear of it',
   'obstacle-add-box': 'Add an axis-aligned box obstacle in the middle of the key poses (drag it in the view to move it)',
+  'obstacle-edit': 'The obstacle whose size the fields below edit (a new obstacle is chosen when added)',
+  'obstacle-radius': 'r > 0: the sphere’s radius about its centre (scene units); the motion keeps the clearance c outside it',
+  ...Object.fromEntries(
+    (['min', 'max'] as const).flatMap((corner) =>
+      (['x', 'y', 'z'] as const).map((axis) => [
+        `obstacle-${corner}-${axis}`,
+        `${corner}_${axis}: the box’s ${corner === 'min' ? 'lowest' : 'highest'} ${axis} (scene units; min ≤ max on each axis); the box is axis-aligned in the fixed frame`,
+      ]),
+    ),
+  ),
 };
 
 /** Help of a surface editor's controls, by their test id without the `fixed-` / `moving-` prefix. */

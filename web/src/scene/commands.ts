@@ -5,11 +5,13 @@
 import {
   type KeyRule,
   type ObstacleKind,
+  type ObstacleSize,
   obstacleKind,
   withAvoid,
   withAvoidKeys,
   withObstacle,
   withObstacleAt,
+  withObstacleSize,
   withoutObstacle,
 } from './avoid';
 import { deleteKey, insertKey, type KeyEntryJson, moveOnFixed, setAngle, setMovingUv, setPose } from './edits';
@@ -219,6 +221,11 @@ export function moveObstacle(i: number, kind: ObstacleKind, center: Vec3): Comma
   return { label: `move ${obstacleName(i, kind)}`, apply: (s) => withObstacleAt(s, i, center) };
 }
 
+/** Obstacle `i` (of `kind`) resized: a sphere's radius, a box's corners (`what` names the field, "radius"). */
+export function resizeObstacle(i: number, kind: ObstacleKind, size: ObstacleSize, what: string): Command {
+  return { label: `${obstacleName(i, kind)}: ${what}`, apply: (s) => withObstacleSize(s, i, size) };
+}
+
 /** Obstacle `i` (of `kind`) removed. */
 export function removeObstacle(i: number, kind: ObstacleKind): Command {
   return { label: `delete ${obstacleName(i, kind)}`, apply: (s) => withoutObstacle(s, i) };
@@ -242,6 +249,31 @@ export function typeKeyTime(mode: Mode, i: number, t: number, times: number[]): 
         times.map((x, k) => (k === i ? t : x)),
       ),
   };
+}
+
+/** What the history calls the last entry of a closed motion's times, the period's end. */
+export const PERIOD_END = 'the period’s end';
+
+/**
+ * A closed motion's period end (the last of its `times`, docs/timing.md) to `t`, kept after the
+ * last key (a drag, as {@link setKeyTime}): the timing becomes custom times.
+ */
+export function setPeriodEnd(t: number, times: number[]): Command {
+  return {
+    label: `time of ${PERIOD_END}`,
+    apply: (s) => timing.withTimes(periodic(s, times), timing.clampedTimes(times, times.length - 1, t)),
+  };
+}
+
+/** A closed motion's period end typed: taken as it is (the solver refuses one not after the last key, naming it). */
+export function typePeriodEnd(t: number, times: number[]): Command {
+  return { label: `time of ${PERIOD_END}`, apply: (s) => timing.withTimes(periodic(s, times), [...times.slice(0, -1), t]) };
+}
+
+/** `s`, which must be closed with `times` one per key and the period's end. */
+function periodic(s: SceneState, times: number[]): SceneState {
+  if (!s.closed || times.length !== timing.timeCount(s)) throw new Error('only a closed motion’s times end with its period');
+  return s;
 }
 
 /** A timing rule (`times` of that word), or custom times (`times`: those shown now). */

@@ -647,7 +647,11 @@ fn a_colliding_key_pose_tilts_clear_keeping_its_fixed_contact() {
 /// reach: the key is kept as given and the note says that no tilt cleared it.
 #[test]
 fn a_key_no_tilt_can_clear_is_kept_and_named() {
-    let s = scene(&valley_with_a_colliding_key(), Some((0.6, KeyRule::Tilt)), &[]);
+    let s = scene(
+        &valley_with_a_colliding_key(),
+        Some((0.6, KeyRule::Tilt)),
+        &[],
+    );
     let r = solve(&s).unwrap();
     let notes: Vec<String> = r.stats.notes.iter().map(|n| n.to_string()).collect();
     assert!(
@@ -760,14 +764,17 @@ fn approximating_a_free_colliding_key_moves_it_and_a_pinned_one_tilts() {
         assert_contact(s, r);
         assert_cutting(r);
     };
-    let notes = |r: &SolveResult| -> Vec<String> {
-        r.stats.notes.iter().map(|n| n.to_string()).collect()
-    };
+    let notes =
+        |r: &SolveResult| -> Vec<String> { r.stats.notes.iter().map(|n| n.to_string()).collect() };
     let mut v = valley_with_a_colliding_key();
     v["approximate"] = json!([null, 100.0, 100.0, null]);
     let s = scene(&v, Some((c, KeyRule::Keep)), &[]);
     let r = solve(&s).unwrap();
-    assert!(!notes(&r).iter().any(|n| n.contains("collides")), "{:?}", notes(&r));
+    assert!(
+        !notes(&r).iter().any(|n| n.contains("collides")),
+        "{:?}",
+        notes(&r)
+    );
     clear(&s, &r);
     v["approximate"] = json!([null, null, 100.0, null]);
     let kept = solve(&scene(&v, Some((c, KeyRule::Keep)), &[])).unwrap();
@@ -776,7 +783,11 @@ fn approximating_a_free_colliding_key_moves_it_and_a_pinned_one_tilts() {
         .any(|n| n.starts_with("key pose 1 collides")));
     let s = scene(&v, Some((c, KeyRule::Tilt)), &[]);
     let r = solve(&s).unwrap();
-    assert!(!notes(&r).iter().any(|n| n.contains("collides")), "{:?}", notes(&r));
+    assert!(
+        !notes(&r).iter().any(|n| n.contains("collides")),
+        "{:?}",
+        notes(&r)
+    );
     clear(&s, &r);
     let g = glide(&s);
     let steps = r.levels.len() - 1;
@@ -789,7 +800,10 @@ fn approximating_a_free_colliding_key_moves_it_and_a_pinned_one_tilts() {
     let tilt = rms_distance(&f, &last.poses[1 << steps], &keys.poses[1]);
     assert!(tilt > 1e-3 && (deviation[1] - tilt).abs() <= 1e-12 * (1.0 + tilt));
     assert_eq!(deviation[0], 0.0);
-    println!("pinned key 1 tilted: deviation {tilt:.6}, {:?}", r.stats.avoid);
+    println!(
+        "pinned key 1 tilted: deviation {tilt:.6}, {:?}",
+        r.stats.avoid
+    );
 }
 
 /// Motion mode, `obstacles` with `approximate`: the gripper's approximated motion (end keys
