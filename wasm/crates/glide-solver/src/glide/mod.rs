@@ -230,6 +230,13 @@ pub fn smooth_glide<F: Surface + ?Sized, M: Surface + ?Sized>(
     })
 }
 
+/// The most minimisations of Alg. 1 that place one step's new contact points on a surface. Those
+/// points only start the pose optimisation, which moves them to its own optimum; a curve step
+/// still descending after this many is crawling along a flat valley of its energy (uneven key
+/// times on a curved surface: 50 minimisations without converging), where more buy the poses
+/// nothing (docs/benchmarks/timing.md). With uniform times the examples' steps need at most 9.
+pub const INSERTION_CURVE_ITERATIONS: usize = 12;
+
 /// The contact poses one step inserts between the entries of `motion` (Sect. 5.2, the curve
 /// scheme with the level's `spacing` on both surfaces), with the notes on where it had to fall
 /// back.
@@ -243,7 +250,7 @@ fn inserted_contact_poses<F: Surface + ?Sized, M: Surface + ?Sized>(
     budget: Option<&Budget>,
 ) -> Result<(Gliding, Vec<Note>), NumericError> {
     let curve = CurveOptions {
-        max_iterations: opts.max_iterations,
+        max_iterations: opts.max_iterations.min(INSERTION_CURVE_ITERATIONS),
         tolerance: opts.tolerance,
         method: CurveMethod::Tangential,
     };
