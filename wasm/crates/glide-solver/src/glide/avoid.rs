@@ -137,6 +137,9 @@ pub struct LevelAvoidance<'a, C: Clearance> {
     system: Vec<Vec<Linearised>>,
     /// Where each pose was when the body was last searched there.
     searched: Vec<Option<Pose>>,
+    /// The poses held where they are (an approximating level's pinned ones): they have no
+    /// constraints here; they are kept, and checked with the key poses.
+    held: Vec<bool>,
     /// Whether `current` holds bounds (see [`Clearance::bounded_constraints`]) rather than the
     /// measured constraints.
     bounded: bool,
@@ -151,14 +154,16 @@ pub struct Saved<W> {
 }
 
 impl<'a, C: Clearance> LevelAvoidance<'a, C> {
-    /// The state at the inserted poses `new` (their contacts and jets): no witnesses (the
+    /// The state at the variable poses `new` (their contacts and jets): no witnesses (the
     /// first outer step searches the body at the free optimum), no multipliers. `mass` is the
-    /// feature points' mass, `origin` the working frame's.
+    /// feature points' mass, `origin` the working frame's; the poses `held` marks have no
+    /// constraints (they do not move).
     pub fn start(
         clearance: &'a C,
         new: Poses,
         origin: Vector3<f64>,
         mass: f64,
+        held: impl Fn(usize) -> bool,
     ) -> LevelAvoidance<'a, C> {
         let n = new.poses.len();
         let mut a = LevelAvoidance {
@@ -169,40 +174,43 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             current: vec![Vec::new(); n],
             system: Vec::new(),
             searched: vec![None; n],
+            held: (0..n).map(held).collect(),
             bounded: false,
             first: 0,
         };
-        a.measure(new);
+        a.evaluate(new);
         a
     }
 
     /// The constraints at `m` (the inserted poses as they are now) become the current ones;
-    /// returns their merit (the sum of the augmented Lagrangian terms). A constraint that
-    /// cannot have come below `lambda / mu` since it was last measured is bounded instead (see
-    /// [`Clearance::bounded_constraints`]): the merit and the step's system are the same, and
-    /// [`Self::outer`] measures every constraint again.
+    /// returns their merit (the sum of the augmented Lagrangian terms).
     pub fn evaluate(&mut self, m: Poses) -> f64 {
-        self.evaluate_with(m, false, None)
+        self.evaluate_with(m, true, None)
     }
 
     /// [`Self::evaluate`] at a line search's trial `m` whose fairness energy is `energy`, which
-    /// is rejected where its merit exceeds `allowed`: the poses are measured, from the one that
-    /// rejected the last trial on, until the merit cannot come to `allowed` (the energy, the
-    /// terms so far and the least term of each pose left, `-lambda^2 / (2 mu)` per constraint,
-    /// exceed it beyond rounding), and that bound on the constraints' merit is returned (the
-    /// poses left keep their constraints: the trial is rejected). Else the merit, as
-    /// [`Self::evaluate`] returns it.
+    /// is rejected where its merit exceeds `allowed`. A constraint that cannot have come below
+    /// `lambda / mu` since it was last measured is bounded instead (see
+    /// [`Clearance::bounded_constraints`]): the merit and the step's system are the same. And
+    /// the poses are measured, from the one that rejected the last trial on, only until the
+    /// merit cannot come to `allowed` (the energy, the terms so far and the least term of each
+    /// pose left, `-lambda^2 / (2 mu)` per constraint, exceed it beyond rounding): that bound on
+    /// the constraints' merit is returned, and the poses left keep their constraints (the trial
+    /// is rejected). [`Self::outer`] and [`Self::settle`] measure every constraint again.
     pub fn evaluate_trial(&mut self, m: Poses, energy: f64, allowed: f64) -> f64 {
         self.evaluate_with(m, false, Some((energy, allowed)))
     }
 
-    /// Every constraint at `m` measured (see [`Self::evaluate`]).
-    fn measure(&mut self, m: Poses) -> f64 {
-        self.evaluate_with(m, true, None)
+    /// The constraints at `m` measured where [`Self::evaluate_trial`] left bounds: before
+    /// [`Self::summary`] reads them.
+    pub fn settle(&mut self, m: Poses) {
+        if self.bounded {
+            self.evaluate(m);
+        }
     }
 
-    /// [`Self::evaluate`], with `exact` [`Self::measure`], with `stop` (the trial's energy and
-    /// allowed merit) [`Self::evaluate_trial`].
+    /// [`Self::evaluate`], or [`Self::evaluate_trial`] with `stop` (the trial's energy and
+    /// allowed merit) and not `exact`.
     fn evaluate_with(&mut self, m: Poses, exact: bool, stop: Option<(f64, f64)>) -> f64 {
         let ranged = usize::from(self.clearance.contact_range().is_some()) * 2;
         let n = m.poses.len();
@@ -224,6 +232,9 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             let at = at(&m, i);
             let cs = &mut self.current[i];
             cs.clear();
+            if self.held[i] {
+                continue;
+            }
             if let Some((lo, hi)) = self.clearance.contact_range() {
                 let v = within_range(m.contacts[i].moving_uv.y, lo, hi);
                 for value in [v - lo, hi - v] {
@@ -310,6 +321,13 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
             .collect();
     }
 
+    /// Pose `i`'s constraints at the poses [`Self::evaluate`] last saw, linearised in its twist
+    /// about the working origin (the contact range's two bounds first, with a zero gradient:
+    /// the range is a bound on a contact parameter, not on the pose).
+    pub fn constraints(&self, i: usize) -> &[Linearised] {
+        &self.current[i]
+    }
+
     /// The terms of inserted pose `i` in the step's system (see [`Penalty::terms`]).
     pub fn terms(&self, i: usize, newton: bool) -> Option<(SMatrix<f64, 6, 6>, TwistVector)> {
         self.penalty.terms(i, &self.system[i], newton)
@@ -337,13 +355,14 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
         // The witnesses where the measured constraints would have moved them, for the
         // searches to tell the new ones from them.
         if self.bounded {
-            self.measure(m);
+            self.evaluate(m);
         }
         let mut found = 0;
         let (tolerance, reach) = (self.clearance.tolerance(), self.clearance.reach());
         for i in 0..m.poses.len() {
-            if self.searched[i]
-                .is_some_and(|was| displacement(&was, &m.poses[i], reach) <= tolerance)
+            if self.held[i]
+                || self.searched[i]
+                    .is_some_and(|was| displacement(&was, &m.poses[i], reach) <= tolerance)
             {
                 continue;
             }
@@ -353,14 +372,14 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
                 .discover(&at(&m, i), DISCOVERY_MARGIN, &mut self.witnesses[i]);
         }
         if found > 0 {
-            self.measure(m);
+            self.evaluate(m);
         }
         let out = self
             .penalty
             .update(&self.current, 0.5 * self.clearance.tolerance());
         // The multipliers changed: so did the merit of the poses as they are (measured: the
         // level's summary reads these constraints).
-        self.measure(m);
+        self.evaluate(m);
         out
     }
 

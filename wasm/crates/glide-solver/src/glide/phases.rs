@@ -167,6 +167,7 @@ pub fn optimise_contacts<
                 poses,
                 body.origin,
                 body.moments.mass,
+                |i| objective.pinned(i),
             ))
         }
         _ => None,
@@ -258,6 +259,9 @@ pub fn optimise_contacts<
                 }
                 match trial(scale, new, new_contacts, new_jets) {
                     Ok(()) => {
+                        // Contact held at this (shorter) step: a longer one that lost it does
+                        // not make the point a failure.
+                        lost = None;
                         last = objective.energy(new);
                         Some(match avoiding.as_mut() {
                             Some(a) => {
@@ -300,7 +304,7 @@ pub fn optimise_contacts<
                         break;
                     }
                     match lost {
-                        // Every trial lost contact somewhere: say where, keep the poses in contact.
+                        // The shortest trial lost contact: say where, keep the poses in contact.
                         Some((i, e)) => failures.push(Note::ContactNotRestored {
                             step,
                             pose: i,
@@ -315,6 +319,12 @@ pub fn optimise_contacts<
         }
         let Some(a) = avoiding.as_mut() else { break };
         if !converged2 || !failures.is_empty() || cut {
+            // The summary reads the constraints at the poses as they are: measured.
+            a.settle(Poses {
+                poses: new,
+                contacts: new_contacts,
+                jets: new_jets,
+            });
             break;
         }
         outer += 1;
