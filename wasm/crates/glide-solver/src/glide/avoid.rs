@@ -249,7 +249,6 @@ impl<'a, C: Clearance> LevelAvoidance<'a, C> {
                 self.clearance
                     .constraints(&at, &self.origin, &mut self.witnesses[i], cs);
             } else {
-                let mu = self.penalty.mu;
                 floors.clear();
                 floors.extend(self.penalty.lambda[i].iter().skip(ranged).map(|l| l / mu));
                 self.clearance.bounded_constraints(
