@@ -90,7 +90,7 @@ test('labels, the inset and the reduced resolution, on one page', async ({ page,
 
   await step(
     problems,
-    'software rendering draws a drag at a reduced resolution with fewer faint copies, and the view sharp and whole again after it',
+    'software rendering draws a drag at a reduced resolution with fewer faint copies and coarser meshes, and the view sharp and whole again after it',
     async () => {
       expect(await page.evaluate(() => window.glide.debug.software())).toBe(true); // SwiftShader here
       const copies = () => page.evaluate(() => window.glide.debug.levelCopies());
@@ -112,10 +112,14 @@ test('labels, the inset and the reduced resolution, on one page', async ({ page,
       // While dragging, a few copies spread over the motion (draw-quality.ts).
       expect(await copies()).toBe(gestureCopies(await poses()));
       expect(await copies()).toBeLessThan(await poses());
+      // And the fixed surface and the key bodies from their coarser meshes (drag-detail.ts).
+      const coarser = () => page.evaluate(() => window.glide.debug.coarserTriangles());
+      expect(await coarser()).toBeGreaterThan(0);
       await page.mouse.up();
       await page.evaluate(() => window.glide.idle());
       expect(await page.evaluate(() => window.glide.debug.resolutionScale())).toBe(1);
       expect(await copies()).toBe(await poses());
+      expect(await coarser()).toBe(0);
       // The same for an orbit.
       const box = (await page.locator('#view').boundingBox())!;
       const at = { x: box.x + box.width * 0.3, y: box.y + box.height * 0.22 };

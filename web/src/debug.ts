@@ -54,6 +54,8 @@ export interface GlideDebug {
   bodyTriangles(): number;
   /** How many faint copies of the body (the computed poses) the last frame drew. */
   levelCopies(): number;
+  /** How many triangles fewer the last frame drew from coarser meshes (a gesture in software rendering; 0: none). */
+  coarserTriangles(): number;
   /** Canvas points of the obstacles' centres as drawn (docs/avoid.md). */
   obstacleScreenPoints(): { x: number; y: number }[];
   /** The final poses drawn in the moved poses' shade, that shade (CSS), and canvas points on each copy. */
@@ -156,6 +158,7 @@ export function debugProbes(app: App, pointer: PointerInput, avoid: AvoidDrawn):
       return (g.index?.count ?? g.getAttribute('position').count) / 3;
     },
     levelCopies: () => view.lastFrame.copies,
+    coarserTriangles: () => view.lastFrame.coarser,
     obstacleScreenPoints: () => avoid.obstacles.centres().map((c) => view.pick.toCanvas(c)),
     movedPoses: () => {
       const d = avoid.moved.drawn();

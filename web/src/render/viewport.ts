@@ -6,13 +6,13 @@
 import * as THREE from 'three';
 import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { PoseJson, Vec3 } from '../scene/types';
-import type { MeshData } from '../worker/protocol';
+import type { CamTool, MeshData } from '../worker/protocol';
 import type { BodyShape } from './body';
 import { CameraRig } from './camera-rig';
 import { type FinalView, type KeyMode, type KeyView, SceneContent, type ViewOptions } from './content';
 import { ToolBody } from './tool-body';
-import type { CamTool } from '../worker/protocol';
 import { createRenderer } from './capabilities';
+import { coarsen, detailOf } from './drag-detail';
 import { FrameLoop } from './frame-loop';
 import { type Gesture, Gestures, SOFTWARE_INTERACTION_SCALE } from './gestures';
 import { Handles } from './handles';
@@ -134,10 +134,11 @@ export class Viewport {
     if (this.gestures.set(source, on)) this.requestRender();
   }
 
-  /** The last frame drawn: its resolution relative to the canvas' and its faint copies of the body (fewer during a gesture in software rendering). */
-  get lastFrame(): { scale: number; copies: number } {
-    return { scale: this.gestures.scale, copies: this.content.levelCopiesDrawn };
+  /** The last frame drawn: its resolution relative to the canvas', its faint copies, the triangles its coarser meshes saved (drag-detail.ts). */
+  get lastFrame(): { scale: number; copies: number; coarser: number } {
+    return { scale: this.gestures.scale, copies: this.content.levelCopiesDrawn, coarser: this.coarser };
   }
+  private coarser = 0;
 
   // ---- the scene's content ----
 
@@ -386,10 +387,13 @@ export class Viewport {
     // The warm-up frame also draws the reduced path once (overdrawn at once), for its programs.
     const reduced = this.gestures.reduceNextFrame();
     this.content.thinLevel(reduced);
+    const coarse = reduced ? coarsen(detailOf(this.content)) : null;
+    this.coarser = coarse?.triangles ?? 0;
     if (reduced || (this.software && firstUse)) {
       this.reducedResolution.render(this.renderer, this.scene, this.camera, SOFTWARE_INTERACTION_SCALE);
     }
     if (!reduced) this.renderer.render(this.scene, this.camera);
+    coarse?.restore();
     if (firstUse) this.scene.remove(firstUse);
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
     const labelsPending = this.keyLabels.update(this.camera, { w, h });
