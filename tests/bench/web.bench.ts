@@ -507,7 +507,7 @@ test('web benchmark', async ({ browser }) => {
   lines.push('| no key bodies / no faint copies / no curves / no markers | 12.0 / 8.0 / 9.5 / -26.0 | |');
   lines.push('| the panels hidden | 15.5 (-8.3) | 20, 28235 |');
   lines.push('| 98,000 more (degenerate) triangles in one draw call | -49.3 | 21, 126275 |');
-  lines.push('| 20 more draw calls (small spheres) | 14.0 / -8.0 | 40, 38635 |');
+  lines.push('| 20 more draw calls (spheres, tiny / full size) | 14.0 / -8.0 | 40, 38635 |');
   lines.push('| an opaque canvas (`alpha: false`) or a `desynchronized` one (runs of their own) | within the noise | |');
   lines.push('');
   lines.push("So the GPU process's ~100 ms of a drag frame is: about 13 ms that any WebGL frame costs there");
@@ -545,6 +545,10 @@ test('web benchmark', async ({ browser }) => {
   lines.push('Medians, before to after: 2.5 to 3.2 frames per second, latency 654 to 498 ms (90 %: 977 to 718), GPU process');
   lines.push('147 to 125 ms a frame, all processes 191 to 167: about 15 % less processor time per frame, at a load of');
   lines.push('about 10 (the control pair of one build against itself differed by up to 7 ms a frame and 70 ms of latency).');
+  lines.push('The whole benchmark run after this change (the tables above: load 6.4 before it, 2.5 after it) against');
+  lines.push('the one before it (load 3.8 before, 8.2 after): 6.6 against 3.8 frames per second and 224 against 430 ms');
+  lines.push('latency (median) at 800 x 500, 5.2 against 1.9 and 332 against 920 ms at 1280 x 720. Most of that is the');
+  lines.push('lower load; the paired drags above are the comparison under the same load.');
   lines.push('');
   lines.push('## Build options of the WebAssembly (measured by hand, 2026-12-12)');
   lines.push('');
