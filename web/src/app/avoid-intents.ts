@@ -4,7 +4,7 @@
 // added, dragged (one history step per drag), resized (checked by the solver first, as avoid is)
 // and deleted.
 import * as commands from '../scene/commands';
-import { type ObstacleKind, type ObstacleSize, type Region, obstacleIn, obstacleKind } from '../scene/avoid';
+import { type KeyRule, type ObstacleKind, type ObstacleSize, type Region, obstacleIn, obstacleKind } from '../scene/avoid';
 import { toScene } from '../scene/state';
 import type { Vec3 } from '../scene/types';
 import { SolverError } from '../worker/client';
@@ -14,9 +14,14 @@ import type { IntentParts } from './key-intents';
 export class AvoidIntents {
   constructor(private readonly p: Pick<IntentParts, 'store' | 'service' | 'work'>) {}
 
-  /** Avoid collisions keeping `clearance`, or not (`null`); rejects with the solver's message. */
-  setAvoid(clearance: number | null): Promise<void> {
-    return this.checked(() => commands.setAvoid(clearance));
+  /** Avoid collisions keeping `clearance` (with the key rule `keys`, where given), or not (`null`); rejects with the solver's message. */
+  setAvoid(clearance: number | null, keys?: KeyRule): Promise<void> {
+    return this.checked(() => commands.setAvoid(clearance, keys));
+  }
+
+  /** The key poses may tilt (`tilt`) or are kept (`keep`); rejects with the solver's message. */
+  setAvoidKeys(keys: KeyRule): Promise<void> {
+    return this.checked(() => commands.setAvoidKeys(keys));
   }
 
   /**
