@@ -124,6 +124,15 @@ pub fn solve(
     // inserted pose's at the end of its level (which searched the whole body there), neither
     // moved since. Approximating, every free pose moves at every level: the final level's
     // check is the one.
+    // A level whose optimisation stopped short (not converged, or the budget spent) may have
+    // moved its poses after their last check: those are measured afresh below.
+    let settled = |l: usize| {
+        result
+            .levels
+            .get(l + 1)
+            .is_some_and(|level| level.converged)
+            && !result.stats.budget_exceeded
+    };
     let mut finals = vec![None; n];
     for (k, r) in key_reports.iter().enumerate() {
         if kept(k) {
@@ -131,7 +140,10 @@ pub fn solve(
         }
     }
     if approximation.is_some() {
-        if let Some(s) = steps.last().filter(|s| s.poses.len() == n) {
+        if let Some(s) = steps
+            .last()
+            .filter(|s| s.poses.len() == n && done > 0 && settled(done - 1))
+        {
             for (i, (r, _)) in s.poses.iter().enumerate() {
                 if !kept_final(i) {
                     finals[i] = Some(*r);
@@ -139,14 +151,19 @@ pub fn solve(
             }
         }
     } else {
-        for (l, s) in steps.iter().enumerate().take(done) {
+        for (l, s) in steps
+            .iter()
+            .enumerate()
+            .take(done)
+            .filter(|&(l, _)| settled(l))
+        {
             for (j, (r, _)) in s.poses.iter().enumerate() {
                 finals[(2 * j + 1) << (done - l - 1)] = Some(*r);
             }
         }
     }
-    // A level that ran without the avoidance (none, as it forces the constrained phase) would
-    // leave its poses unchecked: they are checked here.
+    // A level that ran without the avoidance (none, as it forces the constrained phase) or
+    // stopped short would leave its poses unchecked: they are checked here.
     let finals: Vec<PoseReport> = finals
         .into_iter()
         .enumerate()

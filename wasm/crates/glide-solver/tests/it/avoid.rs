@@ -1050,3 +1050,44 @@ fn a_mesh_body_keeps_its_vertices_out_of_a_sphere() {
         stuck.stats.problems
     );
 }
+
+/// Regression, found by `no_pose_inside_an_obstacle_goes_unreported` (the exact input): a sphere
+/// across a short plane path that level 2 does not converge on. Its poses moved after their last
+/// check, which the report then used: poses 1 and 3 lay 0.084 and 0.219 inside the sphere, with
+/// no collision run and a least clearance of -7e-11. A level that stops short is measured again.
+#[test]
+fn an_unconverged_level_reports_the_poses_it_left_inside_an_obstacle() {
+    let o = Obstacle::Sphere {
+        center: Point3::new(0.022474157055468985, 0.0, 0.7319065777772797),
+        radius: 0.4961340333014943,
+    };
+    let s = plane_path(-0.27655856807062185, o);
+    let r = solve(&s).unwrap();
+    assert!(!r.levels.last().unwrap().converged);
+    let g = glide(&s);
+    let body = Body::of(g);
+    let last = r.levels.last().unwrap();
+    let runs = collisions(&r);
+    let mut lowest = f64::INFINITY;
+    let mut inside = 0;
+    for (i, (p, c)) in last.poses.iter().zip(&last.contacts).enumerate() {
+        let on_tool = glide_solver::surface::Surface::point(&g.moving.surface, c.moving_uv);
+        let m = lowest_clearance(&body, p, &on_tool, 0.0, None, &g.obstacles);
+        lowest = lowest.min(m);
+        if m < -1e-6 {
+            inside += 1;
+            assert!(
+                runs.iter().any(|q| q.from <= i && i <= q.to),
+                "pose {i} is {} inside the obstacle, no run: {:?}",
+                -m,
+                r.stats.problems
+            );
+        }
+    }
+    assert!(inside > 0, "the case should leave a pose inside");
+    let reported = r.stats.avoid.as_ref().unwrap().min_clearance.unwrap();
+    assert!(
+        (reported - lowest).abs() < 1e-3,
+        "{reported} against {lowest}"
+    );
+}
