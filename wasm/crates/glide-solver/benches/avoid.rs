@@ -1,6 +1,7 @@
 //! Benchmarks of collision-free gliding (docs/avoid.md): a 65-pose glide past a wall (a box
 //! beside the path that the free glide's holder runs into), the avoidance active at a part of
-//! its poses, and the valley and clamp scenes of the tests; each prints its `stats.avoid` once
+//! its poses; one past two walls, active at a third of its poses; and the valley and clamp
+//! scenes of the tests; each prints its `stats.avoid` once
 //! (active poses, energy ratio to the free glide). Results: docs/benchmarks/avoid.md.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -39,6 +40,23 @@ fn wall() -> Scene {
         max: Point3::new(1.1, -1.42, 2.5),
     };
     with_avoid(&v, 0.1, vec![wall])
+}
+
+/// The goal's case: a 65-pose glide (3 keys, 5 steps) with the avoidance active at a third of its
+/// poses. The cutter of [`wall`] over a plane, its path bending away from two walls (boxes), one
+/// beside each half of it, 0.1 into the free glide's holder. Clearance 0.1.
+fn two_walls() -> Scene {
+    let c =
+        |u: f64, v: f64| json!({"fixed_uv": [u, v], "moving_uv": [0.0, -PI / 4.0], "angle": 0.0});
+    let v = json!({"mode": "glide", "steps": 5,
+        "fixed": {"preset": "plane"}, "moving": {"preset": "cutter"},
+        "contacts": [c(-1.95, 0.0), c(0.0, 0.2), c(1.95, 0.0)],
+        "tool": {"shank_diameter": 0.5, "stickout": 1.2, "holder_diameter": 1.2, "holder_length": 1.0}});
+    let wall = |a: f64, b: f64| Obstacle::Box {
+        min: Point3::new(a, -2.42, 0.3),
+        max: Point3::new(b, -1.42, 2.5),
+    };
+    with_avoid(&v, 0.1, vec![wall(-1.1, -0.7), wall(0.7, 1.1)])
 }
 
 /// The valley of the tests: a long tool leaning towards the rising wall of a steep wave's trough.
@@ -93,6 +111,7 @@ fn avoid(c: &mut Criterion) {
     example_ratios();
     for (name, scene) in [
         ("wall-65-poses", wall()),
+        ("two-walls-65-poses", two_walls()),
         ("valley-25-poses", valley()),
         ("clamp-25-poses", clamp()),
     ] {
