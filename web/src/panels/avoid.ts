@@ -15,6 +15,7 @@ import { describe } from './help';
 import { ObstacleSizeEditor } from './obstacle-size';
 import { testId } from './panel';
 import './avoid.css';
+import { fieldError } from './field-error';
 
 /** The tool folder's *avoid collisions* and clearance, with the line that says why a value was refused. */
 export class AvoidControls {
@@ -44,10 +45,7 @@ export class AvoidControls {
       if (this.params.avoid) void this.apply(() => this.edits.setAvoidKeys(on ? 'tilt' : 'keep'));
     });
     this.controllers = [toggle, clearance, tilt];
-    this.error = document.createElement('div');
-    this.error.className = 'field-error';
-    this.error.dataset.testid = 'avoid-error';
-    this.error.setAttribute('role', 'alert');
+    this.error = fieldError('avoid-error');
     folder.$children.append(this.error);
     reads.on('change', (scene) => {
       this.error.textContent = '';

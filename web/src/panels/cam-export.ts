@@ -11,6 +11,7 @@ import { SOLVER } from '../scene/solver';
 import { isCutterScene } from '../scene/tool';
 import type { CamExport } from '../worker/protocol';
 import { machineRows } from './machine';
+import { fieldError } from './field-error';
 
 type Format = 'apt' | 'cl' | 'gcode';
 
@@ -42,10 +43,7 @@ export function camExportRows(
 ): HTMLElement[] {
   const tolerance = field('export-tolerance', 'CAM export tolerance (scene units)', String(SOLVER.default_export_tolerance));
   const feed = field('export-feed', 'feed rate (scene units per minute), optional', '', 'feed (optional)');
-  const error = document.createElement('div');
-  error.className = 'field-error';
-  error.dataset.testid = 'cam-export-error';
-  error.setAttribute('role', 'alert');
+  const error = fieldError('cam-export-error');
   const status = document.createElement('div');
   status.dataset.testid = 'cam-export-status';
   status.setAttribute('aria-live', 'polite');

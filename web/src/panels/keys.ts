@@ -14,6 +14,7 @@ import type { ContactPoseJson, DomainJson, ParamRangeJson, PoseJson, Vec2 } from
 import { presetName } from '../scene/user-surface';
 import { KEY_WORDS } from '../scene/words';
 import { testId } from './panel';
+import { fieldError } from './field-error';
 
 const DEG = 180 / Math.PI;
 
@@ -98,10 +99,7 @@ export class KeysPanel {
     this.addButton = this.button('+ add after selected', 'add-key', () => void keys.addKeyAfter());
     this.deleteButton = this.button('delete selected', 'delete-key', () => keys.deleteKey());
     buttons.append(this.addButton, this.deleteButton);
-    this.error = document.createElement('div');
-    this.error.className = 'field-error';
-    this.error.dataset.testid = 'key-error';
-    this.error.setAttribute('role', 'alert');
+    this.error = fieldError('key-error');
     box.append(this.help, this.list, buttons, this.error);
     folder.$children.append(box);
 

@@ -4,6 +4,7 @@
 // with its message naming the field, and the last good machine stays.
 import type { MachineSetting } from '../app/machine';
 import { CUSTOM_MACHINE, MACHINE_FILES } from '../scene/machine';
+import { fieldError } from './field-error';
 
 type Machine = Pick<MachineSetting, 'current' | 'onChange' | 'choose' | 'apply'>;
 
@@ -32,10 +33,7 @@ export function machineRows(machine: Machine, row: (...items: HTMLElement[]) => 
   apply.type = 'button';
   apply.textContent = 'use this machine';
   apply.dataset.testid = 'machine-apply';
-  const error = document.createElement('div');
-  error.className = 'field-error';
-  error.dataset.testid = 'machine-error';
-  error.setAttribute('role', 'alert');
+  const error = fieldError('machine-error');
 
   const refused = (r: { message: string } | null) => {
     error.textContent = r ? `machine not used: ${r.message}` : '';

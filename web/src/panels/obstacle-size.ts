@@ -11,6 +11,7 @@ import { obstacleName } from '../scene/commands';
 import type { SceneJson, Vec3 } from '../scene/types';
 import { describeControl } from './help';
 import { testId } from './panel';
+import { fieldError } from './field-error';
 
 const AXES = ['x', 'y', 'z'] as const;
 const CORNERS = ['min', 'max'] as const;
@@ -33,7 +34,7 @@ export class ObstacleSizeEditor {
   private readonly row = document.createElement('label');
   private readonly choice = document.createElement('select');
   private readonly fields = new Map<Field, NumberController>();
-  readonly error = document.createElement('div');
+  readonly error = fieldError('obstacle-error');
 
   constructor(
     folder: GUI,
@@ -60,9 +61,6 @@ export class ObstacleSizeEditor {
     };
     add('radius', 'radius');
     for (const corner of CORNERS) for (const axis of AXES) add(`${corner}-${axis}`, `${corner} ${axis}`);
-    this.error.className = 'field-error';
-    this.error.dataset.testid = 'obstacle-error';
-    this.error.setAttribute('role', 'alert');
     folder.$children.append(this.error);
     reads.on('change', (scene) => {
       this.error.textContent = '';

@@ -23,6 +23,7 @@ import { fieldBelow, paramRange, patchSurface } from '../scene/surface-input';
 import type { Refusal } from '../worker/protocol';
 import { isBSpline, isFormula } from '../scene/user-surface';
 import { type Panel, testId } from './panel';
+import { fieldError } from './field-error';
 
 type Which = 'fixed' | 'moving';
 
@@ -32,14 +33,6 @@ const TYPING: CommitOptions = { group: 'run' };
 /** How long typing pauses before the text goes to the solver. */
 const TYPING_PAUSE_MS = 150;
 const COORDINATES = ['x', 'y', 'z'] as const;
-
-function errorBox(testid: string): HTMLElement {
-  const e = document.createElement('div');
-  e.className = 'field-error';
-  e.dataset.testid = testid;
-  e.setAttribute('role', 'alert');
-  return e;
-}
 
 class SurfaceEditor {
   private folder: GUI | null = null;
@@ -110,7 +103,7 @@ class SurfaceEditor {
     if (isFormula(x)) this.buildFormula(f, structuredClone(x));
     else if (isBSpline(x)) this.buildPatch(f, x);
     else this.buildPreset(f, x);
-    const general = errorBox(`${this.which}-surface-error`);
+    const general = fieldError(`${this.which}-surface-error`);
     f.$children.append(general);
     this.errors.set('', general);
     if (f.controllers.length === 0 && !isBSpline(x)) f.domElement.hidden = true;
@@ -244,7 +237,7 @@ class SurfaceEditor {
   }
 
   private errorUnder(c: Controller, field: string): void {
-    const e = errorBox(this.id(`formula-${field}-error`));
+    const e = fieldError(this.id(`formula-${field}-error`));
     c.domElement.after(e);
     this.errors.set(field, e);
   }

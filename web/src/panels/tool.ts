@@ -18,6 +18,7 @@ import type { CamTool, MeshData } from '../worker/protocol';
 import { testId } from './panel';
 import { UnitsChoice, unitsNote } from './units-choice';
 import './tool.css';
+import { fieldError } from './field-error';
 
 /** The panel's fields: the settings' key, its label and test id. */
 const FIELDS: { key: Exclude<keyof ToolSettings, 'units' | 'partScale'>; label: string; id: string }[] = [
@@ -111,10 +112,7 @@ export class ToolPanel {
       c.onFinishChange((v: number) => this.apply(`${f.label} = ${v}`, f.key));
       this.controllers.push(c);
     }
-    this.error = document.createElement('div');
-    this.error.className = 'field-error';
-    this.error.dataset.testid = 'tool-error';
-    this.error.setAttribute('role', 'alert');
+    this.error = fieldError('tool-error');
     folder.$children.append(this.error);
     // Another edit (undo included) replaces a refused value's message with the scene's tool.
     reads.on('change', (scene) => {
