@@ -84,3 +84,14 @@ export function detailOf(content: SceneContent): DetailSource {
     bodyCoarse: content.bodyFaintGeometry,
   };
 }
+
+/** Runs `draw` with the coarse meshes of `content` swapped in (none where `content` is null), put back even if it throws; returns the triangles they saved. */
+export function drawCoarser(content: SceneContent | null, draw: () => void): number {
+  const coarse = content ? coarsen(detailOf(content)) : null;
+  try {
+    draw();
+  } finally {
+    coarse?.restore();
+  }
+  return coarse?.triangles ?? 0;
+}

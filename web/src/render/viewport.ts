@@ -12,7 +12,7 @@ import { CameraRig } from './camera-rig';
 import { type FinalView, type KeyMode, type KeyView, SceneContent, type ViewOptions } from './content';
 import { ToolBody } from './tool-body';
 import { createRenderer } from './capabilities';
-import { coarsen, detailOf } from './drag-detail';
+import { drawCoarser } from './drag-detail';
 import { FrameLoop } from './frame-loop';
 import { type Gesture, Gestures, SOFTWARE_INTERACTION_SCALE } from './gestures';
 import { Handles } from './handles';
@@ -111,10 +111,7 @@ export class Viewport {
     return { w: Math.max(1, el.clientWidth), h: Math.max(1, el.clientHeight) };
   }
 
-  /**
-   * How much of the canvas' right side (CSS pixels) a panel covers: the view then centres the
-   * scene in the rest (the camera's principal point moves left; picking and labels follow).
-   */
+  /** How much of the canvas' right side (CSS pixels) a panel covers: the view centres the scene in the rest (the principal point moves left; picking and labels follow). */
   setCoveredRight(px: number): void {
     if (this.rig.setCoveredRight(px)) this.resize();
   }
@@ -387,13 +384,12 @@ export class Viewport {
     // The warm-up frame also draws the reduced path once (overdrawn at once), for its programs.
     const reduced = this.gestures.reduceNextFrame();
     this.content.thinLevel(reduced);
-    const coarse = reduced ? coarsen(detailOf(this.content)) : null;
-    this.coarser = coarse?.triangles ?? 0;
-    if (reduced || (this.software && firstUse)) {
-      this.reducedResolution.render(this.renderer, this.scene, this.camera, SOFTWARE_INTERACTION_SCALE);
-    }
-    if (!reduced) this.renderer.render(this.scene, this.camera);
-    coarse?.restore();
+    this.coarser = drawCoarser(reduced ? this.content : null, () => {
+      if (reduced || (this.software && firstUse)) {
+        this.reducedResolution.render(this.renderer, this.scene, this.camera, SOFTWARE_INTERACTION_SCALE);
+      }
+      if (!reduced) this.renderer.render(this.scene, this.camera);
+    });
     if (firstUse) this.scene.remove(firstUse);
     if (this.insetShown()) this.inset.render(this.renderer, this.insetRect!);
     const labelsPending = this.keyLabels.update(this.camera, { w, h });
