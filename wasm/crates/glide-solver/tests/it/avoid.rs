@@ -754,6 +754,9 @@ fn an_approximated_valley_keeps_its_clearance() {
 fn approximating_a_free_colliding_key_moves_it_and_a_pinned_one_tilts() {
     let c = 0.05;
     let tolerance = 1e-3 * c + 1e-9;
+    let notes =
+        |r: &SolveResult| -> Vec<String> { r.stats.notes.iter().map(|n| n.to_string()).collect() };
+    // Clear, in contact, converged, and no note of a colliding key.
     let clear = |s: &Scene, r: &SolveResult| {
         let worst = final_clearances(s, r)
             .into_iter()
@@ -761,20 +764,18 @@ fn approximating_a_free_colliding_key_moves_it_and_a_pinned_one_tilts() {
         assert!(worst >= -tolerance - 1e-12, "{worst}");
         assert!(collisions(r).is_empty(), "{:?}", r.stats.problems);
         assert!(r.stats.converged, "{:?}", r.stats.notes);
+        assert!(
+            !notes(r).iter().any(|n| n.contains("collides")),
+            "{:?}",
+            notes(r)
+        );
         assert_contact(s, r);
         assert_cutting(r);
     };
-    let notes =
-        |r: &SolveResult| -> Vec<String> { r.stats.notes.iter().map(|n| n.to_string()).collect() };
     let mut v = valley_with_a_colliding_key();
     v["approximate"] = json!([null, 100.0, 100.0, null]);
     let s = scene(&v, Some((c, KeyRule::Keep)), &[]);
     let r = solve(&s).unwrap();
-    assert!(
-        !notes(&r).iter().any(|n| n.contains("collides")),
-        "{:?}",
-        notes(&r)
-    );
     clear(&s, &r);
     v["approximate"] = json!([null, null, 100.0, null]);
     let kept = solve(&scene(&v, Some((c, KeyRule::Keep)), &[])).unwrap();
@@ -783,11 +784,6 @@ fn approximating_a_free_colliding_key_moves_it_and_a_pinned_one_tilts() {
         .any(|n| n.starts_with("key pose 1 collides")));
     let s = scene(&v, Some((c, KeyRule::Tilt)), &[]);
     let r = solve(&s).unwrap();
-    assert!(
-        !notes(&r).iter().any(|n| n.contains("collides")),
-        "{:?}",
-        notes(&r)
-    );
     clear(&s, &r);
     let g = glide(&s);
     let steps = r.levels.len() - 1;
