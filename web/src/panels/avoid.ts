@@ -15,7 +15,7 @@ import { describe } from './help';
 import { ObstacleSizeEditor } from './obstacle-size';
 import { testId } from './panel';
 import './avoid.css';
-import { fieldError } from './field-error';
+import { fieldError, followScene } from './field-error';
 
 /** The tool folder's *avoid collisions* and clearance, with the line that says why a value was refused. */
 export class AvoidControls {
@@ -47,11 +47,7 @@ export class AvoidControls {
     this.controllers = [toggle, clearance, tilt];
     this.error = fieldError('avoid-error');
     folder.$children.append(this.error);
-    reads.on('change', (scene) => {
-      this.error.textContent = '';
-      this.sync(scene);
-    });
-    this.sync(reads.getScene());
+    followScene(reads, this.error, (scene) => this.sync(scene));
   }
 
   /** The scene's values (a clearance typed while avoid is off stays). */

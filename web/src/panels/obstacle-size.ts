@@ -11,7 +11,7 @@ import { obstacleName } from '../scene/commands';
 import type { SceneJson, Vec3 } from '../scene/types';
 import { describeControl } from './help';
 import { testId } from './panel';
-import { fieldError } from './field-error';
+import { fieldError, followScene } from './field-error';
 
 const AXES = ['x', 'y', 'z'] as const;
 const CORNERS = ['min', 'max'] as const;
@@ -62,11 +62,7 @@ export class ObstacleSizeEditor {
     add('radius', 'radius');
     for (const corner of CORNERS) for (const axis of AXES) add(`${corner}-${axis}`, `${corner} ${axis}`);
     folder.$children.append(this.error);
-    reads.on('change', (scene) => {
-      this.error.textContent = '';
-      this.sync(scene);
-    });
-    this.sync(reads.getScene());
+    followScene(reads, this.error, (scene) => this.sync(scene));
   }
 
   /** The scene's values of the obstacle edited (a new obstacle is the one edited). */
