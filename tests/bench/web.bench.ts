@@ -566,13 +566,13 @@ test('web benchmark', async ({ browser }) => {
   lines.push('');
   lines.push("So every frame draws a new step and none is drawn in vain, and a step's result waits most of a");
   lines.push("frame interval for its frame: the next animation frame comes only once SwiftShader's GPU process");
-  lines.push("has finished the one before (see above). The latency is about one and a half frame intervals: the");
+  lines.push('has finished the one before (see above). The latency is about one and a half frame intervals: the');
   lines.push('wait for the frame boundary at which the pointer move is dispatched, then for the frame after the');
   lines.push('answer; only a cheaper frame in software rendering would shorten it. The build of 2026-12-13');
   lines.push('(`d0f14a6`), measured by the same benchmark on the same');
   lines.push('machine minutes apart: 13.9 frames per second and 54 / 67 ms latency at 800 x 500 (frames median');
   lines.push('1), 9.2 and 89 / 105 ms at 1280 x 720; this build, 16.2 and 81 / 123 ms, 10.3 and 153 / 201 ms');
-  lines.push("(frames median 2): more frames a second, and more often a frame between a step and the one that");
+  lines.push('(frames median 2): more frames a second, and more often a frame between a step and the one that');
   lines.push("shows it. Why the older build's steps more often caught the next frame was not found.");
   lines.push('');
   lines.push('## Build options of the WebAssembly (measured by hand, 2026-12-12)');
