@@ -143,7 +143,15 @@ export class PointerInput {
   private dragInset(d: Extract<Drag, { kind: 'inset' }>, e: PointerEvent): void {
     const hit = this.view.pick.raycastInset(e.clientX - d.dx, e.clientY - d.dy);
     if (!hit) return; // off the moving surface: the point stays at its last place
-    void this.keys.dragKeyTo(d.index, hit.point, hit.uv, { stamp: { time: e.timeStamp, frame: this.view.frames } }, 'moving');
+    this.step(this.keys.dragKeyTo(d.index, hit.point, hit.uv, { stamp: { time: e.timeStamp, frame: this.view.frames } }, 'moving'));
+  }
+
+  /**
+   * A drag step sent to the worker: in software rendering the next frame waits for its answer
+   * (FrameLoop.hold), so that the answer is not left for the frame after a slow one.
+   */
+  private step(answered: Promise<void>): void {
+    if (this.view.software) this.view.loop.hold(answered);
   }
 
   private onMove(e: PointerEvent): void {
@@ -158,7 +166,7 @@ export class PointerInput {
       const hit = this.view.pick.raycastFixed(e.clientX - d.dx, e.clientY - d.dy);
       if (!hit) return; // off the surface: the key stays at its last place
       d.moved = true;
-      void this.keys.dragKeyTo(d.index, hit.point, hit.uv, { stamp });
+      this.step(this.keys.dragKeyTo(d.index, hit.point, hit.uv, { stamp }));
     } else if (d.kind === 'inset') {
       this.dragInset(d, e);
     } else if (d.kind === 'ring') {

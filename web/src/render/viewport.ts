@@ -60,7 +60,8 @@ export class Viewport {
   private keyMode: KeyMode = 'contact';
   private selected: number | null = null;
   private playhead: number | null = null;
-  private readonly loop = new FrameLoop(() => this.draw());
+  /** Draws on demand; `loop.hold` makes the next frame wait for a step in flight. */
+  readonly loop = new FrameLoop(() => this.draw());
   /** What is under a pointer, and where scene points are on screen (picker.ts). */
   readonly pick: Picker;
 
