@@ -53,7 +53,12 @@ export class PointerInput {
     // Capture on the parent: runs before OrbitControls' listeners on the canvas, so a gesture
     // that starts on a key pose never orbits.
     root.addEventListener('pointerdown', (e) => this.onDown(e), { capture: true });
-    canvas.addEventListener('pointermove', (e) => this.onMove(e));
+    // Chromium hands pointermove to the page aligned with animation frames, up to a frame after
+    // the move; pointerrawupdate comes as the moves do. Where there are raw updates a drag's steps
+    // are sent from them (docs/benchmarks/web.md), and pointermove keeps the hover.
+    const raw = 'onpointerrawupdate' in window;
+    canvas.addEventListener('pointermove', (e) => this.onMove(e, !raw));
+    if (raw) canvas.addEventListener('pointerrawupdate', (e) => this.onMove(e as PointerEvent, true));
     canvas.addEventListener('pointerup', (e) => this.onUp(e));
     canvas.addEventListener('pointercancel', (e) => this.onUp(e));
     canvas.addEventListener('dblclick', (e) => this.onDoubleClick(e));
@@ -154,13 +159,14 @@ export class PointerInput {
     if (this.view.software) this.view.loop.hold(answered);
   }
 
-  private onMove(e: PointerEvent): void {
+  /** A pointer moved; `steps`: whether this event's kind sends a drag's steps. */
+  private onMove(e: PointerEvent, steps: boolean): void {
     const d = this.drag;
     if (!d) {
-      if (e.buttons === 0 && this.opts.editable) this.queueHover(e);
+      if (e.type === 'pointermove' && e.buttons === 0 && this.opts.editable) this.queueHover(e);
       return;
     }
-    if (e.pointerId !== d.pointerId) return;
+    if (!steps || e.pointerId !== d.pointerId) return;
     const stamp = { time: e.timeStamp, frame: this.view.frames };
     if (d.kind === 'move') {
       const hit = this.view.pick.raycastFixed(e.clientX - d.dx, e.clientY - d.dy);
