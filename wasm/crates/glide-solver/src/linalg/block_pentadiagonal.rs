@@ -61,6 +61,18 @@ impl<const D: usize, const K: usize> BlockPentadiagonal<D, K> {
         }
     }
 
+    /// An empty system to be filled by pushing `n` block rows in order (no zero-filled blocks
+    /// first).
+    pub fn with_capacity(n: usize, cyclic: bool) -> Self {
+        BlockPentadiagonal {
+            diag: Vec::with_capacity(n),
+            first: Vec::with_capacity(n),
+            second: Vec::with_capacity(n),
+            rhs: Vec::with_capacity(n),
+            cyclic,
+        }
+    }
+
     /// The number of block rows.
     pub fn len(&self) -> usize {
         self.diag.len()

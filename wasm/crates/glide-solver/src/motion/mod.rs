@@ -10,6 +10,7 @@ pub mod mesh_body;
 mod obstacles;
 mod optimization;
 mod penalty;
+mod separated;
 mod smoothing;
 mod subspace;
 
@@ -29,6 +30,7 @@ pub use penalty::{
     Linearised, Outer, Penalty, MAX_OUTER_STEPS, PENALTY_GROWTH, PENALTY_MAX, PENALTY_START,
 };
 
+use separated::separated_step;
 pub use smoothing::Smoothing;
 pub use subspace::{TwistSubspace, WholeSpace};
 
@@ -36,6 +38,7 @@ use crate::budget::Budget;
 use crate::error::{InputError, NumericError, SolveError};
 use crate::kinematics::Pose;
 use crate::levels::{subdivide_levels, Refined, Subdivision};
+use crate::linalg::NotPositiveDefinite;
 use crate::scene::{BodyMesh, Common, FeatureChoice, Level, Mode, MotionInput, Note, SolveResult};
 use crate::timing::{Pulls, Timing};
 use crate::variational::{interleave, Spacing, Stencils};
@@ -141,8 +144,16 @@ pub fn subdivide_motion(
     let mut new =
         insert_poses(poses, features, spacing).map_err(|_| singular("barycentre subdivision"))?;
     let objective = Refinement::new(Homologous::centred(features, poses), poses, spacing);
+    // Uniform times take the paper's step (Sect. 4.3), non-uniform ones the separated step
+    // (docs/timing.md): the same Newton's method, five times cheaper a step.
     let (iterations, converged, energy) = optimise_poses(
-        &objective,
+        |var, energy| {
+            if spacing.is_uniform() {
+                optimisation_step(&objective, var, Step::Newton, |_| WholeSpace, energy)
+            } else {
+                separated_step(&objective, var, energy)
+            }
+        },
         &mut new,
         max_iterations,
         tolerance,
@@ -212,7 +223,7 @@ pub fn smooth_motion(
         });
     }
     let (iterations, converged, _) = optimise_poses(
-        &objective,
+        |var, energy| separated_step(&objective, var, energy),
         &mut all,
         max_iterations,
         tolerance,
@@ -228,12 +239,13 @@ pub fn smooth_motion(
     })
 }
 
-/// Newton steps of Alg. 2 on the variable poses `var` of `objective` until the feature points
-/// move by less than `tolerance` (eq. 28), at most `max_iterations` of them (or until `budget`
-/// is spent): the steps spent, whether they converged and the objective after the last one.
-/// `what` names the system in the error where it is singular.
-fn optimise_poses<O: PoseObjective>(
-    objective: &O,
+/// Newton steps of Alg. 2 (`step(var, energy)`, `energy` the objective before it where known)
+/// on the variable poses `var` until the feature points move by less than `tolerance` (eq. 28),
+/// at most `max_iterations` of them (or until `budget` is spent): the steps spent, whether they
+/// converged and the objective after the last one. `what` names the system in the error where
+/// it is singular.
+fn optimise_poses(
+    mut take: impl FnMut(&mut [Pose], Option<f64>) -> Result<Stepped, NotPositiveDefinite>,
     var: &mut [Pose],
     max_iterations: usize,
     tolerance: f64,
@@ -244,11 +256,10 @@ fn optimise_poses<O: PoseObjective>(
     let mut iterations = 0;
     let mut energy = None;
     while iterations < max_iterations && !budget.is_some_and(Budget::exceeded) {
-        let stepped = optimisation_step(objective, var, Step::Newton, |_| WholeSpace, energy)
-            .map_err(|_| NumericError::NotPositiveDefinite {
-                step,
-                what: what.into(),
-            })?;
+        let stepped = take(var, energy).map_err(|_| NumericError::NotPositiveDefinite {
+            step,
+            what: what.into(),
+        })?;
         energy = Some(stepped.energy);
         iterations += 1;
         if !stepped.moved.is_finite() {

@@ -115,7 +115,7 @@ impl PairSums {
 
 /// `sum_j x_j x y_j` from `N = sum_j x_j y_j^T`.
 #[inline]
-fn summed_cross(n: &Matrix3<f64>) -> Vector3<f64> {
+pub(super) fn summed_cross(n: &Matrix3<f64>) -> Vector3<f64> {
     Vector3::new(
         n[(1, 2)] - n[(2, 1)],
         n[(2, 0)] - n[(0, 2)],
@@ -214,10 +214,10 @@ pub fn solve_twists_with<O: PoseObjective, const D: usize, B: TwistSubspace<D>>(
 /// old poses fixed, in the inserted poses (N - 1 open, N closed; inserted pose `i` between old
 /// `i` and `i + 1`).
 pub struct Refinement<'a> {
-    body: Homologous<'a>,
-    old: Vec<Placed>,
+    pub(super) body: Homologous<'a>,
+    pub(super) old: Vec<Placed>,
     old_frames: Vec<Frame>,
-    spacing: &'a Spacing,
+    pub(super) spacing: &'a Spacing,
 }
 
 impl<'a> Refinement<'a> {
@@ -359,6 +359,22 @@ pub(super) fn placed_residual(
     (st.apply(a.q, b.q, c.q), st.apply(a.r, b.r, c.r))
 }
 
+/// What variable pose `j` contributes to a step's system before its blocks are formed: the
+/// sums over the second differences it is in (and, approximating, its data term). Its
+/// residuals, weighted by their stencils' coefficients of it, sum to `-(e + E d_k)` at feature
+/// offset `d_k` (see [`PoseBlocks::of`]). `C` says which other variable poses it is coupled
+/// with, and the scale of each coupling.
+pub(super) struct PoseSums<C> {
+    /// The sum of the squared weighted coefficients of the pose (its Gauss-Newton scale).
+    pub(super) coefficient: f64,
+    /// `e`, the barycentres' part.
+    pub(super) e: Vector3<f64>,
+    /// `E`, the rotations' part.
+    pub(super) big_e: Matrix3<f64>,
+    /// Its couplings: here the previous inserted pose and the scale, where there is one.
+    pub(super) couplings: C,
+}
+
 /// Calls `f(i, blocks)` for every inserted pose `i`: the sums over the second differences it
 /// is in (centred at it, between old `i` and `i + 1`, and at those old neighbours) and over the
 /// feature points, in closed form in the poses (see [`PairSums`], [`PoseBlocks::of`]).
@@ -367,23 +383,43 @@ fn assemble(
     old: &[Placed],
     new: &[Pose],
     spacing: &Spacing,
-    f: impl FnMut(usize, PoseBlocks),
+    mut f: impl FnMut(usize, PoseBlocks),
 ) {
-    let closed = spacing.closed();
-    crate::variational::with_stencils!(spacing, s => assemble_with(body, old, new, closed, s, f))
+    let m = &body.moments;
+    inserted_sums(body, old, new, spacing, |i, s, prev, cur| {
+        let coupling = s
+            .couplings
+            .map(|(a, c)| (a, PairSums::of(m, c, prev, cur).block()));
+        f(
+            i,
+            PoseBlocks::of(m, cur, s.coefficient, &s.e, &s.big_e, coupling),
+        );
+    });
 }
 
-/// [`assemble`] with the level's stencils.
+/// Calls `f(i, sums, previous, current)` for every inserted pose `i`, with the placed previous
+/// and current inserted poses.
+pub(super) fn inserted_sums(
+    body: &Homologous,
+    old: &[Placed],
+    new: &[Pose],
+    spacing: &Spacing,
+    f: impl FnMut(usize, PoseSums<Option<(usize, f64)>>, &Placed, &Placed),
+) {
+    let closed = spacing.closed();
+    crate::variational::with_stencils!(spacing, s => sums_with(body, old, new, closed, s, f))
+}
+
+/// [`inserted_sums`] with the level's stencils.
 #[inline(always)]
-fn assemble_with(
+fn sums_with(
     body: &Homologous,
     old: &[Placed],
     new: &[Pose],
     closed: bool,
     stencils: impl Stencils,
-    mut f: impl FnMut(usize, PoseBlocks),
+    mut f: impl FnMut(usize, PoseSums<Option<(usize, f64)>>, &Placed, &Placed),
 ) {
-    let m = &body.moments;
     let (n, n_old) = (new.len(), old.len());
     // The second difference centred at old entry m, between inserted a and b, exists for every
     // m when closed and for 1 <= m <= n_old - 2 when open.
@@ -421,8 +457,7 @@ fn assemble_with(
             let (rq, rr) = placed_residual(&st, &prev, f0, &cur);
             e -= c * rq;
             big_e -= c * rr;
-            let a = (i + n - 1) % n;
-            coupling = Some((a, PairSums::of(m, c * st.minus, &prev, &cur).block()));
+            coupling = Some(((i + n - 1) % n, c * st.minus));
         }
         if right {
             let st = stencils.at(2 * next);
@@ -434,7 +469,14 @@ fn assemble_with(
         }
         f(
             i,
-            PoseBlocks::of(m, &cur, coefficient, &e, &big_e, coupling),
+            PoseSums {
+                coefficient,
+                e,
+                big_e,
+                couplings: coupling,
+            },
+            &prev,
+            &cur,
         );
         prev = cur;
         cur = following;
@@ -554,6 +596,22 @@ pub fn optimisation_step<O: PoseObjective, const D: usize, B: TwistSubspace<D>>(
     energy: Option<f64>,
 ) -> Result<Stepped, NotPositiveDefinite> {
     let twists = solve_twists(objective, var, step, basis, None)?;
+    let body = objective.body();
+    Ok(take_step(objective, var, energy, |var, scale| {
+        apply_twists(body, var, &twists, scale)
+    }))
+}
+
+/// The rest of a step once its direction is known: `apply(var, scale)` moves the poses by
+/// `scale` times it, taken in full where that lowers the objective, else shortened until it
+/// does ([`backtrack`]); where nothing lowers it the poses stay. `energy` as for
+/// [`optimisation_step`].
+pub(super) fn take_step<O: PoseObjective>(
+    objective: &O,
+    var: &mut [Pose],
+    energy: Option<f64>,
+    mut apply: impl FnMut(&mut [Pose], f64),
+) -> Stepped {
     let base = var.to_vec();
     let body = objective.body();
     // Computed as the trials' energies are, so that the comparison is not between two
@@ -562,11 +620,11 @@ pub fn optimisation_step<O: PoseObjective, const D: usize, B: TwistSubspace<D>>(
     let mut last = e0;
     let accepted = backtrack(e0, |scale| {
         var.copy_from_slice(&base);
-        apply_twists(body, var, &twists, scale);
+        apply(var, scale);
         last = objective.energy(var);
         Some(last)
     });
-    Ok(if accepted.is_some() {
+    if accepted.is_some() {
         Stepped {
             energy: last,
             moved: body.squared_moves(&base, var),
@@ -577,7 +635,7 @@ pub fn optimisation_step<O: PoseObjective, const D: usize, B: TwistSubspace<D>>(
             energy: e0,
             moved: 0.0,
         }
-    })
+    }
 }
 
 /// What one optimisation step did.

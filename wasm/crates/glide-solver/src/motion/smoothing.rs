@@ -6,7 +6,8 @@
 //! closed form as the interpolating one is.
 
 use super::optimization::{
-    frame, placed_residual, second_difference, Frame, PairSums, Placed, PoseBlocks, DAMPING,
+    frame, placed_residual, second_difference, Frame, PairSums, Placed, PoseBlocks, PoseSums,
+    DAMPING,
 };
 use super::{ExtraCurvature, Homologous, PoseObjective, PoseTerms, TwistSubspace};
 use crate::kinematics::Pose;
@@ -17,9 +18,9 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// One level of an approximating motion: its variable poses are all the level's poses.
 pub struct Smoothing<'a> {
-    body: Homologous<'a>,
-    spacing: &'a Spacing,
-    pulls: &'a Pulls,
+    pub(super) body: Homologous<'a>,
+    pub(super) spacing: &'a Spacing,
+    pub(super) pulls: &'a Pulls,
     /// The given pose of each input entry.
     targets: Vec<(Placed, Frame)>,
 }
@@ -156,9 +157,7 @@ impl PoseObjective for Smoothing<'_> {
 
 impl Smoothing<'_> {
     /// Calls `f(j, blocks, [coupling with j + 1, coupling with j + 2])` for every pose `j` of
-    /// the level: the sums over the second differences it is in (centred at `j - 1`, `j` and
-    /// `j + 1`) and its data term, in closed form in the poses (see `PoseBlocks::of`). Each
-    /// residual is formed once.
+    /// the level: its [`PoseSums`] in closed form in the poses (see `PoseBlocks::of`).
     fn assemble(
         &self,
         placed: &[Placed],
@@ -166,6 +165,30 @@ impl Smoothing<'_> {
         mut f: impl FnMut(usize, PoseBlocks, [Option<SMatrix<f64, 6, 6>>; 2]),
     ) {
         let m = &self.body.moments;
+        let n = placed.len();
+        self.sums(placed, stencils, |j, s| {
+            let cur = &placed[j];
+            let [first, second] = s.couplings;
+            f(
+                j,
+                PoseBlocks::of(m, cur, s.coefficient, &s.e, &s.big_e, None),
+                [
+                    first.map(|c| PairSums::of(m, c, cur, &placed[(j + 1) % n]).block()),
+                    second.map(|c| PairSums::of(m, c, cur, &placed[(j + 2) % n]).block()),
+                ],
+            );
+        });
+    }
+
+    /// Calls `f(j, sums)` for every pose `j` of the level, its couplings' scales those with
+    /// `j + 1` (through the residuals at `j` and `j + 1`) and with `j + 2` (through the residual
+    /// at `j + 1`) where there are such entries. Each residual is formed once.
+    pub(super) fn sums(
+        &self,
+        placed: &[Placed],
+        stencils: impl Stencils,
+        mut f: impl FnMut(usize, PoseSums<[Option<f64>; 2]>),
+    ) {
         let n = placed.len();
         let closed = self.spacing.closed();
         let range = residual_range(n, closed);
@@ -226,10 +249,7 @@ impl Smoothing<'_> {
                     big_e -= mu * (cur.r - target.r);
                 }
             }
-            // Couplings with j + 1 (through the residuals at j and j + 1) and with j + 2
-            // (through the residual at j + 1).
             let next = (j + 1) % n;
-            let far = (j + 2) % n;
             let first = (closed || j + 1 < n).then(|| {
                 let mut c = 0.0;
                 if exists(j) {
@@ -240,35 +260,38 @@ impl Smoothing<'_> {
                     let st = &residuals[next].0;
                     c += st.weight * st.minus * st.centre;
                 }
-                PairSums::of(m, c, cur, &placed[next]).block()
+                c
             });
             let second = (closed || j + 2 < n).then(|| {
                 let st = &residuals[next].0;
-                let c = if exists(next) {
+                if exists(next) {
                     st.weight * st.minus * st.plus
                 } else {
                     0.0
-                };
-                PairSums::of(m, c, cur, &placed[far]).block()
+                }
             });
             f(
                 j,
-                PoseBlocks::of(m, cur, coefficient, &e, &big_e, None),
-                [first, second],
+                PoseSums {
+                    coefficient,
+                    e,
+                    big_e,
+                    couplings: [first, second],
+                },
             );
         }
     }
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::kinematics::{helical_displacement, Twist};
     use crate::motion::{FeatureSet, TwistVector};
     use crate::timing::Approximation;
     use nalgebra::{DMatrix, Isometry3, Point3, Translation3, UnitQuaternion};
 
-    fn features() -> FeatureSet {
+    pub(in crate::motion) fn features() -> FeatureSet {
         FeatureSet {
             points: vec![
                 Point3::new(0.5, 0.3, -0.2),
@@ -280,7 +303,7 @@ mod tests {
         }
     }
 
-    fn pose(t: f64) -> Pose {
+    pub(in crate::motion) fn pose(t: f64) -> Pose {
         Isometry3::from_parts(
             Translation3::new(3.0 * t.cos(), 2.0 * t.sin(), 0.4 * (3.0 * t).sin() + 1.0),
             UnitQuaternion::from_scaled_axis(Vector3::new(0.3 * t, -0.2, t.sin())),
