@@ -39,6 +39,17 @@ impl<const D: usize, const K: usize> BlockTridiagonal<D, K> {
         }
     }
 
+    /// An empty system to be filled by pushing `n` block rows in order (no zero-filled blocks
+    /// first).
+    pub fn with_capacity(n: usize, cyclic: bool) -> Self {
+        BlockTridiagonal {
+            diag: Vec::with_capacity(n),
+            upper: Vec::with_capacity(n),
+            rhs: Vec::with_capacity(n),
+            cyclic,
+        }
+    }
+
     /// The number of block rows.
     pub fn len(&self) -> usize {
         self.diag.len()

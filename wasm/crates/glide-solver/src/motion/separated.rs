@@ -13,7 +13,7 @@ use super::optimization::{summed_cross, take_step, Placed, PoseSums, Stepped, DA
 use super::{Homologous, Moments, PoseObjective, Refinement, Smoothing};
 use crate::kinematics::{helical_displacement, Pose, Twist};
 use crate::linalg::{BlockPentadiagonal, BlockTridiagonal, NotPositiveDefinite};
-use nalgebra::{Isometry3, Matrix3, Point3, SMatrix, Translation3, Vector3};
+use nalgebra::{Isometry3, Matrix3, SMatrix, Translation3, Vector3};
 
 /// A pose's move in the separated step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -155,18 +155,8 @@ impl Separable for Refinement<'_> {
         let n = new.len();
         let m = &self.body.moments;
         let cyclic = self.spacing.closed();
-        let mut turns = BlockTridiagonal::<3, 1> {
-            diag: Vec::with_capacity(n),
-            upper: Vec::with_capacity(n),
-            rhs: Vec::with_capacity(n),
-            cyclic,
-        };
-        let mut shifts = BlockTridiagonal::<1, 3> {
-            diag: Vec::with_capacity(n),
-            upper: Vec::with_capacity(n),
-            rhs: Vec::with_capacity(n),
-            cyclic,
-        };
+        let mut turns = BlockTridiagonal::<3, 1>::with_capacity(n, cyclic);
+        let mut shifts = BlockTridiagonal::<1, 3>::with_capacity(n, cyclic);
         // Pose i's coupling with i - 1 is upper[i - 1]; pose 0's, when closed, the wrap
         // upper[n - 1], pushed last.
         let mut wrap = None;
@@ -215,9 +205,11 @@ pub(super) fn apply_separated(
             cbar: Vector3::zeros(),
         })
         .rotation;
-        let barycentre = (*pose * Point3::from(s)).coords + scale * mv.v;
         let rotation = turn * pose.rotation;
-        *pose = Isometry3::from_parts(Translation3::from(barycentre - rotation * s), rotation);
+        // The barycentre R s + t moves by v: t' = t + v + (R s - R' s), which leaves a pose that
+        // does not move (a pinned one) as it is, bit for bit.
+        let t = pose.translation.vector + scale * mv.v + (pose.rotation * s - rotation * s);
+        *pose = Isometry3::from_parts(Translation3::from(t), rotation);
     }
 }
 
@@ -341,6 +333,42 @@ mod tests {
                 &new,
                 &format!("interpolating, closed {closed}"),
             );
+        }
+    }
+
+    /// A pose that does not move stays as it is, bit for bit, also where its translation is
+    /// small beside its barycentre's offset (there `(t + R s) - R s` rounds away from `t`); one
+    /// that does turns about its barycentre and moves it by exactly its translation.
+    #[test]
+    fn regression_a_pose_that_does_not_move_stays_bit_for_bit() {
+        let f = features();
+        let n = 40;
+        let poses: Vec<_> = (0..n)
+            .map(|j| {
+                let a = 0.7 * j as f64;
+                let t = Translation3::new(0.01 * a.sin(), 0.02 * a.cos(), -0.015 * (2.0 * a).sin());
+                Isometry3::from_parts(t, pose(a).rotation)
+            })
+            .collect();
+        let body = Homologous::centred(&f, &poses);
+        let still = Separated {
+            c: Vector3::zeros(),
+            v: Vector3::zeros(),
+        };
+        let mut moved = poses.clone();
+        apply_separated(&body, &mut moved, &vec![still; n], 0.5);
+        assert_eq!(moved, poses);
+        let turn = Separated {
+            c: Vector3::new(0.3, -0.1, 0.2),
+            v: Vector3::new(0.5, 0.25, -1.0),
+        };
+        apply_separated(&body, &mut moved, &vec![turn; n], 0.5);
+        let s = nalgebra::Point3::from(body.moments.barycentre);
+        for (a, b) in poses.iter().zip(&moved) {
+            let shift = (b * s) - (a * s);
+            assert!((shift - 0.5 * turn.v).norm() < 1e-11);
+            let angle = (b.rotation * a.rotation.inverse()).angle();
+            assert!((angle - (0.5 * turn.c.norm()).atan()).abs() < 1e-14);
         }
     }
 

@@ -963,3 +963,20 @@ fn regression_chord_times_too_unequal_are_refused_by_validation() {
     assert_eq!(e.path, "times", "{e}");
     assert!(e.to_string().contains("a ratio above 1e4"), "{e}");
 }
+
+/// The smoothed gripper's pinned ends (its first and last input) are its given poses at every
+/// level, bit for bit, and their deviations exactly zero: a pinned pose must not move by the
+/// rounding of a step that leaves it where it is.
+#[test]
+fn regression_the_smoothed_grippers_pinned_ends_are_exact() {
+    let (s, r) = crate::common::solved_example("gripper-noisy-smoothed");
+    let Input::Motion(m) = &s.input else {
+        panic!("a motion example")
+    };
+    let deviation = r.stats.key_deviation.as_ref().expect("approximating");
+    assert_eq!((deviation[0], deviation[8]), (0.0, 0.0));
+    for (l, level) in r.levels.iter().enumerate() {
+        assert_eq!(level.poses[0], m.poses[0], "level {l}");
+        assert_eq!(level.poses[8 << l], m.poses[8], "level {l}");
+    }
+}
