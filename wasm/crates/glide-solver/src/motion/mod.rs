@@ -145,7 +145,7 @@ pub fn subdivide_motion(
         insert_poses(poses, features, spacing).map_err(|_| singular("barycentre subdivision"))?;
     let objective = Refinement::new(Homologous::centred(features, poses), poses, spacing);
     // Uniform times take the paper's step (Sect. 4.3), non-uniform ones the separated step
-    // (docs/timing.md): the same Newton's method, five times cheaper a step.
+    // (docs/timing.md): the same Newton's method, with a fifth of the factorisation's work.
     let (iterations, converged, energy) = optimise_poses(
         |var, energy| {
             if spacing.is_uniform() {

@@ -371,7 +371,8 @@ pub(super) struct PoseSums<C> {
     pub(super) e: Vector3<f64>,
     /// `E`, the rotations' part.
     pub(super) big_e: Matrix3<f64>,
-    /// Its couplings: here the previous inserted pose and the scale, where there is one.
+    /// Its couplings with other variable poses and their scales: the previous inserted pose
+    /// where there is one (interpolating), the next two poses (approximating).
     pub(super) couplings: C,
 }
 
