@@ -312,3 +312,15 @@ fn an_iges_record_without_its_end_names_the_directory_entry() {
     assert!(msg.starts_with("directory entry 1 (type 128)"), "{msg}");
     assert!(msg.contains("no record delimiter"), "{msg}");
 }
+
+/// libFuzzer's input: parameter lines with characters that are not ASCII, one of them across
+/// column 64 where the parameter data ends (it panicked slicing there). Refused naming the
+/// first such line and column.
+#[test]
+fn regression_an_iges_line_that_is_not_ascii_is_refused_naming_it() {
+    let text = data("regression_non_ascii_in_a_parameter_line.igs");
+    let e = read_cad(Format::Iges, text.as_bytes()).unwrap_err();
+    assert!(matches!(e, ImportError::Syntax { line: 25, .. }), "{e:?}");
+    assert!(e.to_string().contains("column 71"), "{e}");
+    assert!(e.to_string().contains("not ASCII"), "{e}");
+}

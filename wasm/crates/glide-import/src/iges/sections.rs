@@ -56,7 +56,18 @@ pub fn sections(text: &str) -> Result<Sections<'_>> {
         if line.is_empty() && terminated {
             continue;
         }
-        if line.len() != 80 || !line.is_char_boundary(72) || !line.is_char_boundary(73) {
+        // Columns are bytes only in ASCII: any other character would put the fields' columns
+        // (and the slicing at them) off.
+        if let Some((column, c)) = line.chars().enumerate().find(|(_, c)| !c.is_ascii()) {
+            return Err(ImportError::Syntax {
+                line: n + 1,
+                reason: format!(
+                    "column {} is `{c}`, not ASCII (IGES is 80-column ASCII text)",
+                    column + 1
+                ),
+            });
+        }
+        if line.len() != 80 {
             if line.len() < 73 {
                 return Err(if n > 0 && !terminated {
                     ImportError::Truncated(format!(
